@@ -1,0 +1,136 @@
+//! What a designer asks of a design: its flapping mode, its resonance, its
+//! start-up and its energy balance. Each function takes a [`Design`] (or its
+//! [`Mechanism`]) and returns plain data.
+
+mod energy;
+
+pub use energy::{EnergyBalance, energy_balance};
+
+use serde::Serialize;
+
+use crate::design::Design;
+use crate::error::{Error, Result};
+use crate::mechanism::Mechanism;
+use crate::prb::{
+    FrequencyResponse, LinearModel, ModalAnalysis, Transient, TransientSample, TransientSettings,
+    frequency_response, modal_analysis,
+};
+
+/// Steps per drive period of the start-up transient.
+pub const TRANSIENT_STEPS_PER_PERIOD: u32 = 48;
+
+/// Points of the frequency response computed by [`analyze`].
+pub const SWEEP_POINTS: usize = 300;
+
+/// The linear analyses of a design, re-run on every change.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Analysis {
+    /// Eigenmodes.
+    pub modal: ModalAnalysis,
+    /// The drive frequency used: the design's, or the flapping frequency, Hz.
+    pub drive_hz: f64,
+    /// Frequency response from half to one and a half times the flapping
+    /// frequency.
+    pub response: FrequencyResponse,
+}
+
+/// The mechanism, its linearisation, modes and drive frequency.
+pub struct Linearised {
+    /// The mechanism.
+    pub mechanism: Mechanism,
+    /// Its linearisation about rest.
+    pub linear: LinearModel,
+    /// Its modes.
+    pub modal: ModalAnalysis,
+}
+
+impl Linearised {
+    /// Builds and linearises `design`, and finds its modes.
+    pub fn new(design: &Design) -> Result<Linearised> {
+        let mechanism = Mechanism::from_design(design)?;
+        let linear = LinearModel::new(&mechanism)?;
+        let modal = modal_analysis(&linear)?;
+        Ok(Linearised {
+            mechanism,
+            linear,
+            modal,
+        })
+    }
+
+    /// The flapping frequency, Hz.
+    pub fn flapping_hz(&self) -> Result<f64> {
+        self.modal
+            .flapping_frequency_hz()
+            .ok_or_else(|| Error::Mechanism("the design has no flapping mode".to_owned()))
+    }
+
+    /// The design's drive frequency, or the flapping frequency when it asks
+    /// for none, Hz.
+    pub fn drive_hz(&self) -> Result<f64> {
+        match self.mechanism.drive_frequency_hz {
+            Some(f) => Ok(f),
+            None => self.flapping_hz(),
+        }
+    }
+
+    /// The design's actuator force amplitude, N.
+    pub fn force_amplitude(&self) -> f64 {
+        self.mechanism
+            .actuator
+            .as_ref()
+            .map_or(0.0, |a| a.force_amplitude)
+    }
+}
+
+/// Modal analysis plus a [`SWEEP_POINTS`]-point frequency response around the
+/// flapping mode: the per-frame re-solve of the design explorer.
+pub fn analyze(design: &Design) -> Result<Analysis> {
+    let lin = Linearised::new(design)?;
+    let flapping = lin.flapping_hz()?;
+    let response = frequency_response(
+        &lin.linear,
+        lin.force_amplitude(),
+        0.5 * flapping,
+        1.5 * flapping,
+        SWEEP_POINTS,
+    )?;
+    Ok(Analysis {
+        drive_hz: lin.drive_hz()?,
+        modal: lin.modal,
+        response,
+    })
+}
+
+/// The nonlinear start-up transient from rest over `duration` s at
+/// `frequency_hz` (default: the design's drive frequency), as the paper's
+/// Fig. 9.
+pub fn start_up(
+    design: &Design,
+    duration: f64,
+    frequency_hz: Option<f64>,
+) -> Result<Vec<TransientSample>> {
+    if !(duration.is_finite() && duration > 0.0 && duration <= 100.0) {
+        return Err(Error::invalid(
+            "duration",
+            duration,
+            "must be a positive time in seconds, at most 100",
+        ));
+    }
+    let lin = Linearised::new(design)?;
+    let drive = match frequency_hz {
+        Some(f) if f.is_finite() && f > 0.0 => f,
+        Some(f) => {
+            return Err(Error::invalid(
+                "frequency",
+                f,
+                "must be a positive frequency in Hz",
+            ));
+        }
+        None => lin.drive_hz()?,
+    };
+    let mut run = Transient::from_rest(
+        &lin.mechanism,
+        TransientSettings::new(drive, TRANSIENT_STEPS_PER_PERIOD),
+    )?;
+    run.run(duration)
+}

@@ -1,0 +1,492 @@
+//! The command line: batch access to every analysis, with `--set` overrides.
+//!
+//! Text output uses mm, g, degrees and Hz for reading; `--json` and `--csv`
+//! output is SI (frequencies in Hz, named `_hz`). Bad input exits with
+//! status 2 and a one-line message naming the parameter and its rule.
+
+use std::fmt::Write as _;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+use serde_json::json;
+
+use crate::analysis::{Linearised, energy_balance, start_up};
+use crate::design::{Design, PRESET_NAMES, preset};
+use crate::error::{Error, Result};
+use crate::mechanism::Mechanism;
+use crate::prb::{ModeKind, frequency_response};
+
+/// ringwing: resonant ring-type wing actuation mechanisms for flapping-wing
+/// micro air vehicles.
+#[derive(Debug, Parser)]
+#[command(name = "ringwing", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// A design and the overrides applied to it.
+#[derive(Debug, Args)]
+pub struct DesignArgs {
+    /// A preset name (see `ringwing presets`) or the path of a design JSON file.
+    pub design: String,
+    /// Override a parameter: `--set ring.thickness=0.0003` (SI units;
+    /// repeatable, applied in order).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// Output format of tabular results.
+#[derive(Debug, Args)]
+#[group(multiple = false)]
+pub struct TableFormat {
+    /// Comma-separated values, SI units, one row per sample.
+    #[arg(long)]
+    pub csv: bool,
+    /// One JSON object, SI units.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// List the shipped designs.
+    Presets,
+    /// Print a shipped design as JSON.
+    Preset {
+        /// Preset name.
+        name: String,
+    },
+    /// Print the pseudo-rigid-body mechanism a design generates.
+    Mechanism {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// Print JSON (SI units) instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Eigenfrequencies and the flapping mode.
+    Modal {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Steady-state frequency response of the wing-root rotation and stroke.
+    Sweep {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// First frequency, Hz.
+        #[arg(long, value_name = "HZ")]
+        from: f64,
+        /// Last frequency, Hz.
+        #[arg(long, value_name = "HZ")]
+        to: f64,
+        /// Number of frequencies.
+        #[arg(long, value_name = "N", default_value_t = 300)]
+        points: usize,
+        /// Output format.
+        #[command(flatten)]
+        format: TableFormat,
+    },
+    /// Nonlinear start-up transient from rest (the paper's Fig. 9).
+    Transient {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// Simulated time, s.
+        #[arg(long, value_name = "S", default_value_t = 0.5)]
+        duration: f64,
+        /// Drive frequency, Hz (default: the design's, else the flapping mode).
+        #[arg(long, value_name = "HZ")]
+        frequency: Option<f64>,
+        /// Output format.
+        #[command(flatten)]
+        format: TableFormat,
+    },
+    /// Energy balance of a steady cycle (the paper's Eq. 2).
+    Energy {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Loads the design named by `args` (preset or file) and applies its overrides.
+pub fn load_design(args: &DesignArgs) -> Result<Design> {
+    let mut design = if PRESET_NAMES.contains(&args.design.as_str()) {
+        preset(&args.design)?
+    } else {
+        let text = std::fs::read_to_string(&args.design).map_err(|e| Error::Malformed {
+            source_name: args.design.clone(),
+            message: format!(
+                "cannot read the design file ({e}); presets are: {}",
+                PRESET_NAMES.join(", ")
+            ),
+        })?;
+        Design::from_json(&text, &args.design)?
+    };
+    for item in &args.set {
+        let Some((key, value)) = item.split_once('=') else {
+            return Err(Error::invalid(
+                "--set",
+                item,
+                "must have the form key=value, e.g. ring.thickness=0.0003",
+            ));
+        };
+        design = design.with_override(key.trim(), value.trim())?;
+    }
+    Ok(design)
+}
+
+/// Runs the command line; returns the process exit status.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
+    let Some(command) = cli.command else {
+        use clap::CommandFactory;
+        let _ = Cli::command().print_help();
+        return ExitCode::SUCCESS;
+    };
+    match run(&command) {
+        Ok(text) => {
+            print!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            match e {
+                Error::Solver(_) => ExitCode::from(1),
+                _ => ExitCode::from(2),
+            }
+        }
+    }
+}
+
+fn to_json(value: &impl serde::Serialize) -> Result<String> {
+    serde_json::to_string_pretty(value)
+        .map(|s| s + "\n")
+        .map_err(|e| Error::Solver(format!("cannot write JSON: {e}")))
+}
+
+/// Runs one command and returns what it prints.
+pub fn run(command: &Command) -> Result<String> {
+    match command {
+        Command::Presets => {
+            let mut out = String::new();
+            for name in PRESET_NAMES {
+                let d = preset(name)?;
+                let _ = writeln!(out, "{name:<8} {}", d.name);
+            }
+            Ok(out)
+        }
+        Command::Preset { name } => Ok(preset(name)?.to_json() + "\n"),
+        Command::Mechanism { design, json } => {
+            let mech = Mechanism::from_design(&load_design(design)?)?;
+            if *json {
+                mechanism_json(&mech)
+            } else {
+                Ok(mechanism_text(&mech))
+            }
+        }
+        Command::Modal { design, json } => {
+            let lin = Linearised::new(&load_design(design)?)?;
+            let flapping = lin.flapping_hz()?;
+            if *json {
+                let modes: Vec<_> = lin
+                    .modal
+                    .modes
+                    .iter()
+                    .map(|m| {
+                        json!({
+                            "frequency_hz": m.frequency_hz,
+                            "kind": m.kind,
+                            "actuator_participation": m.actuator_participation,
+                        })
+                    })
+                    .collect();
+                to_json(&json!({
+                    "flapping_frequency_hz": flapping,
+                    "degrees_of_freedom": lin.linear.dof(),
+                    "modes": modes,
+                }))
+            } else {
+                let mut out = format!(
+                    "flapping frequency: {flapping:.3} Hz\n\n mode  frequency (Hz)  kind      actuator participation\n"
+                );
+                for (i, m) in lin.modal.modes.iter().enumerate() {
+                    let kind = match m.kind {
+                        ModeKind::Rigid => "rigid",
+                        ModeKind::Flapping => "flapping",
+                        ModeKind::Other => "other",
+                    };
+                    let _ = writeln!(
+                        out,
+                        "{:>5}  {:>14.3}  {kind:<8}  {:>8.2} %",
+                        i + 1,
+                        m.frequency_hz,
+                        100.0 * m.actuator_participation
+                    );
+                }
+                Ok(out)
+            }
+        }
+        Command::Sweep {
+            design,
+            from,
+            to,
+            points,
+            format,
+        } => {
+            let lin = Linearised::new(&load_design(design)?)?;
+            let fr = frequency_response(&lin.linear, lin.force_amplitude(), *from, *to, *points)?;
+            if format.json {
+                return to_json(&fr);
+            }
+            let mut out = String::new();
+            if format.csv {
+                out.push_str("frequency_hz,wing_root_rotation_amplitude_rad,wing_root_rotation_phase_rad,stroke_amplitude_m,stroke_phase_rad,wing_tip_amplitude_m\n");
+                for p in &fr.points {
+                    let _ = writeln!(
+                        out,
+                        "{},{},{},{},{},{}",
+                        p.frequency_hz,
+                        p.wing_root_rotation_amplitude,
+                        p.wing_root_rotation_phase,
+                        p.stroke_amplitude,
+                        p.stroke_phase,
+                        p.wing_tip_amplitude
+                    );
+                }
+                return Ok(out);
+            }
+            match &fr.peak {
+                Some(peak) => {
+                    let _ = writeln!(out, "peak: {:.3} Hz", peak.frequency_hz);
+                    let _ = writeln!(
+                        out,
+                        "quality factor: {}",
+                        peak.quality_factor
+                            .map_or("not within reach".to_owned(), |q| format!("{q:.3}"))
+                    );
+                    let _ = writeln!(
+                        out,
+                        "amplification (tip / stroke): {:.2}",
+                        peak.amplification
+                    );
+                }
+                None => out.push_str("no response (zero actuator force)\n"),
+            }
+            out.push_str("\nfrequency (Hz)  wing-root rotation (deg)  stroke (mm)\n");
+            for p in &fr.points {
+                let _ = writeln!(
+                    out,
+                    "{:>14.3}  {:>24.4}  {:>11.5}",
+                    p.frequency_hz,
+                    p.wing_root_rotation_amplitude.to_degrees(),
+                    1e3 * p.stroke_amplitude
+                );
+            }
+            Ok(out)
+        }
+        Command::Transient {
+            design,
+            duration,
+            frequency,
+            format,
+        } => {
+            let samples = start_up(&load_design(design)?, *duration, *frequency)?;
+            if format.json {
+                return to_json(&json!({ "samples": samples }));
+            }
+            let mut out = String::new();
+            if format.csv {
+                out.push_str("time_s,wing_root_rotation_rad,stroke_m,force_n,energy_j,constraint_violation_m\n");
+                for s in &samples {
+                    let _ = writeln!(
+                        out,
+                        "{},{},{},{},{},{}",
+                        s.time,
+                        s.wing_root_rotation,
+                        s.stroke,
+                        s.force,
+                        s.energy,
+                        s.constraint_violation
+                    );
+                }
+                return Ok(out);
+            }
+            let peak = samples
+                .iter()
+                .map(|s| s.wing_root_rotation.abs())
+                .fold(0.0, f64::max);
+            let drift = samples
+                .iter()
+                .map(|s| s.constraint_violation)
+                .fold(0.0, f64::max);
+            let _ = writeln!(
+                out,
+                "largest wing-root rotation: {:.2} deg",
+                peak.to_degrees()
+            );
+            let _ = writeln!(out, "largest constraint violation: {drift:.2e} m");
+            if let Some(first) = samples
+                .iter()
+                .find(|s| s.wing_root_rotation.abs() >= 0.95 * peak)
+            {
+                let _ = writeln!(
+                    out,
+                    "95 % of the largest rotation first reached at {:.3} s",
+                    first.time
+                );
+            }
+            out.push_str("\ntime (s)  wing-root rotation (deg)  stroke (mm)\n");
+            let every = (samples.len() / 40).max(1);
+            for s in samples.iter().step_by(every) {
+                let _ = writeln!(
+                    out,
+                    "{:>8.4}  {:>24.3}  {:>11.5}",
+                    s.time,
+                    s.wing_root_rotation.to_degrees(),
+                    1e3 * s.stroke
+                );
+            }
+            Ok(out)
+        }
+        Command::Energy { design, json } => {
+            let e = energy_balance(&load_design(design)?)?;
+            if *json {
+                return to_json(&e);
+            }
+            Ok(format!(
+                "drive frequency: {:.3} Hz\nsteady after {} periods\n\nper steady cycle (nonlinear transient):\n  actuator work:          {:.6e} J\n  aerodynamic dissipation: {:.6e} J\n  stored energy change:   {:.3e} J\n  imbalance:              {:.4} %\nper cycle (linear model):\n  actuator work:          {:.6e} J\n  aerodynamic dissipation: {:.6e} J\nmean actuator power: {:.4} mW\nwing-root amplitude: {:.2} deg\n",
+                e.drive_hz,
+                e.periods,
+                e.actuator_work,
+                e.dissipated,
+                e.stored_change,
+                100.0 * e.relative_imbalance,
+                e.linear_actuator_work,
+                e.linear_dissipated,
+                1e3 * e.mean_power,
+                e.wing_root_amplitude.to_degrees()
+            ))
+        }
+    }
+}
+
+fn mechanism_json(mech: &Mechanism) -> Result<String> {
+    let mut value =
+        serde_json::to_value(mech).map_err(|e| Error::Solver(format!("cannot write JSON: {e}")))?;
+    if let Some(obj) = value.as_object_mut() {
+        obj.insert(
+            "units".to_owned(),
+            json!({
+                "length": "m", "mass": "kg", "moment_of_inertia": "kg m^2",
+                "torsional_stiffness": "N m/rad", "bushing_stiffness": "N/m, N/rad, N m/rad on (dx, dy, dphi)",
+                "damping_coefficient": "N s/m", "force": "N", "angle": "rad", "frequency": "Hz",
+                "body index": "position in bodies; body_b null is the ground"
+            }),
+        );
+        obj.insert("coordinates".to_owned(), json!(mech.coordinate_count()));
+        obj.insert("constraints".to_owned(), json!(mech.constraint_count()));
+    }
+    to_json(&value)
+}
+
+fn mechanism_text(mech: &Mechanism) -> String {
+    let mut out = String::new();
+    let name = |b: Option<usize>| {
+        b.and_then(|b| mech.bodies.get(b))
+            .map_or("ground".to_owned(), |b| b.name.clone())
+    };
+    let _ = writeln!(
+        out,
+        "{} bodies, {} joints, {} coordinates, {} constraints, total mass {:.4} g\n",
+        mech.bodies.len(),
+        mech.joints.len(),
+        mech.coordinate_count(),
+        mech.constraint_count(),
+        1e3 * mech.total_mass()
+    );
+    out.push_str("bodies: mass (g), moment of inertia (g mm^2), centre (mm)\n");
+    for b in &mech.bodies {
+        let _ = writeln!(
+            out,
+            "  {:<40} {:>9.4} {:>12.4}  ({:.3}, {:.3})",
+            b.name,
+            1e3 * b.mass,
+            1e9 * b.moment_of_inertia,
+            1e3 * b.centre[0],
+            1e3 * b.centre[1]
+        );
+    }
+    out.push_str("joints: bodies, point (mm), torsional stiffness (N mm/rad)\n");
+    for j in &mech.joints {
+        let _ = writeln!(
+            out,
+            "  {:<28} {} / {}  ({:.3}, {:.3})  {:.5}",
+            j.name,
+            name(Some(j.body_a)),
+            name(j.body_b),
+            1e3 * j.point[0],
+            1e3 * j.point[1],
+            1e3 * j.stiffness
+        );
+    }
+    for b in &mech.bushings {
+        let _ = writeln!(
+            out,
+            "bushing {}: {} / {} at ({:.3}, {:.3}) mm, axial stiffness {:.2} N/m",
+            b.name,
+            name(Some(b.body_a)),
+            name(b.body_b),
+            1e3 * b.point[0],
+            1e3 * b.point[1],
+            b.stiffness[1][1]
+        );
+    }
+    for d in &mech.dampers {
+        let _ = writeln!(
+            out,
+            "damper {}: {} at ({:.3}, {:.3}) mm, {:.4e} N s/m",
+            d.name,
+            name(Some(d.body)),
+            1e3 * d.point[0],
+            1e3 * d.point[1],
+            d.coefficient
+        );
+    }
+    if let Some(a) = &mech.actuator {
+        let _ = writeln!(
+            out,
+            "actuator: {} ({:.3}, {:.3}) mm / {} ({:.3}, {:.3}) mm, amplitude {:.4} N",
+            name(Some(a.body_a)),
+            1e3 * a.point_a[0],
+            1e3 * a.point_a[1],
+            name(a.body_b),
+            1e3 * a.point_b[0],
+            1e3 * a.point_b[1],
+            a.force_amplitude
+        );
+    }
+    out
+}

@@ -1,0 +1,337 @@
+//! The design: plain data a designer edits, saved as JSON in SI units.
+//!
+//! Lengths are metres, masses kilograms, forces newtons, moduli and strengths
+//! pascals, densities kg/m³, angles radians, frequencies hertz (the field name
+//! then ends in `_hz`). Positions on the ring are angles measured from the +x
+//! axis, counter-clockwise; the actuator pushes along the y axis, so the upper
+//! half of the ring (y > 0) is body R1 and the lower half is body R2.
+//!
+//! A [`Design`] is turned into a general mechanism by
+//! [`crate::mechanism::Mechanism::from_design`], which validates it first
+//! ([`Design::validate`]).
+
+mod overrides;
+mod presets;
+mod validate;
+
+pub use presets::{PRESET_NAMES, preset};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+/// The schema version this build reads and writes.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// A linear elastic material.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Material {
+    /// Name for display ("spring steel").
+    pub name: String,
+    /// Young's modulus E, Pa.
+    pub youngs_modulus: f64,
+    /// Density ρ, kg/m³.
+    pub density: f64,
+    /// Poisson's ratio ν (dimensionless); used by the plane-strain option.
+    pub poissons_ratio: f64,
+    /// Allowed bending stress (yield or fatigue design limit), Pa.
+    pub yield_strength: f64,
+}
+
+/// The ring: a strip of radial `thickness` and axial `width` bent into a circle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ring {
+    /// Mean radius R, m.
+    pub radius: f64,
+    /// Radial strip thickness t, m.
+    pub thickness: f64,
+    /// Axial strip width w, m.
+    pub width: f64,
+    /// Strip material.
+    pub material: Material,
+}
+
+/// A flexure hinge: a short thin strip modelled as a small-length flexural
+/// pivot (Howell & Midha 1994).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FlexureHinge {
+    /// Free length l of the flexure, m.
+    pub length: f64,
+    /// Thickness t (in the bending plane), m.
+    pub thickness: f64,
+    /// Width w (out of plane), m.
+    pub width: f64,
+    /// Flexure material.
+    pub material: Material,
+}
+
+/// A round rod (wing spar, strut).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rod {
+    /// Diameter, m.
+    pub diameter: f64,
+    /// Rod material.
+    pub material: Material,
+}
+
+/// A wing's membrane: a thin sheet spanning `span` × `chord`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Membrane {
+    /// Sheet thickness, m.
+    pub thickness: f64,
+    /// Sheet material.
+    pub material: Material,
+}
+
+/// The wing section shared by all wings of a design.
+///
+/// The wing flaps in the ring's plane; its spar lies in that plane and its
+/// chord stands out of it, so the membrane adds mass but no in-plane
+/// moment of inertia beyond that of a line mass along the span.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wing {
+    /// Span from root (on the ring) to tip, m.
+    pub span: f64,
+    /// Chord, m.
+    pub chord: f64,
+    /// The spar along the span; its bending stiffness makes a clamped wing
+    /// flexible (Design 1).
+    pub spar: Rod,
+    /// The membrane.
+    pub membrane: Membrane,
+    /// Centre of pressure as a fraction of the span from the root (0, 1].
+    pub centre_of_pressure_fraction: f64,
+    /// Number of rigid segments of the pseudo-rigid-body wing (1 = rigid wing).
+    pub segments: u32,
+}
+
+/// How a wing's root meets the ring.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WingRoot {
+    /// Through a wing flexure hinge (Designs 2, 3, 4).
+    Hinged,
+    /// Rigidly clamped: the wing bends as a beam (Design 1).
+    Clamped,
+}
+
+/// Which way a wing points from its root at rest.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Side {
+    /// Along −x.
+    Left,
+    /// Along +x.
+    Right,
+}
+
+impl Side {
+    /// The unit x component of the wing's direction at rest.
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Left => -1.0,
+            Side::Right => 1.0,
+        }
+    }
+}
+
+/// Where one wing sits.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WingMount {
+    /// Position of the wing root on the ring, rad from +x counter-clockwise.
+    pub ring_angle: f64,
+    /// Direction the wing points at rest.
+    pub side: Side,
+    /// Hinged or clamped root.
+    pub root: WingRoot,
+}
+
+/// One end of a strut.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "on", rename_all = "snake_case", deny_unknown_fields)]
+pub enum StrutEnd {
+    /// On the ring.
+    Ring {
+        /// Position on the ring, rad from +x counter-clockwise.
+        angle: f64,
+    },
+    /// On a wing.
+    Wing {
+        /// Index into [`Design::wings`].
+        wing: usize,
+        /// Distance from the wing root along the span, m.
+        position: f64,
+        /// Offset perpendicular to the span, m, positive towards +y at rest.
+        offset: f64,
+    },
+}
+
+/// A strut: a rigid rod with a strut flexure hinge at each end.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StrutMount {
+    /// First end.
+    pub from: StrutEnd,
+    /// Second end.
+    pub to: StrutEnd,
+}
+
+/// Drive waveform of the actuator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Waveform {
+    /// F(t) = F₀ sin(2π f t).
+    Sine,
+}
+
+/// The solenoid across the ring's diameter (along y).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Actuator {
+    /// Total actuator mass, kg; half is lumped on R1 (plunger), half on R2 (coil).
+    pub mass: f64,
+    /// Force amplitude F₀ of the equal and opposite force pair, N.
+    pub force_amplitude: f64,
+    /// Drive frequency, Hz; `null` drives at the flapping eigenfrequency.
+    pub drive_frequency_hz: Option<f64>,
+    /// Waveform.
+    pub waveform: Waveform,
+}
+
+/// Aerodynamic loss, modelled as the paper does: viscous drag at each wing's
+/// centre of pressure.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Aerodynamics {
+    /// Viscous damping coefficient c at each wing's centre of pressure, N s/m.
+    pub damping_coefficient: f64,
+}
+
+/// Modelling choices that are not geometry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelOptions {
+    /// Use the plane-strain modulus E/(1 − ν²) for flexure hinges (more
+    /// accurate for wide strips, w ≳ 10 t).
+    pub plane_strain_hinges: bool,
+}
+
+/// A complete ring-resonator design.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Design {
+    /// Must equal [`SCHEMA_VERSION`].
+    pub schema_version: u32,
+    /// Short name.
+    pub name: String,
+    /// Where the design comes from and how its dimensions were chosen.
+    pub description: String,
+    /// The ring.
+    pub ring: Ring,
+    /// The flexure between each hinged wing and the ring.
+    pub wing_hinge: FlexureHinge,
+    /// The flexure at each end of each strut.
+    pub strut_hinge: FlexureHinge,
+    /// The wing section shared by all wings.
+    pub wing: Wing,
+    /// The strut section shared by all struts.
+    pub strut: Rod,
+    /// Where each wing sits.
+    pub wings: Vec<WingMount>,
+    /// Where each strut runs.
+    pub struts: Vec<StrutMount>,
+    /// The actuator.
+    pub actuator: Actuator,
+    /// Aerodynamic damping.
+    pub aerodynamics: Aerodynamics,
+    /// Modelling options.
+    pub options: ModelOptions,
+}
+
+impl Design {
+    /// Parses and validates a design document. `source_name` names the origin
+    /// (a file path) in error messages.
+    pub fn from_json(text: &str, source_name: &str) -> Result<Design> {
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| Error::Malformed {
+                source_name: source_name.to_owned(),
+                message: format!("not valid JSON: {e}"),
+            })?;
+        let version = value.get("schema_version").and_then(|v| v.as_u64());
+        if version != Some(u64::from(SCHEMA_VERSION)) {
+            return Err(Error::Malformed {
+                source_name: source_name.to_owned(),
+                message: format!(
+                    "schema_version must be {SCHEMA_VERSION} (found {})",
+                    value
+                        .get("schema_version")
+                        .map_or("nothing".to_owned(), |v| v.to_string())
+                ),
+            });
+        }
+        let design: Design = serde_json::from_value(value).map_err(|e| Error::Malformed {
+            source_name: source_name.to_owned(),
+            message: e.to_string(),
+        })?;
+        design.validate()?;
+        Ok(design)
+    }
+
+    /// The design as pretty-printed JSON.
+    pub fn to_json(&self) -> String {
+        // A Design holds only strings, numbers, booleans, options and vectors:
+        // serialisation cannot fail. Fall back to an empty object regardless.
+        serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".to_owned())
+    }
+
+    /// Returns a copy with the parameter at dotted `key` set to `value`
+    /// (parsed as JSON where possible, else taken as a string), validated.
+    ///
+    /// Keys follow the JSON document: `ring.thickness`,
+    /// `ring.material.youngs_modulus`, `wings.0.ring_angle`,
+    /// `struts.1.to.position`.
+    pub fn with_override(&self, key: &str, value: &str) -> Result<Design> {
+        overrides::apply(self, key, value)
+    }
+
+    /// Checks every rule a design must satisfy, reporting the first broken one.
+    pub fn validate(&self) -> Result<()> {
+        validate::validate(self)
+    }
+
+    /// World position (m) of the point at `angle` (rad) on the ring's mean line.
+    pub fn ring_point(&self, angle: f64) -> [f64; 2] {
+        [
+            self.ring.radius * angle.cos(),
+            self.ring.radius * angle.sin(),
+        ]
+    }
+
+    /// World position (m) of a wing's root at rest.
+    pub fn wing_root(&self, wing: usize) -> Option<[f64; 2]> {
+        self.wings.get(wing).map(|w| self.ring_point(w.ring_angle))
+    }
+
+    /// World position (m) of a strut end at rest.
+    pub fn strut_end_point(&self, end: &StrutEnd) -> Option<[f64; 2]> {
+        match *end {
+            StrutEnd::Ring { angle } => Some(self.ring_point(angle)),
+            StrutEnd::Wing {
+                wing,
+                position,
+                offset,
+            } => {
+                let mount = self.wings.get(wing)?;
+                let root = self.ring_point(mount.ring_angle);
+                Some([root[0] + mount.side.sign() * position, root[1] + offset])
+            }
+        }
+    }
+}

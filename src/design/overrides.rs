@@ -1,0 +1,89 @@
+//! `--set key=value`: dotted-key overrides of any design parameter.
+
+use serde_json::Value;
+
+use super::Design;
+use crate::error::{Error, Result};
+
+fn known_keys(v: &Value) -> String {
+    match v {
+        Value::Object(map) => {
+            let keys: Vec<&str> = map.keys().map(String::as_str).collect();
+            format!(" (known keys here: {})", keys.join(", "))
+        }
+        Value::Array(items) if items.is_empty() => " (the list here is empty)".to_owned(),
+        Value::Array(items) => format!(" (indices here: 0 to {})", items.len() - 1),
+        _ => String::new(),
+    }
+}
+
+/// Parses a `--set` value: JSON where it parses (numbers, booleans, `null`,
+/// objects), else the text itself as a string.
+fn parse_value(text: &str) -> Value {
+    serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.to_owned()))
+}
+
+fn describe(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a finite number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "a list",
+        Value::Object(_) => "an object",
+    }
+}
+
+pub(super) fn apply(design: &Design, key: &str, text: &str) -> Result<Design> {
+    let mut root = serde_json::to_value(design).map_err(|e| Error::Malformed {
+        source_name: "design".to_owned(),
+        message: e.to_string(),
+    })?;
+    let parts: Vec<&str> = key.split('.').collect();
+    if key.is_empty() || parts.iter().any(|p| p.is_empty()) {
+        return Err(Error::UnknownKey {
+            key: key.to_owned(),
+            hint: " (a key is dotted names such as ring.thickness)".to_owned(),
+        });
+    }
+    let mut node = &mut root;
+    for (depth, part) in parts.iter().enumerate() {
+        let hint = known_keys(node);
+        let next = match node {
+            Value::Object(map) => map.get_mut(*part),
+            Value::Array(items) => part.parse::<usize>().ok().and_then(|i| items.get_mut(i)),
+            _ => None,
+        };
+        let Some(next) = next else {
+            return Err(Error::UnknownKey {
+                key: parts[..=depth].join("."),
+                hint,
+            });
+        };
+        node = next;
+    }
+    let value = parse_value(text);
+    let old = std::mem::replace(node, value.clone());
+    // Optional numbers (drive_frequency_hz) may switch between null and a number.
+    let compatible = matches!(
+        (&old, &value),
+        (Value::Number(_), Value::Number(_))
+            | (Value::Bool(_), Value::Bool(_))
+            | (Value::String(_), Value::String(_))
+            | (Value::Null, Value::Number(_) | Value::Null)
+            | (Value::Number(_), Value::Null)
+            | (Value::Object(_), Value::Object(_))
+            | (Value::Array(_), Value::Array(_))
+    );
+    if !compatible {
+        return Err(Error::invalid(
+            key,
+            text,
+            format!("must be {}", describe(&old)),
+        ));
+    }
+    let updated: Design = serde_json::from_value(root)
+        .map_err(|e| Error::invalid(key, text, format!("does not fit the design: {e}")))?;
+    updated.validate()?;
+    Ok(updated)
+}

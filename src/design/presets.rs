@@ -1,0 +1,33 @@
+//! The shipped designs: the paper's Designs 1 to 4 and the bare free ring.
+//!
+//! Each is a JSON file under `assets/designs/`, compiled in, so the same files
+//! serve the command line, the app and anyone reading them.
+
+use super::Design;
+use crate::error::{Error, Result};
+
+/// Preset names, in the order they are listed.
+pub const PRESET_NAMES: [&str; 5] = ["ring", "design1", "design2", "design3", "design4"];
+
+fn preset_text(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "ring" => include_str!("../../assets/designs/ring.json"),
+        "design1" => include_str!("../../assets/designs/design1.json"),
+        "design2" => include_str!("../../assets/designs/design2.json"),
+        "design3" => include_str!("../../assets/designs/design3.json"),
+        "design4" => include_str!("../../assets/designs/design4.json"),
+        _ => return None,
+    })
+}
+
+/// The preset called `name` (one of [`PRESET_NAMES`]).
+pub fn preset(name: &str) -> Result<Design> {
+    let text = preset_text(name).ok_or_else(|| {
+        Error::invalid(
+            "preset",
+            name,
+            format!("must be one of: {}", PRESET_NAMES.join(", ")),
+        )
+    })?;
+    Design::from_json(text, &format!("assets/designs/{name}.json"))
+}

@@ -1,0 +1,32 @@
+//! ringwing: design explorer for insect-inspired, resonant, ring-type wing
+//! actuation mechanisms of flapping-wing micro air vehicles.
+//!
+//! A spring-steel ring is driven across its diameter by a solenoid; wings are
+//! coupled to it as flexible beams (Design 1) or through flexure hinges and
+//! struts that turn a small ring deflection into a large wing rotation
+//! (Designs 2, 3, 4). The solver core sizes them with a pseudo-rigid-body
+//! (PRB) multibody model: modal analysis for the flapping eigenfrequency,
+//! frequency response, the start-up transient at resonance and the energy
+//! balance of a steady cycle.
+//!
+//! Data flows one way: [`design::Design`] (plain serde data) →
+//! [`mechanism::Mechanism`] (bodies, joints, force elements) →
+//! [`prb`] (equations of motion and their solutions) → [`analysis`] results
+//! (plain data) → views ([`cli`]).
+//!
+//! # Units and signs
+//! SI throughout: metres, kilograms, seconds, newtons, pascals, radians;
+//! frequencies in hertz are named `_hz`. The ring lies in the x–y plane with
+//! its centre at the origin, the actuator pushes along y, angles are
+//! counter-clockwise from +x, and a body's angle is its rotation from rest.
+//! Millimetres, grams and degrees appear only in the command line's text
+//! output.
+
+pub mod analysis;
+pub mod cli;
+pub mod design;
+pub mod error;
+pub mod mechanism;
+pub mod prb;
+
+pub use error::{Error, Result};

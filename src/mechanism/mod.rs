@@ -1,0 +1,181 @@
+//! The general planar mechanism: rigid bodies, revolute joints with torsional
+//! springs, linear elastic bushings, viscous dampers and an actuator force
+//! pair. Every design becomes one of these ([`Mechanism::from_design`]); the
+//! solver in [`crate::prb`] knows nothing of rings or wings.
+//!
+//! All positions are world coordinates (m) in the rest configuration; every
+//! body's frame is aligned with the world at rest, so a body's angle is its
+//! rotation from rest (rad). A joint or element end with `None` for its body
+//! is attached to the ground (the fixed world), which the designs never use
+//! (they fly free) but the verification cases do.
+
+mod build;
+
+use serde::Serialize;
+
+/// A planar rigid body.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Body {
+    /// Name for display and for inspection ("R1", "wing 0 segment 2").
+    pub name: String,
+    /// Mass, kg.
+    pub mass: f64,
+    /// Moment of inertia about the centre of mass, kg m².
+    pub moment_of_inertia: f64,
+    /// Centre of mass at rest, m.
+    pub centre: [f64; 2],
+}
+
+/// Bending limits of a flexure hinge, for stress colouring and rotation limits.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FlexureRating {
+    /// Flexure length l, m.
+    pub length: f64,
+    /// Flexure thickness t, m.
+    pub thickness: f64,
+    /// Modulus used for bending (E or E/(1 − ν²)), Pa.
+    pub modulus: f64,
+    /// Allowed surface stress, Pa.
+    pub allowed_stress: f64,
+}
+
+impl FlexureRating {
+    /// Surface bending stress σ = E t θ / (2 l) (Pa) at rotation θ (rad)
+    /// of a small-length flexural pivot (Howell 2001, §5.2).
+    pub fn stress(&self, rotation: f64) -> f64 {
+        self.modulus * self.thickness * rotation.abs() / (2.0 * self.length)
+    }
+
+    /// Largest rotation before the allowed stress, θ_max = 2 σ l / (E t), rad.
+    pub fn max_rotation(&self) -> f64 {
+        2.0 * self.allowed_stress * self.length / (self.modulus * self.thickness)
+    }
+}
+
+/// A revolute joint between two bodies (or a body and the ground), with a
+/// torsional spring on the relative rotation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Joint {
+    /// Name ("wing 0 hinge").
+    pub name: String,
+    /// First body.
+    pub body_a: usize,
+    /// Second body, `None` for the ground.
+    pub body_b: Option<usize>,
+    /// Joint position at rest, m.
+    pub point: [f64; 2],
+    /// Torsional stiffness on φ_a − φ_b, N m/rad (0 for a free pin).
+    pub stiffness: f64,
+    /// The flexure this joint stands for, if it is one.
+    pub flexure: Option<FlexureRating>,
+}
+
+/// A linear elastic element between two bodies: energy ½ dᵀ K d, where d is
+/// the displacement and rotation of `point` carried by body a relative to the
+/// same point carried by body b, expressed in body b's frame.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Bushing {
+    /// Name ("ring").
+    pub name: String,
+    /// First body.
+    pub body_a: usize,
+    /// Second body, `None` for the ground.
+    pub body_b: Option<usize>,
+    /// Reference point at rest, m.
+    pub point: [f64; 2],
+    /// Stiffness matrix on (dx, dy, dφ): N/m, N/rad, N m/rad blocks.
+    pub stiffness: [[f64; 3]; 3],
+}
+
+/// A viscous damper from a body point to still air: force −c v.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Damper {
+    /// Name ("wing 0 aerodynamic drag").
+    pub name: String,
+    /// Body.
+    pub body: usize,
+    /// Attachment point at rest, m.
+    pub point: [f64; 2],
+    /// Damping coefficient c, N s/m.
+    pub coefficient: f64,
+}
+
+/// An equal and opposite force pair along the line through two points:
+/// F(t) = F₀ sin(2π f t), positive pushing the points apart.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ForcePair {
+    /// First body.
+    pub body_a: usize,
+    /// Point on the first body at rest, m.
+    pub point_a: [f64; 2],
+    /// Second body, `None` for the ground.
+    pub body_b: Option<usize>,
+    /// Point on the second body at rest, m.
+    pub point_b: [f64; 2],
+    /// Force amplitude F₀, N.
+    pub force_amplitude: f64,
+}
+
+/// What the analyses report for one wing.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WingProbe {
+    /// Name ("wing 0").
+    pub name: String,
+    /// The joint at the wing root; its relative rotation is the wing-root
+    /// rotation.
+    pub root_joint: usize,
+    /// The body carrying the tip.
+    pub tip_body: usize,
+    /// Tip position at rest, m.
+    pub tip_point: [f64; 2],
+}
+
+/// A complete planar mechanism.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mechanism {
+    /// Rigid bodies.
+    pub bodies: Vec<Body>,
+    /// Revolute joints.
+    pub joints: Vec<Joint>,
+    /// Linear elastic bushings (the ring).
+    pub bushings: Vec<Bushing>,
+    /// Viscous dampers to still air.
+    pub dampers: Vec<Damper>,
+    /// The actuator, if any.
+    pub actuator: Option<ForcePair>,
+    /// Uniform gravity, m/s² (zero for the designs: free flight).
+    pub gravity: [f64; 2],
+    /// Wing probes, in the design's wing order.
+    pub wings: Vec<WingProbe>,
+    /// The design's requested drive frequency, Hz (`None`: the flapping mode).
+    pub drive_frequency_hz: Option<f64>,
+}
+
+impl Mechanism {
+    /// Number of generalised coordinates (x, y, φ per body).
+    pub fn coordinate_count(&self) -> usize {
+        3 * self.bodies.len()
+    }
+
+    /// Number of constraint equations (two per revolute joint).
+    pub fn constraint_count(&self) -> usize {
+        2 * self.joints.len()
+    }
+
+    /// Total mass, kg.
+    pub fn total_mass(&self) -> f64 {
+        self.bodies.iter().map(|b| b.mass).sum()
+    }
+
+    /// A copy with no dampers and no actuator force: the conservative system.
+    pub fn conservative(&self) -> Mechanism {
+        let mut m = self.clone();
+        m.dampers.clear();
+        if let Some(a) = m.actuator.as_mut() {
+            a.force_amplitude = 0.0;
+        }
+        m
+    }
+}
+
+pub use build::{RING_MODAL_MASS_FRACTION, ring_bushing_stiffness};

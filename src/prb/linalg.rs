@@ -1,0 +1,83 @@
+//! Small dense linear algebra the solver needs beyond nalgebra.
+
+use nalgebra::DMatrix;
+
+/// A basis of the null space of `a` (m × n) and the rank of `a`.
+///
+/// Gauss–Jordan elimination to reduced row echelon form with partial
+/// pivoting, column by column; a column whose best pivot is below
+/// `rel_tol · max|a|` is free. Each free column f gives the basis vector with
+/// 1 at f and −R[i, f] at the i-th pivot column (coordinate partitioning:
+/// the free coordinates are the independent ones). Cost O(m² n).
+pub fn null_space(a: &DMatrix<f64>, rel_tol: f64) -> (DMatrix<f64>, usize) {
+    let (m, n) = a.shape();
+    let mut r = a.clone();
+    let scale = a.amax().max(f64::MIN_POSITIVE);
+    let tol = rel_tol * scale;
+    let mut pivots: Vec<usize> = Vec::with_capacity(m.min(n));
+    let mut free: Vec<usize> = Vec::with_capacity(n);
+    let mut row = 0;
+    for col in 0..n {
+        if row == m {
+            free.push(col);
+            continue;
+        }
+        let (mut best, mut best_val) = (row, 0.0);
+        for i in row..m {
+            let v = r[(i, col)].abs();
+            if v > best_val {
+                best = i;
+                best_val = v;
+            }
+        }
+        if best_val <= tol {
+            free.push(col);
+            continue;
+        }
+        r.swap_rows(row, best);
+        let p = r[(row, col)];
+        for j in col..n {
+            r[(row, j)] /= p;
+        }
+        for i in 0..m {
+            if i != row {
+                let f = r[(i, col)];
+                if f != 0.0 {
+                    for j in col..n {
+                        let v = r[(row, j)];
+                        r[(i, j)] -= f * v;
+                    }
+                }
+            }
+        }
+        pivots.push(col);
+        row += 1;
+    }
+    let mut basis = DMatrix::zeros(n, free.len());
+    for (k, &f) in free.iter().enumerate() {
+        basis[(f, k)] = 1.0;
+        for (i, &p) in pivots.iter().enumerate() {
+            basis[(p, k)] = -r[(i, f)];
+        }
+    }
+    (basis, pivots.len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn null_space_of_a_rank_two_matrix() {
+        let a = DMatrix::from_row_slice(
+            3,
+            4,
+            &[1.0, 2.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 1.0, 2.0],
+        );
+        let (n, rank) = null_space(&a, 1e-12);
+        assert_eq!(rank, 2);
+        assert_eq!(n.ncols(), 2);
+        assert!((&a * &n).amax() < 1e-12);
+        assert_eq!(n.rank(1e-12), 2);
+    }
+}

@@ -1,0 +1,127 @@
+//! The mechanism linearised about its rest configuration, with the
+//! constraints eliminated (physics card §5):
+//!
+//! N = null(Φ_q(q₀)), M_r = Nᵀ M N, K_r = Nᵀ [K_t + ∂(Φ_qᵀ λ₀)/∂q] N,
+//! C_r = Nᵀ C N, f_r = Nᵀ f_act,
+//!
+//! so that M_r ẍ + C_r ẋ + K_r x = f_r F(t) for q = q₀ + N x.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::linalg::null_space;
+use super::system::System;
+use crate::error::{Error, Result};
+use crate::mechanism::Mechanism;
+
+/// Relative pivot tolerance for the rank of Φ_q.
+const RANK_TOLERANCE: f64 = 1e-9;
+
+/// A mechanism linearised about rest, in independent coordinates x.
+pub struct LinearModel {
+    /// The equations it came from.
+    pub system: System,
+    /// Null-space basis N (n × k): q − q₀ = N x.
+    pub basis: DMatrix<f64>,
+    /// M_r (k × k).
+    pub mass: DMatrix<f64>,
+    /// K_r (k × k).
+    pub stiffness: DMatrix<f64>,
+    /// C_r (k × k).
+    pub damping: DMatrix<f64>,
+    /// f_r: the reduced generalised force of a unit actuator force (k).
+    pub actuator: DVector<f64>,
+    /// Per wing: the row of x giving the wing-root rotation (rad).
+    pub wing_root_rows: Vec<DVector<f64>>,
+    /// Per wing: the rows of x giving the tip's x and y displacement (m).
+    pub wing_tip_rows: Vec<[DVector<f64>; 2]>,
+}
+
+impl LinearModel {
+    /// Linearises `mech` about its rest configuration.
+    ///
+    /// Fails when the joints over-constrain the mechanism (Φ_q loses rank: a
+    /// strut lined up with a hinge, two struts duplicating each other) or when
+    /// the rest configuration is not an equilibrium.
+    pub fn new(mech: &Mechanism) -> Result<LinearModel> {
+        let system = System::new(mech);
+        let n = system.coordinates();
+        let m = system.constraints();
+        let q0 = system.rest().clone();
+        let mut jac = DMatrix::zeros(m, n);
+        system.constraint_jacobian(&q0, &mut jac);
+        let (basis, rank) = null_space(&jac, RANK_TOLERANCE);
+        if rank < m {
+            return Err(Error::Mechanism(format!(
+                "the joints over-constrain the mechanism ({m} constraint equations but only \
+                 {rank} independent): a strut cannot close its loop or lines up with a hinge"
+            )));
+        }
+        // Constraint forces at rest: Φ_qᵀ λ₀ = Q(q₀, 0, 0), zero without gravity.
+        let mut q_rest = DVector::zeros(n);
+        system.forces(&q0, &DVector::zeros(n), 0.0, 0.0, &mut q_rest);
+        let lambda0 = if q_rest.amax() == 0.0 {
+            DVector::zeros(m)
+        } else {
+            let jt = jac.transpose();
+            let normal = &jac * &jt;
+            let lambda = normal
+                .cholesky()
+                .ok_or_else(|| Error::Mechanism("singular constraint Jacobian".to_owned()))?
+                .solve(&(&jac * &q_rest));
+            let residual = &q_rest - &jt * &lambda;
+            if residual.amax() > 1e-9 * q_rest.amax() {
+                return Err(Error::Mechanism(
+                    "the rest configuration is not an equilibrium".to_owned(),
+                ));
+            }
+            lambda
+        };
+        let mut k_full = DMatrix::zeros(n, n);
+        let mut c_full = DMatrix::zeros(n, n);
+        system.tangent(&q0, &lambda0, &mut k_full, &mut c_full);
+        let mut m_n = basis.clone();
+        for (r, mass) in system.mass_diagonal().iter().enumerate() {
+            m_n.row_mut(r).scale_mut(*mass);
+        }
+        let bt = basis.transpose();
+        let mass = &bt * m_n;
+        let stiffness = &bt * (&k_full * &basis);
+        let damping = &bt * (&c_full * &basis);
+        let mut f_act = DVector::zeros(n);
+        system.actuator_vector(&q0, &mut f_act);
+        let actuator = &bt * f_act;
+        let wings = mech.wings.len();
+        let wing_root_rows = (0..wings).map(|w| &bt * system.wing_root_row(w)).collect();
+        let wing_tip_rows = (0..wings)
+            .map(|w| {
+                let [rx, ry] = system.wing_tip_rows(&q0, w);
+                [&bt * rx, &bt * ry]
+            })
+            .collect();
+        Ok(LinearModel {
+            system,
+            basis,
+            mass,
+            stiffness: symmetrise(stiffness),
+            damping: symmetrise(damping),
+            actuator,
+            wing_root_rows,
+            wing_tip_rows,
+        })
+    }
+
+    /// Number of independent coordinates k.
+    pub fn dof(&self) -> usize {
+        self.mass.nrows()
+    }
+
+    /// The reduced row giving the actuator stroke (m) from x: the stroke is
+    /// f_actᵀ δq = f_rᵀ x.
+    pub fn stroke_row(&self) -> &DVector<f64> {
+        &self.actuator
+    }
+}
+
+fn symmetrise(a: DMatrix<f64>) -> DMatrix<f64> {
+    (&a + a.transpose()) * 0.5
+}

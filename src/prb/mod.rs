@@ -1,0 +1,20 @@
+//! Pseudo-rigid-body multibody dynamics of a [`crate::mechanism::Mechanism`]:
+//! the equations of motion ([`System`]), their linearisation about rest
+//! ([`LinearModel`]), modal analysis, frequency response and the nonlinear
+//! start-up transient.
+
+mod linalg;
+mod linear;
+mod modal;
+mod response;
+mod system;
+mod transient;
+
+pub use linalg::null_space;
+pub use linear::LinearModel;
+pub use modal::{ModalAnalysis, Mode, ModeKind, modal_analysis, static_response};
+pub use response::{
+    FrequencyResponse, Peak, ResponsePoint, frequency_response, harmonic_solution, response_at,
+};
+pub use system::System;
+pub use transient::{Transient, TransientSample, TransientSettings};

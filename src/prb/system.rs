@@ -1,0 +1,574 @@
+//! The equations of motion of a [`Mechanism`] in absolute coordinates
+//! (Newton–Euler with constraints; Nikravesh, *Computer-Aided Analysis of
+//! Mechanical Systems*, ch. 11):
+//!
+//! M q̈ + Φ_qᵀ λ = Q(q, q̇, t),  Φ(q) = 0,
+//!
+//! with q = (x, y, φ) of each body's centre of mass, M = diag(m, m, J) constant,
+//! Φ the revolute joints' position constraints r_a + A(φ_a) s_a − r_b − A(φ_b) s_b
+//! (m), and Q the forces of springs, bushings, dampers, actuator and gravity.
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::mechanism::Mechanism;
+
+/// A body-fixed point: body index (or ground) and offset from the centre in
+/// the body frame, m.
+#[derive(Debug, Clone, Copy)]
+struct Attach {
+    body: Option<usize>,
+    /// Body-frame offset (or, for the ground, the world point), m.
+    s: [f64; 2],
+}
+
+impl Attach {
+    fn new(mech: &Mechanism, body: Option<usize>, point: [f64; 2]) -> Attach {
+        match body.and_then(|b| mech.bodies.get(b).map(|body| (b, body))) {
+            Some((b, body)) => Attach {
+                body: Some(b),
+                s: [point[0] - body.centre[0], point[1] - body.centre[1]],
+            },
+            None => Attach {
+                body: None,
+                s: point,
+            },
+        }
+    }
+
+    /// World position and the rotated offset A s (m).
+    fn place(&self, q: &DVector<f64>) -> ([f64; 2], [f64; 2]) {
+        match self.body {
+            Some(b) => {
+                let (sin, cos) = q[3 * b + 2].sin_cos();
+                let a_s = [
+                    cos * self.s[0] - sin * self.s[1],
+                    sin * self.s[0] + cos * self.s[1],
+                ];
+                ([q[3 * b] + a_s[0], q[3 * b + 1] + a_s[1]], a_s)
+            }
+            None => (self.s, [0.0, 0.0]),
+        }
+    }
+
+    /// World velocity of the point, m/s.
+    fn velocity(&self, q: &DVector<f64>, v: &DVector<f64>) -> [f64; 2] {
+        match self.body {
+            Some(b) => {
+                let (_, a_s) = self.place(q);
+                let w = v[3 * b + 2];
+                [v[3 * b] - w * a_s[1], v[3 * b + 1] + w * a_s[0]]
+            }
+            None => [0.0, 0.0],
+        }
+    }
+
+    fn angle(&self, q: &DVector<f64>) -> f64 {
+        self.body.map_or(0.0, |b| q[3 * b + 2])
+    }
+}
+
+/// Adds f · (∂x_p/∂q)ᵀ to `out` for a body point p: a force f at p.
+fn add_point_force(out: &mut DVector<f64>, att: &Attach, a_s: [f64; 2], f: [f64; 2]) {
+    if let Some(b) = att.body {
+        out[3 * b] += f[0];
+        out[3 * b + 1] += f[1];
+        out[3 * b + 2] += a_s[0] * f[1] - a_s[1] * f[0];
+    }
+}
+
+/// The point Jacobian ∂x_p/∂(x, y, φ) of one body: [[1, 0, −(As)_y], [0, 1, (As)_x]].
+fn point_jacobian(a_s: [f64; 2]) -> [[f64; 3]; 2] {
+    [[1.0, 0.0, -a_s[1]], [0.0, 1.0, a_s[0]]]
+}
+
+/// Adds c Jᵀ J of a body point to the damping matrix.
+fn add_point_damping(out: &mut DMatrix<f64>, att: &Attach, a_s: [f64; 2], c: f64) {
+    if let Some(b) = att.body {
+        let j = point_jacobian(a_s);
+        for r in 0..3 {
+            for s in 0..3 {
+                out[(3 * b + r, 3 * b + s)] += c * (j[0][r] * j[0][s] + j[1][r] * j[1][s]);
+            }
+        }
+    }
+}
+
+struct JointEq {
+    a: Attach,
+    b: Attach,
+    stiffness: f64,
+}
+
+struct BushingEq {
+    a: Attach,
+    b: Attach,
+    k: [[f64; 3]; 3],
+}
+
+struct DamperEq {
+    at: Attach,
+    c: f64,
+}
+
+struct ActuatorEq {
+    a: Attach,
+    b: Attach,
+    amplitude: f64,
+    rest_length: f64,
+}
+
+/// Assembled equations of one mechanism, evaluated at any state.
+pub struct System {
+    mass: Vec<f64>,
+    gravity: [f64; 2],
+    joints: Vec<JointEq>,
+    bushings: Vec<BushingEq>,
+    dampers: Vec<DamperEq>,
+    actuator: Option<ActuatorEq>,
+    probes: Vec<(usize, Attach)>,
+    rest: DVector<f64>,
+}
+
+impl System {
+    /// Assembles `mech`.
+    pub fn new(mech: &Mechanism) -> System {
+        let mut mass = Vec::with_capacity(mech.coordinate_count());
+        let mut rest = DVector::zeros(mech.coordinate_count());
+        for (i, b) in mech.bodies.iter().enumerate() {
+            mass.extend([b.mass, b.mass, b.moment_of_inertia]);
+            rest[3 * i] = b.centre[0];
+            rest[3 * i + 1] = b.centre[1];
+        }
+        let joints = mech
+            .joints
+            .iter()
+            .map(|j| JointEq {
+                a: Attach::new(mech, Some(j.body_a), j.point),
+                b: Attach::new(mech, j.body_b, j.point),
+                stiffness: j.stiffness,
+            })
+            .collect();
+        let bushings = mech
+            .bushings
+            .iter()
+            .map(|bu| BushingEq {
+                a: Attach::new(mech, Some(bu.body_a), bu.point),
+                b: Attach::new(mech, bu.body_b, bu.point),
+                k: bu.stiffness,
+            })
+            .collect();
+        let dampers = mech
+            .dampers
+            .iter()
+            .map(|d| DamperEq {
+                at: Attach::new(mech, Some(d.body), d.point),
+                c: d.coefficient,
+            })
+            .collect();
+        let actuator = mech.actuator.as_ref().map(|a| ActuatorEq {
+            a: Attach::new(mech, Some(a.body_a), a.point_a),
+            b: Attach::new(mech, a.body_b, a.point_b),
+            amplitude: a.force_amplitude,
+            rest_length: (a.point_a[0] - a.point_b[0]).hypot(a.point_a[1] - a.point_b[1]),
+        });
+        let probes = mech
+            .wings
+            .iter()
+            .map(|w| {
+                (
+                    w.root_joint,
+                    Attach::new(mech, Some(w.tip_body), w.tip_point),
+                )
+            })
+            .collect();
+        System {
+            mass,
+            gravity: mech.gravity,
+            joints,
+            bushings,
+            dampers,
+            actuator,
+            probes,
+            rest,
+        }
+    }
+
+    /// Number of coordinates n.
+    pub fn coordinates(&self) -> usize {
+        self.mass.len()
+    }
+
+    /// Number of constraint equations m.
+    pub fn constraints(&self) -> usize {
+        2 * self.joints.len()
+    }
+
+    /// The rest configuration q₀.
+    pub fn rest(&self) -> &DVector<f64> {
+        &self.rest
+    }
+
+    /// The diagonal of M (kg, kg m²).
+    pub fn mass_diagonal(&self) -> &[f64] {
+        &self.mass
+    }
+
+    /// Whether anything is attached to the ground (no free-flight rigid modes).
+    pub fn is_grounded(&self) -> bool {
+        self.joints.iter().any(|j| j.b.body.is_none())
+            || self.bushings.iter().any(|b| b.b.body.is_none())
+            || self.actuator.as_ref().is_some_and(|a| a.b.body.is_none())
+    }
+
+    /// Φ(q), m.
+    pub fn constraint_values(&self, q: &DVector<f64>, out: &mut DVector<f64>) {
+        for (i, j) in self.joints.iter().enumerate() {
+            let (pa, _) = j.a.place(q);
+            let (pb, _) = j.b.place(q);
+            out[2 * i] = pa[0] - pb[0];
+            out[2 * i + 1] = pa[1] - pb[1];
+        }
+    }
+
+    /// Φ_q(q) (m × n); rows of a joint: ∂x_a/∂q_a − ∂x_b/∂q_b.
+    pub fn constraint_jacobian(&self, q: &DVector<f64>, out: &mut DMatrix<f64>) {
+        out.fill(0.0);
+        for (i, j) in self.joints.iter().enumerate() {
+            for (att, sign) in [(&j.a, 1.0), (&j.b, -1.0)] {
+                if let Some(b) = att.body {
+                    let (_, a_s) = att.place(q);
+                    let jac = point_jacobian(a_s);
+                    for r in 0..2 {
+                        for c in 0..3 {
+                            out[(2 * i + r, 3 * b + c)] += sign * jac[r][c];
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The velocity-independent part γ of the acceleration constraint
+    /// Φ_q q̈ = γ: for a joint, A_a s_a φ̇_a² − A_b s_b φ̇_b² (m/s²).
+    pub fn constraint_acceleration_rhs(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        out: &mut DVector<f64>,
+    ) {
+        for (i, j) in self.joints.iter().enumerate() {
+            let mut g = [0.0; 2];
+            for (att, sign) in [(&j.a, 1.0), (&j.b, -1.0)] {
+                if let Some(b) = att.body {
+                    let (_, a_s) = att.place(q);
+                    let w = v[3 * b + 2];
+                    g[0] += sign * a_s[0] * w * w;
+                    g[1] += sign * a_s[1] * w * w;
+                }
+            }
+            out[2 * i] = g[0];
+            out[2 * i + 1] = g[1];
+        }
+    }
+
+    /// The bushing's deformation d (in body b's frame) and its Jacobian
+    /// ∂d/∂(q_a, q_b) (3 × 6).
+    fn bushing_deformation(bu: &BushingEq, q: &DVector<f64>) -> ([f64; 3], [[f64; 6]; 3]) {
+        let (pa, a_s_a) = bu.a.place(q);
+        let (pb, _) = bu.b.place(q);
+        let phi_b = bu.b.angle(q);
+        let (sin, cos) = phi_b.sin_cos();
+        let w = [pa[0] - pb[0], pa[1] - pb[1]];
+        // d_xy = A_bᵀ w
+        let d = [
+            cos * w[0] + sin * w[1],
+            -sin * w[0] + cos * w[1],
+            bu.a.angle(q) - phi_b,
+        ];
+        let mut jac = [[0.0; 6]; 3];
+        // ∂/∂r_a = A_bᵀ; ∂/∂φ_a = A_bᵀ (A_a' s_a) with A_a' s_a = (−(As)_y, (As)_x)
+        let da = [-a_s_a[1], a_s_a[0]];
+        jac[0][0] = cos;
+        jac[0][1] = sin;
+        jac[1][0] = -sin;
+        jac[1][1] = cos;
+        jac[0][2] = cos * da[0] + sin * da[1];
+        jac[1][2] = -sin * da[0] + cos * da[1];
+        jac[2][2] = 1.0;
+        if bu.b.body.is_some() {
+            // ∂/∂r_b = −A_bᵀ; ∂/∂φ_b = −E (d_xy + s_b), E = [[0, −1], [1, 0]]
+            jac[0][3] = -cos;
+            jac[0][4] = -sin;
+            jac[1][3] = sin;
+            jac[1][4] = -cos;
+            let u = [d[0] + bu.b.s[0], d[1] + bu.b.s[1]];
+            jac[0][5] = u[1];
+            jac[1][5] = -u[0];
+            jac[2][5] = -1.0;
+        }
+        (d, jac)
+    }
+
+    fn bushing_columns(bu: &BushingEq) -> [Option<usize>; 6] {
+        let mut cols = [None; 6];
+        for (k, att) in [&bu.a, &bu.b].iter().enumerate() {
+            if let Some(b) = att.body {
+                for c in 0..3 {
+                    cols[3 * k + c] = Some(3 * b + c);
+                }
+            }
+        }
+        cols
+    }
+
+    /// The actuator force F(t), N.
+    pub fn actuator_force(&self, t: f64, frequency_hz: f64) -> f64 {
+        self.actuator.as_ref().map_or(0.0, |a| {
+            a.amplitude * (2.0 * std::f64::consts::PI * frequency_hz * t).sin()
+        })
+    }
+
+    /// The generalised force of a unit actuator force pair, (∂s/∂q)ᵀ, where s
+    /// is the distance between the actuator points; its dot product with q̇ is
+    /// the stroke rate ṡ (m/s).
+    pub fn actuator_vector(&self, q: &DVector<f64>, out: &mut DVector<f64>) {
+        out.fill(0.0);
+        let Some(act) = &self.actuator else {
+            return;
+        };
+        let (pa, a_s_a) = act.a.place(q);
+        let (pb, a_s_b) = act.b.place(q);
+        let (dx, dy) = (pa[0] - pb[0], pa[1] - pb[1]);
+        let len = dx.hypot(dy);
+        if len <= 0.0 {
+            return;
+        }
+        let u = [dx / len, dy / len];
+        add_point_force(out, &act.a, a_s_a, u);
+        add_point_force(out, &act.b, a_s_b, [-u[0], -u[1]]);
+    }
+
+    /// Actuator stroke: change of the distance between its points from rest, m.
+    pub fn stroke(&self, q: &DVector<f64>) -> f64 {
+        self.actuator.as_ref().map_or(0.0, |act| {
+            let (pa, _) = act.a.place(q);
+            let (pb, _) = act.b.place(q);
+            (pa[0] - pb[0]).hypot(pa[1] - pb[1]) - act.rest_length
+        })
+    }
+
+    /// Relative rotation φ_a − φ_b of joint `joint` (rad).
+    pub fn joint_rotation(&self, q: &DVector<f64>, joint: usize) -> f64 {
+        self.joints
+            .get(joint)
+            .map_or(0.0, |j| j.a.angle(q) - j.b.angle(q))
+    }
+
+    /// Rotation of each joint (rad), in joint order.
+    pub fn joint_rotations(&self, q: &DVector<f64>) -> Vec<f64> {
+        (0..self.joints.len())
+            .map(|j| self.joint_rotation(q, j))
+            .collect()
+    }
+
+    /// Wing-root rotation of wing `wing` (rad); 0 where there is no such wing.
+    pub fn wing_root_rotation(&self, q: &DVector<f64>, wing: usize) -> f64 {
+        self.probes
+            .get(wing)
+            .map_or(0.0, |&(joint, _)| self.joint_rotation(q, joint))
+    }
+
+    /// Tip position of wing `wing` (m).
+    pub fn wing_tip(&self, q: &DVector<f64>, wing: usize) -> Option<[f64; 2]> {
+        self.probes.get(wing).map(|(_, tip)| tip.place(q).0)
+    }
+
+    /// Row selecting the wing-root rotation (φ_a − φ_b) from q.
+    pub fn wing_root_row(&self, wing: usize) -> DVector<f64> {
+        let mut row = DVector::zeros(self.coordinates());
+        if let Some(j) = self.probes.get(wing).and_then(|&(j, _)| self.joints.get(j)) {
+            if let Some(b) = j.a.body {
+                row[3 * b + 2] += 1.0;
+            }
+            if let Some(b) = j.b.body {
+                row[3 * b + 2] -= 1.0;
+            }
+        }
+        row
+    }
+
+    /// Rows (x, y) of the tip-point Jacobian of wing `wing` at q.
+    pub fn wing_tip_rows(&self, q: &DVector<f64>, wing: usize) -> [DVector<f64>; 2] {
+        let mut rows = [
+            DVector::zeros(self.coordinates()),
+            DVector::zeros(self.coordinates()),
+        ];
+        if let Some((_, tip)) = self.probes.get(wing)
+            && let Some(b) = tip.body
+        {
+            let (_, a_s) = tip.place(q);
+            let jac = point_jacobian(a_s);
+            for r in 0..2 {
+                for c in 0..3 {
+                    rows[r][3 * b + c] = jac[r][c];
+                }
+            }
+        }
+        rows
+    }
+
+    /// Potential energy V(q) of springs, bushings and gravity, J.
+    pub fn potential_energy(&self, q: &DVector<f64>) -> f64 {
+        let mut e = 0.0;
+        for j in &self.joints {
+            let rel = j.a.angle(q) - j.b.angle(q);
+            e += 0.5 * j.stiffness * rel * rel;
+        }
+        for bu in &self.bushings {
+            let (d, _) = Self::bushing_deformation(bu, q);
+            for r in 0..3 {
+                for c in 0..3 {
+                    e += 0.5 * d[r] * bu.k[r][c] * d[c];
+                }
+            }
+        }
+        for (i, chunk) in self.mass.chunks_exact(3).enumerate() {
+            e -= chunk[0] * (self.gravity[0] * q[3 * i] + self.gravity[1] * q[3 * i + 1]);
+        }
+        e
+    }
+
+    /// Kinetic energy ½ q̇ᵀ M q̇, J.
+    pub fn kinetic_energy(&self, v: &DVector<f64>) -> f64 {
+        0.5 * self
+            .mass
+            .iter()
+            .zip(v.iter())
+            .map(|(m, v)| m * v * v)
+            .sum::<f64>()
+    }
+
+    /// Power dissipated by the dampers, q̇ᵀ C q̇ = Σ c |v_p|², W.
+    pub fn dissipated_power(&self, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
+        self.dampers
+            .iter()
+            .map(|d| {
+                let vp = d.at.velocity(q, v);
+                d.c * (vp[0] * vp[0] + vp[1] * vp[1])
+            })
+            .sum()
+    }
+
+    /// Generalised forces Q(q, q̇, t) (N, N m): springs, bushings, dampers,
+    /// actuator at `drive_hz`, gravity.
+    pub fn forces(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        t: f64,
+        drive_hz: f64,
+        out: &mut DVector<f64>,
+    ) {
+        out.fill(0.0);
+        for j in &self.joints {
+            let torque = j.stiffness * (j.a.angle(q) - j.b.angle(q));
+            if let Some(b) = j.a.body {
+                out[3 * b + 2] -= torque;
+            }
+            if let Some(b) = j.b.body {
+                out[3 * b + 2] += torque;
+            }
+        }
+        for bu in &self.bushings {
+            let (d, jac) = Self::bushing_deformation(bu, q);
+            let kd: Vec<f64> = (0..3)
+                .map(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum())
+                .collect();
+            for (k, col) in Self::bushing_columns(bu).iter().enumerate() {
+                if let Some(col) = col {
+                    out[*col] -= (0..3).map(|r| jac[r][k] * kd[r]).sum::<f64>();
+                }
+            }
+        }
+        for d in &self.dampers {
+            let vp = d.at.velocity(q, v);
+            let (_, a_s) = d.at.place(q);
+            add_point_force(out, &d.at, a_s, [-d.c * vp[0], -d.c * vp[1]]);
+        }
+        if let Some(act) = &self.actuator {
+            let f = self.actuator_force(t, drive_hz);
+            if f != 0.0 {
+                let (pa, a_s_a) = act.a.place(q);
+                let (pb, a_s_b) = act.b.place(q);
+                let (dx, dy) = (pa[0] - pb[0], pa[1] - pb[1]);
+                let len = dx.hypot(dy);
+                if len > 0.0 {
+                    let u = [f * dx / len, f * dy / len];
+                    add_point_force(out, &act.a, a_s_a, u);
+                    add_point_force(out, &act.b, a_s_b, [-u[0], -u[1]]);
+                }
+            }
+        }
+        for (i, chunk) in self.mass.chunks_exact(3).enumerate() {
+            out[3 * i] += chunk[0] * self.gravity[0];
+            out[3 * i + 1] += chunk[0] * self.gravity[1];
+        }
+    }
+
+    /// Tangent stiffness K_t = −∂Q/∂q + ∂(Φ_qᵀ λ)/∂q and damping C = −∂Q/∂q̇.
+    ///
+    /// Springs are exact; a bushing contributes Jᵀ K J (exact at rest, where
+    /// its deformation is zero; its geometric term, of the order of the
+    /// ring's small deformation, is left out). The constraint term of a joint
+    /// adds −λ·(A_a s_a) on φ_a φ_a and +λ·(A_b s_b) on φ_b φ_b. Dampers give
+    /// c Jᵀ J; the actuator's follower dependence on q is left out.
+    pub fn tangent(
+        &self,
+        q: &DVector<f64>,
+        lambda: &DVector<f64>,
+        stiffness: &mut DMatrix<f64>,
+        damping: &mut DMatrix<f64>,
+    ) {
+        stiffness.fill(0.0);
+        damping.fill(0.0);
+        for (i, j) in self.joints.iter().enumerate() {
+            let ids = [j.a.body, j.b.body];
+            let signs = [1.0, -1.0];
+            for (r, br) in ids.iter().enumerate() {
+                for (c, bc) in ids.iter().enumerate() {
+                    if let (Some(br), Some(bc)) = (br, bc) {
+                        stiffness[(3 * br + 2, 3 * bc + 2)] += j.stiffness * signs[r] * signs[c];
+                    }
+                }
+            }
+            let l = [lambda[2 * i], lambda[2 * i + 1]];
+            for (att, sign) in [(&j.a, 1.0), (&j.b, -1.0)] {
+                if let Some(b) = att.body {
+                    let (_, a_s) = att.place(q);
+                    stiffness[(3 * b + 2, 3 * b + 2)] -= sign * (l[0] * a_s[0] + l[1] * a_s[1]);
+                }
+            }
+        }
+        for bu in &self.bushings {
+            let (_, jac) = Self::bushing_deformation(bu, q);
+            let cols = Self::bushing_columns(bu);
+            for (a, ca) in cols.iter().enumerate() {
+                let Some(ca) = ca else { continue };
+                for (b, cb) in cols.iter().enumerate() {
+                    let Some(cb) = cb else { continue };
+                    let mut s = 0.0;
+                    for r in 0..3 {
+                        for c in 0..3 {
+                            s += jac[r][a] * bu.k[r][c] * jac[c][b];
+                        }
+                    }
+                    stiffness[(*ca, *cb)] += s;
+                }
+            }
+        }
+        for d in &self.dampers {
+            let (_, a_s) = d.at.place(q);
+            add_point_damping(damping, &d.at, a_s, d.c);
+        }
+    }
+}

@@ -1,0 +1,436 @@
+//! Nonlinear (large-rotation) time integration of the constrained equations
+//! of motion by the generalised-α method for index-3 DAEs (Arnold & Brüls,
+//! Multibody Syst. Dyn. 18, 2007; physics card §5):
+//!
+//! q_{n+1} = q_n + h q̇_n + h²(½ − β) a_n + h² β a_{n+1}
+//! q̇_{n+1} = q̇_n + h(1 − γ) a_n + h γ a_{n+1}
+//! (1 − α_m) a_{n+1} + α_m a_n = (1 − α_f) q̈_{n+1} + α_f q̈_n
+//! M q̈_{n+1} + Φ_qᵀ λ_{n+1} = Q(q_{n+1}, q̇_{n+1}, t_{n+1}),  Φ(q_{n+1}) = 0,
+//!
+//! with α_m = (2ρ∞ − 1)/(ρ∞ + 1), α_f = ρ∞/(ρ∞ + 1), γ = ½ + α_f − α_m,
+//! β = (γ + ½)²/4. Newton's iteration matrix is scaled by β h² (Bottasso,
+//! Bauchau & Cardona 2008) so that the position constraints are met to
+//! round-off at every step; ρ∞ < 1 damps the unresolved stiff modes of the
+//! hinges, ρ∞ = 1 (the trapezoidal rule) damps nothing.
+//!
+//! The integrator is stepped ([`Transient::step`]) so that a caller can spread
+//! a long run over frames; [`Transient::run`] steps to an end time.
+
+use nalgebra::{DMatrix, DVector, LU};
+use serde::Serialize;
+
+use super::system::System;
+use crate::error::{Error, Result};
+use crate::mechanism::Mechanism;
+
+/// Settings of a transient run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TransientSettings {
+    /// Drive frequency, Hz.
+    pub drive_hz: f64,
+    /// Time step, s.
+    pub time_step: f64,
+    /// Spectral radius at infinite frequency ρ∞ ∈ [0, 1].
+    pub rho_infinity: f64,
+}
+
+impl TransientSettings {
+    /// Settings with `steps_per_period` steps per drive period and the
+    /// default ρ∞ = 0.9.
+    pub fn new(drive_hz: f64, steps_per_period: u32) -> TransientSettings {
+        TransientSettings {
+            drive_hz,
+            time_step: 1.0 / (drive_hz * f64::from(steps_per_period.max(1))),
+            rho_infinity: 0.9,
+        }
+    }
+}
+
+/// One recorded instant.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TransientSample {
+    /// Time, s.
+    pub time: f64,
+    /// Wing-root rotation of wing 0, rad.
+    pub wing_root_rotation: f64,
+    /// Actuator stroke (change of the actuator points' distance), m.
+    pub stroke: f64,
+    /// Actuator force, N.
+    pub force: f64,
+    /// Kinetic plus potential energy, J.
+    pub energy: f64,
+    /// Largest constraint violation |Φ|, m.
+    pub constraint_violation: f64,
+}
+
+/// The state of a running transient.
+pub struct Transient {
+    system: System,
+    settings: TransientSettings,
+    alpha_m: f64,
+    alpha_f: f64,
+    gamma: f64,
+    beta: f64,
+    time: f64,
+    q: DVector<f64>,
+    v: DVector<f64>,
+    acc: DVector<f64>,
+    a: DVector<f64>,
+    lambda: DVector<f64>,
+    lu: Option<LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    last_iterations: usize,
+    // Work space.
+    phi: DVector<f64>,
+    jac: DMatrix<f64>,
+    forces: DVector<f64>,
+    k_t: DMatrix<f64>,
+    c_t: DMatrix<f64>,
+    rhs: DVector<f64>,
+    // Energy accounting, J.
+    actuator_work: f64,
+    dissipated: f64,
+    last_actuator_power: f64,
+    last_dissipated_power: f64,
+    act_vec: DVector<f64>,
+}
+
+/// Newton tolerance on position increments (m, rad).
+const INCREMENT_TOLERANCE: f64 = 1e-12;
+/// Newton tolerance on the constraints, m.
+const CONSTRAINT_TOLERANCE: f64 = 1e-12;
+/// Newton iterations before giving up on a step.
+const MAX_ITERATIONS: usize = 40;
+
+impl Transient {
+    /// Starts from rest in the rest configuration.
+    pub fn from_rest(mech: &Mechanism, settings: TransientSettings) -> Result<Transient> {
+        let system = System::new(mech);
+        let q = system.rest().clone();
+        let v = DVector::zeros(system.coordinates());
+        Transient::from_state(system, settings, q, v)
+    }
+
+    /// Starts from the configuration `q` (projected onto the constraints) at
+    /// rest, for release tests.
+    pub fn from_configuration(
+        mech: &Mechanism,
+        settings: TransientSettings,
+        q: DVector<f64>,
+    ) -> Result<Transient> {
+        let system = System::new(mech);
+        if q.len() != system.coordinates() {
+            return Err(Error::Solver(
+                "initial configuration has the wrong size".to_owned(),
+            ));
+        }
+        let q = project(&system, q)?;
+        let v = DVector::zeros(system.coordinates());
+        Transient::from_state(system, settings, q, v)
+    }
+
+    fn from_state(
+        system: System,
+        settings: TransientSettings,
+        q: DVector<f64>,
+        v: DVector<f64>,
+    ) -> Result<Transient> {
+        let rho = settings.rho_infinity;
+        if !(0.0..=1.0).contains(&rho) {
+            return Err(Error::invalid("rho_infinity", rho, "must be in [0, 1]"));
+        }
+        if !(settings.time_step.is_finite() && settings.time_step > 0.0) {
+            return Err(Error::invalid(
+                "time_step",
+                settings.time_step,
+                "must be a positive number of seconds",
+            ));
+        }
+        if !(settings.drive_hz.is_finite() && settings.drive_hz >= 0.0) {
+            return Err(Error::invalid(
+                "frequency",
+                settings.drive_hz,
+                "must be a non-negative frequency in Hz",
+            ));
+        }
+        let alpha_m = (2.0 * rho - 1.0) / (rho + 1.0);
+        let alpha_f = rho / (rho + 1.0);
+        let gamma = 0.5 + alpha_f - alpha_m;
+        let beta = 0.25 * (gamma + 0.5).powi(2);
+        let n = system.coordinates();
+        let m = system.constraints();
+        let mut t = Transient {
+            settings,
+            alpha_m,
+            alpha_f,
+            gamma,
+            beta,
+            time: 0.0,
+            acc: DVector::zeros(n),
+            a: DVector::zeros(n),
+            lambda: DVector::zeros(m),
+            lu: None,
+            last_iterations: 0,
+            phi: DVector::zeros(m),
+            jac: DMatrix::zeros(m, n),
+            forces: DVector::zeros(n),
+            k_t: DMatrix::zeros(n, n),
+            c_t: DMatrix::zeros(n, n),
+            rhs: DVector::zeros(n + m),
+            actuator_work: 0.0,
+            dissipated: 0.0,
+            last_actuator_power: 0.0,
+            last_dissipated_power: 0.0,
+            act_vec: DVector::zeros(n),
+            q,
+            v,
+            system,
+        };
+        t.initial_acceleration()?;
+        t.record_powers();
+        Ok(t)
+    }
+
+    /// Consistent initial acceleration and multipliers:
+    /// [M Φ_qᵀ; Φ_q 0] [q̈; λ] = [Q; γ].
+    fn initial_acceleration(&mut self) -> Result<()> {
+        let n = self.system.coordinates();
+        let m = self.system.constraints();
+        self.system.forces(
+            &self.q,
+            &self.v,
+            self.time,
+            self.settings.drive_hz,
+            &mut self.forces,
+        );
+        self.system.constraint_jacobian(&self.q, &mut self.jac);
+        let mut g = DVector::zeros(m);
+        self.system
+            .constraint_acceleration_rhs(&self.q, &self.v, &mut g);
+        let mut a = DMatrix::zeros(n + m, n + m);
+        for (i, mass) in self.system.mass_diagonal().iter().enumerate() {
+            a[(i, i)] = *mass;
+        }
+        a.view_mut((0, n), (n, m)).copy_from(&self.jac.transpose());
+        a.view_mut((n, 0), (m, n)).copy_from(&self.jac);
+        let mut b = DVector::zeros(n + m);
+        b.rows_mut(0, n).copy_from(&self.forces);
+        b.rows_mut(n, m).copy_from(&g);
+        let x = a.lu().solve(&b).ok_or_else(|| {
+            Error::Mechanism("singular constraint Jacobian at the initial state".to_owned())
+        })?;
+        self.acc.copy_from(&x.rows(0, n));
+        self.lambda.copy_from(&x.rows(n, m));
+        self.a.copy_from(&self.acc);
+        Ok(())
+    }
+
+    fn record_powers(&mut self) {
+        self.system.actuator_vector(&self.q, &mut self.act_vec);
+        let force = self
+            .system
+            .actuator_force(self.time, self.settings.drive_hz);
+        self.last_actuator_power = force * self.act_vec.dot(&self.v);
+        self.last_dissipated_power = self.system.dissipated_power(&self.q, &self.v);
+    }
+
+    /// Factors the scaled iteration matrix
+    /// [M + (γ'/β') C + K_t/β', Φ_qᵀ; Φ_q, 0] at (q, λ).
+    fn factor(
+        &mut self,
+        q: &DVector<f64>,
+        lambda: &DVector<f64>,
+        beta_p: f64,
+        gamma_p: f64,
+    ) -> Result<()> {
+        let n = self.system.coordinates();
+        let m = self.system.constraints();
+        self.system.constraint_jacobian(q, &mut self.jac);
+        self.system.tangent(q, lambda, &mut self.k_t, &mut self.c_t);
+        let mut s = DMatrix::zeros(n + m, n + m);
+        {
+            let mut top = s.view_mut((0, 0), (n, n));
+            top.copy_from(&self.k_t);
+            top /= beta_p;
+            top += &self.c_t * (gamma_p / beta_p);
+            for (i, mass) in self.system.mass_diagonal().iter().enumerate() {
+                top[(i, i)] += *mass;
+            }
+        }
+        s.view_mut((0, n), (n, m)).copy_from(&self.jac.transpose());
+        s.view_mut((n, 0), (m, n)).copy_from(&self.jac);
+        let lu = s.lu();
+        if !lu.is_invertible() {
+            return Err(Error::Mechanism(
+                "the iteration matrix is singular: the mechanism has reached a locked \
+                 configuration"
+                    .to_owned(),
+            ));
+        }
+        self.lu = Some(lu);
+        Ok(())
+    }
+
+    /// Advances one time step.
+    pub fn step(&mut self) -> Result<()> {
+        let h = self.settings.time_step;
+        let (am, af, g, b) = (self.alpha_m, self.alpha_f, self.gamma, self.beta);
+        let n = self.system.coordinates();
+        let m = self.system.constraints();
+        // Predictor with q̈_{n+1} = 0.
+        let a_next = (&self.acc * af - &self.a * am) / (1.0 - am);
+        let mut q = &self.q + &self.v * h + (&self.a * (0.5 - b) + &a_next * b) * (h * h);
+        let mut v = &self.v + (&self.a * (1.0 - g) + &a_next * g) * h;
+        let mut acc: DVector<f64> = DVector::zeros(n);
+        let mut lambda = self.lambda.clone();
+        let beta_p = (1.0 - am) / (h * h * b * (1.0 - af));
+        let gamma_p = g / (h * b);
+        let t_next = self.time + h;
+        if self.lu.is_none() || self.last_iterations > 4 {
+            self.factor(&q, &lambda, beta_p, gamma_p)?;
+        }
+        let mut converged = false;
+        let mut refactored = false;
+        let mut iterations = 0;
+        while iterations < MAX_ITERATIONS {
+            iterations += 1;
+            self.system
+                .forces(&q, &v, t_next, self.settings.drive_hz, &mut self.forces);
+            self.system.constraint_jacobian(&q, &mut self.jac);
+            self.system.constraint_values(&q, &mut self.phi);
+            // r = M q̈ + Φ_qᵀ λ − Q, scaled by 1/β'.
+            let jt_l = self.jac.tr_mul(&lambda);
+            for i in 0..n {
+                let r: f64 = self.system.mass_diagonal()[i] * acc[i] + jt_l[i] - self.forces[i];
+                self.rhs[i] = -r / beta_p;
+            }
+            for i in 0..m {
+                self.rhs[n + i] = -self.phi[i];
+            }
+            let Some(delta) = self.lu.as_ref().and_then(|lu| lu.solve(&self.rhs)) else {
+                return Err(Error::Solver("Newton step failed".to_owned()));
+            };
+            if !delta.iter().all(|d| d.is_finite()) {
+                return Err(Error::Solver(format!(
+                    "non-finite Newton step at t = {t_next:.6} s"
+                )));
+            }
+            let dq = delta.rows(0, n);
+            q += &dq;
+            v += &dq * gamma_p;
+            acc += &dq * beta_p;
+            lambda += delta.rows(n, m) * beta_p;
+            let phi_max = self.phi.amax();
+            if dq.amax() < INCREMENT_TOLERANCE && phi_max < CONSTRAINT_TOLERANCE {
+                converged = true;
+                break;
+            }
+            if iterations == 8 && !refactored {
+                // Slow convergence with an old matrix: refresh it once.
+                self.factor(&q, &lambda, beta_p, gamma_p)?;
+                refactored = true;
+            }
+        }
+        if !converged {
+            return Err(Error::Solver(format!(
+                "Newton did not converge at t = {t_next:.6} s (time step {h:.3e} s too large?)"
+            )));
+        }
+        self.last_iterations = iterations;
+        self.a = a_next + &acc * ((1.0 - af) / (1.0 - am));
+        self.q = q;
+        self.v = v;
+        self.acc = acc;
+        self.lambda = lambda;
+        self.time = t_next;
+        let (pa0, pd0) = (self.last_actuator_power, self.last_dissipated_power);
+        self.record_powers();
+        self.actuator_work += 0.5 * h * (pa0 + self.last_actuator_power);
+        self.dissipated += 0.5 * h * (pd0 + self.last_dissipated_power);
+        Ok(())
+    }
+
+    /// Steps until `end_time` (s), recording a sample after every step
+    /// (and one at the start when at t = 0).
+    pub fn run(&mut self, end_time: f64) -> Result<Vec<TransientSample>> {
+        let mut samples = Vec::new();
+        if self.time == 0.0 {
+            samples.push(self.sample());
+        }
+        while self.time < end_time - 0.5 * self.settings.time_step {
+            self.step()?;
+            samples.push(self.sample());
+        }
+        Ok(samples)
+    }
+
+    /// The current instant.
+    pub fn sample(&self) -> TransientSample {
+        let mut phi = DVector::zeros(self.system.constraints());
+        self.system.constraint_values(&self.q, &mut phi);
+        TransientSample {
+            time: self.time,
+            wing_root_rotation: self.system.wing_root_rotation(&self.q, 0),
+            stroke: self.system.stroke(&self.q),
+            force: self
+                .system
+                .actuator_force(self.time, self.settings.drive_hz),
+            energy: self.energy(),
+            constraint_violation: phi.amax(),
+        }
+    }
+
+    /// Current time, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Current configuration q (m, rad).
+    pub fn configuration(&self) -> &DVector<f64> {
+        &self.q
+    }
+
+    /// The assembled equations.
+    pub fn system(&self) -> &System {
+        &self.system
+    }
+
+    /// Kinetic plus potential energy, J.
+    pub fn energy(&self) -> f64 {
+        self.system.kinetic_energy(&self.v) + self.system.potential_energy(&self.q)
+    }
+
+    /// Work done by the actuator since the start, J (trapezoidal rule on
+    /// F ṡ over the steps).
+    pub fn actuator_work(&self) -> f64 {
+        self.actuator_work
+    }
+
+    /// Energy dissipated by the dampers since the start, J (trapezoidal rule
+    /// on q̇ᵀ C q̇ over the steps).
+    pub fn dissipated_energy(&self) -> f64 {
+        self.dissipated
+    }
+}
+
+/// Gauss–Newton projection of q onto Φ(q) = 0 along Φ_qᵀ.
+fn project(system: &System, mut q: DVector<f64>) -> Result<DVector<f64>> {
+    let m = system.constraints();
+    let n = system.coordinates();
+    let mut phi = DVector::zeros(m);
+    let mut jac = DMatrix::zeros(m, n);
+    for _ in 0..50 {
+        system.constraint_values(&q, &mut phi);
+        if phi.amax() < CONSTRAINT_TOLERANCE {
+            return Ok(q);
+        }
+        system.constraint_jacobian(&q, &mut jac);
+        let normal = &jac * jac.transpose();
+        let y = normal.lu().solve(&phi).ok_or_else(|| {
+            Error::Mechanism("cannot assemble the initial configuration".to_owned())
+        })?;
+        q -= jac.tr_mul(&y);
+    }
+    Err(Error::Mechanism(
+        "the initial configuration cannot be assembled".to_owned(),
+    ))
+}
