@@ -195,7 +195,7 @@ pub enum Waveform {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Actuator {
-    /// Total actuator mass, kg; half is lumped on R1 (plunger), half on R2 (coil).
+    /// Total actuator mass, kg; half is lumped on R1, half on R2.
     pub mass: f64,
     /// Force amplitude F₀ of the equal and opposite force pair, N.
     pub force_amplitude: f64,

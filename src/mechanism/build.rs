@@ -83,6 +83,37 @@ fn ring_body(angle: f64) -> usize {
     if angle.sin() > 0.0 { 0 } else { 1 }
 }
 
+/// How a wing's first segment is held.
+struct RootJoint {
+    /// Parent body, `None` for the ground.
+    parent: Option<usize>,
+    /// Torsional stiffness, N m/rad.
+    stiffness: f64,
+    /// The flexure it stands for, if any.
+    rating: Option<FlexureRating>,
+    /// Joint name after "wing i ".
+    name: &'static str,
+}
+
+/// Mass per unit span of a wing (spar plus membrane), kg/m.
+fn wing_line_density(design: &Design) -> f64 {
+    let w = &design.wing;
+    w.spar.material.density * PI * w.spar.diameter.powi(2) / 4.0
+        + w.membrane.material.density * w.membrane.thickness * w.chord
+}
+
+/// Bending stiffness EI of the wing spar, N m².
+pub fn spar_bending_stiffness(design: &Design) -> f64 {
+    let d = design.wing.spar.diameter;
+    design.wing.spar.material.youngs_modulus * PI * d.powi(4) / 64.0
+}
+
+/// Stiffness of a clamped root, 2EI/h: the first half-segment of beam between
+/// the clamp and the first segment's midpoint.
+fn clamp_stiffness(design: &Design) -> f64 {
+    2.0 * spar_bending_stiffness(design) * f64::from(design.wing.segments) / design.wing.span
+}
+
 struct WingBodies {
     /// Body index of each segment, root first.
     segments: Vec<usize>,
@@ -91,13 +122,113 @@ struct WingBodies {
 }
 
 impl Mechanism {
+    /// Adds wing `i` of `design` as a chain of `wing.segments` rigid segments
+    /// from `root` (m) along x with direction `dir` (±1), its drag damper and
+    /// its probe.
+    fn add_wing(
+        &mut self,
+        design: &Design,
+        i: usize,
+        root: [f64; 2],
+        dir: f64,
+        root_joint: RootJoint,
+    ) -> WingBodies {
+        let w = &design.wing;
+        let n = w.segments as usize;
+        let h = w.span / n as f64;
+        let line_density = wing_line_density(design);
+        let spar_ei = spar_bending_stiffness(design);
+        let mut segments = Vec::with_capacity(n);
+        for k in 0..n {
+            self.bodies.push(Body {
+                name: if n == 1 {
+                    format!("wing {i}")
+                } else {
+                    format!("wing {i} segment {k}")
+                },
+                mass: line_density * h,
+                moment_of_inertia: line_density * h.powi(3) / 12.0,
+                centre: add(root, [dir * (k as f64 + 0.5) * h, 0.0]),
+            });
+            let body = self.bodies.len() - 1;
+            let joint = if k == 0 {
+                Joint {
+                    name: format!("wing {i} {}", root_joint.name),
+                    body_a: body,
+                    body_b: root_joint.parent,
+                    point: root,
+                    stiffness: root_joint.stiffness,
+                    flexure: root_joint.rating.clone(),
+                }
+            } else {
+                Joint {
+                    name: format!("wing {i} spar joint {k}"),
+                    body_a: body,
+                    body_b: Some(body - 1),
+                    point: add(root, [dir * k as f64 * h, 0.0]),
+                    stiffness: spar_ei / h,
+                    flexure: None,
+                }
+            };
+            self.joints.push(joint);
+            segments.push(body);
+        }
+        let root_index = self.joints.len() - n;
+        let cp = w.centre_of_pressure_fraction * w.span;
+        let cp_segment = ((cp / h) as usize).min(n - 1);
+        self.dampers.push(Damper {
+            name: format!("wing {i} aerodynamic drag"),
+            body: segments[cp_segment],
+            point: add(root, [dir * cp, 0.0]),
+            coefficient: design.aerodynamics.damping_coefficient,
+        });
+        self.wings.push(WingProbe {
+            name: format!("wing {i}"),
+            root_joint: root_index,
+            tip_body: segments[n - 1],
+            tip_point: add(root, [dir * w.span, 0.0]),
+        });
+        WingBodies {
+            segments,
+            segment_length: h,
+        }
+    }
+
+    /// The design's wing section alone as a cantilever: `wing.segments`
+    /// rigid segments along +x from a clamp at the origin (the ground), with
+    /// the same joint stiffnesses as a clamped wing of the design. For
+    /// checking the PRB discretisation against the cantilever's
+    /// frequencies.
+    pub fn clamped_wing(design: &Design) -> Result<Mechanism> {
+        design.validate()?;
+        let mut m = Mechanism {
+            bodies: Vec::new(),
+            joints: Vec::new(),
+            bushings: Vec::new(),
+            dampers: Vec::new(),
+            actuator: None,
+            gravity: [0.0, 0.0],
+            wings: Vec::new(),
+            drive_frequency_hz: None,
+        };
+        let root = RootJoint {
+            parent: None,
+            stiffness: clamp_stiffness(design),
+            rating: None,
+            name: "root clamp",
+        };
+        m.add_wing(design, 0, [0.0, 0.0], 1.0, root);
+        Ok(m)
+    }
+
     /// Builds the pseudo-rigid-body mechanism of `design` after validating it.
     ///
     /// - R1 (upper half) and R2 (lower half) are point-like lumps at the
     ///   half-ring centroids (0, ±2R/π), each carrying
     ///   [`RING_MODAL_MASS_FRACTION`] of the ring's mass, half the actuator
-    ///   mass, and the half ring's moment of inertia about its centroid
-    ///   scaled by the same fraction.
+    ///   mass, and a moment of inertia m_lump R² (1 − 4/π²): that of a half
+    ///   ring of mass m_lump about its centroid (the actuator halves are point
+    ///   masses at the centroid).
     /// - The ring is a [`Bushing`] at (0, R) with [`ring_bushing_stiffness`].
     /// - Each wing is `wing.segments` rigid segments along the span; the root
     ///   joint is the wing flexure (hinged) or a clamp of stiffness 2EI/h
@@ -122,13 +253,13 @@ impl Mechanism {
         let mut m = Mechanism {
             bodies: vec![
                 Body {
-                    name: "R1 (upper ring half, actuator plunger)".to_owned(),
+                    name: "R1 (upper ring half)".to_owned(),
                     mass: lumped + half_actuator,
                     moment_of_inertia: ring_j,
                     centre: [0.0, centroid],
                 },
                 Body {
-                    name: "R2 (lower ring half, actuator coil)".to_owned(),
+                    name: "R2 (lower ring half)".to_owned(),
                     mass: lumped + half_actuator,
                     moment_of_inertia: ring_j,
                     centre: [0.0, -centroid],
@@ -163,84 +294,20 @@ impl Mechanism {
         let (wing_k, wing_rating) = flexure(&design.wing_hinge, plane_strain);
         let (strut_k, strut_rating) = flexure(&design.strut_hinge, plane_strain);
 
-        let w = &design.wing;
-        let n = w.segments as usize;
-        let h = w.span / n as f64;
-        let spar_area = PI * w.spar.diameter.powi(2) / 4.0;
-        let spar_ei = w.spar.material.youngs_modulus * PI * w.spar.diameter.powi(4) / 64.0;
-        let line_density = w.spar.material.density * spar_area
-            + w.membrane.material.density * w.membrane.thickness * w.chord;
-
         let mut wing_bodies = Vec::new();
         for (i, mount) in design.wings.iter().enumerate() {
-            let root = design.ring_point(mount.ring_angle);
-            let dir = [mount.side.sign(), 0.0];
-            let mut segments = Vec::with_capacity(n);
-            for k in 0..n {
-                let centre = add(root, [dir[0] * (k as f64 + 0.5) * h, 0.0]);
-                m.bodies.push(Body {
-                    name: if n == 1 {
-                        format!("wing {i}")
-                    } else {
-                        format!("wing {i} segment {k}")
-                    },
-                    mass: line_density * h,
-                    moment_of_inertia: line_density * h.powi(3) / 12.0,
-                    centre,
-                });
-                let body = m.bodies.len() - 1;
-                let (parent, stiffness, flexure_rating, name) = if k == 0 {
-                    match mount.root {
-                        WingRoot::Hinged => (
-                            ring_body(mount.ring_angle),
-                            wing_k,
-                            Some(wing_rating.clone()),
-                            format!("wing {i} hinge"),
-                        ),
-                        WingRoot::Clamped => (
-                            ring_body(mount.ring_angle),
-                            2.0 * spar_ei / h,
-                            None,
-                            format!("wing {i} root clamp"),
-                        ),
-                    }
-                } else {
-                    (
-                        body - 1,
-                        spar_ei / h,
-                        None,
-                        format!("wing {i} spar joint {k}"),
-                    )
-                };
-                m.joints.push(Joint {
-                    name,
-                    body_a: body,
-                    body_b: Some(parent),
-                    point: add(root, [dir[0] * k as f64 * h, 0.0]),
-                    stiffness,
-                    flexure: flexure_rating,
-                });
-                segments.push(body);
-            }
-            let root_joint = m.joints.len() - n;
-            let cp = w.centre_of_pressure_fraction * w.span;
-            let cp_segment = ((cp / h) as usize).min(n - 1);
-            m.dampers.push(Damper {
-                name: format!("wing {i} aerodynamic drag"),
-                body: segments[cp_segment],
-                point: add(root, [dir[0] * cp, 0.0]),
-                coefficient: design.aerodynamics.damping_coefficient,
-            });
-            m.wings.push(WingProbe {
-                name: format!("wing {i}"),
-                root_joint,
-                tip_body: segments[n - 1],
-                tip_point: add(root, [dir[0] * w.span, 0.0]),
-            });
-            wing_bodies.push(WingBodies {
-                segments,
-                segment_length: h,
-            });
+            let (stiffness, rating, joint_name) = match mount.root {
+                WingRoot::Hinged => (wing_k, Some(wing_rating.clone()), "hinge"),
+                WingRoot::Clamped => (clamp_stiffness(design), None, "root clamp"),
+            };
+            let root = RootJoint {
+                parent: Some(ring_body(mount.ring_angle)),
+                stiffness,
+                rating,
+                name: joint_name,
+            };
+            let point = design.ring_point(mount.ring_angle);
+            wing_bodies.push(m.add_wing(design, i, point, mount.side.sign(), root));
         }
 
         let strut_area = PI * design.strut.diameter.powi(2) / 4.0;

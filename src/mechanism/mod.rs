@@ -178,4 +178,4 @@ impl Mechanism {
     }
 }
 
-pub use build::{RING_MODAL_MASS_FRACTION, ring_bushing_stiffness};
+pub use build::{RING_MODAL_MASS_FRACTION, ring_bushing_stiffness, spar_bending_stiffness};

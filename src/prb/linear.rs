@@ -59,7 +59,9 @@ impl LinearModel {
         // Constraint forces at rest: Φ_qᵀ λ₀ = Q(q₀, 0, 0), zero without gravity.
         let mut q_rest = DVector::zeros(n);
         system.forces(&q0, &DVector::zeros(n), 0.0, 0.0, &mut q_rest);
-        let lambda0 = if q_rest.amax() == 0.0 {
+        // Forces below round-off of the largest spring force count as zero.
+        let force_scale = k_scale(&system, &q0) * 1e-12;
+        let lambda0 = if q_rest.amax() <= force_scale {
             DVector::zeros(m)
         } else {
             let jt = jac.transpose();
@@ -69,7 +71,7 @@ impl LinearModel {
                 .ok_or_else(|| Error::Mechanism("singular constraint Jacobian".to_owned()))?
                 .solve(&(&jac * &q_rest));
             let residual = &q_rest - &jt * &lambda;
-            if residual.amax() > 1e-9 * q_rest.amax() {
+            if residual.amax() > 1e-9 * q_rest.amax() + force_scale {
                 return Err(Error::Mechanism(
                     "the rest configuration is not an equilibrium".to_owned(),
                 ));
@@ -120,6 +122,16 @@ impl LinearModel {
     pub fn stroke_row(&self) -> &DVector<f64> {
         &self.actuator
     }
+}
+
+/// A force scale of the mechanism, N: its largest stiffness entry times its
+/// size.
+fn k_scale(system: &System, q0: &DVector<f64>) -> f64 {
+    let n = system.coordinates();
+    let mut k = DMatrix::zeros(n, n);
+    let mut c = DMatrix::zeros(n, n);
+    system.tangent(q0, &DVector::zeros(system.constraints()), &mut k, &mut c);
+    k.amax() * q0.amax().max(1e-3)
 }
 
 fn symmetrise(a: DMatrix<f64>) -> DMatrix<f64> {

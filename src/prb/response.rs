@@ -24,7 +24,8 @@ pub struct ResponsePoint {
     pub stroke_amplitude: f64,
     /// Its phase relative to the force, rad.
     pub stroke_phase: f64,
-    /// Wing-tip displacement amplitude of wing 0, m.
+    /// Wing-tip displacement amplitude of wing 0 (semi-major axis of its
+    /// elliptic path), m.
     pub wing_tip_amplitude: f64,
 }
 
@@ -84,9 +85,10 @@ pub fn response_at(lin: &LinearModel, force: f64, frequency_hz: f64) -> Result<R
         .first()
         .map_or(Complex64::new(0.0, 0.0), dot);
     let stroke = dot(lin.stroke_row());
-    let tip = lin.wing_tip_rows.first().map_or(0.0, |[rx, ry]| {
-        (dot(rx).norm_sqr() + dot(ry).norm_sqr()).sqrt()
-    });
+    let tip = lin
+        .wing_tip_rows
+        .first()
+        .map_or(0.0, |[rx, ry]| ellipse_semi_major_axis(dot(rx), dot(ry)));
     let point = ResponsePoint {
         frequency_hz,
         wing_root_rotation_amplitude: root.norm(),
@@ -109,6 +111,15 @@ pub fn response_at(lin: &LinearModel, force: f64, frequency_hz: f64) -> Result<R
             "non-finite response at {frequency_hz} Hz"
         )))
     }
+}
+
+/// The largest displacement of a point moving as (Im(X e^{iωt}), Im(Y e^{iωt})):
+/// the semi-major axis of its ellipse, the largest singular value of
+/// [[Re X, Im X], [Re Y, Im Y]].
+fn ellipse_semi_major_axis(x: Complex64, y: Complex64) -> f64 {
+    let half_sum = 0.5 * (x.norm_sqr() + y.norm_sqr());
+    let det = x.re * y.im - x.im * y.re;
+    (half_sum + (half_sum * half_sum - det * det).max(0.0).sqrt()).sqrt()
 }
 
 /// The response a sweep looks at: wing 0's root rotation, or the stroke

@@ -103,6 +103,9 @@ struct BushingEq {
     a: Attach,
     b: Attach,
     k: [[f64; 3]; 3],
+    /// Deformation at rest, zero but for the round-off of the body offsets;
+    /// subtracted so that the rest configuration is exactly unloaded.
+    rest: [f64; 3],
 }
 
 struct DamperEq {
@@ -155,8 +158,9 @@ impl System {
                 a: Attach::new(mech, Some(bu.body_a), bu.point),
                 b: Attach::new(mech, bu.body_b, bu.point),
                 k: bu.stiffness,
+                rest: [0.0; 3],
             })
-            .collect();
+            .collect::<Vec<_>>();
         let dampers = mech
             .dampers
             .iter()
@@ -181,6 +185,10 @@ impl System {
                 )
             })
             .collect();
+        let mut bushings = bushings;
+        for bu in &mut bushings {
+            bu.rest = Self::bushing_deformation(bu, &rest).0;
+        }
         System {
             mass,
             gravity: mech.gravity,
@@ -281,9 +289,9 @@ impl System {
         let w = [pa[0] - pb[0], pa[1] - pb[1]];
         // d_xy = A_bᵀ w
         let d = [
-            cos * w[0] + sin * w[1],
-            -sin * w[0] + cos * w[1],
-            bu.a.angle(q) - phi_b,
+            cos * w[0] + sin * w[1] - bu.rest[0],
+            -sin * w[0] + cos * w[1] - bu.rest[1],
+            bu.a.angle(q) - phi_b - bu.rest[2],
         ];
         let mut jac = [[0.0; 6]; 3];
         // ∂/∂r_a = A_bᵀ; ∂/∂φ_a = A_bᵀ (A_a' s_a) with A_a' s_a = (−(As)_y, (As)_x)
@@ -301,7 +309,7 @@ impl System {
             jac[0][4] = -sin;
             jac[1][3] = sin;
             jac[1][4] = -cos;
-            let u = [d[0] + bu.b.s[0], d[1] + bu.b.s[1]];
+            let u = [d[0] + bu.rest[0] + bu.b.s[0], d[1] + bu.rest[1] + bu.b.s[1]];
             jac[0][5] = u[1];
             jac[1][5] = -u[0];
             jac[2][5] = -1.0;

@@ -8,10 +8,11 @@
 //! M q̈_{n+1} + Φ_qᵀ λ_{n+1} = Q(q_{n+1}, q̇_{n+1}, t_{n+1}),  Φ(q_{n+1}) = 0,
 //!
 //! with α_m = (2ρ∞ − 1)/(ρ∞ + 1), α_f = ρ∞/(ρ∞ + 1), γ = ½ + α_f − α_m,
-//! β = (γ + ½)²/4. Newton's iteration matrix is scaled by β h² (Bottasso,
+//! β = (γ + ½)²/4. Newton's iteration matrix is scaled by 1/β' ∝ h² (Bottasso,
 //! Bauchau & Cardona 2008) so that the position constraints are met to
 //! round-off at every step; ρ∞ < 1 damps the unresolved stiff modes of the
-//! hinges, ρ∞ = 1 (the trapezoidal rule) damps nothing.
+//! hinges, ρ∞ = 1 (the trapezoidal rule) damps nothing and lets the
+//! multipliers of index-3 constraints grow.
 //!
 //! The integrator is stepped ([`Transient::step`]) so that a caller can spread
 //! a long run over frames; [`Transient::run`] steps to an end time.
@@ -36,12 +37,16 @@ pub struct TransientSettings {
 
 impl TransientSettings {
     /// Settings with `steps_per_period` steps per drive period and the
-    /// default ρ∞ = 0.9.
+    /// default ρ∞ = 0.95: enough numerical damping to keep the index-3
+    /// multipliers and the hinges' unresolved stiff modes quiet (ρ∞ = 1 is
+    /// weakly unstable for index-3 constraints), little enough that an
+    /// undamped flapping motion at 96 steps per period loses under 10⁻⁴ of
+    /// its energy in 100 periods.
     pub fn new(drive_hz: f64, steps_per_period: u32) -> TransientSettings {
         TransientSettings {
             drive_hz,
             time_step: 1.0 / (drive_hz * f64::from(steps_per_period.max(1))),
-            rho_infinity: 0.9,
+            rho_infinity: 0.95,
         }
     }
 }
@@ -98,6 +103,9 @@ pub struct Transient {
 const INCREMENT_TOLERANCE: f64 = 1e-12;
 /// Newton tolerance on the constraints, m.
 const CONSTRAINT_TOLERANCE: f64 = 1e-12;
+/// Largest ratio of successive Newton increments before the iteration
+/// matrix is refreshed (modified Newton otherwise reuses it across steps).
+const SLOW_CONTRACTION: f64 = 0.25;
 /// Newton iterations before giving up on a step.
 const MAX_ITERATIONS: usize = 40;
 
@@ -289,7 +297,7 @@ impl Transient {
             self.factor(&q, &lambda, beta_p, gamma_p)?;
         }
         let mut converged = false;
-        let mut refactored = false;
+        let mut previous_size = f64::INFINITY;
         let mut iterations = 0;
         while iterations < MAX_ITERATIONS {
             iterations += 1;
@@ -324,11 +332,12 @@ impl Transient {
                 converged = true;
                 break;
             }
-            if iterations == 8 && !refactored {
-                // Slow convergence with an old matrix: refresh it once.
+            let size = dq.amax();
+            if size > SLOW_CONTRACTION * previous_size {
+                // Slow convergence with an old matrix: refresh it.
                 self.factor(&q, &lambda, beta_p, gamma_p)?;
-                refactored = true;
             }
+            previous_size = size;
         }
         if !converged {
             return Err(Error::Solver(format!(
@@ -396,7 +405,28 @@ impl Transient {
 
     /// Kinetic plus potential energy, J.
     pub fn energy(&self) -> f64 {
-        self.system.kinetic_energy(&self.v) + self.system.potential_energy(&self.q)
+        let v = self
+            .constrained_velocity()
+            .unwrap_or_else(|| self.v.clone());
+        self.system.kinetic_energy(&v) + self.system.potential_energy(&self.q)
+    }
+
+    /// The velocity projected onto the velocity constraints Φ_q q̇ = 0 in the
+    /// mass metric: q̇ − M⁻¹Φ_qᵀ (Φ_q M⁻¹ Φ_qᵀ)⁻¹ Φ_q q̇. The index-3
+    /// integrator enforces the position constraints exactly and the velocity
+    /// constraints only to O(h²).
+    fn constrained_velocity(&self) -> Option<DVector<f64>> {
+        let n = self.system.coordinates();
+        let m = self.system.constraints();
+        let mut jac = DMatrix::zeros(m, n);
+        self.system.constraint_jacobian(&self.q, &mut jac);
+        let mut jm = jac.clone();
+        for (c, mass) in self.system.mass_diagonal().iter().enumerate() {
+            jm.column_mut(c).unscale_mut(*mass);
+        }
+        let s = &jm * jac.transpose();
+        let y = s.cholesky()?.solve(&(&jac * &self.v));
+        Some(&self.v - jm.tr_mul(&y))
     }
 
     /// Work done by the actuator since the start, J (trapezoidal rule on

@@ -1,0 +1,75 @@
+//! Hand-built mechanisms for the verification cases.
+#![allow(dead_code)]
+
+use ringwing::mechanism::{Body, Bushing, Damper, ForcePair, Joint, Mechanism};
+
+/// An empty grounded mechanism.
+pub fn empty() -> Mechanism {
+    Mechanism {
+        bodies: Vec::new(),
+        joints: Vec::new(),
+        bushings: Vec::new(),
+        dampers: Vec::new(),
+        actuator: None,
+        gravity: [0.0, 0.0],
+        wings: Vec::new(),
+        drive_frequency_hz: None,
+    }
+}
+
+/// A body of mass `m` (kg) at the origin on a bushing to the ground with
+/// stiffness `k` (N/m) along y, 4k along x and `k_phi` (N m/rad) in rotation,
+/// a damper `c` (N s/m) at its centre and an actuator force `f0` (N) along y:
+/// along y, m ÿ + c ẏ + k y = F₀ sin ωt.
+pub fn mass_spring_damper(m: f64, k: f64, c: f64, f0: f64) -> Mechanism {
+    let mut mech = empty();
+    mech.bodies.push(Body {
+        name: "mass".into(),
+        mass: m,
+        moment_of_inertia: m * 1e-4,
+        centre: [0.0, 0.0],
+    });
+    mech.bushings.push(Bushing {
+        name: "spring".into(),
+        body_a: 0,
+        body_b: None,
+        point: [0.0, 0.0],
+        stiffness: [[4.0 * k, 0.0, 0.0], [0.0, k, 0.0], [0.0, 0.0, k * 1e-2]],
+    });
+    mech.dampers.push(Damper {
+        name: "damper".into(),
+        body: 0,
+        point: [0.0, 0.0],
+        coefficient: c,
+    });
+    mech.actuator = Some(ForcePair {
+        body_a: 0,
+        point_a: [0.0, 0.0],
+        body_b: None,
+        point_b: [0.0, -1.0],
+        force_amplitude: f0,
+    });
+    mech
+}
+
+/// A body of mass `m` (kg) and moment of inertia `j_cm` (kg m²) with its
+/// centre at (`d`, 0), pinned to the ground at the origin through a torsional
+/// spring `k` (N m/rad).
+pub fn hinged_body(m: f64, j_cm: f64, d: f64, k: f64) -> Mechanism {
+    let mut mech = empty();
+    mech.bodies.push(Body {
+        name: "body".into(),
+        mass: m,
+        moment_of_inertia: j_cm,
+        centre: [d, 0.0],
+    });
+    mech.joints.push(Joint {
+        name: "pivot".into(),
+        body_a: 0,
+        body_b: None,
+        point: [0.0, 0.0],
+        stiffness: k,
+        flexure: None,
+    });
+    mech
+}

@@ -1,0 +1,112 @@
+//! Energy: conservation in undamped, unforced motion; constraint drift; the
+//! balance of actuator work and aerodynamic dissipation over a steady cycle
+//! (the paper's Eq. 2; physics card §5, §6).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use std::f64::consts::PI;
+
+use ringwing::analysis::{Linearised, TRANSIENT_STEPS_PER_PERIOD, energy_balance, start_up};
+use ringwing::design::preset;
+use ringwing::prb::{Transient, TransientSettings};
+
+/// Design 3 released from its flapping mode shape at 10° of wing-root
+/// rotation, with no damping and no force: the total energy stays within
+/// 10⁻⁴ of its start over 100 periods with the start-up transient's own
+/// settings (generalised-α, ρ∞ = 0.95, 96 steps per period), and the joints
+/// stay closed to 10⁻⁹ m.
+#[test]
+fn energy_is_conserved_over_a_hundred_periods() {
+    let lin = Linearised::new(&preset("design3").unwrap()).unwrap();
+    let flapping = lin.modal.flapping_mode().unwrap();
+    let root = lin.linear.wing_root_rows[0].dot(&flapping.reduced_shape);
+    let scale = 10f64.to_radians() / root.abs();
+    let q = lin.linear.system.rest() + &flapping.shape * scale;
+    let f = flapping.frequency_hz;
+    let conservative = lin.mechanism.conservative();
+    let settings = TransientSettings::new(f, TRANSIENT_STEPS_PER_PERIOD);
+    let mut run = Transient::from_configuration(&conservative, settings, q).unwrap();
+    let start = run.sample();
+    assert!(start.wing_root_rotation.abs() > 9.5f64.to_radians());
+    let e0 = start.energy;
+    let mut worst: f64 = 0.0;
+    let mut drift: f64 = 0.0;
+    let mut largest: f64 = 0.0;
+    while run.time() < 100.0 / f {
+        run.step().unwrap();
+        let s = run.sample();
+        worst = worst.max((s.energy - e0).abs() / e0);
+        drift = drift.max(s.constraint_violation);
+        largest = largest.max(s.wing_root_rotation.abs());
+    }
+    eprintln!("relative energy drift {worst:.3e}, constraint drift {drift:.3e} m");
+    assert!(worst < 1e-4, "relative energy drift {worst}");
+    assert!(drift < 1e-9, "constraint drift {drift} m");
+    assert!(largest > 9.5f64.to_radians(), "the wing kept swinging");
+}
+
+/// The start-up transient of every preset keeps the joints closed.
+#[test]
+fn start_up_keeps_constraints_closed() {
+    for name in ["design1", "design2", "design3", "design4"] {
+        let samples = start_up(&preset(name).unwrap(), 0.5, None).unwrap();
+        let drift = samples
+            .iter()
+            .map(|s| s.constraint_violation)
+            .fold(0.0, f64::max);
+        assert!(drift < 1e-9, "{name}: {drift} m");
+        assert!(samples.iter().all(|s| s.wing_root_rotation.is_finite()));
+    }
+}
+
+/// Mass-spring-damper at resonance: X = F₀/(c ω), so the actuator's work per
+/// cycle is π F₀ X = π F₀²/(c ω) and equals the dissipation.
+#[test]
+fn single_degree_of_freedom_cycle_work_matches_closed_form() {
+    let (m, k, c, f0) = (2e-3, 800.0, 0.4, 0.1);
+    let mech = common::mass_spring_damper(m, k, c, f0);
+    let w = (k / m).sqrt();
+    let f = w / (2.0 * PI);
+    let steps = 200;
+    let settings = TransientSettings {
+        drive_hz: f,
+        time_step: 1.0 / (f * f64::from(steps)),
+        rho_infinity: 1.0,
+    };
+    let mut run = Transient::from_rest(&mech, settings).unwrap();
+    // τ = 2m/c = 0.01 s; 40 periods at 100 Hz is 40 τ.
+    for _ in 0..(40 * steps) {
+        run.step().unwrap();
+    }
+    let (w0, d0) = (run.actuator_work(), run.dissipated_energy());
+    for _ in 0..steps {
+        run.step().unwrap();
+    }
+    let work = run.actuator_work() - w0;
+    let dissipated = run.dissipated_energy() - d0;
+    let expected = PI * f0 * f0 / (c * w);
+    assert!(
+        (work - expected).abs() < 1e-3 * expected,
+        "{work} vs {expected}"
+    );
+    assert!(
+        (dissipated - expected).abs() < 1e-3 * expected,
+        "{dissipated} vs {expected}"
+    );
+}
+
+/// Designs 2, 3 and 4 driven at their flapping frequency: over a steady
+/// cycle of the nonlinear transient the actuator's work equals the
+/// aerodynamic dissipation within 1 %.
+#[test]
+fn steady_cycle_energy_balance_of_the_presets() {
+    for name in ["design2", "design3", "design4"] {
+        let e = energy_balance(&preset(name).unwrap()).unwrap();
+        assert!(e.relative_imbalance < 0.01, "{name}: {e:?}");
+        assert!(e.actuator_work > 0.0 && e.dissipated > 0.0);
+        // The linear model's cycle balances too (exactly, in theory).
+        let lin = (e.linear_actuator_work - e.linear_dissipated).abs() / e.linear_dissipated;
+        assert!(lin < 1e-6, "{name}: linear {lin}");
+    }
+}
