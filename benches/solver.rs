@@ -1,1 +1,33 @@
-fn main() {}
+//! Solver benchmarks: the per-change re-solve (assembly, modal analysis and a
+//! 300-point frequency response) of every preset, and the 0.5 s start-up
+//! transient of Design 3. Run with `cargo bench`; README records the medians.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use ringwing::analysis::{analyze, start_up};
+use ringwing::design::{PRESET_NAMES, preset};
+
+fn resolve(c: &mut Criterion) {
+    for name in PRESET_NAMES {
+        let Ok(design) = preset(name) else { continue };
+        c.bench_function(&format!("analyze/{name}"), |b| {
+            b.iter(|| analyze(black_box(&design)))
+        });
+    }
+}
+
+fn transient(c: &mut Criterion) {
+    let Ok(design) = preset("design3") else {
+        return;
+    };
+    let mut group = c.benchmark_group("start_up");
+    group.sample_size(20);
+    group.bench_function("design3_0.5s", |b| {
+        b.iter(|| start_up(black_box(&design), 0.5, None))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, resolve, transient);
+criterion_main!(benches);

@@ -83,10 +83,10 @@ pub enum Command {
         #[command(flatten)]
         design: DesignArgs,
         /// First frequency, Hz.
-        #[arg(long, value_name = "HZ")]
+        #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
         from: f64,
         /// Last frequency, Hz.
-        #[arg(long, value_name = "HZ")]
+        #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
         to: f64,
         /// Number of frequencies.
         #[arg(long, value_name = "N", default_value_t = 300)]
@@ -101,10 +101,15 @@ pub enum Command {
         #[command(flatten)]
         design: DesignArgs,
         /// Simulated time, s.
-        #[arg(long, value_name = "S", default_value_t = 0.5)]
+        #[arg(
+            long,
+            value_name = "S",
+            default_value_t = 0.5,
+            allow_negative_numbers = true
+        )]
         duration: f64,
         /// Drive frequency, Hz (default: the design's, else the flapping mode).
-        #[arg(long, value_name = "HZ")]
+        #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
         frequency: Option<f64>,
         /// Output format.
         #[command(flatten)]

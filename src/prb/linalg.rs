@@ -2,14 +2,16 @@
 
 use nalgebra::DMatrix;
 
-/// A basis of the null space of `a` (m × n) and the rank of `a`.
+/// A basis of the null space of `a` (m × n), the rank of `a`, and the free
+/// columns (the coordinates chosen as independent: row f of the basis is the
+/// unit vector of its column).
 ///
 /// Gauss–Jordan elimination to reduced row echelon form with partial
 /// pivoting, column by column; a column whose best pivot is below
 /// `rel_tol · max|a|` is free. Each free column f gives the basis vector with
 /// 1 at f and −R[i, f] at the i-th pivot column (coordinate partitioning:
 /// the free coordinates are the independent ones). Cost O(m² n).
-pub fn null_space(a: &DMatrix<f64>, rel_tol: f64) -> (DMatrix<f64>, usize) {
+pub fn null_space(a: &DMatrix<f64>, rel_tol: f64) -> (DMatrix<f64>, usize, Vec<usize>) {
     let (m, n) = a.shape();
     let mut r = a.clone();
     let scale = a.amax().max(f64::MIN_POSITIVE);
@@ -60,7 +62,7 @@ pub fn null_space(a: &DMatrix<f64>, rel_tol: f64) -> (DMatrix<f64>, usize) {
             basis[(p, k)] = -r[(i, f)];
         }
     }
-    (basis, pivots.len())
+    (basis, pivots.len(), free)
 }
 
 #[cfg(test)]
@@ -74,7 +76,8 @@ mod tests {
             4,
             &[1.0, 2.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 1.0, 2.0],
         );
-        let (n, rank) = null_space(&a, 1e-12);
+        let (n, rank, free) = null_space(&a, 1e-12);
+        assert_eq!(free.len(), 2);
         assert_eq!(rank, 2);
         assert_eq!(n.ncols(), 2);
         assert!((&a * &n).amax() < 1e-12);

@@ -34,6 +34,9 @@ pub struct LinearModel {
     pub wing_root_rows: Vec<DVector<f64>>,
     /// Per wing: the rows of x giving the tip's x and y displacement (m).
     pub wing_tip_rows: Vec<[DVector<f64>; 2]>,
+    /// The rigid-body motions of free flight in x (k × 3: translation along
+    /// x, along y, rotation about the origin); k × 0 when grounded.
+    pub rigid: DMatrix<f64>,
 }
 
 impl LinearModel {
@@ -49,7 +52,7 @@ impl LinearModel {
         let q0 = system.rest().clone();
         let mut jac = DMatrix::zeros(m, n);
         system.constraint_jacobian(&q0, &mut jac);
-        let (basis, rank) = null_space(&jac, RANK_TOLERANCE);
+        let (basis, rank, free) = null_space(&jac, RANK_TOLERANCE);
         if rank < m {
             return Err(Error::Mechanism(format!(
                 "the joints over-constrain the mechanism ({m} constraint equations but only \
@@ -100,7 +103,13 @@ impl LinearModel {
                 [&bt * rx, &bt * ry]
             })
             .collect();
+        let rigid = if system.is_grounded() {
+            DMatrix::zeros(basis.ncols(), 0)
+        } else {
+            rigid_motions(&system, &basis, &free)?
+        };
         Ok(LinearModel {
+            rigid,
             system,
             basis,
             mass,
@@ -122,6 +131,30 @@ impl LinearModel {
     pub fn stroke_row(&self) -> &DVector<f64> {
         &self.actuator
     }
+}
+
+/// The three rigid-body motions of the rest configuration, in body
+/// coordinates (1, 0, 0), (0, 1, 0) and (−y, x, 1) per body, expressed in the
+/// independent coordinates: the basis is the identity on the free
+/// coordinates, so x = t restricted to them. They satisfy the constraints, so
+/// N x reproduces t; a residual means the joints do not allow free flight.
+fn rigid_motions(system: &System, basis: &DMatrix<f64>, free: &[usize]) -> Result<DMatrix<f64>> {
+    let n = system.coordinates();
+    let q0 = system.rest();
+    let t = DMatrix::from_fn(n, 3, |r, c| match (r % 3, c) {
+        (0, 0) | (1, 1) | (2, 2) => 1.0,
+        (0, 2) => -q0[r + 1],
+        (1, 2) => q0[r - 1],
+        _ => 0.0,
+    });
+    let x = DMatrix::from_fn(free.len(), 3, |r, c| t[(free[r], c)]);
+    let residual = (basis * &x - &t).amax();
+    if residual > 1e-6 * t.amax() {
+        return Err(Error::Mechanism(
+            "the joints do not allow the rigid motions of free flight".to_owned(),
+        ));
+    }
+    Ok(x)
 }
 
 /// A force scale of the mechanism, N: its largest stiffness entry times its

@@ -1,8 +1,9 @@
 //! Modal analysis of the linearised mechanism: K_r x = ω² M_r x.
 
-use nalgebra::DVector;
+use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
+use super::linalg::null_space;
 use super::linear::LinearModel;
 use crate::error::{Error, Result};
 
@@ -63,96 +64,106 @@ impl ModalAnalysis {
     }
 }
 
-/// Relative size below which an eigenvalue ω² counts as zero.
-const ZERO_EIGENVALUE: f64 = 1e-9;
+/// Relative size (to the largest) below which an elastic eigenvalue ω²
+/// counts as a degree of freedom with no stiffness.
+const ZERO_EIGENVALUE: f64 = 1e-12;
 
-/// Solves K_r x = ω² M_r x by Cholesky reduction to a symmetric standard
-/// problem (L⁻¹ K_r L⁻ᵀ y = ω² y, x = L⁻ᵀ y), flags the rigid-body modes and
-/// names the flapping mode: the elastic mode with the largest actuator
+/// Solves K_r x = ω² M_r x and names the modes.
+///
+/// The rigid-body motions of free flight are known exactly
+/// ([`LinearModel::rigid`]); they are split off first, and the elastic modes
+/// are found in their M_r-orthogonal complement Z (Zᵀ M_r X_rigid = 0) by
+/// Cholesky reduction to a symmetric standard problem
+/// (L⁻¹ Zᵀ K_r Z L⁻ᵀ y = ω² y, x = Z L⁻ᵀ y). This keeps the tiny rigid
+/// eigenvalues' round-off from ever being mistaken for elastic modes, however
+/// wide the spread of frequencies.
+///
+/// The flapping mode is the elastic mode with the largest actuator
 /// participation (x·f_r)² / (xᵀ M_r x) (the paper, §5: "not necessarily the
 /// first eigenfrequency").
 ///
-/// Fails when M_r is not positive definite, or when the mechanism has more
-/// zero-frequency modes than free flight allows (a degree of freedom that
-/// nothing holds).
+/// Fails when M_r is not positive definite, or when an elastic mode has no
+/// stiffness (a degree of freedom that nothing holds).
 pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
     let k = lin.dof();
-    if k == 0 {
+    let mut modes = Vec::with_capacity(k);
+    let rigid = &lin.rigid;
+    // Rigid modes, mass-normalised: X (Xᵀ M X)^(-1/2) via Cholesky.
+    let elastic_basis = if rigid.ncols() > 0 {
+        let m_rr = rigid.tr_mul(&(&lin.mass * rigid));
+        let chol = m_rr
+            .cholesky()
+            .ok_or_else(|| Error::Mechanism("the rigid-body motions carry no mass".to_owned()))?;
+        let l_inv = chol
+            .l()
+            .try_inverse()
+            .ok_or_else(|| Error::Solver("singular rigid-body mass".to_owned()))?;
+        let normalised = rigid * l_inv.transpose();
+        for c in 0..normalised.ncols() {
+            let x: DVector<f64> = normalised.column(c).into_owned();
+            modes.push(Mode {
+                frequency_hz: 0.0,
+                kind: ModeKind::Rigid,
+                actuator_participation: 0.0,
+                shape: &lin.basis * &x,
+                reduced_shape: x,
+            });
+        }
+        let (z, _, _) = null_space(&(rigid.transpose() * &lin.mass), 1e-12);
+        z
+    } else {
+        DMatrix::identity(k, k)
+    };
+    if elastic_basis.ncols() == 0 {
         return Ok(ModalAnalysis {
-            modes: Vec::new(),
+            modes,
             flapping: None,
         });
     }
-    let chol =
-        lin.mass.clone().cholesky().ok_or_else(|| {
-            Error::Mechanism("the mass matrix is not positive definite".to_owned())
-        })?;
-    let l = chol.l();
-    let l_inv = l
-        .clone()
+    let m_e = elastic_basis.tr_mul(&(&lin.mass * &elastic_basis));
+    let k_e = elastic_basis.tr_mul(&(&lin.stiffness * &elastic_basis));
+    let chol = m_e
+        .cholesky()
+        .ok_or_else(|| Error::Mechanism("the mass matrix is not positive definite".to_owned()))?;
+    let l_inv = chol
+        .l()
         .try_inverse()
         .ok_or_else(|| Error::Solver("singular mass factor".to_owned()))?;
-    let a = &l_inv * &lin.stiffness * l_inv.transpose();
+    let a = &l_inv * k_e * l_inv.transpose();
     let a = (&a + a.transpose()) * 0.5;
     if !a.iter().all(|v| v.is_finite()) {
         return Err(Error::Solver("non-finite stiffness".to_owned()));
     }
     let eig = a.symmetric_eigen();
-    let mut order: Vec<usize> = (0..k).collect();
+    let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
     let largest = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
-    let expected_rigid = if lin.system.is_grounded() { 0 } else { 3 };
-    let l_inv_t = l_inv.transpose();
-
-    let mut modes = Vec::with_capacity(k);
-    let mut zero = 0;
+    let to_reduced = elastic_basis * l_inv.transpose();
+    let mut total = 0.0;
     for &i in &order {
         let lambda = eig.eigenvalues[i];
-        let x: DVector<f64> = &l_inv_t * eig.eigenvectors.column(i);
-        let is_zero = lambda.abs() <= ZERO_EIGENVALUE * largest;
-        if !is_zero && lambda < 0.0 {
+        if lambda <= ZERO_EIGENVALUE * largest {
             return Err(Error::Mechanism(
-                "the rest configuration is unstable (negative stiffness)".to_owned(),
+                "a degree of freedom has no stiffness: a joint or strut leaves part of the \
+                 mechanism free to move"
+                    .to_owned(),
             ));
         }
-        if is_zero {
-            zero += 1;
-        }
-        let shape = &lin.basis * &x;
+        let x: DVector<f64> = &to_reduced * eig.eigenvectors.column(i);
         let participation = x.dot(&lin.actuator).powi(2);
+        total += participation;
         modes.push(Mode {
-            frequency_hz: if is_zero {
-                0.0
-            } else {
-                lambda.sqrt() / (2.0 * std::f64::consts::PI)
-            },
-            kind: if is_zero {
-                ModeKind::Rigid
-            } else {
-                ModeKind::Other
-            },
+            frequency_hz: lambda.sqrt() / (2.0 * std::f64::consts::PI),
+            kind: ModeKind::Other,
             actuator_participation: participation,
+            shape: &lin.basis * &x,
             reduced_shape: x,
-            shape,
         });
     }
-    if zero > expected_rigid {
-        return Err(Error::Mechanism(format!(
-            "{} degree(s) of freedom have no stiffness: a joint or strut leaves part of the \
-             mechanism free to move",
-            zero - expected_rigid
-        )));
-    }
-    let total: f64 = modes
-        .iter()
-        .filter(|m| m.kind != ModeKind::Rigid)
-        .map(|m| m.actuator_participation)
-        .sum();
     let mut flapping = None;
     let mut best = 0.0;
     for (i, m) in modes.iter_mut().enumerate() {
         if m.kind == ModeKind::Rigid {
-            m.actuator_participation = 0.0;
             continue;
         }
         m.actuator_participation = if total > 0.0 {

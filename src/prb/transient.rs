@@ -324,8 +324,8 @@ impl Transient {
             }
             let dq = delta.rows(0, n);
             q += &dq;
-            v += &dq * gamma_p;
-            acc += &dq * beta_p;
+            v += dq * gamma_p;
+            acc += dq * beta_p;
             lambda += delta.rows(n, m) * beta_p;
             let phi_max = self.phi.amax();
             if dq.amax() < INCREMENT_TOLERANCE && phi_max < CONSTRAINT_TOLERANCE {

@@ -1,0 +1,261 @@
+//! The command line: every subcommand, `--set`, and clear one-line errors
+//! with exit status 2 for bad input.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::process::{Command, Output};
+
+fn ringwing(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ringwing"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = ringwing(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Runs a command that must fail with status 2 and one line on stderr.
+fn bad(args: &[&str]) -> String {
+    let out = ringwing(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    assert!(out.stdout.is_empty(), "{args:?}: nothing on stdout");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: one line: {err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    err
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    serde_json::from_str(&ok(args)).unwrap()
+}
+
+#[test]
+fn presets_are_listed_and_printed() {
+    let list = ok(&["presets"]);
+    for name in ["ring", "design1", "design2", "design3", "design4"] {
+        assert!(list.contains(name), "{list}");
+        let design = json(&["preset", name]);
+        assert_eq!(design["schema_version"], 1);
+        assert!(design["ring"]["radius"].as_f64().unwrap() > 0.0);
+    }
+}
+
+#[test]
+fn a_printed_preset_reads_back_as_a_file() {
+    let dir = std::env::temp_dir().join(format!("ringwing-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("d3.json");
+    std::fs::write(&path, ok(&["preset", "design3"])).unwrap();
+    let from_file = json(&["modal", path.to_str().unwrap(), "--json"]);
+    let from_preset = json(&["modal", "design3", "--json"]);
+    assert_eq!(from_file, from_preset);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn modal_json_has_flapping_frequency_and_sorted_modes() {
+    let v = json(&["modal", "design3", "--json"]);
+    let f = v["flapping_frequency_hz"].as_f64().unwrap();
+    assert!((f - 21.88).abs() < 0.02 * 21.88);
+    let modes = v["modes"].as_array().unwrap();
+    let freqs: Vec<f64> = modes
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().unwrap())
+        .collect();
+    assert!(freqs.windows(2).all(|w| w[0] <= w[1]));
+    let kinds: Vec<&str> = modes.iter().map(|m| m["kind"].as_str().unwrap()).collect();
+    assert_eq!(kinds.iter().filter(|k| **k == "rigid").count(), 3);
+    assert_eq!(kinds.iter().filter(|k| **k == "flapping").count(), 1);
+    assert!(
+        kinds
+            .iter()
+            .all(|k| ["rigid", "flapping", "other"].contains(k))
+    );
+}
+
+/// A thicker ring is stiffer: the flapping frequency rises.
+#[test]
+fn set_overrides_a_parameter_on_every_subcommand() {
+    let base = json(&["modal", "design3", "--json"])["flapping_frequency_hz"]
+        .as_f64()
+        .unwrap();
+    let stiffer = json(&[
+        "modal",
+        "design3",
+        "--json",
+        "--set",
+        "ring.thickness=0.0002",
+    ])["flapping_frequency_hz"]
+        .as_f64()
+        .unwrap();
+    assert!(stiffer > base * 1.05);
+    let mech = json(&[
+        "mechanism",
+        "design2",
+        "--json",
+        "--set",
+        "actuator.mass=0.003",
+    ]);
+    let r1 = mech["bodies"][0]["mass"].as_f64().unwrap();
+    assert!(r1 > 0.0015);
+    let s = ok(&[
+        "sweep",
+        "design2",
+        "--from",
+        "10",
+        "--to",
+        "40",
+        "--points",
+        "5",
+        "--csv",
+        "--set",
+        "aerodynamics.damping_coefficient=0.005",
+    ]);
+    assert_eq!(s.lines().count(), 6);
+    let t = ok(&[
+        "transient",
+        "design2",
+        "--duration",
+        "0.05",
+        "--csv",
+        "--set",
+        "wings.0.ring_angle=1.0",
+    ]);
+    assert!(t.starts_with("time_s,"));
+    assert!(
+        ok(&["energy", "design2", "--set", "actuator.force_amplitude=0.2"]).contains("imbalance")
+    );
+}
+
+#[test]
+fn mechanism_json_describes_bodies_joints_and_elements() {
+    let v = json(&["mechanism", "design3", "--json"]);
+    assert_eq!(v["bodies"].as_array().unwrap().len(), 10);
+    assert_eq!(v["joints"].as_array().unwrap().len(), 12);
+    assert_eq!(v["coordinates"], 30);
+    let joint = &v["joints"][0];
+    assert!(joint["stiffness"].as_f64().unwrap() > 0.0);
+    assert_eq!(joint["point"].as_array().unwrap().len(), 2);
+    assert!(v["bushings"][0]["stiffness"][1][1].as_f64().unwrap() > 0.0);
+    assert!(v["actuator"]["force_amplitude"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["dampers"].as_array().unwrap().len(), 4);
+    assert!(ok(&["mechanism", "design3"]).contains("R1"));
+}
+
+#[test]
+fn sweep_and_transient_formats() {
+    let v = json(&[
+        "sweep", "design3", "--from", "15", "--to", "30", "--points", "31", "--json",
+    ]);
+    assert_eq!(v["points"].as_array().unwrap().len(), 31);
+    let q = v["peak"]["quality_factor"].as_f64().unwrap();
+    assert!(q > 1.0 && q < 20.0, "{q}");
+    let text = ok(&[
+        "sweep", "design3", "--from", "15", "--to", "30", "--points", "31",
+    ]);
+    assert!(text.contains("quality factor"));
+    let t = json(&[
+        "transient",
+        "design3",
+        "--duration",
+        "0.1",
+        "--frequency",
+        "21.88",
+        "--json",
+    ]);
+    let samples = t["samples"].as_array().unwrap();
+    assert!(samples.len() > 100);
+    assert!(
+        samples
+            .iter()
+            .all(|s| s["wing_root_rotation"].as_f64().unwrap().is_finite())
+    );
+    assert!(
+        ok(&["transient", "design3", "--duration", "0.1"]).contains("largest wing-root rotation")
+    );
+}
+
+#[test]
+fn bad_input_names_the_parameter_and_the_rule() {
+    let e = bad(&["modal", "design3", "--set", "ring.thickness=-0.001"]);
+    assert!(
+        e.contains("ring.thickness") && e.contains("positive"),
+        "{e}"
+    );
+    let e = bad(&["modal", "design3", "--set", "ring.thickness=0"]);
+    assert!(e.contains("ring.thickness"), "{e}");
+    let e = bad(&["modal", "design3", "--set", "ring.thickness=NaN"]);
+    assert!(
+        e.contains("ring.thickness") && e.contains("finite number"),
+        "{e}"
+    );
+    let e = bad(&["modal", "design3", "--set", "ring.thikness=0.001"]);
+    assert!(e.contains("ring.thikness") && e.contains("radius"), "{e}");
+    let e = bad(&["modal", "design3", "--set", "wings.9.ring_angle=1"]);
+    assert!(e.contains("wings.9"), "{e}");
+    let e = bad(&["modal", "design3", "--set", "ring.radius"]);
+    assert!(e.contains("key=value"), "{e}");
+    // A strut whose line passes through its wing's hinge cannot close its loop.
+    let e = bad(&[
+        "modal",
+        "design2",
+        "--set",
+        "struts.0.from.angle=-1.0471975511965976",
+        "--set",
+        "struts.0.to.position=0.00001",
+    ]);
+    assert!(
+        e.contains("struts.0") && e.contains("cannot close its loop"),
+        "{e}"
+    );
+    let e = bad(&["modal", "design2", "--set", "struts.0.to.position=0.5"]);
+    assert!(
+        e.contains("struts.0.to.position") && e.contains("wing.span"),
+        "{e}"
+    );
+    let e = bad(&["modal", "design3", "--set", "wings.0.ring_angle=0.01"]);
+    assert!(
+        e.contains("wings.0.ring_angle") && e.contains("half"),
+        "{e}"
+    );
+    let e = bad(&["modal", "no-such-design"]);
+    assert!(e.contains("no-such-design"), "{e}");
+    let e = bad(&["sweep", "design3", "--from", "30", "--to", "10"]);
+    assert!(e.contains("to"), "{e}");
+    let e = bad(&["transient", "design3", "--duration", "-1"]);
+    assert!(e.contains("duration"), "{e}");
+    let e = bad(&["preset", "design9"]);
+    assert!(e.contains("design9") && e.contains("design3"), "{e}");
+}
+
+#[test]
+fn malformed_files_are_rejected() {
+    let dir = std::env::temp_dir().join(format!("ringwing-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases = [
+        ("truncated.json", "{\"schema_version\": 1, \"ring\": {"),
+        ("version.json", "{\"schema_version\": 7}"),
+        (
+            "unknown.json",
+            &ok(&["preset", "design2"]).replacen("\"ring\": {", "\"ring\": {\"colour\": 1,", 1),
+        ),
+    ];
+    for (file, text) in cases {
+        let path = dir.join(file);
+        std::fs::write(&path, text).unwrap();
+        let e = bad(&["modal", path.to_str().unwrap()]);
+        assert!(e.contains(file), "{e}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
