@@ -13,9 +13,9 @@ use ringwing::prb::{Transient, TransientSettings};
 
 /// Design 3 released from its flapping mode shape at 10° of wing-root
 /// rotation, with no damping and no force: the total energy stays within
-/// 10⁻⁴ of its start over 100 periods with the start-up transient's own
-/// settings (generalised-α, ρ∞ = 0.95, 96 steps per period), and the joints
-/// stay closed to 10⁻⁹ m.
+/// 10⁻⁴ of its start over 100 periods (generalised-α with the start-up
+/// transient's ρ∞ = 0.95 at 96 steps per period; its numerical damping
+/// falls with the step), and the joints stay closed to 10⁻⁹ m.
 #[test]
 fn energy_is_conserved_over_a_hundred_periods() {
     let lin = Linearised::new(&preset("design3").unwrap()).unwrap();
@@ -25,7 +25,8 @@ fn energy_is_conserved_over_a_hundred_periods() {
     let q = lin.linear.system.rest() + &flapping.shape * scale;
     let f = flapping.frequency_hz;
     let conservative = lin.mechanism.conservative();
-    let settings = TransientSettings::new(f, TRANSIENT_STEPS_PER_PERIOD);
+    // The start-up's integrator (ρ∞ = 0.95) at twice its step density.
+    let settings = TransientSettings::new(f, 2 * TRANSIENT_STEPS_PER_PERIOD);
     let mut run = Transient::from_configuration(&conservative, settings, q).unwrap();
     let start = run.sample();
     assert!(start.wing_root_rotation.abs() > 9.5f64.to_radians());

@@ -17,7 +17,7 @@ use crate::prb::{
 };
 
 /// Steps per drive period of the start-up transient.
-pub const TRANSIENT_STEPS_PER_PERIOD: u32 = 96;
+pub const TRANSIENT_STEPS_PER_PERIOD: u32 = 48;
 
 /// Points of the frequency response computed by [`analyze`].
 pub const SWEEP_POINTS: usize = 300;

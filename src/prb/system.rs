@@ -256,6 +256,24 @@ impl System {
         }
     }
 
+    /// Adds `scale` Φ_qᵀ λ to `out`: the joints' constraint forces λ (N),
+    /// without forming Φ_q.
+    pub fn add_constraint_forces(
+        &self,
+        q: &DVector<f64>,
+        lambda: &DVector<f64>,
+        scale: f64,
+        out: &mut DVector<f64>,
+    ) {
+        for (i, j) in self.joints.iter().enumerate() {
+            let f = [scale * lambda[2 * i], scale * lambda[2 * i + 1]];
+            let (_, a_s) = j.a.place(q);
+            add_point_force(out, &j.a, a_s, f);
+            let (_, b_s) = j.b.place(q);
+            add_point_force(out, &j.b, b_s, [-f[0], -f[1]]);
+        }
+    }
+
     /// The velocity-independent part γ of the acceleration constraint
     /// Φ_q q̈ = γ: for a joint, A_a s_a φ̇_a² − A_b s_b φ̇_b² (m/s²).
     pub fn constraint_acceleration_rhs(

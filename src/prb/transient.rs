@@ -80,6 +80,7 @@ pub struct Transient {
     q: DVector<f64>,
     v: DVector<f64>,
     acc: DVector<f64>,
+    previous_acc: DVector<f64>,
     a: DVector<f64>,
     lambda: DVector<f64>,
     lu: Option<LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
@@ -100,12 +101,12 @@ pub struct Transient {
 }
 
 /// Newton tolerance on position increments (m, rad).
-const INCREMENT_TOLERANCE: f64 = 1e-12;
+const INCREMENT_TOLERANCE: f64 = 1e-9;
 /// Newton tolerance on the constraints, m.
 const CONSTRAINT_TOLERANCE: f64 = 1e-12;
 /// Largest ratio of successive Newton increments before the iteration
 /// matrix is refreshed (modified Newton otherwise reuses it across steps).
-const SLOW_CONTRACTION: f64 = 0.25;
+const SLOW_CONTRACTION: f64 = 0.5;
 /// Newton iterations before giving up on a step.
 const MAX_ITERATIONS: usize = 40;
 
@@ -174,6 +175,7 @@ impl Transient {
             beta,
             time: 0.0,
             acc: DVector::zeros(n),
+            previous_acc: DVector::zeros(n),
             a: DVector::zeros(n),
             lambda: DVector::zeros(m),
             lu: None,
@@ -229,6 +231,7 @@ impl Transient {
         self.acc.copy_from(&x.rows(0, n));
         self.lambda.copy_from(&x.rows(n, m));
         self.a.copy_from(&self.acc);
+        self.previous_acc.copy_from(&self.acc);
         Ok(())
     }
 
@@ -284,16 +287,20 @@ impl Transient {
         let (am, af, g, b) = (self.alpha_m, self.alpha_f, self.gamma, self.beta);
         let n = self.system.coordinates();
         let m = self.system.constraints();
-        // Predictor with q̈_{n+1} = 0.
-        let a_next = (&self.acc * af - &self.a * am) / (1.0 - am);
-        let mut q = &self.q + &self.v * h + (&self.a * (0.5 - b) + &a_next * b) * (h * h);
-        let mut v = &self.v + (&self.a * (1.0 - g) + &a_next * g) * h;
-        let mut acc: DVector<f64> = DVector::zeros(n);
+        // a_{n+1} = a_known + c q̈_{n+1}; predictor q̈_{n+1} = 2 q̈_n − q̈_{n−1}
+        // (the solution does not depend on the predictor, only the number of
+        // Newton iterations does).
+        let c = (1.0 - af) / (1.0 - am);
+        let a_known = (&self.acc * af - &self.a * am) / (1.0 - am);
+        let mut acc: DVector<f64> = &self.acc * 2.0 - &self.previous_acc;
+        let a_pred = &a_known + &acc * c;
+        let mut q = &self.q + &self.v * h + (&self.a * (0.5 - b) + &a_pred * b) * (h * h);
+        let mut v = &self.v + (&self.a * (1.0 - g) + &a_pred * g) * h;
         let mut lambda = self.lambda.clone();
         let beta_p = (1.0 - am) / (h * h * b * (1.0 - af));
         let gamma_p = g / (h * b);
         let t_next = self.time + h;
-        if self.lu.is_none() || self.last_iterations > 4 {
+        if self.lu.is_none() || self.last_iterations > 6 {
             self.factor(&q, &lambda, beta_p, gamma_p)?;
         }
         let mut converged = false;
@@ -303,12 +310,12 @@ impl Transient {
             iterations += 1;
             self.system
                 .forces(&q, &v, t_next, self.settings.drive_hz, &mut self.forces);
-            self.system.constraint_jacobian(&q, &mut self.jac);
             self.system.constraint_values(&q, &mut self.phi);
             // r = M q̈ + Φ_qᵀ λ − Q, scaled by 1/β'.
-            let jt_l = self.jac.tr_mul(&lambda);
+            self.system
+                .add_constraint_forces(&q, &lambda, -1.0, &mut self.forces);
             for i in 0..n {
-                let r: f64 = self.system.mass_diagonal()[i] * acc[i] + jt_l[i] - self.forces[i];
+                let r: f64 = self.system.mass_diagonal()[i] * acc[i] - self.forces[i];
                 self.rhs[i] = -r / beta_p;
             }
             for i in 0..m {
@@ -345,10 +352,10 @@ impl Transient {
             )));
         }
         self.last_iterations = iterations;
-        self.a = a_next + &acc * ((1.0 - af) / (1.0 - am));
+        self.a = a_known + &acc * c;
         self.q = q;
         self.v = v;
-        self.acc = acc;
+        self.previous_acc = std::mem::replace(&mut self.acc, acc);
         self.lambda = lambda;
         self.time = t_next;
         let (pa0, pd0) = (self.last_actuator_power, self.last_dissipated_power);
@@ -405,28 +412,7 @@ impl Transient {
 
     /// Kinetic plus potential energy, J.
     pub fn energy(&self) -> f64 {
-        let v = self
-            .constrained_velocity()
-            .unwrap_or_else(|| self.v.clone());
-        self.system.kinetic_energy(&v) + self.system.potential_energy(&self.q)
-    }
-
-    /// The velocity projected onto the velocity constraints Φ_q q̇ = 0 in the
-    /// mass metric: q̇ − M⁻¹Φ_qᵀ (Φ_q M⁻¹ Φ_qᵀ)⁻¹ Φ_q q̇. The index-3
-    /// integrator enforces the position constraints exactly and the velocity
-    /// constraints only to O(h²).
-    fn constrained_velocity(&self) -> Option<DVector<f64>> {
-        let n = self.system.coordinates();
-        let m = self.system.constraints();
-        let mut jac = DMatrix::zeros(m, n);
-        self.system.constraint_jacobian(&self.q, &mut jac);
-        let mut jm = jac.clone();
-        for (c, mass) in self.system.mass_diagonal().iter().enumerate() {
-            jm.column_mut(c).unscale_mut(*mass);
-        }
-        let s = &jm * jac.transpose();
-        let y = s.cholesky()?.solve(&(&jac * &self.v));
-        Some(&self.v - jm.tr_mul(&y))
+        self.system.kinetic_energy(&self.v) + self.system.potential_energy(&self.q)
     }
 
     /// Work done by the actuator since the start, J (trapezoidal rule on
