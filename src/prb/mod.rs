@@ -7,6 +7,7 @@ mod linalg;
 mod linear;
 mod modal;
 mod response;
+mod sparse_lu;
 mod system;
 mod transient;
 

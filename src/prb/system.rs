@@ -201,6 +201,22 @@ impl System {
         }
     }
 
+    /// The elimination order of the Newton matrix [·, Φ_qᵀ; Φ_q, 0]
+    /// (coordinates first, then two multipliers per joint).
+    pub fn newton_order(&self) -> Vec<usize> {
+        let joints: Vec<(usize, Option<usize>)> = self
+            .joints
+            .iter()
+            .map(|j| (j.a.body.unwrap_or(0), j.b.body))
+            .collect();
+        let couplings: Vec<(usize, usize)> = self
+            .bushings
+            .iter()
+            .filter_map(|b| b.a.body.zip(b.b.body))
+            .collect();
+        super::sparse_lu::block_order(self.mass.len() / 3, &joints, &couplings)
+    }
+
     /// Number of coordinates n.
     pub fn coordinates(&self) -> usize {
         self.mass.len()

@@ -17,9 +17,10 @@
 //! The integrator is stepped ([`Transient::step`]) so that a caller can spread
 //! a long run over frames; [`Transient::run`] steps to an end time.
 
-use nalgebra::{DMatrix, DVector, LU};
+use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
+use super::sparse_lu::{SparseLu, Symbolic};
 use super::system::System;
 use crate::error::{Error, Result};
 use crate::mechanism::Mechanism;
@@ -83,13 +84,15 @@ pub struct Transient {
     previous_acc: DVector<f64>,
     a: DVector<f64>,
     lambda: DVector<f64>,
-    lu: Option<LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    lu: Option<Factors>,
+    symbolic: Symbolic,
     last_iterations: usize,
     // Work space.
     phi: DVector<f64>,
     jac: DMatrix<f64>,
     forces: DVector<f64>,
     k_t: DMatrix<f64>,
+    newton: DMatrix<f64>,
     c_t: DMatrix<f64>,
     rhs: DVector<f64>,
     // Energy accounting, J.
@@ -107,6 +110,9 @@ const CONSTRAINT_TOLERANCE: f64 = 1e-12;
 /// Largest ratio of successive Newton increments before the iteration
 /// matrix is refreshed (modified Newton otherwise reuses it across steps).
 const SLOW_CONTRACTION: f64 = 0.5;
+/// A step that needed more Newton iterations than this refreshes the
+/// iteration matrix for the next.
+const REFACTOR_AFTER: usize = 4;
 /// Newton iterations before giving up on a step.
 const MAX_ITERATIONS: usize = 40;
 
@@ -167,6 +173,7 @@ impl Transient {
         let beta = 0.25 * (gamma + 0.5).powi(2);
         let n = system.coordinates();
         let m = system.constraints();
+        let symbolic = newton_pattern(&system)?;
         let mut t = Transient {
             settings,
             alpha_m,
@@ -179,11 +186,13 @@ impl Transient {
             a: DVector::zeros(n),
             lambda: DVector::zeros(m),
             lu: None,
+            symbolic,
             last_iterations: 0,
             phi: DVector::zeros(m),
             jac: DMatrix::zeros(m, n),
             forces: DVector::zeros(n),
             k_t: DMatrix::zeros(n, n),
+            newton: DMatrix::zeros(n + m, n + m),
             c_t: DMatrix::zeros(n, n),
             rhs: DVector::zeros(n + m),
             actuator_work: 0.0,
@@ -253,32 +262,55 @@ impl Transient {
         beta_p: f64,
         gamma_p: f64,
     ) -> Result<()> {
+        self.assemble_newton(q, lambda, beta_p, gamma_p);
+        let s = &self.newton;
+        let mut sparse = match self.lu.take() {
+            Some(Factors::Sparse(lu)) => lu,
+            _ => SparseLu::default(),
+        };
+        let factors = match sparse.factor(&self.symbolic, s) {
+            true => Factors::Sparse(sparse),
+            false => {
+                let lu = s.clone().lu();
+                if !lu.is_invertible() {
+                    return Err(Error::Mechanism(
+                        "the iteration matrix is singular: the mechanism has reached a locked \
+                         configuration"
+                            .to_owned(),
+                    ));
+                }
+                Factors::Dense(lu)
+            }
+        };
+        self.lu = Some(factors);
+        Ok(())
+    }
+
+    /// The scaled iteration matrix [M + (γ'/β') C + K_t/β', Φ_qᵀ; Φ_q, 0],
+    /// assembled into `self.newton`.
+    fn assemble_newton(
+        &mut self,
+        q: &DVector<f64>,
+        lambda: &DVector<f64>,
+        beta_p: f64,
+        gamma_p: f64,
+    ) {
         let n = self.system.coordinates();
         let m = self.system.constraints();
         self.system.constraint_jacobian(q, &mut self.jac);
         self.system.tangent(q, lambda, &mut self.k_t, &mut self.c_t);
-        let mut s = DMatrix::zeros(n + m, n + m);
+        let s = &mut self.newton;
         {
             let mut top = s.view_mut((0, 0), (n, n));
             top.copy_from(&self.k_t);
             top /= beta_p;
-            top += &self.c_t * (gamma_p / beta_p);
+            top.zip_apply(&self.c_t, |a, c| *a += c * (gamma_p / beta_p));
             for (i, mass) in self.system.mass_diagonal().iter().enumerate() {
                 top[(i, i)] += *mass;
             }
         }
-        s.view_mut((0, n), (n, m)).copy_from(&self.jac.transpose());
+        s.view_mut((0, n), (n, m)).tr_copy_from(&self.jac);
         s.view_mut((n, 0), (m, n)).copy_from(&self.jac);
-        let lu = s.lu();
-        if !lu.is_invertible() {
-            return Err(Error::Mechanism(
-                "the iteration matrix is singular: the mechanism has reached a locked \
-                 configuration"
-                    .to_owned(),
-            ));
-        }
-        self.lu = Some(lu);
-        Ok(())
     }
 
     /// Advances one time step.
@@ -300,7 +332,7 @@ impl Transient {
         let beta_p = (1.0 - am) / (h * h * b * (1.0 - af));
         let gamma_p = g / (h * b);
         let t_next = self.time + h;
-        if self.lu.is_none() || self.last_iterations > 6 {
+        if self.lu.is_none() || self.last_iterations > REFACTOR_AFTER {
             self.factor(&q, &lambda, beta_p, gamma_p)?;
         }
         let mut converged = false;
@@ -321,8 +353,12 @@ impl Transient {
             for i in 0..m {
                 self.rhs[n + i] = -self.phi[i];
             }
-            let Some(delta) = self.lu.as_ref().and_then(|lu| lu.solve(&self.rhs)) else {
-                return Err(Error::Solver("Newton step failed".to_owned()));
+            let delta = match &self.lu {
+                Some(Factors::Sparse(lu)) => lu.solve(&self.symbolic, &self.rhs),
+                Some(Factors::Dense(lu)) => lu
+                    .solve(&self.rhs)
+                    .ok_or_else(|| Error::Solver("Newton step failed".to_owned()))?,
+                None => return Err(Error::Solver("Newton step failed".to_owned())),
             };
             if !delta.iter().all(|d| d.is_finite()) {
                 return Err(Error::Solver(format!(
@@ -426,6 +462,42 @@ impl Transient {
     pub fn dissipated_energy(&self) -> f64 {
         self.dissipated
     }
+}
+
+/// Factors of the iteration matrix: on the sparsity pattern, or dense with
+/// partial pivoting where a pattern pivot is too small.
+enum Factors {
+    Sparse(SparseLu),
+    Dense(nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>),
+}
+
+/// The sparsity pattern of the iteration matrix and its elimination order,
+/// from the matrix at a generic configuration (every body turned a little,
+/// every multiplier nonzero) so that no structural nonzero is zero by
+/// accident.
+fn newton_pattern(system: &System) -> Result<Symbolic> {
+    let n = system.coordinates();
+    let m = system.constraints();
+    let mut q = system.rest().clone();
+    for i in 0..n {
+        q[i] += if i % 3 == 2 { 0.1 } else { 1e-4 } * (1.0 + (i as f64 * 0.77).sin());
+    }
+    let lambda = DVector::from_fn(m, |i, _| 1.0 + 0.1 * i as f64);
+    let mut jac = DMatrix::zeros(m, n);
+    let mut k = DMatrix::zeros(n, n);
+    let mut c = DMatrix::zeros(n, n);
+    system.constraint_jacobian(&q, &mut jac);
+    system.tangent(&q, &lambda, &mut k, &mut c);
+    let mut s = DMatrix::zeros(n + m, n + m);
+    for i in 0..n {
+        for j in 0..n {
+            s[(i, j)] = k[(i, j)].abs() + c[(i, j)].abs() + if i == j { 1.0 } else { 0.0 };
+        }
+    }
+    s.view_mut((0, n), (n, m)).copy_from(&jac.transpose());
+    s.view_mut((n, 0), (m, n)).copy_from(&jac);
+    Symbolic::new(&s, &system.newton_order())
+        .ok_or_else(|| Error::Solver("bad elimination order".to_owned()))
 }
 
 /// Gauss–Newton projection of q onto Φ(q) = 0 along Φ_qᵀ.
