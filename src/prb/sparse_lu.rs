@@ -178,6 +178,14 @@ impl Symbolic {
 #[derive(Debug, Clone, Default)]
 pub struct SparseLu {
     w: Vec<f64>,
+    /// L below the diagonal, column by column in `Symbolic::below` order.
+    lower: Vec<f64>,
+    /// U above the diagonal, column by column in `Symbolic::above` order.
+    upper: Vec<f64>,
+    /// The diagonal of U.
+    diagonal: Vec<f64>,
+    /// Work space of a solve.
+    x: Vec<f64>,
 }
 
 impl SparseLu {
@@ -212,34 +220,51 @@ impl SparseLu {
                 }
             }
         }
+        self.lower.clear();
+        self.upper.clear();
+        self.diagonal.clear();
+        for k in 0..n {
+            self.lower
+                .extend(sym.below[k].iter().map(|&i| w[i * n + k]));
+            self.upper
+                .extend(sym.above[k].iter().map(|&i| w[i * n + k]));
+            self.diagonal.push(w[k * n + k]);
+        }
         true
     }
 
-    /// Solves A x = b.
-    pub fn solve(&self, sym: &Symbolic, b: &DVector<f64>) -> DVector<f64> {
+    /// Solves A x = b into `out`.
+    pub fn solve(&mut self, sym: &Symbolic, b: &DVector<f64>, out: &mut DVector<f64>) {
         let n = sym.n;
-        let w = &self.w;
-        let mut x: Vec<f64> = sym.order.iter().map(|&i| b[i]).collect();
+        let x = &mut self.x;
+        x.clear();
+        x.extend(sym.order.iter().map(|&i| b[i]));
+        let mut at = 0;
         for k in 0..n {
+            let rows = &sym.below[k];
+            let vals = &self.lower[at..at + rows.len()];
+            at += rows.len();
             let xk = x[k];
             if xk != 0.0 {
-                for &i in &sym.below[k] {
-                    x[i] -= w[i * n + k] * xk;
+                for (&i, &l) in rows.iter().zip(vals) {
+                    x[i] -= l * xk;
                 }
             }
         }
+        let mut end = self.upper.len();
         for k in (0..n).rev() {
-            x[k] /= w[k * n + k];
+            let rows = &sym.above[k];
+            let vals = &self.upper[end - rows.len()..end];
+            end -= rows.len();
+            x[k] /= self.diagonal[k];
             let xk = x[k];
-            for &i in &sym.above[k] {
-                x[i] -= w[i * n + k] * xk;
+            for (&i, &u) in rows.iter().zip(vals) {
+                x[i] -= u * xk;
             }
         }
-        let mut out = DVector::zeros(n);
         for (i, &c) in sym.order.iter().enumerate() {
             out[c] = x[i];
         }
-        out
     }
 }
 
@@ -256,7 +281,8 @@ mod tests {
             let sym = Symbolic::new(&a, &order).unwrap();
             let mut lu = SparseLu::default();
             assert!(lu.factor(&sym, &a));
-            let x = lu.solve(&sym, &b);
+            let mut x = DVector::zeros(3);
+            lu.solve(&sym, &b, &mut x);
             assert!((&a * &x - &b).amax() < 1e-12, "{order:?}");
         }
         // Eliminating the zero diagonal first is refused.

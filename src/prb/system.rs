@@ -36,10 +36,11 @@ impl Attach {
     }
 
     /// World position and the rotated offset A s (m).
-    fn place(&self, q: &DVector<f64>) -> ([f64; 2], [f64; 2]) {
+    fn place(&self, p: &Pose) -> ([f64; 2], [f64; 2]) {
+        let q = p.q;
         match self.body {
             Some(b) => {
-                let (sin, cos) = q[3 * b + 2].sin_cos();
+                let (sin, cos) = p.rot[b];
                 let a_s = [
                     cos * self.s[0] - sin * self.s[1],
                     sin * self.s[0] + cos * self.s[1],
@@ -51,10 +52,10 @@ impl Attach {
     }
 
     /// World velocity of the point, m/s.
-    fn velocity(&self, q: &DVector<f64>, v: &DVector<f64>) -> [f64; 2] {
+    fn velocity(&self, p: &Pose, v: &DVector<f64>) -> [f64; 2] {
         match self.body {
             Some(b) => {
-                let (_, a_s) = self.place(q);
+                let (_, a_s) = self.place(p);
                 let w = v[3 * b + 2];
                 [v[3 * b] - w * a_s[1], v[3 * b + 1] + w * a_s[0]]
             }
@@ -64,6 +65,21 @@ impl Attach {
 
     fn angle(&self, q: &DVector<f64>) -> f64 {
         self.body.map_or(0.0, |b| q[3 * b + 2])
+    }
+}
+
+/// A configuration with each body's (sin φ, cos φ) evaluated once.
+struct Pose<'a> {
+    q: &'a DVector<f64>,
+    rot: Vec<(f64, f64)>,
+}
+
+impl<'a> Pose<'a> {
+    fn new(q: &'a DVector<f64>) -> Pose<'a> {
+        Pose {
+            q,
+            rot: (0..q.len() / 3).map(|b| q[3 * b + 2].sin_cos()).collect(),
+        }
     }
 }
 
@@ -187,7 +203,7 @@ impl System {
             .collect();
         let mut bushings = bushings;
         for bu in &mut bushings {
-            bu.rest = Self::bushing_deformation(bu, &rest).0;
+            bu.rest = Self::bushing_deformation(bu, &Pose::new(&rest)).0;
         }
         System {
             mass,
@@ -246,9 +262,10 @@ impl System {
 
     /// Φ(q), m.
     pub fn constraint_values(&self, q: &DVector<f64>, out: &mut DVector<f64>) {
+        let pose = Pose::new(q);
         for (i, j) in self.joints.iter().enumerate() {
-            let (pa, _) = j.a.place(q);
-            let (pb, _) = j.b.place(q);
+            let (pa, _) = j.a.place(&pose);
+            let (pb, _) = j.b.place(&pose);
             out[2 * i] = pa[0] - pb[0];
             out[2 * i + 1] = pa[1] - pb[1];
         }
@@ -256,11 +273,12 @@ impl System {
 
     /// Φ_q(q) (m × n); rows of a joint: ∂x_a/∂q_a − ∂x_b/∂q_b.
     pub fn constraint_jacobian(&self, q: &DVector<f64>, out: &mut DMatrix<f64>) {
+        let pose = Pose::new(q);
         out.fill(0.0);
         for (i, j) in self.joints.iter().enumerate() {
             for (att, sign) in [(&j.a, 1.0), (&j.b, -1.0)] {
                 if let Some(b) = att.body {
-                    let (_, a_s) = att.place(q);
+                    let (_, a_s) = att.place(&pose);
                     let jac = point_jacobian(a_s);
                     for r in 0..2 {
                         for c in 0..3 {
@@ -281,11 +299,12 @@ impl System {
         scale: f64,
         out: &mut DVector<f64>,
     ) {
+        let pose = Pose::new(q);
         for (i, j) in self.joints.iter().enumerate() {
             let f = [scale * lambda[2 * i], scale * lambda[2 * i + 1]];
-            let (_, a_s) = j.a.place(q);
+            let (_, a_s) = j.a.place(&pose);
             add_point_force(out, &j.a, a_s, f);
-            let (_, b_s) = j.b.place(q);
+            let (_, b_s) = j.b.place(&pose);
             add_point_force(out, &j.b, b_s, [-f[0], -f[1]]);
         }
     }
@@ -298,11 +317,12 @@ impl System {
         v: &DVector<f64>,
         out: &mut DVector<f64>,
     ) {
+        let pose = Pose::new(q);
         for (i, j) in self.joints.iter().enumerate() {
             let mut g = [0.0; 2];
             for (att, sign) in [(&j.a, 1.0), (&j.b, -1.0)] {
                 if let Some(b) = att.body {
-                    let (_, a_s) = att.place(q);
+                    let (_, a_s) = att.place(&pose);
                     let w = v[3 * b + 2];
                     g[0] += sign * a_s[0] * w * w;
                     g[1] += sign * a_s[1] * w * w;
@@ -315,9 +335,10 @@ impl System {
 
     /// The bushing's deformation d (in body b's frame) and its Jacobian
     /// ∂d/∂(q_a, q_b) (3 × 6).
-    fn bushing_deformation(bu: &BushingEq, q: &DVector<f64>) -> ([f64; 3], [[f64; 6]; 3]) {
-        let (pa, a_s_a) = bu.a.place(q);
-        let (pb, _) = bu.b.place(q);
+    fn bushing_deformation(bu: &BushingEq, p: &Pose) -> ([f64; 3], [[f64; 6]; 3]) {
+        let q = p.q;
+        let (pa, a_s_a) = bu.a.place(p);
+        let (pb, _) = bu.b.place(p);
         let phi_b = bu.b.angle(q);
         let (sin, cos) = phi_b.sin_cos();
         let w = [pa[0] - pb[0], pa[1] - pb[1]];
@@ -374,12 +395,13 @@ impl System {
     /// is the distance between the actuator points; its dot product with q̇ is
     /// the stroke rate ṡ (m/s).
     pub fn actuator_vector(&self, q: &DVector<f64>, out: &mut DVector<f64>) {
+        let pose = Pose::new(q);
         out.fill(0.0);
         let Some(act) = &self.actuator else {
             return;
         };
-        let (pa, a_s_a) = act.a.place(q);
-        let (pb, a_s_b) = act.b.place(q);
+        let (pa, a_s_a) = act.a.place(&pose);
+        let (pb, a_s_b) = act.b.place(&pose);
         let (dx, dy) = (pa[0] - pb[0], pa[1] - pb[1]);
         let len = dx.hypot(dy);
         if len <= 0.0 {
@@ -392,9 +414,10 @@ impl System {
 
     /// Actuator stroke: change of the distance between its points from rest, m.
     pub fn stroke(&self, q: &DVector<f64>) -> f64 {
+        let pose = Pose::new(q);
         self.actuator.as_ref().map_or(0.0, |act| {
-            let (pa, _) = act.a.place(q);
-            let (pb, _) = act.b.place(q);
+            let (pa, _) = act.a.place(&pose);
+            let (pb, _) = act.b.place(&pose);
             (pa[0] - pb[0]).hypot(pa[1] - pb[1]) - act.rest_length
         })
     }
@@ -422,7 +445,8 @@ impl System {
 
     /// Tip position of wing `wing` (m).
     pub fn wing_tip(&self, q: &DVector<f64>, wing: usize) -> Option<[f64; 2]> {
-        self.probes.get(wing).map(|(_, tip)| tip.place(q).0)
+        let pose = Pose::new(q);
+        self.probes.get(wing).map(|(_, tip)| tip.place(&pose).0)
     }
 
     /// Row selecting the wing-root rotation (φ_a − φ_b) from q.
@@ -441,6 +465,7 @@ impl System {
 
     /// Rows (x, y) of the tip-point Jacobian of wing `wing` at q.
     pub fn wing_tip_rows(&self, q: &DVector<f64>, wing: usize) -> [DVector<f64>; 2] {
+        let pose = Pose::new(q);
         let mut rows = [
             DVector::zeros(self.coordinates()),
             DVector::zeros(self.coordinates()),
@@ -448,7 +473,7 @@ impl System {
         if let Some((_, tip)) = self.probes.get(wing)
             && let Some(b) = tip.body
         {
-            let (_, a_s) = tip.place(q);
+            let (_, a_s) = tip.place(&pose);
             let jac = point_jacobian(a_s);
             for r in 0..2 {
                 for c in 0..3 {
@@ -461,13 +486,14 @@ impl System {
 
     /// Potential energy V(q) of springs, bushings and gravity, J.
     pub fn potential_energy(&self, q: &DVector<f64>) -> f64 {
+        let pose = Pose::new(q);
         let mut e = 0.0;
         for j in &self.joints {
             let rel = j.a.angle(q) - j.b.angle(q);
             e += 0.5 * j.stiffness * rel * rel;
         }
         for bu in &self.bushings {
-            let (d, _) = Self::bushing_deformation(bu, q);
+            let (d, _) = Self::bushing_deformation(bu, &pose);
             for r in 0..3 {
                 for c in 0..3 {
                     e += 0.5 * d[r] * bu.k[r][c] * d[c];
@@ -492,10 +518,11 @@ impl System {
 
     /// Power dissipated by the dampers, q̇ᵀ C q̇ = Σ c |v_p|², W.
     pub fn dissipated_power(&self, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
+        let pose = Pose::new(q);
         self.dampers
             .iter()
             .map(|d| {
-                let vp = d.at.velocity(q, v);
+                let vp = d.at.velocity(&pose, v);
                 d.c * (vp[0] * vp[0] + vp[1] * vp[1])
             })
             .sum()
@@ -511,6 +538,7 @@ impl System {
         drive_hz: f64,
         out: &mut DVector<f64>,
     ) {
+        let pose = Pose::new(q);
         out.fill(0.0);
         for j in &self.joints {
             let torque = j.stiffness * (j.a.angle(q) - j.b.angle(q));
@@ -522,7 +550,7 @@ impl System {
             }
         }
         for bu in &self.bushings {
-            let (d, jac) = Self::bushing_deformation(bu, q);
+            let (d, jac) = Self::bushing_deformation(bu, &pose);
             let kd: Vec<f64> = (0..3)
                 .map(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum())
                 .collect();
@@ -533,15 +561,15 @@ impl System {
             }
         }
         for d in &self.dampers {
-            let vp = d.at.velocity(q, v);
-            let (_, a_s) = d.at.place(q);
+            let vp = d.at.velocity(&pose, v);
+            let (_, a_s) = d.at.place(&pose);
             add_point_force(out, &d.at, a_s, [-d.c * vp[0], -d.c * vp[1]]);
         }
         if let Some(act) = &self.actuator {
             let f = self.actuator_force(t, drive_hz);
             if f != 0.0 {
-                let (pa, a_s_a) = act.a.place(q);
-                let (pb, a_s_b) = act.b.place(q);
+                let (pa, a_s_a) = act.a.place(&pose);
+                let (pb, a_s_b) = act.b.place(&pose);
                 let (dx, dy) = (pa[0] - pb[0], pa[1] - pb[1]);
                 let len = dx.hypot(dy);
                 if len > 0.0 {
@@ -571,6 +599,7 @@ impl System {
         stiffness: &mut DMatrix<f64>,
         damping: &mut DMatrix<f64>,
     ) {
+        let pose = Pose::new(q);
         stiffness.fill(0.0);
         damping.fill(0.0);
         for (i, j) in self.joints.iter().enumerate() {
@@ -586,13 +615,13 @@ impl System {
             let l = [lambda[2 * i], lambda[2 * i + 1]];
             for (att, sign) in [(&j.a, 1.0), (&j.b, -1.0)] {
                 if let Some(b) = att.body {
-                    let (_, a_s) = att.place(q);
+                    let (_, a_s) = att.place(&pose);
                     stiffness[(3 * b + 2, 3 * b + 2)] -= sign * (l[0] * a_s[0] + l[1] * a_s[1]);
                 }
             }
         }
         for bu in &self.bushings {
-            let (_, jac) = Self::bushing_deformation(bu, q);
+            let (_, jac) = Self::bushing_deformation(bu, &pose);
             let cols = Self::bushing_columns(bu);
             for (a, ca) in cols.iter().enumerate() {
                 let Some(ca) = ca else { continue };
@@ -609,7 +638,7 @@ impl System {
             }
         }
         for d in &self.dampers {
-            let (_, a_s) = d.at.place(q);
+            let (_, a_s) = d.at.place(&pose);
             add_point_damping(damping, &d.at, a_s, d.c);
         }
     }

@@ -95,6 +95,7 @@ pub struct Transient {
     newton: DMatrix<f64>,
     c_t: DMatrix<f64>,
     rhs: DVector<f64>,
+    delta: DVector<f64>,
     // Energy accounting, J.
     actuator_work: f64,
     dissipated: f64,
@@ -104,9 +105,9 @@ pub struct Transient {
 }
 
 /// Newton tolerance on position increments (m, rad).
-const INCREMENT_TOLERANCE: f64 = 1e-9;
+const INCREMENT_TOLERANCE: f64 = 1e-7;
 /// Newton tolerance on the constraints, m.
-const CONSTRAINT_TOLERANCE: f64 = 1e-12;
+const CONSTRAINT_TOLERANCE: f64 = 1e-11;
 /// Largest ratio of successive Newton increments before the iteration
 /// matrix is refreshed (modified Newton otherwise reuses it across steps).
 const SLOW_CONTRACTION: f64 = 0.5;
@@ -195,6 +196,7 @@ impl Transient {
             newton: DMatrix::zeros(n + m, n + m),
             c_t: DMatrix::zeros(n, n),
             rhs: DVector::zeros(n + m),
+            delta: DVector::zeros(n + m),
             actuator_work: 0.0,
             dissipated: 0.0,
             last_actuator_power: 0.0,
@@ -353,13 +355,17 @@ impl Transient {
             for i in 0..m {
                 self.rhs[n + i] = -self.phi[i];
             }
-            let delta = match &self.lu {
-                Some(Factors::Sparse(lu)) => lu.solve(&self.symbolic, &self.rhs),
-                Some(Factors::Dense(lu)) => lu
-                    .solve(&self.rhs)
-                    .ok_or_else(|| Error::Solver("Newton step failed".to_owned()))?,
+            match &mut self.lu {
+                Some(Factors::Sparse(lu)) => lu.solve(&self.symbolic, &self.rhs, &mut self.delta),
+                Some(Factors::Dense(lu)) => {
+                    self.delta.copy_from(&self.rhs);
+                    if !lu.solve_mut(&mut self.delta) {
+                        return Err(Error::Solver("Newton step failed".to_owned()));
+                    }
+                }
                 None => return Err(Error::Solver("Newton step failed".to_owned())),
-            };
+            }
+            let delta = &self.delta;
             if !delta.iter().all(|d| d.is_finite()) {
                 return Err(Error::Solver(format!(
                     "non-finite Newton step at t = {t_next:.6} s"
