@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
 # Every check and test of ringwing: formatting, lints (warnings denied) and the
 # test suite, all in the release profile so dependencies compile once.
-# Needs only the Rust toolchain with rustfmt and clippy.
+# Installs what the UI tests need to render headless (Mesa's lavapipe Vulkan
+# driver) when it is missing; needs the Rust toolchain with rustfmt and clippy.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+if ! dpkg -s mesa-vulkan-drivers libvulkan1 >/dev/null 2>&1; then
+    echo "== installing Mesa's software Vulkan driver for the headless UI tests"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq --no-install-recommends mesa-vulkan-drivers libvulkan1 >/dev/null
+fi
 
 echo "== cargo fmt --check"
 cargo fmt --check
 echo "== cargo clippy --all-targets --release -- -D warnings"
 cargo clippy --all-targets --release -- -D warnings
+echo "== cargo clippy --no-default-features --lib --release -- -D warnings (the headless core)"
+cargo clippy --no-default-features --lib --release -- -D warnings
 echo "== cargo test --release"
 cargo test --release

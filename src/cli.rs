@@ -167,9 +167,7 @@ pub fn main() -> ExitCode {
         }
     };
     let Some(command) = cli.command else {
-        use clap::CommandFactory;
-        let _ = Cli::command().print_help();
-        return ExitCode::SUCCESS;
+        return open_app();
     };
     match run(&command) {
         Ok(text) => {
@@ -183,6 +181,26 @@ pub fn main() -> ExitCode {
                 _ => ExitCode::from(2),
             }
         }
+    }
+}
+
+/// With no subcommand: the design explorer (with the `app` feature), else help.
+fn open_app() -> ExitCode {
+    #[cfg(all(feature = "app", not(target_arch = "wasm32")))]
+    {
+        match crate::app::run_native() {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: cannot open the app window: {e}");
+                ExitCode::from(1)
+            }
+        }
+    }
+    #[cfg(not(all(feature = "app", not(target_arch = "wasm32"))))]
+    {
+        use clap::CommandFactory;
+        let _ = Cli::command().print_help();
+        ExitCode::SUCCESS
     }
 }
 

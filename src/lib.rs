@@ -12,7 +12,9 @@
 //! Data flows one way: [`design::Design`] (plain serde data) →
 //! [`mechanism::Mechanism`] (bodies, joints, force elements) →
 //! [`prb`] (equations of motion and their solutions) → [`analysis`] results
-//! (plain data) → views ([`cli`]).
+//! (plain data) → views ([`cli`]; with the `app` feature, the eframe design
+//! explorer in `app` and its wgpu canvas renderer in `render`). The solver
+//! core (design, mechanism, prb, analysis) imports no GUI or GPU crate.
 //!
 //! # Units and signs
 //! SI throughout: metres, kilograms, seconds, newtons, pascals, radians;
@@ -23,10 +25,14 @@
 //! output.
 
 pub mod analysis;
+#[cfg(feature = "app")]
+pub mod app;
 pub mod cli;
 pub mod design;
 pub mod error;
 pub mod mechanism;
 pub mod prb;
+#[cfg(feature = "app")]
+pub mod render;
 
 pub use error::{Error, Result};

@@ -6,6 +6,8 @@ mod energy;
 
 pub use energy::{EnergyBalance, energy_balance};
 
+use nalgebra::DVector;
+use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::design::Design;
@@ -13,7 +15,7 @@ use crate::error::{Error, Result};
 use crate::mechanism::Mechanism;
 use crate::prb::{
     FrequencyResponse, LinearModel, ModalAnalysis, Transient, TransientSample, TransientSettings,
-    frequency_response, modal_analysis,
+    frequency_response, harmonic_solution, modal_analysis,
 };
 
 /// Steps per drive period of the start-up transient.
@@ -82,23 +84,39 @@ impl Linearised {
     }
 }
 
+impl Linearised {
+    /// The modes plus a [`SWEEP_POINTS`]-point frequency response from half
+    /// to one and a half times the flapping frequency.
+    pub fn analyze(&self) -> Result<Analysis> {
+        let flapping = self.flapping_hz()?;
+        let response = frequency_response(
+            &self.linear,
+            self.force_amplitude(),
+            0.5 * flapping,
+            1.5 * flapping,
+            SWEEP_POINTS,
+        )?;
+        Ok(Analysis {
+            drive_hz: self.drive_hz()?,
+            modal: self.modal.clone(),
+            response,
+        })
+    }
+
+    /// The steady forced response at `frequency_hz` in body coordinates: the
+    /// complex amplitude Q (m, rad per body coordinate) with
+    /// q(t) = q₀ + Im(Q e^{iωt}) under the force F₀ sin ωt.
+    pub fn forced_response(&self, frequency_hz: f64) -> Result<DVector<Complex64>> {
+        let x = harmonic_solution(&self.linear, self.force_amplitude(), frequency_hz)?;
+        let basis = self.linear.basis.map(|v| Complex64::new(v, 0.0));
+        Ok(basis * x)
+    }
+}
+
 /// Modal analysis plus a [`SWEEP_POINTS`]-point frequency response around the
-/// flapping mode: the per-frame re-solve of the design explorer.
+/// flapping mode: the per-change re-solve of the design explorer.
 pub fn analyze(design: &Design) -> Result<Analysis> {
-    let lin = Linearised::new(design)?;
-    let flapping = lin.flapping_hz()?;
-    let response = frequency_response(
-        &lin.linear,
-        lin.force_amplitude(),
-        0.5 * flapping,
-        1.5 * flapping,
-        SWEEP_POINTS,
-    )?;
-    Ok(Analysis {
-        drive_hz: lin.drive_hz()?,
-        modal: lin.modal,
-        response,
-    })
+    Linearised::new(design)?.analyze()
 }
 
 /// The nonlinear start-up transient from rest over `duration` s at

@@ -1,0 +1,434 @@
+//! The design canvas: the structure to scale, animated, with draggable
+//! handles for the ring radius, the strip thickness, each hinge position and
+//! each strut attachment.
+//!
+//! Geometry flows one way: the design and the mechanism it generates, plus a
+//! configuration q, become a plain [`Scene`] for the renderer. A handle's
+//! drag becomes a candidate design; the app accepts it only if it validates
+//! and solves.
+
+use std::f64::consts::PI;
+
+use eframe::egui::{self, Align2, FontId, Pos2, Rect, Sense, Stroke};
+use nalgebra::DVector;
+
+use super::theme::{self, Palette, stress_color};
+use crate::design::{Design, StrutEnd};
+use crate::mechanism::Mechanism;
+use crate::render::{Disc, Scene, Segment, View};
+
+/// Which end of a strut.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum End {
+    /// `from`.
+    From,
+    /// `to`.
+    To,
+}
+
+/// A draggable handle on the canvas.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Handle {
+    /// Ring radius: drag radially.
+    RingRadius,
+    /// Strip thickness: drag radially; 0.1 R outward doubles it.
+    StripThickness,
+    /// A wing's root on the ring: drag along the ring.
+    WingRoot(usize),
+    /// A strut end on the ring: drag along the ring.
+    StrutRing(usize, End),
+    /// A strut end on a wing: drag along the wing.
+    StrutWing(usize, End),
+}
+
+impl Handle {
+    /// What the handle changes, for tooltips and accessibility.
+    pub fn label(self) -> String {
+        match self {
+            Handle::RingRadius => "ring radius handle".to_owned(),
+            Handle::StripThickness => "strip thickness handle".to_owned(),
+            Handle::WingRoot(i) => format!("wing {i} hinge handle"),
+            Handle::StrutRing(i, _) => format!("strut {i} ring end handle"),
+            Handle::StrutWing(i, _) => format!("strut {i} wing end handle"),
+        }
+    }
+}
+
+fn end_of(design: &Design, strut: usize, end: End) -> Option<&StrutEnd> {
+    design.struts.get(strut).map(|s| match end {
+        End::From => &s.from,
+        End::To => &s.to,
+    })
+}
+
+fn end_of_mut(design: &mut Design, strut: usize, end: End) -> Option<&mut StrutEnd> {
+    design.struts.get_mut(strut).map(|s| match end {
+        End::From => &mut s.from,
+        End::To => &mut s.to,
+    })
+}
+
+/// Rest position (m) of each handle of `design`.
+pub fn handles(design: &Design) -> Vec<(Handle, [f64; 2])> {
+    let mut out = vec![
+        (Handle::RingRadius, design.ring_point(0.0)),
+        (Handle::StripThickness, design.ring_point(PI)),
+    ];
+    for (i, w) in design.wings.iter().enumerate() {
+        out.push((Handle::WingRoot(i), design.ring_point(w.ring_angle)));
+    }
+    for (i, s) in design.struts.iter().enumerate() {
+        for (end, e) in [(End::From, &s.from), (End::To, &s.to)] {
+            let Some(p) = design.strut_end_point(e) else {
+                continue;
+            };
+            let h = match e {
+                StrutEnd::Ring { .. } => Handle::StrutRing(i, end),
+                StrutEnd::Wing { .. } => Handle::StrutWing(i, end),
+            };
+            out.push((h, p));
+        }
+    }
+    out
+}
+
+/// The four symmetries of the plane about the axes, acting on ring angles.
+const SYMMETRIES: [fn(f64) -> f64; 3] = [
+    |a| PI - a, // mirror in the y axis (left-right)
+    |a| -a,     // mirror in the x axis (up-down)
+    |a| a + PI, // both
+];
+
+/// `a` wrapped to (−π, π].
+fn wrap(a: f64) -> f64 {
+    let w = a.rem_euclid(2.0 * PI);
+    if w > PI { w - 2.0 * PI } else { w }
+}
+
+fn same_angle(a: f64, b: f64) -> bool {
+    let d = (a - b).rem_euclid(2.0 * PI);
+    d < 1e-6 || 2.0 * PI - d < 1e-6
+}
+
+/// `design` with `handle` dragged to the world point `to` (m), starting from
+/// `start` (the design when the drag began, whose images under the plane's
+/// mirror symmetries follow when `symmetric`). The result is not validated.
+pub fn dragged(
+    start: &Design,
+    handle: Handle,
+    from: [f64; 2],
+    to: [f64; 2],
+    symmetric: bool,
+) -> Design {
+    let mut d = start.clone();
+    let angle = to[1].atan2(to[0]);
+    match handle {
+        Handle::RingRadius => d.ring.radius = to[0].hypot(to[1]),
+        Handle::StripThickness => {
+            let r0 = from[0].hypot(from[1]);
+            let delta = to[0].hypot(to[1]) - r0;
+            d.ring.thickness = start.ring.thickness * 2f64.powf(delta / (0.1 * start.ring.radius));
+        }
+        Handle::WingRoot(i) => {
+            let Some(old) = start.wings.get(i).map(|w| w.ring_angle) else {
+                return d;
+            };
+            if let Some(w) = d.wings.get_mut(i) {
+                w.ring_angle = angle;
+            }
+            if symmetric {
+                for (j, w) in start.wings.iter().enumerate() {
+                    for t in SYMMETRIES {
+                        if j != i && same_angle(w.ring_angle, t(old)) {
+                            d.wings[j].ring_angle = wrap(t(angle));
+                        }
+                    }
+                }
+            }
+        }
+        Handle::StrutRing(i, end) => {
+            let Some(&StrutEnd::Ring { angle: old }) = end_of(start, i, end) else {
+                return d;
+            };
+            if let Some(StrutEnd::Ring { angle: a }) = end_of_mut(&mut d, i, end) {
+                *a = angle;
+            }
+            if symmetric {
+                for (j, s) in start.struts.iter().enumerate() {
+                    for (e, se) in [(End::From, &s.from), (End::To, &s.to)] {
+                        if let StrutEnd::Ring { angle: b } = *se {
+                            for t in SYMMETRIES {
+                                if (j, e) != (i, end)
+                                    && same_angle(b, t(old))
+                                    && let Some(StrutEnd::Ring { angle: a }) =
+                                        end_of_mut(&mut d, j, e)
+                                {
+                                    *a = wrap(t(angle));
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        Handle::StrutWing(i, end) => {
+            let Some(&StrutEnd::Wing {
+                wing,
+                position: old,
+                ..
+            }) = end_of(start, i, end)
+            else {
+                return d;
+            };
+            let (Some(mount), Some(root)) = (start.wings.get(wing), start.wing_root(wing)) else {
+                return d;
+            };
+            let position = mount.side.sign() * (to[0] - root[0]);
+            if let Some(StrutEnd::Wing { position: p, .. }) = end_of_mut(&mut d, i, end) {
+                *p = position;
+            }
+            if symmetric {
+                for (j, s) in start.struts.iter().enumerate() {
+                    for (e, se) in [(End::From, &s.from), (End::To, &s.to)] {
+                        if let StrutEnd::Wing {
+                            wing: w2,
+                            position: p2,
+                            ..
+                        } = *se
+                            && (j, e) != (i, end)
+                            && w2 != wing
+                            && (p2 - old).abs() < 1e-9
+                            && let Some(m2) = start.wings.get(w2)
+                            && SYMMETRIES
+                                .iter()
+                                .any(|t| same_angle(m2.ring_angle, t(mount.ring_angle)))
+                            && let Some(StrutEnd::Wing { position: p, .. }) =
+                                end_of_mut(&mut d, j, e)
+                        {
+                            *p = position;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    d
+}
+
+/// The view that fits `design` into `rect`.
+pub fn fit_view(design: &Design, rect: Rect) -> View {
+    let extent = (design.ring.radius
+        + if design.wings.is_empty() {
+            0.0
+        } else {
+            design.wing.span
+        })
+        * 1.12;
+    let size = f64::from(rect.width().min(rect.height())).max(1.0);
+    View {
+        rect,
+        centre: [0.0, 0.0],
+        points_per_metre: size / (2.0 * extent.max(1e-6)),
+    }
+}
+
+/// World position (m) of the rest point `p` carried by body `b` in
+/// configuration `q`.
+fn carried(mech: &Mechanism, q: &DVector<f64>, b: usize, p: [f64; 2]) -> [f64; 2] {
+    let Some(body) = mech.bodies.get(b) else {
+        return p;
+    };
+    if q.len() < 3 * b + 3 {
+        return p;
+    }
+    let (sin, cos) = q[3 * b + 2].sin_cos();
+    let s = [p[0] - body.centre[0], p[1] - body.centre[1]];
+    [
+        q[3 * b] + cos * s[0] - sin * s[1],
+        q[3 * b + 1] + sin * s[0] + cos * s[1],
+    ]
+}
+
+/// The structure of `design` (its `mech`) in configuration `q` as a scene:
+/// ring, actuator, struts, wings, hinges, coloured by bending stress where
+/// `stress` is set, in `color` otherwise (the ghost).
+pub fn structure(
+    design: &Design,
+    mech: &Mechanism,
+    q: &DVector<f64>,
+    palette: &Palette,
+    ghost: bool,
+    scene: &mut Scene,
+) {
+    let tint = |c| if ghost { palette.ghost } else { c };
+    let rest: Vec<f64> = mech
+        .bodies
+        .iter()
+        .flat_map(|b| [b.centre[0], b.centre[1], 0.0])
+        .collect();
+    let q_rest = DVector::from_vec(rest);
+    let q = if q.len() == q_rest.len() { q } else { &q_rest };
+    // Ring: the n = 2 ellipse of the actuator's stroke, moved with R1 and R2.
+    let r = design.ring.radius;
+    let (stroke, offset, turn) = match &mech.actuator {
+        Some(a) => {
+            let pa = carried(mech, q, a.body_a, a.point_a);
+            let pb = a
+                .body_b
+                .map_or(a.point_b, |b| carried(mech, q, b, a.point_b));
+            let len = (pa[0] - pb[0]).hypot(pa[1] - pb[1]);
+            let rest_len = (a.point_a[0] - a.point_b[0]).hypot(a.point_a[1] - a.point_b[1]);
+            (
+                len - rest_len,
+                [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])],
+                0.5 * (q[2] + q.get(5).copied().unwrap_or(0.0)),
+            )
+        }
+        None => (0.0, [0.0, 0.0], 0.0),
+    };
+    let ring = &design.ring;
+    let ei = ring.material.youngs_modulus * ring.width * ring.thickness.powi(3) / 12.0;
+    let k = ei / r.powi(3) / (PI / 4.0 - 2.0 / PI);
+    let sigma = k * stroke.abs() * r / PI * (0.5 * ring.thickness)
+        / (ring.width * ring.thickness.powi(3) / 12.0);
+    let ring_color = tint(stress_color(sigma / ring.material.yield_strength));
+    let n = 72;
+    let point = |i: usize| {
+        let th = 2.0 * PI * i as f64 / n as f64;
+        let rr = r - 0.5 * stroke * (2.0 * th).cos();
+        let (x, y) = (rr * th.cos(), rr * th.sin());
+        let (s, c) = turn.sin_cos();
+        [offset[0] + c * x - s * y, offset[1] + s * x + c * y]
+    };
+    for i in 0..n {
+        scene.segments.push(Segment {
+            a: point(i),
+            b: point(i + 1),
+            width: theme::RING_WIDTH,
+            color: ring_color,
+        });
+    }
+    if let Some(a) = &mech.actuator {
+        let pa = carried(mech, q, a.body_a, a.point_a);
+        let pb = a
+            .body_b
+            .map_or(a.point_b, |b| carried(mech, q, b, a.point_b));
+        scene.segments.push(Segment {
+            a: pa,
+            b: pb,
+            width: 8.0,
+            color: tint(palette.actuator),
+        });
+    }
+    // Wing chains: bodies from each root joint's body to its tip body.
+    let mut wing_body = vec![false; mech.bodies.len()];
+    for probe in &mech.wings {
+        let Some(root) = mech.joints.get(probe.root_joint) else {
+            continue;
+        };
+        for b in root.body_a..=probe.tip_body {
+            if let Some(w) = wing_body.get_mut(b) {
+                *w = true;
+            }
+            let start = mech
+                .joints
+                .iter()
+                .find(|j| j.body_a == b)
+                .map_or(root.point, |j| j.point);
+            let end = mech
+                .joints
+                .iter()
+                .find(|j| j.body_b == Some(b) && j.body_a == b + 1 && b < probe.tip_body)
+                .map_or(probe.tip_point, |j| j.point);
+            scene.segments.push(Segment {
+                a: carried(mech, q, b, start),
+                b: carried(mech, q, b, end),
+                width: theme::WING_WIDTH,
+                color: tint(palette.wing),
+            });
+        }
+    }
+    // Struts: the other bodies past R1 and R2, between their two joints.
+    for b in 2..mech.bodies.len() {
+        if wing_body.get(b).copied().unwrap_or(true) {
+            continue;
+        }
+        let ends: Vec<[f64; 2]> = mech
+            .joints
+            .iter()
+            .filter(|j| j.body_a == b)
+            .map(|j| j.point)
+            .collect();
+        if let [p0, p1] = ends[..] {
+            scene.segments.push(Segment {
+                a: carried(mech, q, b, p0),
+                b: carried(mech, q, b, p1),
+                width: theme::STRUT_WIDTH,
+                color: tint(palette.strut),
+            });
+        }
+    }
+    // Flexure hinges, coloured by surface stress over the allowed stress.
+    for j in &mech.joints {
+        let Some(rating) = &j.flexure else { continue };
+        let rotation = q[3 * j.body_a + 2] - j.body_b.map_or(0.0, |b| q[3 * b + 2]);
+        let ratio = rating.stress(rotation) / rating.allowed_stress;
+        scene.discs.push(Disc {
+            centre: carried(mech, q, j.body_a, j.point),
+            radius: theme::HINGE_RADIUS,
+            color: tint(stress_color(ratio)),
+        });
+    }
+}
+
+/// Draws a 10 mm scale bar in the lower left of `view`.
+pub fn scale_bar(painter: &egui::Painter, view: &View, palette: &Palette) {
+    let length = 0.01 * view.points_per_metre as f32;
+    let a = view.rect.left_bottom() + egui::vec2(16.0, -16.0);
+    let b = a + egui::vec2(length, 0.0);
+    let stroke = Stroke::new(2.0, palette.ink);
+    painter.line_segment([a, b], stroke);
+    painter.line_segment([a, a - egui::vec2(0.0, 5.0)], stroke);
+    painter.line_segment([b, b - egui::vec2(0.0, 5.0)], stroke);
+    painter.text(
+        a + egui::vec2(0.5 * length, -8.0),
+        Align2::CENTER_BOTTOM,
+        "10 mm",
+        FontId::proportional(12.0),
+        palette.ink,
+    );
+}
+
+/// The value a handle shows while dragged, in display units.
+pub fn handle_value(design: &Design, handle: Handle) -> String {
+    match handle {
+        Handle::RingRadius => format!("R = {:.2} mm", 1e3 * design.ring.radius),
+        Handle::StripThickness => format!("t = {:.1} µm", 1e6 * design.ring.thickness),
+        Handle::WingRoot(i) => design.wings.get(i).map_or(String::new(), |w| {
+            format!("wing {i} hinge at {:.1}°", w.ring_angle.to_degrees())
+        }),
+        Handle::StrutRing(i, end) => match end_of(design, i, end) {
+            Some(StrutEnd::Ring { angle }) => {
+                format!("strut {i} on ring at {:.1}°", angle.to_degrees())
+            }
+            _ => String::new(),
+        },
+        Handle::StrutWing(i, end) => match end_of(design, i, end) {
+            Some(StrutEnd::Wing { position, .. }) => {
+                format!("strut {i} on wing at {:.3} mm", 1e3 * position)
+            }
+            _ => String::new(),
+        },
+    }
+}
+
+/// The interactive area of a handle at screen point `p` reaching `reach`
+/// points each way.
+pub fn handle_rect(p: Pos2, reach: f32) -> Rect {
+    Rect::from_center_size(p, egui::vec2(2.0, 2.0) * reach)
+}
+
+/// What a handle senses.
+pub fn handle_sense() -> Sense {
+    Sense::drag()
+}

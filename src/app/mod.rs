@@ -1,0 +1,489 @@
+//! The design explorer: one eframe app where dragging the geometry re-solves
+//! the pseudo-rigid-body dynamics every frame.
+//!
+//! The app holds one design and the results solved from it. Every edit
+//! (handle, slider, typed value, preset, undo) goes through
+//! [`RingwingApp::propose`]: the candidate is validated and solved, and only
+//! then accepted; a refused edit keeps the last valid design shown and says
+//! why. The UI never does physics: it asks `crate::analysis` and draws what
+//! comes back.
+
+mod canvas;
+mod history;
+mod panels;
+mod theme;
+
+pub use canvas::{End, Handle};
+
+use std::time::Duration;
+
+use eframe::egui::{self, Pos2};
+use nalgebra::DVector;
+use num_complex::Complex64;
+use web_time::Instant;
+
+use crate::analysis::{Analysis, Linearised, TRANSIENT_STEPS_PER_PERIOD};
+use crate::design::{Design, preset};
+use crate::prb::{Transient, TransientSettings};
+use history::History;
+
+/// What the canvas animates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Motion {
+    /// The steady forced response at the drive frequency.
+    Forced,
+    /// Mode `i` of the modal analysis (amplitude arbitrary: scaled to 15° of
+    /// wing rotation or a tenth of the ring radius).
+    Mode(usize),
+    /// The start-up transient, replayed.
+    StartUp,
+}
+
+/// What is kept between runs (eframe persistence).
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct Saved {
+    /// The last design.
+    pub design: Design,
+    /// The preset it started from.
+    pub preset: String,
+    /// Edits keep the design's mirror symmetry.
+    pub symmetric: bool,
+    /// Slow-motion factor: simulated time runs this many times slower.
+    pub slow_motion: f64,
+    /// Path for saving and loading designs and exporting CSV.
+    pub path: String,
+}
+
+impl Default for Saved {
+    fn default() -> Self {
+        Saved {
+            design: default_design(),
+            preset: "design3".to_owned(),
+            symmetric: true,
+            slow_motion: 50.0,
+            path: "design.json".to_owned(),
+        }
+    }
+}
+
+/// Design 3, the app's default. The presets are compiled in and tested, so
+/// this cannot fail; a bare ring stands in should it ever.
+fn default_design() -> Design {
+    preset("design3")
+        .or_else(|_| preset("ring"))
+        .unwrap_or_else(|_| fallback_design())
+}
+
+fn fallback_design() -> Design {
+    use crate::design::*;
+    let steel = Material {
+        name: "spring steel".to_owned(),
+        youngs_modulus: 210e9,
+        density: 7850.0,
+        poissons_ratio: 0.3,
+        yield_strength: 600e6,
+    };
+    let hinge = FlexureHinge {
+        length: 3e-3,
+        thickness: 25e-6,
+        width: 2e-3,
+        material: steel.clone(),
+    };
+    Design {
+        schema_version: SCHEMA_VERSION,
+        name: "ring".to_owned(),
+        description: String::new(),
+        ring: Ring {
+            radius: 0.015,
+            thickness: 2e-4,
+            width: 5e-3,
+            material: steel.clone(),
+        },
+        wing_hinge: hinge.clone(),
+        strut_hinge: hinge,
+        wing: Wing {
+            span: 0.035,
+            chord: 0.02,
+            spar: Rod {
+                diameter: 1e-3,
+                material: steel.clone(),
+            },
+            membrane: Membrane {
+                thickness: 0.0,
+                material: steel.clone(),
+            },
+            centre_of_pressure_fraction: 0.7,
+            segments: 1,
+        },
+        strut: Rod {
+            diameter: 5e-4,
+            material: steel,
+        },
+        wings: Vec::new(),
+        struts: Vec::new(),
+        actuator: Actuator {
+            mass: 0.0,
+            force_amplitude: 0.1,
+            drive_frequency_hz: None,
+            waveform: Waveform::Sine,
+        },
+        aerodynamics: Aerodynamics {
+            damping_coefficient: 0.0,
+        },
+        options: ModelOptions {
+            plane_strain_hinges: false,
+        },
+    }
+}
+
+/// The results of the accepted design.
+pub struct Solved {
+    /// Mechanism, linear model and modes.
+    pub lin: Linearised,
+    /// Modes and frequency response.
+    pub analysis: Analysis,
+    /// Forced response at the drive frequency, body coordinates.
+    pub forced: DVector<Complex64>,
+    /// Time the solve took.
+    pub solve_time: Duration,
+}
+
+/// The start-up transient, stepped a few milliseconds per frame.
+struct StartUp {
+    run: Transient,
+    /// (time s, wing-root rotation rad)
+    samples: Vec<[f64; 2]>,
+    /// Configurations for replay, one per step.
+    frames: Vec<DVector<f64>>,
+    /// Drive frequency, Hz.
+    drive_hz: f64,
+    failed: Option<String>,
+}
+
+/// Duration of the start-up transient, s (the paper's Fig. 9).
+const START_UP_SECONDS: f64 = 0.5;
+/// Wall-clock budget per frame for stepping the transient.
+const TRANSIENT_BUDGET: Duration = Duration::from_millis(4);
+
+/// An active drag.
+struct Drag {
+    handle: Handle,
+    start: Design,
+    from: [f64; 2],
+    refused: Option<String>,
+}
+
+/// The app.
+pub struct RingwingApp {
+    saved: Saved,
+    solved: Option<Solved>,
+    history: History,
+    /// The last refused edit, with its reason.
+    message: Option<String>,
+    motion: Motion,
+    playing: bool,
+    /// Displacement exaggeration (1: true scale).
+    exaggeration: f64,
+    /// Simulated time shown, s.
+    sim_time: f64,
+    start_up: Option<StartUp>,
+    drag: Option<Drag>,
+    /// Whether the wgpu canvas pipeline is installed.
+    wgpu: bool,
+    frame_time: Duration,
+    last_frame: Option<Instant>,
+    /// Screen position of each handle in the last frame.
+    handle_positions: Vec<(Handle, Pos2)>,
+    /// The flapping frequency shown, Hz, for tests.
+    shown_flapping_hz: Option<f64>,
+}
+
+impl RingwingApp {
+    /// Creates the app, restoring the last design if eframe kept one.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> RingwingApp {
+        let saved: Saved = cc
+            .storage
+            .and_then(|s| eframe::get_value(s, eframe::APP_KEY))
+            .unwrap_or_default();
+        let wgpu = match cc.wgpu_render_state.as_ref() {
+            Some(rs) => {
+                crate::render::install(rs);
+                true
+            }
+            None => false,
+        };
+        Self::with_saved(saved, wgpu)
+    }
+
+    /// An app on `saved` (for tests and the web entry); `wgpu` tells whether
+    /// the canvas pipeline was installed.
+    pub fn with_saved(saved: Saved, wgpu: bool) -> RingwingApp {
+        let mut app = RingwingApp {
+            saved,
+            solved: None,
+            history: History::default(),
+            message: None,
+            motion: Motion::Forced,
+            playing: true,
+            exaggeration: 1.0,
+            sim_time: 0.0,
+            start_up: None,
+            drag: None,
+            wgpu,
+            frame_time: Duration::ZERO,
+            last_frame: None,
+            handle_positions: Vec::new(),
+            shown_flapping_hz: None,
+        };
+        let design = app.saved.design.clone();
+        if let Err(e) = app.solve(design) {
+            app.message = Some(format!(
+                "the saved design does not solve ({e}); opened Design 3"
+            ));
+            let _ = app.solve(default_design());
+        }
+        app
+    }
+
+    /// Opens preset `name`.
+    pub fn open_preset(&mut self, name: &str) {
+        match preset(name) {
+            Ok(d) => {
+                if self.propose(d) {
+                    self.saved.preset = name.to_owned();
+                }
+            }
+            Err(e) => self.message = Some(e.to_string()),
+        }
+    }
+
+    /// Plays or pauses the animation (paused, the app repaints only on input).
+    pub fn set_playing(&mut self, playing: bool) {
+        self.playing = playing;
+    }
+
+    /// The current design.
+    pub fn design(&self) -> &Design {
+        &self.saved.design
+    }
+
+    /// The flapping frequency shown, Hz.
+    pub fn flapping_hz(&self) -> Option<f64> {
+        self.shown_flapping_hz
+    }
+
+    /// The message of the last refused edit.
+    pub fn message(&self) -> Option<&str> {
+        self.message.as_deref()
+    }
+
+    /// Screen position of `handle` in the last frame.
+    pub fn handle_position(&self, handle: Handle) -> Option<Pos2> {
+        self.handle_positions
+            .iter()
+            .find(|(h, _)| *h == handle)
+            .map(|(_, p)| *p)
+    }
+
+    /// Solves `design` and makes it current; the design is unchanged on error.
+    fn solve(&mut self, design: Design) -> crate::Result<()> {
+        let t0 = Instant::now();
+        let lin = Linearised::new(&design)?;
+        let analysis = lin.analyze()?;
+        let forced = lin.forced_response(analysis.drive_hz)?;
+        let solve_time = t0.elapsed();
+        self.shown_flapping_hz = lin.modal.flapping_frequency_hz();
+        self.start_up = Transient::from_rest(
+            &lin.mechanism,
+            TransientSettings::new(analysis.drive_hz, TRANSIENT_STEPS_PER_PERIOD),
+        )
+        .ok()
+        .map(|run| StartUp {
+            samples: vec![[0.0, 0.0]],
+            frames: vec![run.configuration().clone()],
+            run,
+            drive_hz: analysis.drive_hz,
+            failed: None,
+        });
+        self.solved = Some(Solved {
+            lin,
+            analysis,
+            forced,
+            solve_time,
+        });
+        self.saved.design = design;
+        if let Motion::Mode(i) = self.motion
+            && self
+                .solved
+                .as_ref()
+                .is_none_or(|s| i >= s.analysis.modal.modes.len())
+        {
+            self.motion = Motion::Forced;
+        }
+        Ok(())
+    }
+
+    /// Accepts `candidate` if it validates and solves, recording the old
+    /// design for undo; otherwise keeps the current design and shows why.
+    /// Returns whether it was accepted.
+    pub fn propose(&mut self, candidate: Design) -> bool {
+        if candidate == self.saved.design {
+            return true;
+        }
+        let previous = self.saved.design.clone();
+        match self.solve(candidate) {
+            Ok(()) => {
+                self.history.record(previous);
+                self.message = None;
+                true
+            }
+            Err(e) => {
+                self.message = Some(e.to_string());
+                false
+            }
+        }
+    }
+
+    /// Undoes the last edit.
+    pub fn undo(&mut self) {
+        if let Some(d) = self.history.undo(&self.saved.design)
+            && let Err(e) = self.solve(d)
+        {
+            self.message = Some(e.to_string());
+        }
+    }
+
+    /// Redoes the last undone edit.
+    pub fn redo(&mut self) {
+        if let Some(d) = self.history.redo(&self.saved.design)
+            && let Err(e) = self.solve(d)
+        {
+            self.message = Some(e.to_string());
+        }
+    }
+
+    /// Steps the start-up transient within the frame's budget.
+    fn step_start_up(&mut self) {
+        let Some(job) = self.start_up.as_mut() else {
+            return;
+        };
+        if job.failed.is_some() || job.run.time() >= START_UP_SECONDS {
+            return;
+        }
+        let t0 = Instant::now();
+        while job.run.time() < START_UP_SECONDS && t0.elapsed() < TRANSIENT_BUDGET {
+            if let Err(e) = job.run.step() {
+                job.failed = Some(e.to_string());
+                break;
+            }
+            let s = job.run.sample();
+            job.samples.push([s.time, s.wing_root_rotation]);
+            job.frames.push(job.run.configuration().clone());
+        }
+    }
+
+    /// The configuration the canvas shows now.
+    fn shown_configuration(&self) -> Option<DVector<f64>> {
+        let solved = self.solved.as_ref()?;
+        let q0 = solved.lin.linear.system.rest().clone();
+        let k = self.exaggeration;
+        match self.motion {
+            Motion::Forced => {
+                let w = 2.0 * std::f64::consts::PI * solved.analysis.drive_hz * self.sim_time;
+                let e = Complex64::new(w.cos(), w.sin());
+                Some(&q0 + solved.forced.map(|z| (z * e).im * k))
+            }
+            Motion::Mode(i) => {
+                let mode = solved.analysis.modal.modes.get(i)?;
+                let root = solved
+                    .lin
+                    .linear
+                    .wing_root_rows
+                    .first()
+                    .map_or(0.0, |r| r.dot(&mode.reduced_shape).abs());
+                let scale = if root > 0.0 {
+                    15f64.to_radians() / root
+                } else {
+                    let largest = mode.shape.amax().max(1e-12);
+                    0.1 * self.saved.design.ring.radius / largest
+                };
+                let w = 2.0 * std::f64::consts::PI * mode.frequency_hz.max(1.0) * self.sim_time;
+                Some(&q0 + &mode.shape * (scale * w.sin()))
+            }
+            Motion::StartUp => {
+                let job = self.start_up.as_ref()?;
+                let h = job.run.time() / (job.frames.len().max(2) - 1) as f64;
+                let t = self.sim_time % START_UP_SECONDS;
+                let i = ((t / h.max(1e-9)) as usize).min(job.frames.len() - 1);
+                let q = job.frames.get(i)?;
+                Some(&q0 + (q - &q0) * k)
+            }
+        }
+    }
+
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        let undo = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::Z);
+        let redo = egui::KeyboardShortcut::new(
+            egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+            egui::Key::Z,
+        );
+        if ctx.input_mut(|i| i.consume_shortcut(&redo)) {
+            self.redo();
+        } else if ctx.input_mut(|i| i.consume_shortcut(&undo)) {
+            self.undo();
+        }
+    }
+}
+
+impl eframe::App for RingwingApp {
+    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        let now = Instant::now();
+        if let Some(last) = self.last_frame {
+            self.frame_time = now - last;
+            if self.playing {
+                let dt = (now - last).as_secs_f64().min(0.1);
+                self.sim_time += dt / self.saved.slow_motion.max(1.0);
+            }
+        }
+        self.last_frame = Some(now);
+        self.shortcuts(ctx);
+        self.step_start_up();
+        if self.playing {
+            ctx.request_repaint();
+        }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        panels::top_bar_ui(self, ui);
+        egui::Panel::left("parameters")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| panels::parameters_ui(self, ui));
+        egui::Panel::right("results")
+            .resizable(true)
+            .default_size(420.0)
+            .show(ui, |ui| panels::results_ui(self, ui));
+        egui::CentralPanel::default().show(ui, |ui| panels::canvas_ui(self, ui));
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, eframe::APP_KEY, &self.saved);
+    }
+}
+
+/// Opens the app in a native window.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_native() -> eframe::Result {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("ringwing")
+            .with_inner_size([1280.0, 800.0]),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "ringwing",
+        options,
+        Box::new(|cc| Ok(Box::new(RingwingApp::new(cc)))),
+    )
+}

@@ -1,0 +1,794 @@
+//! The app's panels: the top bar, the parameters, the results (plots, mode
+//! table, Table 1) and the canvas. Every function that takes a `Ui` ends in
+//! `_ui`; edits go through [`RingwingApp::propose`].
+
+use eframe::egui::{self, Align2, Color32, FontId, RichText};
+use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
+
+use super::canvas::{self, Handle};
+use super::theme::{self, Palette};
+use super::{Drag, Motion, RingwingApp, START_UP_SECONDS};
+use crate::design::{Design, PRESET_NAMES, preset};
+use crate::prb::ModeKind;
+use crate::render::{self, Scene};
+
+/// The paper's Table 1: (preset, FE frequency Hz, test frequency Hz).
+const TABLE_1: [(&str, f64, f64); 3] = [
+    ("design2", 22.58, 26.0),
+    ("design3", 21.88, 28.0),
+    ("design4", 26.26, 24.0),
+];
+
+/// A labelled numeric parameter in display units (`scale` × SI); returns
+/// whether the user changed it. `set` receives the new SI value.
+#[allow(clippy::too_many_arguments)]
+fn param_ui(
+    app: &mut RingwingApp,
+    ui: &mut egui::Ui,
+    label: &str,
+    tooltip: &str,
+    value_si: f64,
+    scale: f64,
+    unit: &str,
+    set: impl Fn(&mut Design, f64),
+) {
+    let label_response = ui.label(label).on_hover_text(tooltip);
+    let mut shown = value_si * scale;
+    let speed = (shown.abs() * 0.005).max(1e-4);
+    let response = ui
+        .add(
+            egui::DragValue::new(&mut shown)
+                .speed(speed)
+                .max_decimals(4)
+                .suffix(format!(" {unit}")),
+        )
+        .labelled_by(label_response.id)
+        .on_hover_text(tooltip);
+    ui.end_row();
+    if response.changed() {
+        let mut candidate = app.saved.design.clone();
+        set(&mut candidate, shown / scale);
+        app.propose(candidate);
+    }
+}
+
+/// Preset picker, history, symmetry, theme, files and the last message.
+pub fn top_bar_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    egui::Panel::top("top bar").show(ui, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            ui.strong("ringwing");
+            let mut chosen = None;
+            egui::ComboBox::from_label("design")
+                .selected_text(app.saved.preset.clone())
+                .show_ui(ui, |ui| {
+                    for name in PRESET_NAMES {
+                        let title = preset(name).map(|d| d.name).unwrap_or_default();
+                        if ui
+                            .selectable_label(app.saved.preset == name, format!("{name}: {title}"))
+                            .clicked()
+                        {
+                            chosen = Some(name);
+                        }
+                    }
+                })
+                .response
+                .on_hover_text("Open one of the shipped designs");
+            if let Some(name) = chosen {
+                app.open_preset(name);
+            }
+            if ui
+                .add_enabled(app.history.can_undo(), egui::Button::new("Undo"))
+                .on_hover_text("Undo the last edit (Ctrl+Z)")
+                .clicked()
+            {
+                app.undo();
+            }
+            if ui
+                .add_enabled(app.history.can_redo(), egui::Button::new("Redo"))
+                .on_hover_text("Redo (Ctrl+Shift+Z)")
+                .clicked()
+            {
+                app.redo();
+            }
+            if ui
+                .button("Reset")
+                .on_hover_text("Back to the preset this design started from")
+                .clicked()
+            {
+                let name = app.saved.preset.clone();
+                app.open_preset(&name);
+            }
+            ui.checkbox(&mut app.saved.symmetric, "symmetric")
+                .on_hover_text("Dragging one wing, hinge or strut end moves its mirror images too");
+            theme_ui(ui);
+            files_ui(app, ui);
+        });
+        // Always one status line, so that a message does not shift the canvas.
+        match &app.message {
+            Some(m) => ui.colored_label(Color32::from_rgb(220, 60, 60), format!("refused: {m}")),
+            None => ui.weak("drag the handles on the canvas, or type values on the left"),
+        };
+    });
+}
+
+/// Light and dark themes.
+fn theme_ui(ui: &mut egui::Ui) {
+    let dark = ui.visuals().dark_mode;
+    if ui
+        .selectable_label(!dark, "Light")
+        .on_hover_text("Light theme")
+        .clicked()
+    {
+        ui.ctx().set_theme(egui::Theme::Light);
+    }
+    if ui
+        .selectable_label(dark, "Dark")
+        .on_hover_text("Dark theme")
+        .clicked()
+    {
+        ui.ctx().set_theme(egui::Theme::Dark);
+    }
+}
+
+/// Save, load and CSV export (native: files at the given path).
+fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    let label = ui.label("file");
+    ui.add(egui::TextEdit::singleline(&mut app.saved.path).desired_width(140.0))
+        .labelled_by(label.id)
+        .on_hover_text("Path of the design JSON to save or load; CSV exports go beside it");
+    if ui
+        .button("Save")
+        .on_hover_text("Save the design as JSON (SI units)")
+        .clicked()
+    {
+        let text = app.saved.design.to_json() + "\n";
+        app.message = std::fs::write(&app.saved.path, text)
+            .err()
+            .map(|e| format!("cannot write {}: {e}", app.saved.path));
+    }
+    if ui
+        .button("Load")
+        .on_hover_text("Load a design JSON")
+        .clicked()
+    {
+        match std::fs::read_to_string(&app.saved.path) {
+            Ok(text) => match Design::from_json(&text, &app.saved.path) {
+                Ok(d) => {
+                    app.propose(d);
+                }
+                Err(e) => app.message = Some(e.to_string()),
+            },
+            Err(e) => app.message = Some(format!("cannot read {}: {e}", app.saved.path)),
+        }
+    }
+    if ui
+        .button("Export CSV")
+        .on_hover_text("Write the plotted frequency response and start-up transient as CSV")
+        .clicked()
+    {
+        app.message = export_csv(app).err();
+    }
+}
+
+fn export_csv(app: &RingwingApp) -> Result<(), String> {
+    let stem = app
+        .saved
+        .path
+        .strip_suffix(".json")
+        .unwrap_or(&app.saved.path)
+        .to_owned();
+    let mut frf =
+        String::from("frequency_hz,wing_root_rotation_amplitude_rad,stroke_amplitude_m\n");
+    if let Some(s) = &app.solved {
+        for p in &s.analysis.response.points {
+            frf += &format!(
+                "{},{},{}\n",
+                p.frequency_hz, p.wing_root_rotation_amplitude, p.stroke_amplitude
+            );
+        }
+    }
+    let mut start = String::from("time_s,wing_root_rotation_rad\n");
+    if let Some(job) = &app.start_up {
+        for [t, r] in &job.samples {
+            start += &format!("{t},{r}\n");
+        }
+    }
+    for (name, text) in [("frequency-response", frf), ("start-up", start)] {
+        let path = format!("{stem}.{name}.csv");
+        std::fs::write(&path, text).map_err(|e| format!("cannot write {path}: {e}"))?;
+    }
+    Ok(())
+}
+
+/// The parameters, grouped, in mm, µm, g, N, Hz.
+pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        let d = app.saved.design.clone();
+        ui.heading(&d.name);
+        egui::CollapsingHeader::new("Ring")
+            .default_open(true)
+            .show(ui, |ui| {
+                egui::Grid::new("ring").num_columns(2).show(ui, |ui| {
+                    param_ui(
+                        app,
+                        ui,
+                        "radius",
+                        "Mean ring radius R",
+                        d.ring.radius,
+                        1e3,
+                        "mm",
+                        |d, v| d.ring.radius = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "thickness",
+                        "Radial strip thickness t",
+                        d.ring.thickness,
+                        1e6,
+                        "µm",
+                        |d, v| d.ring.thickness = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "width",
+                        "Axial strip width w",
+                        d.ring.width,
+                        1e3,
+                        "mm",
+                        |d, v| d.ring.width = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "Young's modulus",
+                        "Ring material's E",
+                        d.ring.material.youngs_modulus,
+                        1e-9,
+                        "GPa",
+                        |d, v| d.ring.material.youngs_modulus = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "density",
+                        "Ring material's density",
+                        d.ring.material.density,
+                        1.0,
+                        "kg/m³",
+                        |d, v| d.ring.material.density = v,
+                    );
+                });
+            });
+        egui::CollapsingHeader::new("Hinges")
+            .default_open(true)
+            .show(ui, |ui| {
+                egui::Grid::new("hinges").num_columns(2).show(ui, |ui| {
+                    param_ui(
+                        app,
+                        ui,
+                        "wing hinge length",
+                        "Free length of the flexure at each wing root",
+                        d.wing_hinge.length,
+                        1e3,
+                        "mm",
+                        |d, v| d.wing_hinge.length = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "wing hinge thickness",
+                        "Thickness of the wing-root flexure",
+                        d.wing_hinge.thickness,
+                        1e6,
+                        "µm",
+                        |d, v| d.wing_hinge.thickness = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "wing hinge width",
+                        "Width of the wing-root flexure",
+                        d.wing_hinge.width,
+                        1e3,
+                        "mm",
+                        |d, v| d.wing_hinge.width = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "strut hinge length",
+                        "Free length of the flexure at each strut end",
+                        d.strut_hinge.length,
+                        1e3,
+                        "mm",
+                        |d, v| d.strut_hinge.length = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "strut hinge thickness",
+                        "Thickness of the strut-end flexures",
+                        d.strut_hinge.thickness,
+                        1e6,
+                        "µm",
+                        |d, v| d.strut_hinge.thickness = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "strut hinge width",
+                        "Width of the strut-end flexures",
+                        d.strut_hinge.width,
+                        1e3,
+                        "mm",
+                        |d, v| d.strut_hinge.width = v,
+                    );
+                });
+            });
+        egui::CollapsingHeader::new("Wings")
+            .default_open(true)
+            .show(ui, |ui| {
+                egui::Grid::new("wings").num_columns(2).show(ui, |ui| {
+                    param_ui(
+                        app,
+                        ui,
+                        "span",
+                        "Root to tip",
+                        d.wing.span,
+                        1e3,
+                        "mm",
+                        |d, v| d.wing.span = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "chord",
+                        "Membrane chord (its mass)",
+                        d.wing.chord,
+                        1e3,
+                        "mm",
+                        |d, v| d.wing.chord = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "spar diameter",
+                        "Carbon spar along the span",
+                        d.wing.spar.diameter,
+                        1e3,
+                        "mm",
+                        |d, v| d.wing.spar.diameter = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "membrane thickness",
+                        "PET membrane",
+                        d.wing.membrane.thickness,
+                        1e6,
+                        "µm",
+                        |d, v| d.wing.membrane.thickness = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "centre of pressure",
+                        "Where drag acts, as a fraction of the span",
+                        d.wing.centre_of_pressure_fraction,
+                        1.0,
+                        "of span",
+                        |d, v| d.wing.centre_of_pressure_fraction = v,
+                    );
+                });
+            });
+        egui::CollapsingHeader::new("Struts")
+            .default_open(true)
+            .show(ui, |ui| {
+                egui::Grid::new("struts").num_columns(2).show(ui, |ui| {
+                    param_ui(
+                        app,
+                        ui,
+                        "strut diameter",
+                        "Carbon strut rods",
+                        d.strut.diameter,
+                        1e3,
+                        "mm",
+                        |d, v| d.strut.diameter = v,
+                    );
+                });
+            });
+        egui::CollapsingHeader::new("Actuator")
+            .default_open(true)
+            .show(ui, |ui| {
+                egui::Grid::new("actuator").num_columns(2).show(ui, |ui| {
+                    param_ui(
+                        app,
+                        ui,
+                        "mass",
+                        "Solenoid mass, half on each ring half",
+                        d.actuator.mass,
+                        1e3,
+                        "g",
+                        |d, v| d.actuator.mass = v,
+                    );
+                    param_ui(
+                        app,
+                        ui,
+                        "force amplitude",
+                        "Amplitude F0 of the force F0 sin(2 pi f t)",
+                        d.actuator.force_amplitude,
+                        1.0,
+                        "N",
+                        |d, v| d.actuator.force_amplitude = v,
+                    );
+                    let mut at_flapping = d.actuator.drive_frequency_hz.is_none();
+                    let flapping = app.shown_flapping_hz.unwrap_or(20.0);
+                    if ui
+                        .checkbox(&mut at_flapping, "drive at the flapping mode")
+                        .on_hover_text(
+                            "Drive at the flapping eigenfrequency, or at a frequency of your own",
+                        )
+                        .changed()
+                    {
+                        let mut c = d.clone();
+                        c.actuator.drive_frequency_hz =
+                            if at_flapping { None } else { Some(flapping) };
+                        app.propose(c);
+                    }
+                    ui.end_row();
+                    if let Some(f) = d.actuator.drive_frequency_hz {
+                        param_ui(
+                            app,
+                            ui,
+                            "drive frequency",
+                            "Actuator drive frequency",
+                            f,
+                            1.0,
+                            "Hz",
+                            |d, v| d.actuator.drive_frequency_hz = Some(v),
+                        );
+                    }
+                });
+            });
+        egui::CollapsingHeader::new("Aerodynamics")
+            .default_open(true)
+            .show(ui, |ui| {
+                egui::Grid::new("aero").num_columns(2).show(ui, |ui| {
+                    param_ui(
+                        app,
+                        ui,
+                        "drag coefficient",
+                        "Viscous damping c at each wing's centre of pressure",
+                        d.aerodynamics.damping_coefficient,
+                        1e3,
+                        "mN s/m",
+                        |d, v| d.aerodynamics.damping_coefficient = v,
+                    );
+                });
+            });
+    });
+}
+
+/// Summary, animation controls, plots, mode table and Table 1.
+pub fn results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        let Some(solved) = &app.solved else {
+            ui.label("no solution");
+            return;
+        };
+        let flapping = app.shown_flapping_hz.unwrap_or(0.0);
+        ui.heading(format!("flapping frequency {flapping:.2} Hz"));
+        if let Some(peak) = &solved.analysis.response.peak {
+            ui.label(format!(
+                "response peak {:.2} Hz, Q {}, amplification {:.1}",
+                peak.frequency_hz,
+                peak.quality_factor
+                    .map_or("—".to_owned(), |q| format!("{q:.2}")),
+                peak.amplification
+            ));
+        }
+        ui.label(format!(
+            "drive frequency {:.2} Hz",
+            solved.analysis.drive_hz
+        ));
+        ui.separator();
+        motion_ui(app, ui);
+        ui.separator();
+        plots_ui(app, ui);
+        ui.separator();
+        modes_ui(app, ui);
+        ui.separator();
+        table_1_ui(app, ui);
+    });
+}
+
+fn motion_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    ui.horizontal(|ui| {
+        ui.selectable_value(&mut app.motion, Motion::Forced, "forced response")
+            .on_hover_text("Steady response at the drive frequency");
+        ui.selectable_value(&mut app.motion, Motion::StartUp, "start-up")
+            .on_hover_text("Replay the start-up transient from rest");
+        let play = if app.playing { "Pause" } else { "Play" };
+        if ui
+            .button(play)
+            .on_hover_text("Play or pause the animation")
+            .clicked()
+        {
+            app.playing = !app.playing;
+        }
+    });
+    ui.horizontal(|ui| {
+        let label = ui.label("slow motion ×");
+        ui.add(egui::Slider::new(&mut app.saved.slow_motion, 1.0..=500.0).logarithmic(true))
+            .labelled_by(label.id)
+            .on_hover_text("Simulated time runs this many times slower than real time");
+    });
+    ui.horizontal(|ui| {
+        let label = ui.label("displacement ×");
+        ui.add(egui::Slider::new(&mut app.exaggeration, 1.0..=20.0))
+            .labelled_by(label.id)
+            .on_hover_text("Exaggerate displacements from rest (1 is true scale)");
+    });
+}
+
+fn plots_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    let Some(solved) = &app.solved else { return };
+    ui.label("frequency response: wing-root rotation amplitude");
+    let points: Vec<[f64; 2]> = solved
+        .analysis
+        .response
+        .points
+        .iter()
+        .map(|p| [p.frequency_hz, p.wing_root_rotation_amplitude.to_degrees()])
+        .collect();
+    let peak = solved.analysis.response.peak.map(|p| p.frequency_hz);
+    let drive = solved.analysis.drive_hz;
+    Plot::new("frequency response")
+        .height(160.0)
+        .x_axis_label("frequency (Hz)")
+        .y_axis_label("rotation (deg)")
+        .legend(Legend::default())
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(Line::new("wing-root rotation", PlotPoints::from(points)));
+            if let Some(f) = peak {
+                plot.vline(VLine::new("flapping peak", f));
+            }
+            plot.vline(VLine::new("drive", drive));
+        });
+    ui.label(format!(
+        "start-up: wing-root rotation over the first {START_UP_SECONDS} s (the paper's Fig. 9)"
+    ));
+    let samples = app
+        .start_up
+        .as_ref()
+        .map(|j| j.samples.clone())
+        .unwrap_or_default();
+    if let Some(e) = app.start_up.as_ref().and_then(|j| j.failed.as_ref()) {
+        ui.colored_label(Color32::from_rgb(220, 60, 60), e);
+    }
+    Plot::new("start-up")
+        .height(160.0)
+        .x_axis_label("time (s)")
+        .y_axis_label("rotation (rad)")
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(Line::new("wing-root rotation", PlotPoints::from(samples)));
+        });
+    if let Some(job) = &app.start_up {
+        ui.label(format!("at {:.2} Hz", job.drive_hz));
+    }
+}
+
+fn modes_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    let Some(solved) = &app.solved else { return };
+    ui.label("modes (click to animate)");
+    let mut chosen = None;
+    egui::Grid::new("modes")
+        .striped(true)
+        .num_columns(4)
+        .show(ui, |ui| {
+            ui.strong("#");
+            ui.strong("frequency (Hz)");
+            ui.strong("kind");
+            ui.strong("actuator share");
+            ui.end_row();
+            for (i, m) in solved.analysis.modal.modes.iter().enumerate() {
+                let kind = match m.kind {
+                    ModeKind::Rigid => "rigid",
+                    ModeKind::Flapping => "flapping",
+                    ModeKind::Other => "other",
+                };
+                let selected = app.motion == Motion::Mode(i);
+                if ui
+                    .selectable_label(selected, format!("{}", i + 1))
+                    .on_hover_text("Animate this mode shape")
+                    .clicked()
+                {
+                    chosen = Some(i);
+                }
+                ui.label(format!("{:.3}", m.frequency_hz));
+                ui.label(kind);
+                ui.label(format!("{:.1} %", 100.0 * m.actuator_participation));
+                ui.end_row();
+            }
+        });
+    if let Some(i) = chosen {
+        app.motion = Motion::Mode(i);
+    }
+}
+
+fn table_1_ui(app: &RingwingApp, ui: &mut egui::Ui) {
+    ui.label("the paper's Table 1: flapping eigenfrequency (Hz)");
+    egui::Grid::new("table 1")
+        .striped(true)
+        .num_columns(4)
+        .show(ui, |ui| {
+            ui.strong("design");
+            ui.strong("paper FE");
+            ui.strong("paper test");
+            ui.strong("this PRB");
+            ui.end_row();
+            for (name, fe, test) in TABLE_1 {
+                ui.label(name);
+                ui.label(format!("{fe:.2}"));
+                ui.label(format!("{test:.0}"));
+                if app.saved.preset == name {
+                    ui.label(
+                        RichText::new(format!("{:.2}", app.shown_flapping_hz.unwrap_or(0.0)))
+                            .strong(),
+                    );
+                } else {
+                    ui.label("—");
+                }
+                ui.end_row();
+            }
+        });
+}
+
+/// The canvas: the structure to scale, its animation and the handles.
+pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    let rect = ui.available_rect_before_wrap();
+    let palette = Palette::for_visuals(ui.visuals());
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(rect, 0.0, palette.background);
+    let design = app.saved.design.clone();
+    let view = canvas::fit_view(&design, rect);
+    let mut scene = Scene::default();
+    if let Some(solved) = &app.solved {
+        let mech = &solved.lin.mechanism;
+        let rest = solved.lin.linear.system.rest().clone();
+        canvas::structure(&design, mech, &rest, &palette, true, &mut scene);
+        if let Some(q) = app.shown_configuration() {
+            canvas::structure(&design, mech, &q, &palette, false, &mut scene);
+        }
+    }
+    render::paint(&painter, &scene, &view, app.wgpu);
+    canvas::scale_bar(&painter, &view, &palette);
+    let label = match app.motion {
+        Motion::Forced => "forced response at the drive frequency".to_owned(),
+        Motion::StartUp => "start-up transient, replayed".to_owned(),
+        Motion::Mode(i) => format!("mode {} (amplitude arbitrary)", i + 1),
+    };
+    let exaggeration = if (app.exaggeration - 1.0).abs() > 1e-9 {
+        format!(", displacements ×{:.1}", app.exaggeration)
+    } else {
+        String::new()
+    };
+    painter.text(
+        rect.left_top() + egui::vec2(8.0, 8.0),
+        Align2::LEFT_TOP,
+        format!(
+            "{label}{exaggeration}; slow motion ×{:.0}",
+            app.saved.slow_motion
+        ),
+        FontId::proportional(13.0),
+        palette.ink,
+    );
+    let solve_ms = app
+        .solved
+        .as_ref()
+        .map_or(0.0, |s| s.solve_time.as_secs_f64() * 1e3);
+    painter.text(
+        rect.right_top() + egui::vec2(-8.0, 8.0),
+        Align2::RIGHT_TOP,
+        format!(
+            "frame {:.1} ms · solve {solve_ms:.2} ms",
+            app.frame_time.as_secs_f64() * 1e3
+        ),
+        FontId::monospace(12.0),
+        palette.ink,
+    );
+    handles_ui(app, ui, &view, &palette, &design);
+}
+
+fn handles_ui(
+    app: &mut RingwingApp,
+    ui: &mut egui::Ui,
+    view: &render::View,
+    palette: &Palette,
+    design: &Design,
+) {
+    app.handle_positions.clear();
+    let painter = ui.painter_at(view.rect);
+    let handles: Vec<(Handle, [f64; 2], egui::Pos2)> = canvas::handles(design)
+        .into_iter()
+        .map(|(h, p)| (h, p, view.to_screen(p)))
+        .collect();
+    for (i, &(handle, p, screen)) in handles.iter().enumerate() {
+        // Hit areas never overlap: each reaches at most halfway to its
+        // nearest neighbour, so a drag takes the handle nearest the pointer.
+        let nearest = handles
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, (_, _, s))| s.distance(screen))
+            .fold(f32::INFINITY, f32::min);
+        let reach = (0.5 * nearest).clamp(2.0, 1.5 * theme::HANDLE_RADIUS);
+        app.handle_positions.push((handle, screen));
+        let id = egui::Id::unique(("ringwing handle", format!("{handle:?}")));
+        let response = ui
+            .interact(
+                canvas::handle_rect(screen, reach),
+                id,
+                canvas::handle_sense(),
+            )
+            .on_hover_text(handle.label());
+        let label = handle.label();
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Slider, true, label.clone()));
+        let pointer = ui
+            .input(|i| i.pointer.latest_pos())
+            .map(|p| view.to_world(p));
+        if response.drag_started() {
+            app.drag = Some(Drag {
+                handle,
+                start: app.saved.design.clone(),
+                from: pointer.unwrap_or(p),
+                refused: None,
+            });
+        }
+        let active = app.drag.as_ref().is_some_and(|d| d.handle == handle);
+        if response.dragged()
+            && active
+            && let (Some(to), Some(drag)) = (pointer, app.drag.as_ref())
+        {
+            let candidate =
+                canvas::dragged(&drag.start, handle, drag.from, to, app.saved.symmetric);
+            let refused = match app.solve(candidate) {
+                Ok(()) => None,
+                Err(e) => Some(e.to_string()),
+            };
+            app.message.clone_from(&refused);
+            if let Some(d) = app.drag.as_mut() {
+                d.refused = refused;
+            }
+        }
+        if response.drag_stopped()
+            && let Some(drag) = app.drag.take()
+            && drag.start != app.saved.design
+        {
+            app.history.record(drag.start);
+        }
+        let color = if active {
+            palette.handle_active
+        } else {
+            palette.handle
+        };
+        painter.circle_stroke(screen, theme::HANDLE_RADIUS, egui::Stroke::new(2.0, color));
+        if active {
+            let (text, color) = match app.drag.as_ref().and_then(|d| d.refused.clone()) {
+                Some(reason) => (format!("refused: {reason}"), palette.refused),
+                None => (canvas::handle_value(&app.saved.design, handle), palette.ink),
+            };
+            painter.text(
+                screen + egui::vec2(10.0, -10.0),
+                Align2::LEFT_BOTTOM,
+                text,
+                FontId::proportional(13.0),
+                color,
+            );
+        }
+    }
+}

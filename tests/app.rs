@@ -1,0 +1,144 @@
+//! The design explorer under egui_kittest, rendered headless with wgpu
+//! (lavapipe): it starts on every preset, a dragged hinge handle changes the
+//! design and the shown flapping frequency, undo restores both, and a drag
+//! that would break the mechanism is refused with its reason shown.
+#![cfg(feature = "app")]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use eframe::egui;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use ringwing::app::{Handle, RingwingApp, Saved};
+use ringwing::design::{PRESET_NAMES, preset};
+
+fn harness(name: &str) -> Harness<'static, RingwingApp> {
+    let design = preset(name).unwrap();
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .wgpu()
+        .build_eframe(move |_cc| {
+            let saved = Saved {
+                design,
+                preset: name.to_owned(),
+                ..Saved::default()
+            };
+            let mut app = RingwingApp::with_saved(saved, false);
+            app.set_playing(false);
+            app
+        });
+    harness.run_steps(3);
+    harness
+}
+
+fn shown_label(f: f64) -> String {
+    format!("flapping frequency {f:.2} Hz")
+}
+
+/// Drags `handle` by `delta` points in a few pointer moves.
+fn drag(harness: &mut Harness<'static, RingwingApp>, handle: Handle, delta: egui::Vec2) {
+    let start = harness.state().handle_position(handle).unwrap();
+    harness.hover_at(start);
+    harness.run_steps(1);
+    harness.drag_at(start);
+    harness.run_steps(1);
+    for k in 1..=4 {
+        harness.hover_at(start + delta * (k as f32 / 4.0));
+        harness.run_steps(1);
+    }
+    harness.drop_at(start + delta);
+    harness.run_steps(2);
+}
+
+#[test]
+fn starts_on_every_preset() {
+    for name in PRESET_NAMES {
+        let harness = harness(name);
+        let f = harness.state().flapping_hz().unwrap();
+        assert!(f > 0.0, "{name}");
+        assert!(harness.query_by_label(&shown_label(f)).is_some(), "{name}");
+        assert!(harness.state().message().is_none(), "{name}");
+    }
+}
+
+/// With symmetry locked, the mirror images follow a dragged hinge.
+#[test]
+fn a_symmetric_hinge_drag_moves_the_mirror_images() {
+    let mut harness = harness("design3");
+    let before = harness.state().design().clone();
+    drag(&mut harness, Handle::WingRoot(0), egui::vec2(-15.0, -20.0));
+    let after = harness.state().design().clone();
+    let a = after.wings[0].ring_angle;
+    assert!(
+        a > before.wings[0].ring_angle,
+        "the hinge moved up the ring"
+    );
+    let pi = std::f64::consts::PI;
+    assert!((after.wings[1].ring_angle - (pi - a)).abs() < 1e-9);
+    assert!((after.wings[2].ring_angle + a).abs() < 1e-9);
+    assert!((after.wings[3].ring_angle - (a - pi)).abs() < 1e-9);
+}
+
+/// One hinge moved alone (symmetry unlocked) detunes the flapping mode; undo
+/// restores the design and the frequency. (Moved symmetrically, the hinges
+/// hardly change it: in the PRB model the ring halves are rigid and a
+/// horizontal wing's lever is its strut's attachment distance, whatever the
+/// strut's tilt.)
+#[test]
+fn dragging_a_hinge_changes_the_design_and_undo_restores_it() {
+    let mut harness = harness("design3");
+    harness.get_by_label("symmetric").click();
+    harness.run_steps(1);
+    let before = harness.state().design().clone();
+    let f0 = harness.state().flapping_hz().unwrap();
+    drag(&mut harness, Handle::WingRoot(0), egui::vec2(-30.0, -20.0));
+    let after = harness.state().design().clone();
+    assert!(after.wings[0].ring_angle > before.wings[0].ring_angle);
+    assert_eq!(after.wings[1], before.wings[1], "symmetry unlocked");
+    let f1 = harness.state().flapping_hz().unwrap();
+    assert!((f1 - f0).abs() > 0.01, "{f0} -> {f1}");
+    assert!(harness.query_by_label(&shown_label(f1)).is_some());
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &before);
+    let f2 = harness.state().flapping_hz().unwrap();
+    assert!((f2 - f0).abs() < 1e-9);
+    assert!(harness.query_by_label(&shown_label(f0)).is_some());
+}
+
+#[test]
+fn an_invalid_drag_is_refused_with_its_reason() {
+    let mut harness = harness("design3");
+    let before = harness.state().design().clone();
+    // Drag wing 0's hinge down onto the horizontal diameter, where the ring
+    // halves meet: no hinge may sit there.
+    let hinge = harness
+        .state()
+        .handle_position(Handle::WingRoot(0))
+        .unwrap();
+    let equator = harness.state().handle_position(Handle::RingRadius).unwrap();
+    let delta = equator - hinge;
+    let start = hinge;
+    harness.hover_at(start);
+    harness.run_steps(1);
+    harness.drag_at(start);
+    harness.run_steps(1);
+    for k in 1..=6 {
+        harness.hover_at(start + delta * (k as f32 / 6.0));
+        harness.run_steps(1);
+    }
+    harness.run_steps(1);
+    let message = harness.state().message().unwrap().to_owned();
+    assert!(message.contains("wings.0.ring_angle"), "{message}");
+    assert!(
+        harness
+            .query_by_label_contains("refused: wings.0.ring_angle")
+            .is_some()
+    );
+    harness.drop_at(start + delta);
+    harness.run_steps(2);
+    // The last valid design stays: wing 0 did not reach the equator.
+    let angle = harness.state().design().wings[0].ring_angle;
+    assert!(angle.sin() > 0.03, "{angle}");
+    assert!(harness.state().design().validate().is_ok());
+    assert!(angle < before.wings[0].ring_angle);
+}
