@@ -692,8 +692,8 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         .as_ref()
         .map_or(0.0, |s| s.solve_time.as_secs_f64() * 1e3);
     painter.text(
-        rect.right_top() + egui::vec2(-8.0, 8.0),
-        Align2::RIGHT_TOP,
+        rect.right_bottom() + egui::vec2(-8.0, -8.0),
+        Align2::RIGHT_BOTTOM,
         format!(
             "frame {:.1} ms · solve {solve_ms:.2} ms",
             app.frame_time.as_secs_f64() * 1e3
