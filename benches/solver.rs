@@ -1,18 +1,29 @@
-//! Solver benchmarks: the per-change re-solve (assembly, modal analysis and a
-//! 300-point frequency response) of every preset, and the 0.5 s start-up
-//! transient of Design 3. Run with `cargo bench`; README records the medians.
+//! Solver benchmarks: assembly, modal analysis and a 300-point frequency
+//! response of every preset; the app's whole per-change re-solve; and the
+//! 0.5 s start-up transient of Design 3. Run with `cargo bench`; README records the medians.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ringwing::analysis::{analyze, start_up};
+use ringwing::analysis::{analyze, resolve, start_up};
 use ringwing::design::{PRESET_NAMES, preset};
 
-fn resolve(c: &mut Criterion) {
+fn resolve_analyses(c: &mut Criterion) {
     for name in PRESET_NAMES {
         let Ok(design) = preset(name) else { continue };
         c.bench_function(&format!("analyze/{name}"), |b| {
             b.iter(|| analyze(black_box(&design)))
+        });
+    }
+}
+
+/// What the design explorer re-solves on every change (a drag): modes,
+/// frequency response, forced response and the transient's initial state.
+fn per_change(c: &mut Criterion) {
+    for name in PRESET_NAMES {
+        let Ok(design) = preset(name) else { continue };
+        c.bench_function(&format!("resolve/{name}"), |b| {
+            b.iter(|| resolve(black_box(&design)).map(|r| r.analysis.drive_hz))
         });
     }
 }
@@ -29,5 +40,5 @@ fn transient(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, resolve, transient);
+criterion_group!(benches, resolve_analyses, per_change, transient);
 criterion_main!(benches);

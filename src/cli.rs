@@ -280,7 +280,14 @@ pub fn run(command: &Command) -> Result<String> {
             format,
         } => {
             let lin = Linearised::new(&load_design(design)?)?;
-            let fr = frequency_response(&lin.linear, lin.force_amplitude(), *from, *to, *points)?;
+            let fr = frequency_response(
+                &lin.linear,
+                &lin.modal,
+                lin.force_amplitude(),
+                *from,
+                *to,
+                *points,
+            )?;
             if format.json {
                 return to_json(&fr);
             }

@@ -54,8 +54,9 @@ fn peak_and_half_power_quality_factor() {
     for zeta in [0.005, 0.02, 0.1] {
         let mech = common::mass_spring_damper(M, K, zeta_to_c(zeta), F0);
         let lin = LinearModel::new(&mech).unwrap();
+        let modal = modal_analysis(&lin).unwrap();
         let f_n = (K / M).sqrt() / (2.0 * PI);
-        let fr = frequency_response(&lin, F0, 0.5 * f_n, 1.5 * f_n, 301).unwrap();
+        let fr = frequency_response(&lin, &modal, F0, 0.5 * f_n, 1.5 * f_n, 301).unwrap();
         let peak = fr.peak.unwrap();
         let f_peak = f_n * (1.0 - 2.0 * zeta * zeta).sqrt();
         assert!(

@@ -32,6 +32,7 @@ fn summary(name: &str) -> String {
     let flapping = lin.flapping_hz().unwrap();
     let fr = frequency_response(
         &lin.linear,
+        &lin.modal,
         lin.force_amplitude(),
         0.5 * flapping,
         1.5 * flapping,

@@ -54,3 +54,38 @@ fn design4_flapping_mode_is_not_the_lowest() {
         .unwrap();
     assert_ne!(lin.modal.flapping, Some(first_elastic));
 }
+
+/// The frequency response in the modal basis (with the damping's low rank,
+/// Sherman–Morrison–Woodbury) equals the direct complex solve of the full
+/// reduced system, on every preset, across and beyond the sweep.
+#[test]
+fn modal_frequency_response_equals_the_direct_solve() {
+    use ringwing::prb::{frequency_response, response_at};
+    for name in PRESET_NAMES {
+        let lin = Linearised::new(&preset(name).unwrap()).unwrap();
+        let f = lin.flapping_hz().unwrap();
+        let force = lin.force_amplitude();
+        let fr = frequency_response(&lin.linear, &lin.modal, force, 0.3 * f, 2.0 * f, 57).unwrap();
+        for p in &fr.points {
+            let d = response_at(&lin.linear, force, p.frequency_hz).unwrap();
+            for (a, b) in [
+                (
+                    p.wing_root_rotation_amplitude,
+                    d.wing_root_rotation_amplitude,
+                ),
+                (p.stroke_amplitude, d.stroke_amplitude),
+                (p.wing_tip_amplitude, d.wing_tip_amplitude),
+            ] {
+                assert!(
+                    (a - b).abs() <= 1e-7 * b.abs().max(1e-30),
+                    "{name} at {} Hz: {a} vs {b}",
+                    p.frequency_hz
+                );
+            }
+            if d.stroke_amplitude > 0.0 {
+                let dphi = (p.stroke_phase - d.stroke_phase).sin().abs();
+                assert!(dphi < 1e-7, "{name}: phase");
+            }
+        }
+    }
+}

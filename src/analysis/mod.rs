@@ -91,6 +91,7 @@ impl Linearised {
         let flapping = self.flapping_hz()?;
         let response = frequency_response(
             &self.linear,
+            &self.modal,
             self.force_amplitude(),
             0.5 * flapping,
             1.5 * flapping,
@@ -114,9 +115,41 @@ impl Linearised {
 }
 
 /// Modal analysis plus a [`SWEEP_POINTS`]-point frequency response around the
-/// flapping mode: the per-change re-solve of the design explorer.
+/// flapping mode.
 pub fn analyze(design: &Design) -> Result<Analysis> {
     Linearised::new(design)?.analyze()
+}
+
+/// Everything the design explorer re-solves when the design changes.
+pub struct Resolved {
+    /// Mechanism, linear model and modes.
+    pub lin: Linearised,
+    /// Modes and frequency response.
+    pub analysis: Analysis,
+    /// Forced response at the drive frequency, body coordinates (see
+    /// [`Linearised::forced_response`]).
+    pub forced: DVector<Complex64>,
+    /// The start-up transient, ready to step from rest.
+    pub start_up: Transient,
+}
+
+/// The per-change re-solve of the design explorer: build and linearise the
+/// mechanism, modes, frequency response, the forced response to animate, and
+/// the start-up transient's initial state.
+pub fn resolve(design: &Design) -> Result<Resolved> {
+    let lin = Linearised::new(design)?;
+    let analysis = lin.analyze()?;
+    let forced = lin.forced_response(analysis.drive_hz)?;
+    let start_up = Transient::from_rest(
+        &lin.mechanism,
+        TransientSettings::new(analysis.drive_hz, TRANSIENT_STEPS_PER_PERIOD),
+    )?;
+    Ok(Resolved {
+        lin,
+        analysis,
+        forced,
+        start_up,
+    })
 }
 
 /// The nonlinear start-up transient from rest over `duration` s at

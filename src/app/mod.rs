@@ -22,9 +22,9 @@ use nalgebra::DVector;
 use num_complex::Complex64;
 use web_time::Instant;
 
-use crate::analysis::{Analysis, Linearised, TRANSIENT_STEPS_PER_PERIOD};
+use crate::analysis::{Analysis, Linearised, resolve};
 use crate::design::{Design, preset};
-use crate::prb::{Transient, TransientSettings};
+use crate::prb::Transient;
 use history::History;
 
 /// What the canvas animates.
@@ -289,27 +289,21 @@ impl RingwingApp {
     /// Solves `design` and makes it current; the design is unchanged on error.
     fn solve(&mut self, design: Design) -> crate::Result<()> {
         let t0 = Instant::now();
-        let lin = Linearised::new(&design)?;
-        let analysis = lin.analyze()?;
-        let forced = lin.forced_response(analysis.drive_hz)?;
+        let resolved = resolve(&design)?;
         let solve_time = t0.elapsed();
-        self.shown_flapping_hz = lin.modal.flapping_frequency_hz();
-        self.start_up = Transient::from_rest(
-            &lin.mechanism,
-            TransientSettings::new(analysis.drive_hz, TRANSIENT_STEPS_PER_PERIOD),
-        )
-        .ok()
-        .map(|run| StartUp {
+        self.shown_flapping_hz = resolved.lin.modal.flapping_frequency_hz();
+        let run = resolved.start_up;
+        self.start_up = Some(StartUp {
             samples: vec![[0.0, 0.0]],
             frames: vec![run.configuration().clone()],
+            drive_hz: resolved.analysis.drive_hz,
             run,
-            drive_hz: analysis.drive_hz,
             failed: None,
         });
         self.solved = Some(Solved {
-            lin,
-            analysis,
-            forced,
+            lin: resolved.lin,
+            analysis: resolved.analysis,
+            forced: resolved.forced,
             solve_time,
         });
         self.saved.design = design;

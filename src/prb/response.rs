@@ -9,6 +9,7 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use super::linear::LinearModel;
+use super::modal::ModalAnalysis;
 use crate::error::{Error, Result};
 
 /// The response at one frequency, at the design's force amplitude.
@@ -124,11 +125,130 @@ fn ellipse_semi_major_axis(x: Complex64, y: Complex64) -> f64 {
 
 /// The response a sweep looks at: wing 0's root rotation, or the stroke
 /// where there are no wings.
-fn primary(lin: &LinearModel, p: &ResponsePoint) -> f64 {
-    if lin.wing_root_rows.is_empty() {
-        p.stroke_amplitude
-    } else {
+fn primary(has_wings: bool, p: &ResponsePoint) -> f64 {
+    if has_wings {
         p.wing_root_rotation_amplitude
+    } else {
+        p.stroke_amplitude
+    }
+}
+
+/// The frequency response in the modal basis, exact for the full linear
+/// model: with mass-normalised modes Φ (Φᵀ M_r Φ = I, Φᵀ K_r Φ = Λ) and the
+/// damping's low rank (drag acts at a few points: Φᵀ C_r Φ = U Uᵀ, U of rank
+/// r), (Λ − ω² I + iω U Uᵀ) z = Φᵀ f_r is solved by the Sherman–Morrison–
+/// Woodbury identity, z = D⁻¹g − D⁻¹U (I/(iω) + Uᵀ D⁻¹ U)⁻¹ Uᵀ D⁻¹ g with
+/// D = Λ − ω² I: O(k r + r³) per frequency instead of O(k³).
+struct ModalResponse {
+    /// ω_i² of each mode, s⁻².
+    eigenvalues: Vec<f64>,
+    /// Φᵀ f_r.
+    force: DVector<f64>,
+    /// U (k × r).
+    damping: DMatrix<f64>,
+    /// Outputs in modal coordinates: wing 0's root rotation, the stroke, and
+    /// wing 0's tip x and y.
+    root: Option<DVector<f64>>,
+    stroke: DVector<f64>,
+    tip: Option<[DVector<f64>; 2]>,
+}
+
+impl ModalResponse {
+    /// Prepares the modal solve from `lin` and its complete set of modes.
+    fn new(lin: &LinearModel, modal: &ModalAnalysis) -> Result<ModalResponse> {
+        let k = lin.dof();
+        if modal.modes.len() != k {
+            return Err(Error::Solver("incomplete set of modes".to_owned()));
+        }
+        let phi = DMatrix::from_fn(k, k, |r, c| modal.modes[c].reduced_shape[r]);
+        let eigenvalues = modal
+            .modes
+            .iter()
+            .map(|m| (2.0 * PI * m.frequency_hz).powi(2))
+            .collect();
+        let c_modal = phi.tr_mul(&(&lin.damping * &phi));
+        let c_modal = (&c_modal + c_modal.transpose()) * 0.5;
+        let eig = c_modal.symmetric_eigen();
+        let largest = eig.eigenvalues.amax();
+        let keep: Vec<usize> = (0..k)
+            .filter(|&i| eig.eigenvalues[i] > 1e-12 * largest && largest > 0.0)
+            .collect();
+        let damping = DMatrix::from_fn(k, keep.len(), |r, c| {
+            eig.eigenvectors[(r, keep[c])] * eig.eigenvalues[keep[c]].sqrt()
+        });
+        let project = |row: &DVector<f64>| phi.tr_mul(row);
+        Ok(ModalResponse {
+            eigenvalues,
+            force: phi.tr_mul(&lin.actuator),
+            damping,
+            root: lin.wing_root_rows.first().map(project),
+            stroke: project(lin.stroke_row()),
+            tip: lin
+                .wing_tip_rows
+                .first()
+                .map(|[x, y]| [project(x), project(y)]),
+        })
+    }
+
+    /// The response at `frequency_hz` to the force amplitude `force` (N);
+    /// `None` where a mode's undamped resonance makes D singular.
+    fn at(&self, force: f64, frequency_hz: f64) -> Option<ResponsePoint> {
+        let w2 = (2.0 * PI * frequency_hz).powi(2);
+        let omega = w2.sqrt();
+        let scale = self.eigenvalues.iter().fold(w2, |a, &b| a.max(b));
+        let d: Vec<f64> = self.eigenvalues.iter().map(|l| l - w2).collect();
+        if d.iter().any(|v| v.abs() <= 1e-13 * scale) {
+            return None;
+        }
+        let k = d.len();
+        let mut z: Vec<Complex64> = (0..k)
+            .map(|i| Complex64::new(force * self.force[i] / d[i], 0.0))
+            .collect();
+        let r = self.damping.ncols();
+        if r > 0 {
+            let u = &self.damping;
+            let t = DMatrix::from_fn(r, r, |a, b| {
+                let s: f64 = (0..k).map(|i| u[(i, a)] * u[(i, b)] / d[i]).sum();
+                let diag = if a == b {
+                    Complex64::new(0.0, -1.0 / omega)
+                } else {
+                    Complex64::new(0.0, 0.0)
+                };
+                diag + s
+            });
+            let rhs = DVector::from_fn(r, |a, _| {
+                (0..k).map(|i| z[i] * u[(i, a)]).sum::<Complex64>()
+            });
+            let y = t.lu().solve(&rhs)?;
+            for (i, zi) in z.iter_mut().enumerate() {
+                let s: Complex64 = (0..r).map(|a| y[a] * u[(i, a)]).sum();
+                *zi -= s / d[i];
+            }
+        }
+        let dot =
+            |row: &DVector<f64>| -> Complex64 { row.iter().zip(&z).map(|(r, z)| z * *r).sum() };
+        let root = self.root.as_ref().map_or(Complex64::new(0.0, 0.0), dot);
+        let stroke = dot(&self.stroke);
+        let tip = self
+            .tip
+            .as_ref()
+            .map_or(0.0, |[x, y]| ellipse_semi_major_axis(dot(x), dot(y)));
+        let point = ResponsePoint {
+            frequency_hz,
+            wing_root_rotation_amplitude: root.norm(),
+            wing_root_rotation_phase: root.arg(),
+            stroke_amplitude: stroke.norm(),
+            stroke_phase: stroke.arg(),
+            wing_tip_amplitude: tip,
+        };
+        [
+            point.wing_root_rotation_amplitude,
+            point.stroke_amplitude,
+            tip,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+        .then_some(point)
     }
 }
 
@@ -137,6 +257,7 @@ fn primary(lin: &LinearModel, p: &ResponsePoint) -> f64 {
 /// amplitude amplification.
 pub fn frequency_response(
     lin: &LinearModel,
+    modal: &ModalAnalysis,
     force: f64,
     from_hz: f64,
     to_hz: f64,
@@ -163,11 +284,19 @@ pub fn frequency_response(
             "must be between 2 and 100000",
         ));
     }
+    // The modal solve pays where the damping's rank is well below the
+    // number of degrees of freedom (a flexible wing); else the direct solve.
+    let solver = ModalResponse::new(lin, modal)?;
+    let use_modal = 2 * solver.damping.ncols() < lin.dof();
+    let eval = |f: f64| match use_modal.then(|| solver.at(force, f)).flatten() {
+        Some(p) => Ok(p),
+        None => response_at(lin, force, f),
+    };
     let step = (to_hz - from_hz) / (points - 1) as f64;
     let sweep = (0..points)
-        .map(|i| response_at(lin, force, from_hz + step * i as f64))
+        .map(|i| eval(from_hz + step * i as f64))
         .collect::<Result<Vec<_>>>()?;
-    let peak = find_peak(lin, force, &sweep, step)?;
+    let peak = find_peak(&eval, !lin.wing_root_rows.is_empty(), &sweep, step)?;
     Ok(FrequencyResponse {
         points: sweep,
         peak,
@@ -175,22 +304,22 @@ pub fn frequency_response(
 }
 
 fn find_peak(
-    lin: &LinearModel,
-    force: f64,
+    eval: &dyn Fn(f64) -> Result<ResponsePoint>,
+    has_wings: bool,
     sweep: &[ResponsePoint],
     step: f64,
 ) -> Result<Option<Peak>> {
     let Some((best, _)) = sweep
         .iter()
         .enumerate()
-        .max_by(|a, b| primary(lin, a.1).total_cmp(&primary(lin, b.1)))
+        .max_by(|a, b| primary(has_wings, a.1).total_cmp(&primary(has_wings, b.1)))
     else {
         return Ok(None);
     };
-    if primary(lin, &sweep[best]) <= 0.0 {
+    if primary(has_wings, &sweep[best]) <= 0.0 {
         return Ok(None);
     }
-    let amp = |f: f64| -> Result<f64> { Ok(primary(lin, &response_at(lin, force, f)?)) };
+    let amp = |f: f64| -> Result<f64> { Ok(primary(has_wings, &eval(f)?)) };
     // Golden-section search for the maximum between the neighbouring grid points.
     let lo_edge = sweep[best].frequency_hz - step;
     let mut a = lo_edge.max(sweep[0].frequency_hz).max(1e-9);
@@ -218,8 +347,8 @@ fn find_peak(
         }
     }
     let f_peak = 0.5 * (a + b);
-    let at_peak = response_at(lin, force, f_peak)?;
-    let peak_amp = primary(lin, &at_peak);
+    let at_peak = eval(f_peak)?;
+    let peak_amp = primary(has_wings, &at_peak);
     let target = peak_amp / SQRT_2;
     let lower = half_power(f_peak, target, -1.0, &amp)?;
     let upper = half_power(f_peak, target, 1.0, &amp)?;
