@@ -12,17 +12,22 @@ use ringwing::app::{Handle, RingwingApp, Saved};
 use ringwing::design::{PRESET_NAMES, preset};
 
 fn harness(name: &str) -> Harness<'static, RingwingApp> {
+    harness_sized(name, [1280.0, 800.0])
+}
+
+fn harness_sized(name: &str, size: [f32; 2]) -> Harness<'static, RingwingApp> {
     let design = preset(name).unwrap();
     let mut harness = Harness::builder()
-        .with_size([1280.0, 800.0])
+        .with_size(size)
         .wgpu()
-        .build_eframe(move |_cc| {
+        .build_eframe(move |cc| {
             let saved = Saved {
                 design,
                 preset: name.to_owned(),
                 ..Saved::default()
             };
-            let mut app = RingwingApp::with_saved(saved, false);
+            let mut app = RingwingApp::new(cc);
+            app.replace_saved(saved);
             app.set_playing(false);
             app
         });
@@ -141,4 +146,21 @@ fn an_invalid_drag_is_refused_with_its_reason() {
     assert!(angle.sin() > 0.03, "{angle}");
     assert!(harness.state().design().validate().is_ok());
     assert!(angle < before.wings[0].ring_angle);
+}
+
+/// The whole app on Design 3, paused at t = 0 after the start-up transient
+/// has finished, rendered by wgpu (the canvas through the project's own
+/// pipeline) and compared with `tests/snapshots/design3.png`; the frame and
+/// solve times are masked. `UPDATE_SNAPSHOTS=1 cargo test --release --test
+/// app` rewrites it.
+#[test]
+fn design3_snapshot() {
+    let mut harness = harness_sized("design3", [1100.0, 700.0]);
+    harness.run_steps(12);
+    let timings = harness.state().timings_rect();
+    harness.mask(timings.expand(2.0));
+    harness.snapshot_options(
+        "design3",
+        &egui_kittest::SnapshotOptions::new().threshold(2.0),
+    );
 }

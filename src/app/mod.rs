@@ -197,6 +197,8 @@ pub struct RingwingApp {
     handle_positions: Vec<(Handle, Pos2)>,
     /// The flapping frequency shown, Hz, for tests.
     shown_flapping_hz: Option<f64>,
+    /// Where the frame and solve times were drawn (tests mask it).
+    timings_rect: egui::Rect,
 }
 
 impl RingwingApp {
@@ -235,6 +237,7 @@ impl RingwingApp {
             last_frame: None,
             handle_positions: Vec::new(),
             shown_flapping_hz: None,
+            timings_rect: egui::Rect::NOTHING,
         };
         let design = app.saved.design.clone();
         if let Err(e) = app.solve(design) {
@@ -244,6 +247,18 @@ impl RingwingApp {
             let _ = app.solve(default_design());
         }
         app
+    }
+
+    /// Replaces the kept state (design, preset, settings) and solves it,
+    /// clearing the history.
+    pub fn replace_saved(&mut self, saved: Saved) {
+        let design = saved.design.clone();
+        self.saved = saved;
+        self.history = History::default();
+        self.message = self
+            .solve(design)
+            .err()
+            .map(|e| format!("the design does not solve: {e}"));
     }
 
     /// Opens preset `name`.
@@ -271,6 +286,12 @@ impl RingwingApp {
     /// The flapping frequency shown, Hz.
     pub fn flapping_hz(&self) -> Option<f64> {
         self.shown_flapping_hz
+    }
+
+    /// Where the frame and solve times were drawn in the last frame (they
+    /// change from run to run; image tests mask them).
+    pub fn timings_rect(&self) -> egui::Rect {
+        self.timings_rect
     }
 
     /// The message of the last refused edit.

@@ -691,7 +691,7 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         .solved
         .as_ref()
         .map_or(0.0, |s| s.solve_time.as_secs_f64() * 1e3);
-    painter.text(
+    app.timings_rect = painter.text(
         rect.right_bottom() + egui::vec2(-8.0, -8.0),
         Align2::RIGHT_BOTTOM,
         format!(
