@@ -201,16 +201,7 @@ impl Mechanism {
     /// frequencies.
     pub fn clamped_wing(design: &Design) -> Result<Mechanism> {
         design.validate()?;
-        let mut m = Mechanism {
-            bodies: Vec::new(),
-            joints: Vec::new(),
-            bushings: Vec::new(),
-            dampers: Vec::new(),
-            actuator: None,
-            gravity: [0.0, 0.0],
-            wings: Vec::new(),
-            drive_frequency_hz: None,
-        };
+        let mut m = Mechanism::empty();
         let root = RootJoint {
             parent: None,
             stiffness: clamp_stiffness(design),

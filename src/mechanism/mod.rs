@@ -152,6 +152,20 @@ pub struct Mechanism {
 }
 
 impl Mechanism {
+    /// A mechanism with nothing in it, in free flight without gravity.
+    pub fn empty() -> Mechanism {
+        Mechanism {
+            bodies: Vec::new(),
+            joints: Vec::new(),
+            bushings: Vec::new(),
+            dampers: Vec::new(),
+            actuator: None,
+            gravity: [0.0, 0.0],
+            wings: Vec::new(),
+            drive_frequency_hz: None,
+        }
+    }
+
     /// Number of generalised coordinates (x, y, φ per body).
     pub fn coordinate_count(&self) -> usize {
         3 * self.bodies.len()

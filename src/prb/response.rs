@@ -90,6 +90,18 @@ pub fn response_at(lin: &LinearModel, force: f64, frequency_hz: f64) -> Result<R
         .wing_tip_rows
         .first()
         .map_or(0.0, |[rx, ry]| ellipse_semi_major_axis(dot(rx), dot(ry)));
+    response_point(frequency_hz, root, stroke, tip)
+        .ok_or_else(|| Error::Solver(format!("non-finite response at {frequency_hz} Hz")))
+}
+
+/// A response point from the complex amplitudes of the root rotation (rad)
+/// and stroke (m) and the tip's amplitude (m); `None` if any is not finite.
+fn response_point(
+    frequency_hz: f64,
+    root: Complex64,
+    stroke: Complex64,
+    tip: f64,
+) -> Option<ResponsePoint> {
     let point = ResponsePoint {
         frequency_hz,
         wing_root_rotation_amplitude: root.norm(),
@@ -98,20 +110,14 @@ pub fn response_at(lin: &LinearModel, force: f64, frequency_hz: f64) -> Result<R
         stroke_phase: stroke.arg(),
         wing_tip_amplitude: tip,
     };
-    if [
+    [
         point.wing_root_rotation_amplitude,
         point.stroke_amplitude,
         tip,
     ]
     .iter()
     .all(|v| v.is_finite())
-    {
-        Ok(point)
-    } else {
-        Err(Error::Solver(format!(
-            "non-finite response at {frequency_hz} Hz"
-        )))
-    }
+    .then_some(point)
 }
 
 /// The largest displacement of a point moving as (Im(X e^{iωt}), Im(Y e^{iωt})):
@@ -233,22 +239,7 @@ impl ModalResponse {
             .tip
             .as_ref()
             .map_or(0.0, |[x, y]| ellipse_semi_major_axis(dot(x), dot(y)));
-        let point = ResponsePoint {
-            frequency_hz,
-            wing_root_rotation_amplitude: root.norm(),
-            wing_root_rotation_phase: root.arg(),
-            stroke_amplitude: stroke.norm(),
-            stroke_phase: stroke.arg(),
-            wing_tip_amplitude: tip,
-        };
-        [
-            point.wing_root_rotation_amplitude,
-            point.stroke_amplitude,
-            tip,
-        ]
-        .iter()
-        .all(|v| v.is_finite())
-        .then_some(point)
+        response_point(frequency_hz, root, stroke, tip)
     }
 }
 

@@ -3,18 +3,8 @@
 
 use ringwing::mechanism::{Body, Bushing, Damper, ForcePair, Joint, Mechanism};
 
-/// An empty grounded mechanism.
-pub fn empty() -> Mechanism {
-    Mechanism {
-        bodies: Vec::new(),
-        joints: Vec::new(),
-        bushings: Vec::new(),
-        dampers: Vec::new(),
-        actuator: None,
-        gravity: [0.0, 0.0],
-        wings: Vec::new(),
-        drive_frequency_hz: None,
-    }
+fn empty() -> Mechanism {
+    Mechanism::empty()
 }
 
 /// A body of mass `m` (kg) at the origin on a bushing to the ground with
