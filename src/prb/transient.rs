@@ -223,10 +223,17 @@ impl Transient {
             self.settings.drive_hz,
             &mut self.forces,
         );
-        self.system.constraint_jacobian(&self.q, &mut self.jac);
         let mut g = DVector::zeros(m);
         self.system
             .constraint_acceleration_rhs(&self.q, &self.v, &mut g);
+        if self.forces.amax() == 0.0 && g.amax() == 0.0 {
+            // At rest and unloaded (the start-up from rest): q̈ = 0, λ = 0.
+            self.acc.fill(0.0);
+            self.lambda.fill(0.0);
+            self.a.fill(0.0);
+            return Ok(());
+        }
+        self.system.constraint_jacobian(&self.q, &mut self.jac);
         let mut a = DMatrix::zeros(n + m, n + m);
         for (i, mass) in self.system.mass_diagonal().iter().enumerate() {
             a[(i, i)] = *mass;
