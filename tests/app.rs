@@ -164,3 +164,22 @@ fn design3_snapshot() {
         &egui_kittest::SnapshotOptions::new().threshold(2.0),
     );
 }
+
+/// A clicked handle takes keyboard focus; the arrow keys nudge it by
+/// 0.25 mm, through the same validation as a drag.
+#[test]
+fn arrow_keys_nudge_a_focused_handle() {
+    let mut harness = harness("design3");
+    let r0 = harness.state().design().ring.radius;
+    let at = harness.state().handle_position(Handle::RingRadius).unwrap();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.drop_at(at);
+    harness.run_steps(1);
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run_steps(2);
+    let r1 = harness.state().design().ring.radius;
+    assert!((r1 - r0 - 0.25e-3).abs() < 1e-9, "{r0} -> {r1}");
+}

@@ -428,7 +428,11 @@ pub fn handle_rect(p: Pos2, reach: f32) -> Rect {
     Rect::from_center_size(p, egui::vec2(2.0, 2.0) * reach)
 }
 
-/// What a handle senses.
+/// What a handle senses: drags, and clicks, which give it keyboard focus
+/// (then the arrow keys nudge it by [`NUDGE`]).
 pub fn handle_sense() -> Sense {
-    Sense::drag()
+    Sense::click_and_drag()
 }
+
+/// How far one arrow-key press moves a focused handle, m.
+pub const NUDGE: f64 = 0.25e-3;

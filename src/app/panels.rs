@@ -735,7 +735,10 @@ fn handles_ui(
                 id,
                 canvas::handle_sense(),
             )
-            .on_hover_text(handle.label());
+            .on_hover_text(format!(
+                "{}: drag it, or click it and use the arrow keys",
+                handle.label()
+            ));
         let label = handle.label();
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Slider, true, label.clone()));
         let pointer = ui
@@ -771,7 +774,30 @@ fn handles_ui(
         {
             app.history.record(drag.start);
         }
-        let color = if active {
+        if response.clicked() {
+            response.request_focus();
+        }
+        let focused = response.has_focus();
+        if focused {
+            let step = canvas::NUDGE;
+            let nudge = ui.input_mut(|i| {
+                [
+                    (egui::Key::ArrowLeft, [-step, 0.0]),
+                    (egui::Key::ArrowRight, [step, 0.0]),
+                    (egui::Key::ArrowUp, [0.0, step]),
+                    (egui::Key::ArrowDown, [0.0, -step]),
+                ]
+                .into_iter()
+                .find(|(key, _)| i.consume_key(egui::Modifiers::NONE, *key))
+                .map(|(_, d)| d)
+            });
+            if let Some(d) = nudge {
+                let to = [p[0] + d[0], p[1] + d[1]];
+                let candidate = canvas::dragged(design, handle, p, to, app.saved.symmetric);
+                app.propose(candidate);
+            }
+        }
+        let color = if active || focused {
             palette.handle_active
         } else {
             palette.handle
