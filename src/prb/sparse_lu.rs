@@ -113,8 +113,8 @@ pub struct Symbolic {
     below: Vec<Vec<usize>>,
     /// Columns j > k with U[k, j] in the pattern.
     right: Vec<Vec<usize>>,
-    /// Rows i < k with U[i, k] in the pattern.
-    above: Vec<Vec<usize>>,
+    /// Columns j < i with L[i, j] in the pattern, by row.
+    lower_rows: Vec<Vec<usize>>,
     /// Every filled position: (index into the row-major factor buffer,
     /// index into the column-major input matrix).
     entries: Vec<(usize, usize)>,
@@ -144,7 +144,7 @@ impl Symbolic {
         }
         let mut below = vec![Vec::new(); n];
         let mut right = vec![Vec::new(); n];
-        let mut above = vec![Vec::new(); n];
+        let mut lower_rows = vec![Vec::new(); n];
         for k in 0..n {
             below[k] = (k + 1..n).filter(|&i| filled[i * n + k]).collect();
             right[k] = (k + 1..n).filter(|&j| filled[k * n + j]).collect();
@@ -153,8 +153,8 @@ impl Symbolic {
                     filled[i * n + j] = true;
                 }
             }
-            for &j in &right[k] {
-                above[j].push(k);
+            for &i in &below[k] {
+                lower_rows[i].push(k);
             }
         }
         let entries = (0..n)
@@ -167,7 +167,7 @@ impl Symbolic {
             order: order.to_vec(),
             below,
             right,
-            above,
+            lower_rows,
             entries,
         })
     }
@@ -178,9 +178,9 @@ impl Symbolic {
 #[derive(Debug, Clone, Default)]
 pub struct SparseLu {
     w: Vec<f64>,
-    /// L below the diagonal, column by column in `Symbolic::below` order.
+    /// L below the diagonal, row by row in `Symbolic::lower_rows` order.
     lower: Vec<f64>,
-    /// U above the diagonal, column by column in `Symbolic::above` order.
+    /// U above the diagonal, row by row in `Symbolic::right` order.
     upper: Vec<f64>,
     /// The diagonal of U.
     diagonal: Vec<f64>,
@@ -223,12 +223,11 @@ impl SparseLu {
         self.lower.clear();
         self.upper.clear();
         self.diagonal.clear();
-        for k in 0..n {
+        for i in 0..n {
             self.lower
-                .extend(sym.below[k].iter().map(|&i| w[i * n + k]));
-            self.upper
-                .extend(sym.above[k].iter().map(|&i| w[i * n + k]));
-            self.diagonal.push(w[k * n + k]);
+                .extend(sym.lower_rows[i].iter().map(|&j| w[i * n + j]));
+            self.upper.extend(sym.right[i].iter().map(|&j| w[i * n + j]));
+            self.diagonal.push(w[i * n + i]);
         }
         true
     }
@@ -240,27 +239,20 @@ impl SparseLu {
         x.clear();
         x.extend(sym.order.iter().map(|&i| b[i]));
         let mut at = 0;
-        for k in 0..n {
-            let rows = &sym.below[k];
-            let vals = &self.lower[at..at + rows.len()];
-            at += rows.len();
-            let xk = x[k];
-            if xk != 0.0 {
-                for (&i, &l) in rows.iter().zip(vals) {
-                    x[i] -= l * xk;
-                }
-            }
+        for i in 0..n {
+            let cols = &sym.lower_rows[i];
+            let vals = &self.lower[at..at + cols.len()];
+            at += cols.len();
+            let s: f64 = cols.iter().zip(vals).map(|(&j, &l)| l * x[j]).sum();
+            x[i] -= s;
         }
         let mut end = self.upper.len();
-        for k in (0..n).rev() {
-            let rows = &sym.above[k];
-            let vals = &self.upper[end - rows.len()..end];
-            end -= rows.len();
-            x[k] /= self.diagonal[k];
-            let xk = x[k];
-            for (&i, &u) in rows.iter().zip(vals) {
-                x[i] -= u * xk;
-            }
+        for i in (0..n).rev() {
+            let cols = &sym.right[i];
+            let vals = &self.upper[end - cols.len()..end];
+            end -= cols.len();
+            let s: f64 = cols.iter().zip(vals).map(|(&j, &u)| u * x[j]).sum();
+            x[i] = (x[i] - s) / self.diagonal[i];
         }
         for (i, &c) in sym.order.iter().enumerate() {
             out[c] = x[i];
