@@ -111,10 +111,10 @@ pub struct Symbolic {
     order: Vec<usize>,
     /// Rows i > k with L[i, k] in the pattern.
     below: Vec<Vec<usize>>,
-    /// Columns j > k with U[k, j] in the pattern.
-    right: Vec<Vec<usize>>,
     /// Columns j < i with L[i, j] in the pattern, by row.
     lower_rows: Vec<Vec<usize>>,
+    /// Columns j > i with U[i, j] in the pattern, by row.
+    upper_rows: Vec<Vec<usize>>,
     /// Every filled position: (index into the row-major factor buffer,
     /// index into the column-major input matrix).
     entries: Vec<(usize, usize)>,
@@ -143,18 +143,16 @@ impl Symbolic {
             }
         }
         let mut below = vec![Vec::new(); n];
-        let mut right = vec![Vec::new(); n];
+        let mut upper_rows = vec![Vec::new(); n];
         let mut lower_rows = vec![Vec::new(); n];
         for k in 0..n {
             below[k] = (k + 1..n).filter(|&i| filled[i * n + k]).collect();
-            right[k] = (k + 1..n).filter(|&j| filled[k * n + j]).collect();
-            for &i in &below[k] {
-                for &j in &right[k] {
-                    filled[i * n + j] = true;
-                }
-            }
+            upper_rows[k] = (k + 1..n).filter(|&j| filled[k * n + j]).collect();
             for &i in &below[k] {
                 lower_rows[i].push(k);
+                for &j in &upper_rows[k] {
+                    filled[i * n + j] = true;
+                }
             }
         }
         let entries = (0..n)
@@ -166,24 +164,21 @@ impl Symbolic {
             n,
             order: order.to_vec(),
             below,
-            right,
             lower_rows,
+            upper_rows,
             entries,
         })
     }
 }
 
-/// Numeric factors P A Pᵀ = L U on a [`Symbolic`] pattern (dense storage,
-/// read and written only on the pattern).
+/// Numeric factors P A Pᵀ = L U on a [`Symbolic`] pattern, in a dense
+/// row-major buffer: only the rows the pattern says are nonzero below each
+/// pivot are updated, each as one contiguous (vectorisable) row operation.
+/// Entries outside the filled pattern are zero and stay zero, since the
+/// pattern is closed under elimination.
 #[derive(Debug, Clone, Default)]
 pub struct SparseLu {
     w: Vec<f64>,
-    /// L below the diagonal, row by row in `Symbolic::lower_rows` order.
-    lower: Vec<f64>,
-    /// U above the diagonal, row by row in `Symbolic::right` order.
-    upper: Vec<f64>,
-    /// The diagonal of U.
-    diagonal: Vec<f64>,
     /// Work space of a solve.
     x: Vec<f64>,
 }
@@ -204,30 +199,24 @@ impl SparseLu {
             w[to] = src[from];
         }
         for k in 0..n {
-            let pivot = w[k * n + k];
+            let (head, tail) = w.split_at_mut((k + 1) * n);
+            let pivot_row = &head[k * n + k + 1..(k + 1) * n];
+            let pivot = head[k * n + k];
             let largest = sym.below[k]
                 .iter()
-                .map(|&i| w[i * n + k].abs())
+                .map(|&i| tail[(i - k - 1) * n + k].abs())
                 .fold(0.0, f64::max);
             if pivot == 0.0 || !pivot.is_finite() || pivot.abs() < PIVOT_THRESHOLD * largest {
                 return false;
             }
             for &i in &sym.below[k] {
-                let l = w[i * n + k] / pivot;
-                w[i * n + k] = l;
-                for &j in &sym.right[k] {
-                    w[i * n + j] -= l * w[k * n + j];
+                let row = &mut tail[(i - k - 1) * n..(i - k) * n];
+                let l = row[k] / pivot;
+                row[k] = l;
+                for (a, &b) in row[k + 1..].iter_mut().zip(pivot_row) {
+                    *a -= l * b;
                 }
             }
-        }
-        self.lower.clear();
-        self.upper.clear();
-        self.diagonal.clear();
-        for i in 0..n {
-            self.lower
-                .extend(sym.lower_rows[i].iter().map(|&j| w[i * n + j]));
-            self.upper.extend(sym.right[i].iter().map(|&j| w[i * n + j]));
-            self.diagonal.push(w[i * n + i]);
         }
         true
     }
@@ -235,24 +224,17 @@ impl SparseLu {
     /// Solves A x = b into `out`.
     pub fn solve(&mut self, sym: &Symbolic, b: &DVector<f64>, out: &mut DVector<f64>) {
         let n = sym.n;
+        let w = &self.w;
         let x = &mut self.x;
         x.clear();
         x.extend(sym.order.iter().map(|&i| b[i]));
-        let mut at = 0;
         for i in 0..n {
-            let cols = &sym.lower_rows[i];
-            let vals = &self.lower[at..at + cols.len()];
-            at += cols.len();
-            let s: f64 = cols.iter().zip(vals).map(|(&j, &l)| l * x[j]).sum();
+            let s: f64 = sym.lower_rows[i].iter().map(|&j| w[i * n + j] * x[j]).sum();
             x[i] -= s;
         }
-        let mut end = self.upper.len();
         for i in (0..n).rev() {
-            let cols = &sym.right[i];
-            let vals = &self.upper[end - cols.len()..end];
-            end -= cols.len();
-            let s: f64 = cols.iter().zip(vals).map(|(&j, &u)| u * x[j]).sum();
-            x[i] = (x[i] - s) / self.diagonal[i];
+            let s: f64 = sym.upper_rows[i].iter().map(|&j| w[i * n + j] * x[j]).sum();
+            x[i] = (x[i] - s) / w[i * n + i];
         }
         for (i, &c) in sym.order.iter().enumerate() {
             out[c] = x[i];
