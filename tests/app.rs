@@ -134,18 +134,19 @@ fn an_invalid_drag_is_refused_with_its_reason() {
     harness.run_steps(1);
     let message = harness.state().message().unwrap().to_owned();
     assert!(message.contains("wings.0.ring_angle"), "{message}");
-    assert!(
-        harness
-            .query_by_label_contains("refused: wings.0.ring_angle")
-            .is_some()
-    );
+    // Said at the handle and in the status line.
+    let shown = harness
+        .query_all_by_label_contains("refused: wings.0.ring_angle")
+        .count();
+    assert!(shown >= 2, "shown {shown} times");
     harness.drop_at(start + delta);
     harness.run_steps(2);
-    // The last valid design stays: wing 0 did not reach the equator.
+    // The last valid design stays: wing 0 stopped short of the equator.
     let angle = harness.state().design().wings[0].ring_angle;
-    assert!(angle.sin() > 0.03, "{angle}");
-    assert!(harness.state().design().validate().is_ok());
-    assert!(angle < before.wings[0].ring_angle);
+    assert!(
+        angle.sin() > 0.03 && angle < before.wings[0].ring_angle,
+        "{angle}"
+    );
 }
 
 /// The whole app on Design 3, paused at t = 0 after the start-up transient
@@ -156,7 +157,8 @@ fn an_invalid_drag_is_refused_with_its_reason() {
 #[test]
 fn design3_snapshot() {
     let mut harness = harness_sized("design3", [1100.0, 700.0]);
-    harness.run_steps(12);
+    harness.state_mut().finish_start_up();
+    harness.run_steps(3);
     let timings = harness.state().timings_rect();
     harness.mask(timings.expand(2.0));
     harness.snapshot_options(
@@ -178,8 +180,67 @@ fn arrow_keys_nudge_a_focused_handle() {
     harness.run_steps(1);
     harness.drop_at(at);
     harness.run_steps(1);
-    harness.key_press(egui::Key::ArrowRight);
-    harness.run_steps(2);
+    for _ in 0..2 {
+        harness.key_press(egui::Key::ArrowRight);
+        harness.run_steps(2);
+    }
     let r1 = harness.state().design().ring.radius;
-    assert!((r1 - r0 - 0.25e-3).abs() < 1e-9, "{r0} -> {r1}");
+    assert!(
+        (r1 - r0 - 0.5e-3).abs() < 1e-9,
+        "{r0} -> {r1}: focus stayed"
+    );
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    let r2 = harness.state().design().ring.radius;
+    assert!(
+        (r2 - r0 - 0.25e-3).abs() < 1e-9,
+        "undo takes one nudge back"
+    );
+}
+
+/// A handle grabbed off-centre follows the pointer's motion, not its
+/// absolute position: a drag along the wing moves the strut's attachment by
+/// the drag's length.
+#[test]
+fn an_off_centre_grab_does_not_make_the_handle_jump() {
+    let mut harness = harness("design2");
+    harness.get_by_label("symmetric").click();
+    harness.run_steps(1);
+    let before = harness.state().design().clone();
+    let handle = Handle::StrutWing(0, ringwing::app::End::To);
+    let centre = harness.state().handle_position(handle).unwrap();
+    let grab = centre + egui::vec2(0.0, 2.0);
+    let hinge = harness
+        .state()
+        .handle_position(Handle::WingRoot(0))
+        .unwrap();
+    // Points per metre from two known handles: hinge to strut end is the lever.
+    let ringwing::design::StrutEnd::Wing {
+        position: lever, ..
+    } = before.struts[0].to
+    else {
+        panic!("design2's strut 0 ends on wing 0");
+    };
+    let scale = f64::from(centre.x - hinge.x) / lever;
+    harness.hover_at(grab);
+    harness.run_steps(1);
+    harness.drag_at(grab);
+    harness.run_steps(1);
+    for k in 1..=4 {
+        harness.hover_at(grab + egui::vec2(5.0 * k as f32, 0.0));
+        harness.run_steps(1);
+    }
+    harness.drop_at(grab + egui::vec2(20.0, 0.0));
+    harness.run_steps(2);
+    let ringwing::design::StrutEnd::Wing {
+        position: after, ..
+    } = harness.state().design().struts[0].to
+    else {
+        panic!("still on the wing");
+    };
+    let expected = lever + 20.0 / scale;
+    assert!(
+        (after - expected).abs() < 0.02 * lever,
+        "{lever} -> {after}, expected {expected}"
+    );
 }

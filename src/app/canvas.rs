@@ -14,7 +14,7 @@ use nalgebra::DVector;
 
 use super::theme::{self, Palette, stress_color};
 use crate::design::{Design, StrutEnd};
-use crate::mechanism::Mechanism;
+use crate::mechanism::{BodyRole, Mechanism};
 use crate::render::{Disc, Scene, Segment, View};
 
 /// Which end of a strut.
@@ -92,7 +92,8 @@ pub fn handles(design: &Design) -> Vec<(Handle, [f64; 2])> {
     out
 }
 
-/// The four symmetries of the plane about the axes, acting on ring angles.
+/// The mirror symmetries about the axes and their product (a half turn),
+/// acting on ring angles.
 const SYMMETRIES: [fn(f64) -> f64; 3] = [
     |a| PI - a, // mirror in the y axis (left-right)
     |a| -a,     // mirror in the x axis (up-down)
@@ -286,12 +287,11 @@ pub fn structure(
         }
         None => (0.0, [0.0, 0.0], 0.0),
     };
-    let ring = &design.ring;
-    let ei = ring.material.youngs_modulus * ring.width * ring.thickness.powi(3) / 12.0;
-    let k = ei / r.powi(3) / (PI / 4.0 - 2.0 / PI);
-    let sigma = k * stroke.abs() * r / PI * (0.5 * ring.thickness)
-        / (ring.width * ring.thickness.powi(3) / 12.0);
-    let ring_color = tint(stress_color(sigma / ring.material.yield_strength));
+    let ratio = mech
+        .ring
+        .as_ref()
+        .map_or(0.0, |ring| ring.stress(stroke) / ring.allowed_stress);
+    let ring_color = tint(stress_color(ratio));
     let n = 72;
     let point = |i: usize| {
         let th = 2.0 * PI * i as f64 / n as f64;
@@ -320,51 +320,45 @@ pub fn structure(
             color: tint(palette.actuator),
         });
     }
-    // Wing chains: bodies from each root joint's body to its tip body.
-    let mut wing_body = vec![false; mech.bodies.len()];
-    for probe in &mech.wings {
-        let Some(root) = mech.joints.get(probe.root_joint) else {
-            continue;
-        };
-        for b in root.body_a..=probe.tip_body {
-            if let Some(w) = wing_body.get_mut(b) {
-                *w = true;
+    // Wing segments, from their proximal joint to the next segment's joint
+    // or the tip; struts, between their two end joints.
+    for (b, body) in mech.bodies.iter().enumerate() {
+        let ends: Vec<[f64; 2]> = match body.role {
+            BodyRole::WingSegment { wing, segment } => {
+                let start = mech.joints.iter().find(|j| j.body_a == b).map(|j| j.point);
+                let next = mech.joints.iter().find(|j| {
+                    j.body_b == Some(b)
+                        && mech.bodies.get(j.body_a).is_some_and(|n| {
+                            n.role
+                                == BodyRole::WingSegment {
+                                    wing,
+                                    segment: segment + 1,
+                                }
+                        })
+                });
+                let end = next
+                    .map(|j| j.point)
+                    .or_else(|| mech.wings.get(wing).map(|w| w.tip_point));
+                start.into_iter().chain(end).collect()
             }
-            let start = mech
+            BodyRole::Strut { .. } => mech
                 .joints
                 .iter()
-                .find(|j| j.body_a == b)
-                .map_or(root.point, |j| j.point);
-            let end = mech
-                .joints
-                .iter()
-                .find(|j| j.body_b == Some(b) && j.body_a == b + 1 && b < probe.tip_body)
-                .map_or(probe.tip_point, |j| j.point);
-            scene.segments.push(Segment {
-                a: carried(mech, q, b, start),
-                b: carried(mech, q, b, end),
-                width: theme::WING_WIDTH,
-                color: tint(palette.wing),
-            });
-        }
-    }
-    // Struts: the other bodies past R1 and R2, between their two joints.
-    for b in 2..mech.bodies.len() {
-        if wing_body.get(b).copied().unwrap_or(true) {
-            continue;
-        }
-        let ends: Vec<[f64; 2]> = mech
-            .joints
-            .iter()
-            .filter(|j| j.body_a == b)
-            .map(|j| j.point)
-            .collect();
+                .filter(|j| j.body_a == b)
+                .map(|j| j.point)
+                .collect(),
+            BodyRole::RingHalf | BodyRole::Other => Vec::new(),
+        };
         if let [p0, p1] = ends[..] {
+            let (width, color) = match body.role {
+                BodyRole::Strut { .. } => (theme::STRUT_WIDTH, palette.strut),
+                _ => (theme::WING_WIDTH, palette.wing),
+            };
             scene.segments.push(Segment {
                 a: carried(mech, q, b, p0),
                 b: carried(mech, q, b, p1),
-                width: theme::STRUT_WIDTH,
-                color: tint(palette.strut),
+                width,
+                color: tint(color),
             });
         }
     }

@@ -169,8 +169,16 @@ const TRANSIENT_BUDGET: Duration = Duration::from_millis(4);
 /// An active drag.
 struct Drag {
     handle: Handle,
+    /// The design when the drag began.
     start: Design,
-    from: [f64; 2],
+    /// The handle's position at rest when the drag began, m.
+    anchor: [f64; 2],
+    /// Where the pointer was pressed, m (the handle follows the pointer's
+    /// motion from there, so grabbing it off-centre does not make it jump).
+    press: [f64; 2],
+    /// The canvas view when the drag began (kept, so that a drag that
+    /// changes the ring's size does not rescale under the pointer).
+    view: crate::render::View,
     refused: Option<String>,
 }
 
@@ -197,6 +205,8 @@ pub struct RingwingApp {
     handle_positions: Vec<(Handle, Pos2)>,
     /// The flapping frequency shown, Hz, for tests.
     shown_flapping_hz: Option<f64>,
+    /// The design when a parameter's value drag began.
+    value_drag_start: Option<Design>,
     /// Where the frame and solve times were drawn (tests mask it).
     timings_rect: egui::Rect,
 }
@@ -237,6 +247,7 @@ impl RingwingApp {
             last_frame: None,
             handle_positions: Vec::new(),
             shown_flapping_hz: None,
+            value_drag_start: None,
             timings_rect: egui::Rect::NOTHING,
         };
         let design = app.saved.design.clone();
@@ -253,12 +264,18 @@ impl RingwingApp {
     /// clearing the history.
     pub fn replace_saved(&mut self, saved: Saved) {
         let design = saved.design.clone();
-        self.saved = saved;
-        self.history = History::default();
-        self.message = self
-            .solve(design)
-            .err()
-            .map(|e| format!("the design does not solve: {e}"));
+        let old = std::mem::replace(&mut self.saved.design, saved.design.clone());
+        match self.solve(design) {
+            Ok(()) => {
+                self.saved = saved;
+                self.history = History::default();
+                self.message = None;
+            }
+            Err(e) => {
+                self.saved.design = old;
+                self.message = Some(format!("the design does not solve: {e}"));
+            }
+        }
     }
 
     /// Opens preset `name`.
@@ -361,20 +378,44 @@ impl RingwingApp {
     }
 
     /// Undoes the last edit.
+    /// Undoes the last edit (not while a handle is being dragged).
     pub fn undo(&mut self) {
-        if let Some(d) = self.history.undo(&self.saved.design)
+        if self.drag.is_some() {
+            return;
+        }
+        let current = self.saved.design.clone();
+        if let Some(d) = self.history.undo(&current)
             && let Err(e) = self.solve(d)
         {
+            // Cannot happen for designs that solved before; keep the history whole.
+            let _ = self.history.redo(&current);
             self.message = Some(e.to_string());
         }
     }
 
-    /// Redoes the last undone edit.
+    /// Redoes the last undone edit (not while a handle is being dragged).
     pub fn redo(&mut self) {
-        if let Some(d) = self.history.redo(&self.saved.design)
+        if self.drag.is_some() {
+            return;
+        }
+        let current = self.saved.design.clone();
+        if let Some(d) = self.history.redo(&current)
             && let Err(e) = self.solve(d)
         {
+            let _ = self.history.undo(&current);
             self.message = Some(e.to_string());
+        }
+    }
+
+    /// Steps the start-up transient to its end (for tests and exports that
+    /// must not depend on frame timing).
+    pub fn finish_start_up(&mut self) {
+        while self
+            .start_up
+            .as_ref()
+            .is_some_and(|j| j.failed.is_none() && j.run.time() < START_UP_SECONDS)
+        {
+            self.step_start_up();
         }
     }
 
@@ -417,12 +458,13 @@ impl RingwingApp {
                     .wing_root_rows
                     .first()
                     .map_or(0.0, |r| r.dot(&mode.reduced_shape).abs());
-                let scale = if root > 0.0 {
+                // Rigid modes carry no wing-root rotation (only round-off).
+                let scale = if root > 1e-6 * mode.reduced_shape.norm() {
                     15f64.to_radians() / root
                 } else {
                     let largest = mode.shape.amax().max(1e-12);
                     0.1 * self.saved.design.ring.radius / largest
-                };
+                } * k;
                 let w = 2.0 * std::f64::consts::PI * mode.frequency_hz.max(1.0) * self.sim_time;
                 Some(&q0 + &mode.shape * (scale * w.sin()))
             }
@@ -438,6 +480,9 @@ impl RingwingApp {
     }
 
     fn shortcuts(&mut self, ctx: &egui::Context) {
+        if ctx.text_edit_focused() {
+            return; // a text field's own undo
+        }
         let undo = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::Z);
         let redo = egui::KeyboardShortcut::new(
             egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
@@ -464,7 +509,11 @@ impl eframe::App for RingwingApp {
         self.last_frame = Some(now);
         self.shortcuts(ctx);
         self.step_start_up();
-        if self.playing {
+        let computing = self
+            .start_up
+            .as_ref()
+            .is_some_and(|j| j.failed.is_none() && j.run.time() < START_UP_SECONDS);
+        if self.playing || computing {
             ctx.request_repaint();
         }
     }

@@ -40,15 +40,30 @@ fn param_ui(
             egui::DragValue::new(&mut shown)
                 .speed(speed)
                 .max_decimals(4)
+                .update_while_editing(false)
                 .suffix(format!(" {unit}")),
         )
         .labelled_by(label_response.id)
         .on_hover_text(tooltip);
     ui.end_row();
+    if response.drag_started() {
+        app.value_drag_start = Some(app.saved.design.clone());
+    }
     if response.changed() {
         let mut candidate = app.saved.design.clone();
         set(&mut candidate, shown / scale);
-        app.propose(candidate);
+        if app.value_drag_start.is_some() {
+            // While dragging a value: re-solve every frame, one undo step.
+            app.message = app.solve(candidate).err().map(|e| e.to_string());
+        } else {
+            app.propose(candidate);
+        }
+    }
+    if response.drag_stopped()
+        && let Some(start) = app.value_drag_start.take()
+        && start != app.saved.design
+    {
+        app.history.record(start);
     }
 }
 
@@ -741,24 +756,32 @@ fn handles_ui(
             ));
         let label = handle.label();
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Slider, true, label.clone()));
-        let pointer = ui
-            .input(|i| i.pointer.latest_pos())
-            .map(|p| view.to_world(p));
         if response.drag_started() {
+            let press = ui
+                .input(|i| i.pointer.press_origin())
+                .map_or(p, |o| view.to_world(o));
             app.drag = Some(Drag {
                 handle,
                 start: app.saved.design.clone(),
-                from: pointer.unwrap_or(p),
+                anchor: p,
+                press,
+                view: *view,
                 refused: None,
             });
         }
         let active = app.drag.as_ref().is_some_and(|d| d.handle == handle);
+        let pointer = ui.input(|i| i.pointer.latest_pos());
         if response.dragged()
             && active
-            && let (Some(to), Some(drag)) = (pointer, app.drag.as_ref())
+            && let (Some(pointer), Some(drag)) = (pointer, app.drag.as_ref())
         {
+            let now = drag.view.to_world(pointer);
+            let to = [
+                drag.anchor[0] + now[0] - drag.press[0],
+                drag.anchor[1] + now[1] - drag.press[1],
+            ];
             let candidate =
-                canvas::dragged(&drag.start, handle, drag.from, to, app.saved.symmetric);
+                canvas::dragged(&drag.start, handle, drag.anchor, to, app.saved.symmetric);
             let refused = match app.solve(candidate) {
                 Ok(()) => None,
                 Err(e) => Some(e.to_string()),
@@ -779,6 +802,16 @@ fn handles_ui(
         }
         let focused = response.has_focus();
         if focused {
+            ui.memory_mut(|m| {
+                m.set_focus_lock_filter(
+                    id,
+                    egui::EventFilter {
+                        horizontal_arrows: true,
+                        vertical_arrows: true,
+                        ..Default::default()
+                    },
+                );
+            });
             let step = canvas::NUDGE;
             let nudge = ui.input_mut(|i| {
                 [
@@ -808,13 +841,12 @@ fn handles_ui(
                 Some(reason) => (format!("refused: {reason}"), palette.refused),
                 None => (canvas::handle_value(&app.saved.design, handle), palette.ink),
             };
-            painter.text(
-                screen + egui::vec2(10.0, -10.0),
-                Align2::LEFT_BOTTOM,
-                text,
-                FontId::proportional(13.0),
-                color,
-            );
+            egui::Area::new(egui::Id::unique("ringwing handle value"))
+                .fixed_pos(screen + egui::vec2(12.0, -28.0))
+                .interactable(false)
+                .show(ui.ctx(), |ui| {
+                    ui.colored_label(color, text);
+                });
         }
     }
 }

@@ -4,7 +4,10 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix3;
 
-use super::{Body, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism, WingProbe};
+use super::{
+    Body, BodyRole, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism, RingRating,
+    WingProbe,
+};
 use crate::design::{Design, FlexureHinge, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
 
@@ -149,6 +152,10 @@ impl Mechanism {
                 mass: line_density * h,
                 moment_of_inertia: line_density * h.powi(3) / 12.0,
                 centre: add(root, [dir * (k as f64 + 0.5) * h, 0.0]),
+                role: BodyRole::WingSegment {
+                    wing: i,
+                    segment: k,
+                },
             });
             let body = self.bodies.len() - 1;
             let joint = if k == 0 {
@@ -248,12 +255,14 @@ impl Mechanism {
                     mass: lumped + half_actuator,
                     moment_of_inertia: ring_j,
                     centre: [0.0, centroid],
+                    role: BodyRole::RingHalf,
                 },
                 Body {
                     name: "R2 (lower ring half)".to_owned(),
                     mass: lumped + half_actuator,
                     moment_of_inertia: ring_j,
                     centre: [0.0, -centroid],
+                    role: BodyRole::RingHalf,
                 },
             ],
             joints: Vec::new(),
@@ -269,6 +278,12 @@ impl Mechanism {
             gravity: [0.0, 0.0],
             wings: Vec::new(),
             drive_frequency_hz: design.actuator.drive_frequency_hz,
+            ring: Some(RingRating {
+                diametral_stiffness: ei_ring / r.powi(3) / (PI / 4.0 - 2.0 / PI),
+                radius: r,
+                section_modulus: ring.width * ring.thickness.powi(2) / 6.0,
+                allowed_stress: ring.material.yield_strength,
+            }),
         };
         let stiffness = ring_bushing_stiffness(ei_ring, r).ok_or_else(|| {
             Error::invalid("ring", "stiffness", "the ring's compliance is singular")
@@ -332,6 +347,7 @@ impl Mechanism {
                     0.5 * (points[0][0] + points[1][0]),
                     0.5 * (points[0][1] + points[1][1]),
                 ],
+                role: BodyRole::Strut { strut: i },
             });
             let body = m.bodies.len() - 1;
             for (j, end_name) in ["from", "to"].iter().enumerate() {

@@ -24,6 +24,55 @@ pub struct Body {
     pub moment_of_inertia: f64,
     /// Centre of mass at rest, m.
     pub centre: [f64; 2],
+    /// What the body is in the design.
+    pub role: BodyRole,
+}
+
+/// What a body stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BodyRole {
+    /// A ring half (R1 upper, R2 lower) with its share of the actuator.
+    RingHalf,
+    /// Segment `segment` of wing `wing` (root first).
+    WingSegment {
+        /// Wing index.
+        wing: usize,
+        /// Segment index from the root.
+        segment: usize,
+    },
+    /// Strut `strut`.
+    Strut {
+        /// Strut index.
+        strut: usize,
+    },
+    /// Anything else (hand-built mechanisms).
+    Other,
+}
+
+/// The ring's bending limits: peak bending stress from the actuator's
+/// stroke.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RingRating {
+    /// Diametral stiffness k = EI/R³/(π/4 − 2/π), N/m.
+    pub diametral_stiffness: f64,
+    /// Mean radius, m.
+    pub radius: f64,
+    /// Section modulus I/(t/2) = w t²/6, m³.
+    pub section_modulus: f64,
+    /// Allowed bending stress, Pa.
+    pub allowed_stress: f64,
+}
+
+impl RingRating {
+    /// Peak bending stress (Pa) for a change `stroke` (m) of the loaded
+    /// diameter: the force k·stroke gives the moment F R/π at the load points
+    /// (Roark, Table 9.2 case 1), σ = M / (I/(t/2)).
+    pub fn stress(&self, stroke: f64) -> f64 {
+        self.diametral_stiffness * stroke.abs() * self.radius
+            / std::f64::consts::PI
+            / self.section_modulus
+    }
 }
 
 /// Bending limits of a flexure hinge, for stress colouring and rotation limits.
@@ -149,6 +198,8 @@ pub struct Mechanism {
     pub wings: Vec<WingProbe>,
     /// The design's requested drive frequency, Hz (`None`: the flapping mode).
     pub drive_frequency_hz: Option<f64>,
+    /// The ring's bending limits, for a mechanism built from a design.
+    pub ring: Option<RingRating>,
 }
 
 impl Mechanism {
@@ -163,6 +214,7 @@ impl Mechanism {
             gravity: [0.0, 0.0],
             wings: Vec::new(),
             drive_frequency_hz: None,
+            ring: None,
         }
     }
 

@@ -1,7 +1,7 @@
 //! Hand-built mechanisms for the verification cases.
 #![allow(dead_code)]
 
-use ringwing::mechanism::{Body, Bushing, Damper, ForcePair, Joint, Mechanism};
+use ringwing::mechanism::{Body, BodyRole, Bushing, Damper, ForcePair, Joint, Mechanism};
 
 fn empty() -> Mechanism {
     Mechanism::empty()
@@ -18,6 +18,7 @@ pub fn mass_spring_damper(m: f64, k: f64, c: f64, f0: f64) -> Mechanism {
         mass: m,
         moment_of_inertia: m * 1e-4,
         centre: [0.0, 0.0],
+        role: BodyRole::Other,
     });
     mech.bushings.push(Bushing {
         name: "spring".into(),
@@ -52,6 +53,7 @@ pub fn hinged_body(m: f64, j_cm: f64, d: f64, k: f64) -> Mechanism {
         mass: m,
         moment_of_inertia: j_cm,
         centre: [d, 0.0],
+        role: BodyRole::Other,
     });
     mech.joints.push(Joint {
         name: "pivot".into(),
