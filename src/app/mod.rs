@@ -28,7 +28,7 @@ use crate::prb::Transient;
 use history::History;
 
 /// What the canvas animates.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Motion {
     /// The steady forced response at the drive frequency.
     Forced,
