@@ -39,17 +39,28 @@ fn shown_label(f: f64) -> String {
     format!("flapping frequency {f:.2} Hz")
 }
 
-/// Drags `handle` by `delta` points in a few pointer moves.
-fn drag(harness: &mut Harness<'static, RingwingApp>, handle: Handle, delta: egui::Vec2) {
-    let start = harness.state().handle_position(handle).unwrap();
+/// Presses at `start` and moves the pointer by `delta` points in `moves`
+/// steps, one frame each, without releasing.
+fn press_and_move(
+    harness: &mut Harness<'static, RingwingApp>,
+    start: egui::Pos2,
+    delta: egui::Vec2,
+    moves: usize,
+) {
     harness.hover_at(start);
     harness.run_steps(1);
     harness.drag_at(start);
     harness.run_steps(1);
-    for k in 1..=4 {
-        harness.hover_at(start + delta * (k as f32 / 4.0));
+    for k in 1..=moves {
+        harness.hover_at(start + delta * (k as f32 / moves as f32));
         harness.run_steps(1);
     }
+}
+
+/// Drags `handle` by `delta` points in a few pointer moves.
+fn drag(harness: &mut Harness<'static, RingwingApp>, handle: Handle, delta: egui::Vec2) {
+    let start = harness.state().handle_position(handle).unwrap();
+    press_and_move(harness, start, delta, 4);
     harness.drop_at(start + delta);
     harness.run_steps(2);
 }
@@ -123,14 +134,7 @@ fn an_invalid_drag_is_refused_with_its_reason() {
     let equator = harness.state().handle_position(Handle::RingRadius).unwrap();
     let delta = equator - hinge;
     let start = hinge;
-    harness.hover_at(start);
-    harness.run_steps(1);
-    harness.drag_at(start);
-    harness.run_steps(1);
-    for k in 1..=6 {
-        harness.hover_at(start + delta * (k as f32 / 6.0));
-        harness.run_steps(1);
-    }
+    press_and_move(&mut harness, start, delta, 6);
     harness.run_steps(1);
     let message = harness.state().message().unwrap().to_owned();
     assert!(message.contains("wings.0.ring_angle"), "{message}");
@@ -222,14 +226,7 @@ fn an_off_centre_grab_does_not_make_the_handle_jump() {
         panic!("design2's strut 0 ends on wing 0");
     };
     let scale = f64::from(centre.x - hinge.x) / lever;
-    harness.hover_at(grab);
-    harness.run_steps(1);
-    harness.drag_at(grab);
-    harness.run_steps(1);
-    for k in 1..=4 {
-        harness.hover_at(grab + egui::vec2(5.0 * k as f32, 0.0));
-        harness.run_steps(1);
-    }
+    press_and_move(&mut harness, grab, egui::vec2(20.0, 0.0), 4);
     harness.drop_at(grab + egui::vec2(20.0, 0.0));
     harness.run_steps(2);
     let ringwing::design::StrutEnd::Wing {

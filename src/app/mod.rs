@@ -380,29 +380,31 @@ impl RingwingApp {
     /// Undoes the last edit.
     /// Undoes the last edit (not while a handle is being dragged).
     pub fn undo(&mut self) {
-        if self.drag.is_some() {
-            return;
-        }
-        let current = self.saved.design.clone();
-        if let Some(d) = self.history.undo(&current)
-            && let Err(e) = self.solve(d)
-        {
-            // Cannot happen for designs that solved before; keep the history whole.
-            let _ = self.history.redo(&current);
-            self.message = Some(e.to_string());
-        }
+        self.step_history(true);
     }
 
     /// Redoes the last undone edit (not while a handle is being dragged).
     pub fn redo(&mut self) {
+        self.step_history(false);
+    }
+
+    /// One step back (`back`) or forward in the history; a design that no
+    /// longer solves (it did before) leaves the history as it was.
+    fn step_history(&mut self, back: bool) {
         if self.drag.is_some() {
             return;
         }
         let current = self.saved.design.clone();
-        if let Some(d) = self.history.redo(&current)
+        let before = self.history.clone();
+        let target = if back {
+            self.history.undo(&current)
+        } else {
+            self.history.redo(&current)
+        };
+        if let Some(d) = target
             && let Err(e) = self.solve(d)
         {
-            let _ = self.history.undo(&current);
+            self.history = before;
             self.message = Some(e.to_string());
         }
     }
