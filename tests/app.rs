@@ -119,6 +119,12 @@ fn dragging_a_hinge_changes_the_design_and_undo_restores_it() {
     let f2 = harness.state().flapping_hz().unwrap();
     assert!((f2 - f0).abs() < 1e-9);
     assert!(harness.query_by_label(&shown_label(f0)).is_some());
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::Z,
+    );
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &after, "redo");
 }
 
 #[test]
