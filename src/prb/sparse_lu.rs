@@ -179,6 +179,12 @@ impl Symbolic {
 #[derive(Debug, Clone, Default)]
 pub struct SparseLu {
     w: Vec<f64>,
+    /// L below the diagonal, row by row in `Symbolic::lower_rows` order.
+    lower: Vec<f64>,
+    /// U above the diagonal, row by row in `Symbolic::upper_rows` order.
+    upper: Vec<f64>,
+    /// 1 / U's diagonal.
+    inverse_diagonal: Vec<f64>,
     /// Work space of a solve.
     x: Vec<f64>,
 }
@@ -218,23 +224,39 @@ impl SparseLu {
                 }
             }
         }
+        self.lower.clear();
+        self.upper.clear();
+        self.inverse_diagonal.clear();
+        for i in 0..n {
+            let row = &w[i * n..(i + 1) * n];
+            self.lower.extend(sym.lower_rows[i].iter().map(|&j| row[j]));
+            self.upper.extend(sym.upper_rows[i].iter().map(|&j| row[j]));
+            self.inverse_diagonal.push(1.0 / row[i]);
+        }
         true
     }
 
     /// Solves A x = b into `out`.
     pub fn solve(&mut self, sym: &Symbolic, b: &DVector<f64>, out: &mut DVector<f64>) {
         let n = sym.n;
-        let w = &self.w;
         let x = &mut self.x;
         x.clear();
         x.extend(sym.order.iter().map(|&i| b[i]));
+        let mut at = 0;
         for i in 0..n {
-            let s: f64 = sym.lower_rows[i].iter().map(|&j| w[i * n + j] * x[j]).sum();
+            let cols = &sym.lower_rows[i];
+            let vals = &self.lower[at..at + cols.len()];
+            at += cols.len();
+            let s: f64 = cols.iter().zip(vals).map(|(&j, &l)| l * x[j]).sum();
             x[i] -= s;
         }
+        let mut end = self.upper.len();
         for i in (0..n).rev() {
-            let s: f64 = sym.upper_rows[i].iter().map(|&j| w[i * n + j] * x[j]).sum();
-            x[i] = (x[i] - s) / w[i * n + i];
+            let cols = &sym.upper_rows[i];
+            let vals = &self.upper[end - cols.len()..end];
+            end -= cols.len();
+            let s: f64 = cols.iter().zip(vals).map(|(&j, &u)| u * x[j]).sum();
+            x[i] = (x[i] - s) * self.inverse_diagonal[i];
         }
         for (i, &c) in sym.order.iter().enumerate() {
             out[c] = x[i];

@@ -262,7 +262,10 @@ impl System {
 
     /// Φ(q), m.
     pub fn constraint_values(&self, q: &DVector<f64>, out: &mut DVector<f64>) {
-        let pose = Pose::new(q);
+        self.constraint_values_at(&Pose::new(q), out);
+    }
+
+    fn constraint_values_at(&self, pose: &Pose, out: &mut DVector<f64>) {
         for (i, j) in self.joints.iter().enumerate() {
             let (pa, _) = j.a.place(&pose);
             let (pb, _) = j.b.place(&pose);
@@ -290,6 +293,26 @@ impl System {
         }
     }
 
+    /// The Newton residual's parts at one configuration, with one evaluation
+    /// of the bodies' rotations: `forces` = Q(q, q̇, t) − Φ_qᵀ λ (N, N m) and
+    /// `phi` = Φ(q) (m).
+    #[allow(clippy::too_many_arguments)]
+    pub fn residual_parts(
+        &self,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        lambda: &DVector<f64>,
+        t: f64,
+        drive_hz: f64,
+        forces: &mut DVector<f64>,
+        phi: &mut DVector<f64>,
+    ) {
+        let pose = Pose::new(q);
+        self.forces_at(&pose, v, t, drive_hz, forces);
+        self.add_constraint_forces_at(&pose, lambda, -1.0, forces);
+        self.constraint_values_at(&pose, phi);
+    }
+
     /// Adds `scale` Φ_qᵀ λ to `out`: the joints' constraint forces λ (N),
     /// without forming Φ_q.
     pub fn add_constraint_forces(
@@ -299,7 +322,16 @@ impl System {
         scale: f64,
         out: &mut DVector<f64>,
     ) {
-        let pose = Pose::new(q);
+        self.add_constraint_forces_at(&Pose::new(q), lambda, scale, out);
+    }
+
+    fn add_constraint_forces_at(
+        &self,
+        pose: &Pose,
+        lambda: &DVector<f64>,
+        scale: f64,
+        out: &mut DVector<f64>,
+    ) {
         for (i, j) in self.joints.iter().enumerate() {
             let f = [scale * lambda[2 * i], scale * lambda[2 * i + 1]];
             let (_, a_s) = j.a.place(&pose);
@@ -538,7 +570,18 @@ impl System {
         drive_hz: f64,
         out: &mut DVector<f64>,
     ) {
-        let pose = Pose::new(q);
+        self.forces_at(&Pose::new(q), v, t, drive_hz, out);
+    }
+
+    fn forces_at(
+        &self,
+        pose: &Pose,
+        v: &DVector<f64>,
+        t: f64,
+        drive_hz: f64,
+        out: &mut DVector<f64>,
+    ) {
+        let q = pose.q;
         out.fill(0.0);
         for j in &self.joints {
             let torque = j.stiffness * (j.a.angle(q) - j.b.angle(q));

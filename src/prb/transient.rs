@@ -349,12 +349,16 @@ impl Transient {
         let mut iterations = 0;
         while iterations < MAX_ITERATIONS {
             iterations += 1;
-            self.system
-                .forces(&q, &v, t_next, self.settings.drive_hz, &mut self.forces);
-            self.system.constraint_values(&q, &mut self.phi);
             // r = M q̈ + Φ_qᵀ λ − Q, scaled by 1/β'.
-            self.system
-                .add_constraint_forces(&q, &lambda, -1.0, &mut self.forces);
+            self.system.residual_parts(
+                &q,
+                &v,
+                &lambda,
+                t_next,
+                self.settings.drive_hz,
+                &mut self.forces,
+                &mut self.phi,
+            );
             for i in 0..n {
                 let r: f64 = self.system.mass_diagonal()[i] * acc[i] - self.forces[i];
                 self.rhs[i] = -r / beta_p;
@@ -380,9 +384,9 @@ impl Transient {
             }
             let dq = delta.rows(0, n);
             q += &dq;
-            v += dq * gamma_p;
-            acc += dq * beta_p;
-            lambda += delta.rows(n, m) * beta_p;
+            v.axpy(gamma_p, &dq, 1.0);
+            acc.axpy(beta_p, &dq, 1.0);
+            lambda.axpy(beta_p, &delta.rows(n, m), 1.0);
             let phi_max = self.phi.amax();
             if dq.amax() < INCREMENT_TOLERANCE && phi_max < CONSTRAINT_TOLERANCE {
                 converged = true;
