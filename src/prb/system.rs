@@ -267,8 +267,8 @@ impl System {
 
     fn constraint_values_at(&self, pose: &Pose, out: &mut DVector<f64>) {
         for (i, j) in self.joints.iter().enumerate() {
-            let (pa, _) = j.a.place(&pose);
-            let (pb, _) = j.b.place(&pose);
+            let (pa, _) = j.a.place(pose);
+            let (pb, _) = j.b.place(pose);
             out[2 * i] = pa[0] - pb[0];
             out[2 * i + 1] = pa[1] - pb[1];
         }
@@ -334,9 +334,9 @@ impl System {
     ) {
         for (i, j) in self.joints.iter().enumerate() {
             let f = [scale * lambda[2 * i], scale * lambda[2 * i + 1]];
-            let (_, a_s) = j.a.place(&pose);
+            let (_, a_s) = j.a.place(pose);
             add_point_force(out, &j.a, a_s, f);
-            let (_, b_s) = j.b.place(&pose);
+            let (_, b_s) = j.b.place(pose);
             add_point_force(out, &j.b, b_s, [-f[0], -f[1]]);
         }
     }
@@ -593,7 +593,7 @@ impl System {
             }
         }
         for bu in &self.bushings {
-            let (d, jac) = Self::bushing_deformation(bu, &pose);
+            let (d, jac) = Self::bushing_deformation(bu, pose);
             let kd: Vec<f64> = (0..3)
                 .map(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum())
                 .collect();
@@ -604,15 +604,15 @@ impl System {
             }
         }
         for d in &self.dampers {
-            let vp = d.at.velocity(&pose, v);
-            let (_, a_s) = d.at.place(&pose);
+            let vp = d.at.velocity(pose, v);
+            let (_, a_s) = d.at.place(pose);
             add_point_force(out, &d.at, a_s, [-d.c * vp[0], -d.c * vp[1]]);
         }
         if let Some(act) = &self.actuator {
             let f = self.actuator_force(t, drive_hz);
             if f != 0.0 {
-                let (pa, a_s_a) = act.a.place(&pose);
-                let (pb, a_s_b) = act.b.place(&pose);
+                let (pa, a_s_a) = act.a.place(pose);
+                let (pb, a_s_b) = act.b.place(pose);
                 let (dx, dy) = (pa[0] - pb[0], pa[1] - pb[1]);
                 let len = dx.hypot(dy);
                 if len > 0.0 {
