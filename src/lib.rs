@@ -30,6 +30,7 @@ pub mod app;
 pub mod cli;
 pub mod design;
 pub mod error;
+pub mod fe;
 pub mod mechanism;
 pub mod prb;
 #[cfg(feature = "app")]

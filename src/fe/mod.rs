@@ -1,0 +1,308 @@
+//! Planar beam finite elements: the co-rotational Euler–Bernoulli beam
+//! (Crisfield 1991, ch. 7; Battini 2002; physics card §4), a frame model of
+//! nodes and beams, its linear modes and a load-stepped Newton solve of large
+//! static deflections.
+//!
+//! Each node has (u, v, θ): displacement from its initial position (m) and
+//! rotation (rad, not wrapped, so a beam may roll up past π).
+
+use nalgebra::{DMatrix, DVector, SMatrix, SVector};
+
+use crate::error::{Error, Result};
+
+type Vec6 = SVector<f64, 6>;
+type Mat6 = SMatrix<f64, 6, 6>;
+
+/// A beam's section and material.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Section {
+    /// Axial stiffness EA, N.
+    pub axial_stiffness: f64,
+    /// Bending stiffness EI, N m².
+    pub bending_stiffness: f64,
+    /// Mass per length ρA, kg/m.
+    pub line_density: f64,
+}
+
+/// A two-node beam between nodes `a` and `b`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Beam {
+    /// First node.
+    pub a: usize,
+    /// Second node.
+    pub b: usize,
+    /// Section.
+    pub section: Section,
+}
+
+/// Wraps an angle to (−π, π].
+fn wrap(a: f64) -> f64 {
+    let w =
+        (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+    if w <= -std::f64::consts::PI {
+        w + 2.0 * std::f64::consts::PI
+    } else {
+        w
+    }
+}
+
+/// The co-rotational element's internal force f_int = Bᵀ [N, M̄₁, M̄₂] and
+/// tangent K_t = Bᵀ K_l B + z zᵀ N/l + (r zᵀ + z rᵀ)(M̄₁ + M̄₂)/l² for the
+/// initial end points `x0` (m) and the element displacements
+/// `u` = (u₁, v₁, θ₁, u₂, v₂, θ₂):
+/// chord l, angle β; ū = (l² − L₀²)/(l + L₀); θ̄ᵢ = θᵢ + β₀ − β (wrapped);
+/// N = EA ū/L₀, M̄₁ = (2EI/L₀)(2θ̄₁ + θ̄₂), M̄₂ = (2EI/L₀)(θ̄₁ + 2θ̄₂);
+/// r = [−c, −s, 0, c, s, 0], z = [s, −c, 0, −s, c, 0]; B rows r,
+/// −z/l + e₃, −z/l + e₆.
+pub fn corotational(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Mat6) {
+    let d0 = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
+    let l0 = d0[0].hypot(d0[1]);
+    let beta0 = d0[1].atan2(d0[0]);
+    let d = [d0[0] + u[3] - u[0], d0[1] + u[4] - u[1]];
+    let l = d[0].hypot(d[1]);
+    let (c, s) = (d[0] / l, d[1] / l);
+    let rigid = wrap(d[1].atan2(d[0]) - beta0);
+    let ubar = (l * l - l0 * l0) / (l + l0);
+    let t1 = wrap(u[2] - rigid);
+    let t2 = wrap(u[5] - rigid);
+    let (ea, ei) = (section.axial_stiffness, section.bending_stiffness);
+    let n = ea * ubar / l0;
+    let m1 = 2.0 * ei / l0 * (2.0 * t1 + t2);
+    let m2 = 2.0 * ei / l0 * (t1 + 2.0 * t2);
+    let r = Vec6::from([-c, -s, 0.0, c, s, 0.0]);
+    let z = Vec6::from([s, -c, 0.0, -s, c, 0.0]);
+    let mut b = SMatrix::<f64, 3, 6>::zeros();
+    b.set_row(0, &r.transpose());
+    let mut row1 = -z / l;
+    row1[2] += 1.0;
+    let mut row2 = -z / l;
+    row2[5] += 1.0;
+    b.set_row(1, &row1.transpose());
+    b.set_row(2, &row2.transpose());
+    let kl = SMatrix::<f64, 3, 3>::new(
+        ea / l0,
+        0.0,
+        0.0,
+        0.0,
+        4.0 * ei / l0,
+        2.0 * ei / l0,
+        0.0,
+        2.0 * ei / l0,
+        4.0 * ei / l0,
+    );
+    let f = b.transpose() * SVector::<f64, 3>::new(n, m1, m2);
+    let k = b.transpose() * kl * b
+        + z * z.transpose() * (n / l)
+        + (r * z.transpose() + z * r.transpose()) * ((m1 + m2) / (l * l));
+    (f, k)
+}
+
+/// Consistent mass of a beam of length `l0` (m) at angle `beta0` (rad):
+/// linear axial and cubic transverse interpolation (ρA L/6 [2 1; 1 2];
+/// ρA L/420 [156, 22L, 54, −13L; …]) rotated to global axes. Used in the rest
+/// configuration for modal analysis.
+pub fn consistent_mass(section: &Section, l0: f64, beta0: f64) -> Mat6 {
+    let m = section.line_density * l0;
+    let l = l0;
+    let mut local = Mat6::zeros();
+    local[(0, 0)] = m / 3.0;
+    local[(3, 3)] = m / 3.0;
+    local[(0, 3)] = m / 6.0;
+    local[(3, 0)] = m / 6.0;
+    let idx = [1, 2, 4, 5];
+    let bend = [
+        [156.0, 22.0 * l, 54.0, -13.0 * l],
+        [22.0 * l, 4.0 * l * l, 13.0 * l, -3.0 * l * l],
+        [54.0, 13.0 * l, 156.0, -22.0 * l],
+        [-13.0 * l, -3.0 * l * l, -22.0 * l, 4.0 * l * l],
+    ];
+    for (a, &i) in idx.iter().enumerate() {
+        for (b, &j) in idx.iter().enumerate() {
+            local[(i, j)] = m / 420.0 * bend[a][b];
+        }
+    }
+    let (s, c) = beta0.sin_cos();
+    let mut t = Mat6::zeros();
+    for k in [0, 3] {
+        t[(k, k)] = c;
+        t[(k, k + 1)] = s;
+        t[(k + 1, k)] = -s;
+        t[(k + 1, k + 1)] = c;
+        t[(k + 2, k + 2)] = 1.0;
+    }
+    t.transpose() * local * t
+}
+
+/// A planar frame of beams.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Frame {
+    /// Initial node positions, m.
+    pub nodes: Vec<[f64; 2]>,
+    /// Beams.
+    pub beams: Vec<Beam>,
+}
+
+impl Frame {
+    /// Number of degrees of freedom (3 per node).
+    pub fn dof(&self) -> usize {
+        3 * self.nodes.len()
+    }
+
+    fn element_dofs(beam: &Beam) -> [usize; 6] {
+        let (a, b) = (3 * beam.a, 3 * beam.b);
+        [a, a + 1, a + 2, b, b + 1, b + 2]
+    }
+
+    /// Internal forces and tangent stiffness at displacements `u`.
+    pub fn internal(&self, u: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>) {
+        let n = self.dof();
+        let mut f = DVector::zeros(n);
+        let mut k = DMatrix::zeros(n, n);
+        for beam in &self.beams {
+            let dofs = Self::element_dofs(beam);
+            let ue = Vec6::from_fn(|i, _| u[dofs[i]]);
+            let x0 = [self.nodes[beam.a], self.nodes[beam.b]];
+            let (fe, ke) = corotational(&beam.section, x0, &ue);
+            for i in 0..6 {
+                f[dofs[i]] += fe[i];
+                for j in 0..6 {
+                    k[(dofs[i], dofs[j])] += ke[(i, j)];
+                }
+            }
+        }
+        (f, k)
+    }
+
+    /// Consistent mass matrix in the rest configuration.
+    pub fn mass(&self) -> DMatrix<f64> {
+        let n = self.dof();
+        let mut m = DMatrix::zeros(n, n);
+        for beam in &self.beams {
+            let dofs = Self::element_dofs(beam);
+            let (pa, pb) = (self.nodes[beam.a], self.nodes[beam.b]);
+            let (dx, dy) = (pb[0] - pa[0], pb[1] - pa[1]);
+            let me = consistent_mass(&beam.section, dx.hypot(dy), dy.atan2(dx));
+            for i in 0..6 {
+                for j in 0..6 {
+                    m[(dofs[i], dofs[j])] += me[(i, j)];
+                }
+            }
+        }
+        m
+    }
+
+    /// Natural frequencies (Hz, ascending) about the rest configuration with
+    /// the degrees of freedom in `fixed` held at zero.
+    pub fn frequencies(&self, fixed: &[usize]) -> Result<Vec<f64>> {
+        let free: Vec<usize> = (0..self.dof()).filter(|i| !fixed.contains(i)).collect();
+        let (_, k) = self.internal(&DVector::zeros(self.dof()));
+        let m = self.mass();
+        let kr = DMatrix::from_fn(free.len(), free.len(), |i, j| k[(free[i], free[j])]);
+        let mr = DMatrix::from_fn(free.len(), free.len(), |i, j| m[(free[i], free[j])]);
+        let l_inv = mr
+            .cholesky()
+            .ok_or_else(|| Error::Solver("FE mass matrix not positive definite".to_owned()))?
+            .l()
+            .try_inverse()
+            .ok_or_else(|| Error::Solver("singular FE mass factor".to_owned()))?;
+        let a = &l_inv * kr * l_inv.transpose();
+        let a = (&a + a.transpose()) * 0.5;
+        let mut f: Vec<f64> = a
+            .symmetric_eigen()
+            .eigenvalues
+            .iter()
+            .map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+            .collect();
+        f.sort_by(f64::total_cmp);
+        Ok(f)
+    }
+
+    /// Static equilibrium f_int(u) = λ f_ext for λ rising to 1 in `steps`
+    /// load steps, Newton's method in each; `fixed` degrees of freedom held
+    /// at zero. The external load is dead (it keeps its direction). Newton
+    /// stops when the largest increment is below 10⁻¹¹ of the frame's size.
+    pub fn solve_static(
+        &self,
+        external: &DVector<f64>,
+        fixed: &[usize],
+        steps: usize,
+    ) -> Result<DVector<f64>> {
+        let n = self.dof();
+        let free: Vec<usize> = (0..n).filter(|i| !fixed.contains(i)).collect();
+        let mut u = DVector::zeros(n);
+        let length_scale = self
+            .nodes
+            .iter()
+            .flat_map(|p| p.iter())
+            .fold(0.0f64, |a, b| a.max(b.abs()))
+            .max(1e-3);
+        for step in 1..=steps.max(1) {
+            let load = external * (step as f64 / steps.max(1) as f64);
+            let mut converged = false;
+            for _ in 0..50 {
+                let (f, k) = self.internal(&u);
+                let r = &load - f;
+                let rr = DVector::from_fn(free.len(), |i, _| r[free[i]]);
+                let kr = DMatrix::from_fn(free.len(), free.len(), |i, j| k[(free[i], free[j])]);
+                let du = kr
+                    .lu()
+                    .solve(&rr)
+                    .ok_or_else(|| Error::Solver("singular FE tangent".to_owned()))?;
+                for (i, &d) in free.iter().enumerate() {
+                    u[d] += du[i];
+                }
+                // A displacement norm: axially stiff beams make force
+                // residuals meaningless near round-off.
+                if du.amax() < 1e-11 * length_scale {
+                    converged = true;
+                    break;
+                }
+            }
+            if !converged {
+                return Err(Error::Solver(format!(
+                    "FE static Newton did not converge in load step {step}"
+                )));
+            }
+        }
+        Ok(u)
+    }
+}
+
+/// A straight cantilever of `elements` beams along +x from the origin,
+/// `length` m long.
+pub fn straight(length: f64, elements: usize, section: Section) -> Frame {
+    let n = elements.max(1);
+    Frame {
+        nodes: (0..=n)
+            .map(|i| [length * i as f64 / n as f64, 0.0])
+            .collect(),
+        beams: (0..n)
+            .map(|i| Beam {
+                a: i,
+                b: i + 1,
+                section,
+            })
+            .collect(),
+    }
+}
+
+/// A closed ring of `elements` straight beams on the circle of `radius` m,
+/// node 0 at angle 0 (+x), counter-clockwise.
+pub fn ring(radius: f64, elements: usize, section: Section) -> Frame {
+    let n = elements.max(3);
+    Frame {
+        nodes: (0..n)
+            .map(|i| {
+                let a = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+                [radius * a.cos(), radius * a.sin()]
+            })
+            .collect(),
+        beams: (0..n)
+            .map(|i| Beam {
+                a: i,
+                b: (i + 1) % n,
+                section,
+            })
+            .collect(),
+    }
+}
