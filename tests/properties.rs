@@ -103,4 +103,17 @@ proptest! {
             prop_assert!(d.validate().is_ok());
         }
     }
+
+    /// Arbitrary URL fragments never panic: a design or a clear error.
+    #[test]
+    fn arbitrary_fragments_are_accepted_or_refused(
+        tail in "[a-z0-9._=&%#\\[\\]{}\":-]{0,80}",
+    ) {
+        for fragment in [tail.clone(), format!("preset=design3&{tail}")] {
+            match ringwing::design::from_fragment(&fragment) {
+                Ok((_, d)) => prop_assert!(d.validate().is_ok()),
+                Err(e) => prop_assert!(!e.to_string().is_empty()),
+            }
+        }
+    }
 }

@@ -10,10 +10,12 @@
 //! [`crate::mechanism::Mechanism::from_design`], which validates it first
 //! ([`Design::validate`]).
 
+mod fragment;
 mod overrides;
 mod presets;
 mod validate;
 
+pub use fragment::{MAX_FRAGMENT_BYTES, MAX_FRAGMENT_ENTRIES, from_fragment, to_fragment};
 pub use presets::{PRESET_NAMES, preset};
 
 use serde::{Deserialize, Serialize};

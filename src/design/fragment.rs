@@ -1,0 +1,114 @@
+//! A design as a URL fragment: the preset it starts from plus the
+//! parameters that differ, as `--set`-style dotted keys, so that a link
+//! reproduces a design exactly and reads like the command line:
+//! `preset=design3&ring.thickness=0.0002&struts.0.to.position=0.0013`.
+//!
+//! Decoding goes through [`Design::with_override`], so a malformed or hostile
+//! fragment is refused with the same messages as a bad `--set`.
+
+use percent_encoding::{AsciiSet, NON_ALPHANUMERIC, percent_decode_str, utf8_percent_encode};
+use serde_json::Value;
+
+use super::{Design, PRESET_NAMES, preset};
+use crate::error::{Error, Result};
+
+/// Longest fragment accepted, bytes.
+pub const MAX_FRAGMENT_BYTES: usize = 16 * 1024;
+/// Most parameters a fragment may set.
+pub const MAX_FRAGMENT_ENTRIES: usize = 256;
+
+/// Characters kept as they are: RFC 3986's unreserved set.
+const ESCAPED: &AsciiSet = &NON_ALPHANUMERIC
+    .remove(b'-')
+    .remove(b'.')
+    .remove(b'_')
+    .remove(b'~');
+
+fn malformed(message: impl Into<String>) -> Error {
+    Error::Malformed {
+        source_name: "URL fragment".to_owned(),
+        message: message.into(),
+    }
+}
+
+/// Collects (dotted key, value) for every leaf of `now` that differs from
+/// `base`; an array whose length changed is given whole.
+fn differences(prefix: &str, base: &Value, now: &Value, out: &mut Vec<(String, String)>) {
+    let key = |k: &str| {
+        if prefix.is_empty() {
+            k.to_owned()
+        } else {
+            format!("{prefix}.{k}")
+        }
+    };
+    match (base, now) {
+        (Value::Object(b), Value::Object(n)) => {
+            for (k, v) in n {
+                match b.get(k) {
+                    Some(bv) => differences(&key(k), bv, v, out),
+                    None => out.push((key(k), v.to_string())),
+                }
+            }
+        }
+        (Value::Array(b), Value::Array(n)) if b.len() == n.len() => {
+            for (i, (bv, nv)) in b.iter().zip(n).enumerate() {
+                differences(&key(&i.to_string()), bv, nv, out);
+            }
+        }
+        _ if base == now => {}
+        // JSON text, so that a string stays a string when read back.
+        _ => out.push((prefix.to_owned(), now.to_string())),
+    }
+}
+
+/// `design` as a fragment relative to the preset `base` (without the `#`).
+pub fn to_fragment(design: &Design, base: &str) -> Result<String> {
+    let start = preset(base)?;
+    let a = serde_json::to_value(&start).map_err(|e| malformed(e.to_string()))?;
+    let b = serde_json::to_value(design).map_err(|e| malformed(e.to_string()))?;
+    let mut diffs = Vec::new();
+    differences("", &a, &b, &mut diffs);
+    let mut out = format!("preset={base}");
+    for (k, v) in diffs {
+        out.push('&');
+        out.push_str(&k);
+        out.push('=');
+        out.extend(utf8_percent_encode(&v, ESCAPED));
+    }
+    Ok(out)
+}
+
+/// The preset name and design a fragment (with or without its leading `#`)
+/// describes, validated.
+pub fn from_fragment(fragment: &str) -> Result<(String, Design)> {
+    let text = fragment.strip_prefix('#').unwrap_or(fragment);
+    if text.len() > MAX_FRAGMENT_BYTES {
+        return Err(malformed(format!("longer than {MAX_FRAGMENT_BYTES} bytes")));
+    }
+    let mut parts = text.split('&').filter(|p| !p.is_empty());
+    let Some(first) = parts.next() else {
+        return Err(malformed("empty: expected preset=NAME first"));
+    };
+    let Some(name) = first.strip_prefix("preset=") else {
+        return Err(malformed(format!(
+            "must start with preset=NAME, one of {}",
+            PRESET_NAMES.join(", ")
+        )));
+    };
+    let mut design = preset(name)?;
+    for (count, part) in parts.enumerate() {
+        if count >= MAX_FRAGMENT_ENTRIES {
+            return Err(malformed(format!(
+                "sets more than {MAX_FRAGMENT_ENTRIES} parameters"
+            )));
+        }
+        let Some((key, raw)) = part.split_once('=') else {
+            return Err(malformed(format!("`{part}` is not key=value")));
+        };
+        let value = percent_decode_str(raw)
+            .decode_utf8()
+            .map_err(|_| malformed(format!("the value of {key} is not UTF-8")))?;
+        design = design.with_override(key, &value)?;
+    }
+    Ok((name.to_owned(), design))
+}

@@ -1,0 +1,78 @@
+//! A design as a URL fragment: it round-trips exactly, and malformed or
+//! hostile fragments are refused with a message naming what is wrong.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use ringwing::design::{MAX_FRAGMENT_BYTES, PRESET_NAMES, from_fragment, preset, to_fragment};
+use ringwing::error::Error;
+
+#[test]
+fn an_unchanged_preset_is_just_its_name() {
+    for name in PRESET_NAMES {
+        let f = to_fragment(&preset(name).unwrap(), name).unwrap();
+        assert_eq!(f, format!("preset={name}"));
+        let (base, design) = from_fragment(&format!("#{f}")).unwrap();
+        assert_eq!(base, name);
+        assert_eq!(design, preset(name).unwrap());
+    }
+}
+
+#[test]
+fn an_edited_design_round_trips_exactly() {
+    let mut d = preset("design3").unwrap();
+    d.ring.thickness = 0.000_173_456_789_012_345_6;
+    d.wings[0].ring_angle = 1.234_567_890_123;
+    d.name = "My design & 10% more: \"wide\" ring #2 — ünïcode".to_owned();
+    d.actuator.drive_frequency_hz = Some(23.5);
+    d.options.plane_strain_hinges = true;
+    d.struts.pop();
+    let f = to_fragment(&d, "design3").unwrap();
+    assert!(!f.contains('#') && !f.contains(' '), "{f}");
+    let (base, back) = from_fragment(&f).unwrap();
+    assert_eq!(base, "design3");
+    assert_eq!(back, d);
+    // Each changed parameter appears once, by its dotted key.
+    assert!(f.contains("&ring.thickness=0.0001734567890123456"), "{f}");
+    assert!(f.contains("&actuator.drive_frequency_hz=23.5"), "{f}");
+}
+
+#[test]
+fn bad_fragments_are_refused_with_a_reason() {
+    let cases: Vec<(String, &str)> = vec![
+        ("".to_owned(), "preset=NAME"),
+        ("#ring.radius=1".to_owned(), "preset=NAME"),
+        ("preset=design9".to_owned(), "design9"),
+        ("preset=design3&ring.thikness=1".to_owned(), "ring.thikness"),
+        (
+            "preset=design3&ring.thickness=-1".to_owned(),
+            "ring.thickness",
+        ),
+        ("preset=design3&ring.thickness=NaN".to_owned(), "finite"),
+        ("preset=design3&ring.thickness".to_owned(), "key=value"),
+        ("preset=design3&name=%FF%FE".to_owned(), "UTF-8"),
+        ("preset=design3&wings=%5B%5D".to_owned(), "struts.0"),
+        (
+            format!("preset=design3&{}", "x".repeat(MAX_FRAGMENT_BYTES)),
+            "longer",
+        ),
+        (
+            format!("preset=design3{}", "&ring.radius=0.015".repeat(300)),
+            "more than",
+        ),
+        (
+            "preset=design3&struts.0.to=%7B%22on%22%3A%22lab%22%7D".to_owned(),
+            "struts.0.to",
+        ),
+    ];
+    for (fragment, expect) in cases {
+        let e = from_fragment(&fragment).unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains(expect), "{fragment:.60}: {text}");
+        assert!(
+            matches!(
+                e,
+                Error::Malformed { .. } | Error::InvalidParameter { .. } | Error::UnknownKey { .. }
+            ),
+            "{text}"
+        );
+    }
+}
