@@ -235,6 +235,15 @@ fn bad_input_names_the_parameter_and_the_rule() {
     assert!(e.contains("to"), "{e}");
     let e = bad(&["transient", "design3", "--duration", "-1"]);
     assert!(e.contains("duration"), "{e}");
+    let e = bad(&[
+        "transient",
+        "design3",
+        "--duration",
+        "100",
+        "--frequency",
+        "1e6",
+    ]);
+    assert!(e.contains("duration") && e.contains("periods"), "{e}");
     let e = bad(&["preset", "design9"]);
     assert!(e.contains("design9") && e.contains("design3"), "{e}");
 }

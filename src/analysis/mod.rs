@@ -179,9 +179,22 @@ pub fn start_up(
         }
         None => lin.drive_hz()?,
     };
+    let periods = duration * drive;
+    if periods > MAX_START_UP_PERIODS {
+        return Err(Error::invalid(
+            "duration",
+            duration,
+            format!(
+                "covers {periods:.0} drive periods at {drive} Hz; at most {MAX_START_UP_PERIODS:.0}"
+            ),
+        ));
+    }
     let mut run = Transient::from_rest(
         &lin.mechanism,
         TransientSettings::new(drive, TRANSIENT_STEPS_PER_PERIOD),
     )?;
     run.run(duration)
 }
+
+/// Longest start-up run, in drive periods (48 steps each).
+pub const MAX_START_UP_PERIODS: f64 = 20_000.0;
