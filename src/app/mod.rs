@@ -553,3 +553,41 @@ pub fn run_native() -> eframe::Result {
         Box::new(|cc| Ok(Box::new(RingwingApp::new(cc)))),
     )
 }
+
+/// Starts the app in the page's `<canvas id="ringwing_canvas">`; if it cannot
+/// (no WebAssembly, no WebGL2 or WebGPU), shows the reason in the element
+/// `ringwing_error` instead of a blank canvas. The browser build (Trunk,
+/// its page and its test) is still to come; this is its entry point.
+#[cfg(target_arch = "wasm32")]
+pub fn start_web() {
+    use eframe::wasm_bindgen::JsCast;
+    wasm_bindgen_futures::spawn_local(async {
+        let Some(document) = eframe::web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
+        let show_error = |text: &str| {
+            if let Some(el) = document.get_element_by_id("ringwing_error") {
+                el.set_text_content(Some(text));
+            }
+        };
+        let Some(canvas) = document
+            .get_element_by_id("ringwing_canvas")
+            .and_then(|e| e.dyn_into::<eframe::web_sys::HtmlCanvasElement>().ok())
+        else {
+            show_error("ringwing: the page has no canvas with id ringwing_canvas");
+            return;
+        };
+        let started = eframe::WebRunner::new()
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| Ok(Box::new(RingwingApp::new(cc)))),
+            )
+            .await;
+        if let Err(e) = started {
+            show_error(&format!(
+                "ringwing could not start: {e:?}. It needs WebAssembly and WebGL2 or WebGPU."
+            ));
+        }
+    });
+}
