@@ -2,7 +2,8 @@
 # Every check and test of ringwing: formatting, lints (warnings denied) and the
 # test suite, all in the release profile so dependencies compile once.
 # Installs what the UI tests need to render headless (Mesa's lavapipe Vulkan
-# driver) when it is missing; needs the Rust toolchain with rustfmt and clippy.
+# driver) and the wasm32 target for the browser build's lint when they are
+# missing; needs the Rust toolchain (rustup) with rustfmt and clippy.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,5 +27,10 @@ echo "== cargo clippy --all-targets --release -- -D warnings"
 cargo clippy --all-targets --release -- -D warnings
 echo "== cargo clippy --no-default-features --lib --release -- -D warnings (the headless core)"
 cargo clippy --no-default-features --lib --release -- -D warnings
+echo "== cargo clippy --release --target wasm32-unknown-unknown -- -D warnings (the browser build compiles)"
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+    rustup target add wasm32-unknown-unknown
+fi
+cargo clippy --release --target wasm32-unknown-unknown -- -D warnings
 echo "== cargo test --release"
 cargo test --release
