@@ -68,6 +68,14 @@ impl ModalAnalysis {
 /// counts as a degree of freedom with no stiffness.
 const ZERO_EIGENVALUE: f64 = 1e-12;
 
+/// L⁻¹ for the Cholesky factor L Lᵀ = `mass`; `Err` with `why` when `mass`
+/// is not positive definite.
+fn inverse_cholesky_factor(mass: DMatrix<f64>, why: &str) -> Result<DMatrix<f64>> {
+    mass.cholesky()
+        .and_then(|c| c.l().try_inverse())
+        .ok_or_else(|| Error::Mechanism(why.to_owned()))
+}
+
 /// Solves K_r x = ω² M_r x and names the modes.
 ///
 /// The rigid-body motions of free flight are known exactly
@@ -91,13 +99,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
     // Rigid modes, mass-normalised: X (Xᵀ M X)^(-1/2) via Cholesky.
     let elastic_basis = if rigid.ncols() > 0 {
         let m_rr = rigid.tr_mul(&(&lin.mass * rigid));
-        let chol = m_rr
-            .cholesky()
-            .ok_or_else(|| Error::Mechanism("the rigid-body motions carry no mass".to_owned()))?;
-        let l_inv = chol
-            .l()
-            .try_inverse()
-            .ok_or_else(|| Error::Solver("singular rigid-body mass".to_owned()))?;
+        let l_inv = inverse_cholesky_factor(m_rr, "the rigid-body motions carry no mass")?;
         let normalised = rigid * l_inv.transpose();
         for c in 0..normalised.ncols() {
             let x: DVector<f64> = normalised.column(c).into_owned();
@@ -122,13 +124,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
     }
     let m_e = elastic_basis.tr_mul(&(&lin.mass * &elastic_basis));
     let k_e = elastic_basis.tr_mul(&(&lin.stiffness * &elastic_basis));
-    let chol = m_e
-        .cholesky()
-        .ok_or_else(|| Error::Mechanism("the mass matrix is not positive definite".to_owned()))?;
-    let l_inv = chol
-        .l()
-        .try_inverse()
-        .ok_or_else(|| Error::Solver("singular mass factor".to_owned()))?;
+    let l_inv = inverse_cholesky_factor(m_e, "the mass matrix is not positive definite")?;
     let a = &l_inv * k_e * l_inv.transpose();
     let a = (&a + a.transpose()) * 0.5;
     if !a.iter().all(|v| v.is_finite()) {
