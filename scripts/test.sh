@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# Every check and test of ringwing: formatting, lints (warnings denied) and the
-# test suite, all in the release profile so dependencies compile once.
-# Installs what the UI tests need to render headless (Mesa's lavapipe Vulkan
-# driver) and the wasm32 target for the browser build's lint when they are
-# missing; needs the Rust toolchain (rustup) with rustfmt and clippy.
+# Every check and test of ringwing: formatting, lints (warnings denied), the
+# test suite in the release profile (so dependencies compile once), then the
+# browser build by Trunk and its end-to-end test in headless Chromium.
+# Installs what it needs when missing: Mesa's lavapipe Vulkan driver (headless
+# UI tests) and Debian's chromium, the wasm32 target, and the web tools of
+# scripts/install-web-tools.sh. Needs the Rust toolchain (rustup) with rustfmt
+# and clippy, Node.js with npm, and apt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if ! dpkg -s mesa-vulkan-drivers libvulkan1 >/dev/null 2>&1; then
-    echo "== installing Mesa's software Vulkan driver for the headless UI tests"
+if ! dpkg -s mesa-vulkan-drivers libvulkan1 chromium >/dev/null 2>&1; then
+    echo "== installing Mesa's software Vulkan driver (headless UI tests) and chromium (browser test)"
     export DEBIAN_FRONTEND=noninteractive
     apt-get update -qq
-    apt-get install -y -qq --no-install-recommends mesa-vulkan-drivers libvulkan1 >/dev/null
+    apt-get install -y -qq --no-install-recommends mesa-vulkan-drivers libvulkan1 chromium >/dev/null
 fi
 
 # wgpu's Wayland probe wants a runtime directory; headless machines have none.
@@ -34,3 +36,8 @@ fi
 cargo clippy --release --target wasm32-unknown-unknown -- -D warnings
 echo "== cargo test --release"
 cargo test --release
+
+echo "== browser build: trunk build --release (tools installed when missing)"
+bash scripts/web.sh build
+echo "== browser end-to-end test in headless Chromium"
+node tests/browser/e2e.mjs dist "${CARGO_TARGET_DIR:-target}/release/ringwing" docs

@@ -9,5 +9,13 @@ fn main() -> std::process::ExitCode {
 #[cfg(target_arch = "wasm32")]
 fn main() {
     #[cfg(feature = "app")]
-    ringwing::app::start_web();
+    ringwing::app::web::start();
+}
+
+/// The state the page shows, as JSON, for the page's end-to-end test
+/// (`window.wasmBindings.ringwing_state()`).
+#[cfg(all(target_arch = "wasm32", feature = "app"))]
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn ringwing_state() -> String {
+    ringwing::app::web::state_json()
 }

@@ -247,3 +247,51 @@ fn an_off_centre_grab_does_not_make_the_handle_jump() {
         "{lever} -> {after}, expected {expected}"
     );
 }
+
+/// A link's fragment opens its design, and the app's own fragment of an
+/// edited design reproduces it exactly (the browser keeps it in the address
+/// bar).
+#[test]
+fn a_link_opens_its_design_and_an_edit_gives_a_link_back() {
+    let mut harness = harness("design3");
+    harness
+        .state_mut()
+        .open_link("#preset=design2&ring.thickness=0.00026");
+    harness.run_steps(2);
+    let expected = preset("design2")
+        .unwrap()
+        .with_override("ring.thickness", "0.00026")
+        .unwrap();
+    assert_eq!(harness.state().design(), &expected);
+    assert_eq!(harness.state().message(), None);
+    let link = harness.state().link_fragment().unwrap();
+    assert!(link.starts_with("preset=design2&"), "{link}");
+    let mut other = harness_sized("design1", [1280.0, 800.0]);
+    other.state_mut().open_link(&link);
+    assert_eq!(other.state().design(), &expected);
+}
+
+/// A malformed or hostile fragment is refused with its reason, and the app
+/// opens Design 3.
+#[test]
+fn a_garbage_link_opens_design3_and_says_why() {
+    for garbage in [
+        "#preset=design9",
+        "#%3Cscript%3E",
+        "#preset=design2&ring.radius=-1",
+        "#preset=design2&ring.radius",
+        "#preset=design2&no.such.key=1",
+    ] {
+        let mut harness = harness("design1");
+        harness.state_mut().open_link(garbage);
+        harness.run_steps(2);
+        assert_eq!(
+            harness.state().design(),
+            &preset("design3").unwrap(),
+            "{garbage}"
+        );
+        let message = harness.state().message().unwrap_or_default().to_owned();
+        assert!(message.contains("rejected"), "{garbage}: {message}");
+        harness.run_steps(1);
+    }
+}

@@ -12,6 +12,8 @@ mod canvas;
 mod history;
 mod panels;
 mod theme;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 pub use canvas::{End, Handle};
 
@@ -23,7 +25,7 @@ use num_complex::Complex64;
 use web_time::Instant;
 
 use crate::analysis::{Analysis, Linearised, resolve};
-use crate::design::{Design, preset};
+use crate::design::{Design, from_fragment, preset, to_fragment};
 use crate::prb::Transient;
 use history::History;
 
@@ -209,6 +211,11 @@ pub struct RingwingApp {
     value_drag_start: Option<Design>,
     /// Where the frame and solve times were drawn (tests mask it).
     timings_rect: egui::Rect,
+    /// Where the symmetry checkbox was drawn (the browser test clicks it).
+    symmetric_toggle: egui::Rect,
+    /// The browser page around the app.
+    #[cfg(target_arch = "wasm32")]
+    page: Option<web::Page>,
 }
 
 impl RingwingApp {
@@ -249,6 +256,9 @@ impl RingwingApp {
             shown_flapping_hz: None,
             value_drag_start: None,
             timings_rect: egui::Rect::NOTHING,
+            symmetric_toggle: egui::Rect::NOTHING,
+            #[cfg(target_arch = "wasm32")]
+            page: None,
         };
         let design = app.saved.design.clone();
         if let Err(e) = app.solve(design) {
@@ -290,6 +300,39 @@ impl RingwingApp {
         }
     }
 
+    /// Opens the design a link's fragment describes (`preset=NAME&key=value…`,
+    /// with or without the `#`). A rejected fragment opens Design 3 and the
+    /// message says why.
+    pub fn open_link(&mut self, fragment: &str) {
+        match from_fragment(fragment) {
+            Ok((preset, design)) => {
+                let saved = Saved {
+                    design,
+                    preset,
+                    ..self.saved.clone()
+                };
+                self.replace_saved(saved);
+            }
+            Err(e) => {
+                let saved = Saved {
+                    design: default_design(),
+                    preset: "design3".to_owned(),
+                    ..self.saved.clone()
+                };
+                self.replace_saved(saved);
+                self.message = Some(format!(
+                    "the link's design was rejected ({e}); opened Design 3"
+                ));
+            }
+        }
+    }
+
+    /// The current design as a link fragment (without the `#`), relative to
+    /// the preset it started from.
+    pub fn link_fragment(&self) -> Option<String> {
+        to_fragment(&self.saved.design, &self.saved.preset).ok()
+    }
+
     /// Plays or pauses the animation (paused, the app repaints only on input).
     pub fn set_playing(&mut self, playing: bool) {
         self.playing = playing;
@@ -309,6 +352,11 @@ impl RingwingApp {
     /// change from run to run; image tests mask them).
     pub fn timings_rect(&self) -> egui::Rect {
         self.timings_rect
+    }
+
+    /// Where the symmetry checkbox was drawn in the last frame.
+    pub fn symmetric_toggle(&self) -> egui::Rect {
+        self.symmetric_toggle
     }
 
     /// The message of the last refused edit.
@@ -510,6 +558,8 @@ impl eframe::App for RingwingApp {
         }
         self.last_frame = Some(now);
         self.shortcuts(ctx);
+        #[cfg(target_arch = "wasm32")]
+        web::each_frame(self);
         self.step_start_up();
         let computing = self
             .start_up
@@ -521,20 +571,30 @@ impl eframe::App for RingwingApp {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        // Side panels that leave the canvas room on a tablet as on a laptop.
+        let width = ui.available_width();
         panels::top_bar_ui(self, ui);
         egui::Panel::left("parameters")
             .resizable(true)
-            .default_size(300.0)
+            .default_size((0.24 * width).clamp(190.0, 300.0))
             .show(ui, |ui| panels::parameters_ui(self, ui));
         egui::Panel::right("results")
             .resizable(true)
-            .default_size(420.0)
+            .default_size((0.33 * width).clamp(240.0, 420.0))
             .show(ui, |ui| panels::results_ui(self, ui));
         egui::CentralPanel::default().show(ui, |ui| panels::canvas_ui(self, ui));
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, eframe::APP_KEY, &self.saved);
+    }
+
+    /// In the browser, the design is written to local storage every second:
+    /// eframe 0.37 listens for an `onbeforeunload` event, which no browser
+    /// sends (the event is `beforeunload`), so it never saves on close.
+    #[cfg(target_arch = "wasm32")]
+    fn auto_save_interval(&self) -> Duration {
+        Duration::from_secs(1)
     }
 }
 
@@ -552,42 +612,4 @@ pub fn run_native() -> eframe::Result {
         options,
         Box::new(|cc| Ok(Box::new(RingwingApp::new(cc)))),
     )
-}
-
-/// Starts the app in the page's `<canvas id="ringwing_canvas">`; if it cannot
-/// (no WebAssembly, no WebGL2 or WebGPU), shows the reason in the element
-/// `ringwing_error` instead of a blank canvas. The browser build (Trunk,
-/// its page and its test) is still to come; this is its entry point.
-#[cfg(target_arch = "wasm32")]
-pub fn start_web() {
-    use eframe::wasm_bindgen::JsCast;
-    wasm_bindgen_futures::spawn_local(async {
-        let Some(document) = eframe::web_sys::window().and_then(|w| w.document()) else {
-            return;
-        };
-        let show_error = |text: &str| {
-            if let Some(el) = document.get_element_by_id("ringwing_error") {
-                el.set_text_content(Some(text));
-            }
-        };
-        let Some(canvas) = document
-            .get_element_by_id("ringwing_canvas")
-            .and_then(|e| e.dyn_into::<eframe::web_sys::HtmlCanvasElement>().ok())
-        else {
-            show_error("ringwing: the page has no canvas with id ringwing_canvas");
-            return;
-        };
-        let started = eframe::WebRunner::new()
-            .start(
-                canvas,
-                eframe::WebOptions::default(),
-                Box::new(|cc| Ok(Box::new(RingwingApp::new(cc)))),
-            )
-            .await;
-        if let Err(e) = started {
-            show_error(&format!(
-                "ringwing could not start: {e:?}. It needs WebAssembly and WebGL2 or WebGPU."
-            ));
-        }
-    });
 }

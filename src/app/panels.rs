@@ -113,8 +113,10 @@ pub fn top_bar_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                 let name = app.saved.preset.clone();
                 app.open_preset(&name);
             }
-            ui.checkbox(&mut app.saved.symmetric, "symmetric")
-                .on_hover_text("Dragging one wing, hinge or strut end moves its mirror images too");
+            app.symmetric_toggle = ui
+                .checkbox(&mut app.saved.symmetric, "symmetric")
+                .on_hover_text("Dragging one wing, hinge or strut end moves its mirror images too")
+                .rect;
             theme_ui(ui);
             files_ui(app, ui);
         });
@@ -145,7 +147,8 @@ fn theme_ui(ui: &mut egui::Ui) {
     }
 }
 
-/// Save, load and CSV export (native: files at the given path).
+/// Save, load and CSV export: files at the given path.
+#[cfg(not(target_arch = "wasm32"))]
 fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     let label = ui.label("file");
     ui.add(egui::TextEdit::singleline(&mut app.saved.path).desired_width(140.0))
@@ -181,17 +184,55 @@ fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         .on_hover_text("Write the plotted frequency response and start-up transient as CSV")
         .clicked()
     {
-        app.message = export_csv(app).err();
+        let stem = app
+            .saved
+            .path
+            .strip_suffix(".json")
+            .unwrap_or(&app.saved.path)
+            .to_owned();
+        app.message = csv_files(app).into_iter().find_map(|(name, text)| {
+            let path = format!("{stem}.{name}.csv");
+            std::fs::write(&path, text)
+                .err()
+                .map(|e| format!("cannot write {path}: {e}"))
+        });
     }
 }
 
-fn export_csv(app: &RingwingApp) -> Result<(), String> {
-    let stem = app
-        .saved
-        .path
-        .strip_suffix(".json")
-        .unwrap_or(&app.saved.path)
-        .to_owned();
+/// Save as a download, load from the file picker, CSV as downloads.
+#[cfg(target_arch = "wasm32")]
+fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    use super::web;
+    let stem = format!("ringwing-{}", app.saved.preset);
+    if ui
+        .button("Save")
+        .on_hover_text("Download the design as JSON (SI units)")
+        .clicked()
+    {
+        let text = app.saved.design.to_json() + "\n";
+        app.message = web::download(&format!("{stem}.json"), &text, "application/json").err();
+    }
+    if ui
+        .button("Load…")
+        .on_hover_text("Open a design JSON from a file")
+        .clicked()
+    {
+        app.message = web::pick_design(app).err();
+    }
+    if ui
+        .button("Export CSV")
+        .on_hover_text("Download the plotted frequency response and start-up transient as CSV")
+        .clicked()
+    {
+        app.message = csv_files(app).into_iter().find_map(|(name, text)| {
+            web::download(&format!("{stem}.{name}.csv"), &text, "text/csv").err()
+        });
+    }
+}
+
+/// The plotted frequency response and start-up transient as CSV texts, each
+/// with the name it is saved under.
+fn csv_files(app: &RingwingApp) -> [(&'static str, String); 2] {
     let mut frf =
         String::from("frequency_hz,wing_root_rotation_amplitude_rad,stroke_amplitude_m\n");
     if let Some(s) = &app.solved {
@@ -208,11 +249,7 @@ fn export_csv(app: &RingwingApp) -> Result<(), String> {
             start += &format!("{t},{r}\n");
         }
     }
-    for (name, text) in [("frequency-response", frf), ("start-up", start)] {
-        let path = format!("{stem}.{name}.csv");
-        std::fs::write(&path, text).map_err(|e| format!("cannot write {path}: {e}"))?;
-    }
-    Ok(())
+    [("frequency-response", frf), ("start-up", start)]
 }
 
 /// The parameters, grouped, in mm, µm, g, N, Hz.

@@ -1,0 +1,250 @@
+//! What only the browser build does: start in the page's canvas, keep the
+//! design in the URL fragment, save designs and CSV as downloads, load a
+//! design from a file picker, and publish the shown state for the page's
+//! end-to-end test. Persistence in local storage is eframe's own.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use eframe::egui;
+use wasm_bindgen::{JsCast, JsValue, closure::Closure};
+
+use super::RingwingApp;
+
+thread_local! {
+    /// The last published state (see [`state_json`]).
+    static STATE: RefCell<String> = RefCell::new(String::from("{}"));
+}
+
+/// The shown state as JSON, for the page's test: `flapping_frequency_hz`,
+/// `message`, `fragment`, `frames`, `backend`, `handles` (each `{label, x, y}`) and
+/// `symmetric` with the checkbox's `symmetric_toggle` (`{x, y}`); positions in
+/// CSS pixels from the canvas's top left corner.
+pub fn state_json() -> String {
+    STATE.with(|s| s.borrow().clone())
+}
+
+/// A file the picker read: (file name, its text or why it could not be read).
+type Picked = (String, Result<String, String>);
+
+/// The page-side state of the app.
+pub struct Page {
+    ctx: egui::Context,
+    /// The fragment last written to or read from the address bar (no `#`).
+    written: String,
+    /// The file the picker last delivered, not yet opened.
+    inbox: Rc<RefCell<Option<Picked>>>,
+    frames: u64,
+    /// The wgpu backend the canvas renders with (`Gl` for WebGL2,
+    /// `BrowserWebGpu`), or `none` without wgpu.
+    backend: String,
+}
+
+impl Page {
+    fn new(ctx: egui::Context) -> Page {
+        Page {
+            ctx,
+            written: String::new(),
+            inbox: Rc::new(RefCell::new(None)),
+            frames: 0,
+            backend: String::from("none"),
+        }
+    }
+}
+
+fn document() -> Option<web_sys::Document> {
+    web_sys::window().and_then(|w| w.document())
+}
+
+fn location_hash() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default()
+}
+
+/// Starts the app in `<canvas id="ringwing_canvas">`. A design in the URL
+/// fragment is opened (a rejected one opens Design 3 and says why); without
+/// one, the design kept in local storage. If the app cannot start (no WebGL2
+/// or WebGPU), the reason is shown in the element `ringwing_error` instead of
+/// a blank canvas.
+pub fn start() {
+    wasm_bindgen_futures::spawn_local(async {
+        let Some(document) = document() else {
+            return;
+        };
+        let show = |id: &str, text: Option<&str>| {
+            if let Some(el) = document.get_element_by_id(id) {
+                match text {
+                    Some(t) => {
+                        el.set_text_content(Some(t));
+                        let _ = el.remove_attribute("hidden");
+                    }
+                    None => {
+                        let _ = el.set_attribute("hidden", "");
+                    }
+                }
+            }
+        };
+        let Some(canvas) = document
+            .get_element_by_id("ringwing_canvas")
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            show(
+                "ringwing_error",
+                Some("ringwing: the page has no canvas with id ringwing_canvas"),
+            );
+            return;
+        };
+        let started = eframe::WebRunner::new()
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| {
+                    let mut app = RingwingApp::new(cc);
+                    let mut page = Page::new(cc.egui_ctx.clone());
+                    if let Some(rs) = &cc.wgpu_render_state {
+                        page.backend = format!("{:?}", rs.adapter.get_info().backend);
+                    }
+                    let hash = location_hash();
+                    let fragment = hash.strip_prefix('#').unwrap_or(&hash);
+                    if !fragment.is_empty() {
+                        app.open_link(fragment);
+                        page.written = fragment.to_owned();
+                    }
+                    app.page = Some(page);
+                    Ok(Box::new(app))
+                }),
+            )
+            .await;
+        show("ringwing_loading", None);
+        if let Err(e) = started {
+            show(
+                "ringwing_error",
+                Some(&format!(
+                    "ringwing could not start: {}. It needs WebAssembly and WebGL2 or WebGPU.",
+                    e.as_string().unwrap_or_else(|| format!("{e:?}"))
+                )),
+            );
+        }
+    });
+}
+
+/// Once per frame: open a picked file, follow a fragment typed into the
+/// address bar, write the current design's fragment, publish the state.
+pub fn each_frame(app: &mut RingwingApp) {
+    let Some(page) = app.page.as_mut() else {
+        return;
+    };
+    page.frames += 1;
+    let picked = page.inbox.borrow_mut().take();
+    if let Some((name, text)) = picked {
+        match text
+            .and_then(|t| crate::design::Design::from_json(&t, &name).map_err(|e| e.to_string()))
+        {
+            Ok(design) => {
+                app.propose(design);
+            }
+            Err(e) => app.message = Some(e),
+        }
+    }
+    let hash = location_hash();
+    let typed = hash.strip_prefix('#').unwrap_or(&hash).to_owned();
+    if let Some(page) = app.page.as_mut()
+        && !typed.is_empty()
+        && typed != page.written
+    {
+        page.written = typed.clone();
+        app.open_link(&typed);
+    }
+    let fragment = app.link_fragment();
+    let Some(page) = app.page.as_mut() else {
+        return;
+    };
+    if let Some(f) = &fragment
+        && *f != page.written
+    {
+        let replaced = web_sys::window()
+            .and_then(|w| w.history().ok())
+            .map(|h| h.replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{f}"))));
+        if matches!(replaced, Some(Ok(()))) {
+            page.written = f.clone();
+        }
+    }
+    let handles: Vec<_> = app
+        .handle_positions
+        .iter()
+        .map(|(h, p)| serde_json::json!({ "label": h.label(), "x": p.x, "y": p.y }))
+        .collect();
+    let state = serde_json::json!({
+        "flapping_frequency_hz": app.shown_flapping_hz,
+        "message": app.message,
+        "fragment": fragment,
+        "frames": page.frames,
+        "backend": page.backend,
+        "handles": handles,
+        "symmetric": app.saved.symmetric,
+        "symmetric_toggle": {
+            "x": app.symmetric_toggle().center().x,
+            "y": app.symmetric_toggle().center().y,
+        },
+    });
+    STATE.with(|s| *s.borrow_mut() = state.to_string());
+}
+
+/// Offers `text` as a download named `name`.
+pub fn download(name: &str, text: &str, mime: &str) -> Result<(), String> {
+    let fail = |what: &str, e: JsValue| format!("cannot offer {name} for download: {what} {e:?}");
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+        .map_err(|e| fail("blob", e))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| fail("url", e))?;
+    let anchor = document()
+        .ok_or("the page has no document")?
+        .create_element("a")
+        .map_err(|e| fail("link", e))?
+        .dyn_into::<web_sys::HtmlAnchorElement>()
+        .map_err(|_| format!("cannot offer {name} for download"))?;
+    anchor.set_href(&url);
+    anchor.set_download(name);
+    anchor.click();
+    web_sys::Url::revoke_object_url(&url).map_err(|e| fail("url", e))
+}
+
+/// Opens the browser's file picker for a design JSON; the file's text
+/// arrives in a later frame.
+pub fn pick_design(app: &mut RingwingApp) -> Result<(), String> {
+    let Some(page) = app.page.as_ref() else {
+        return Err("no page".to_owned());
+    };
+    let fail = |e: JsValue| format!("cannot open the file picker: {e:?}");
+    let input = document()
+        .ok_or("the page has no document")?
+        .create_element("input")
+        .map_err(fail)?
+        .dyn_into::<web_sys::HtmlInputElement>()
+        .map_err(|_| "cannot open the file picker".to_owned())?;
+    input.set_type("file");
+    input.set_accept(".json,application/json");
+    let inbox = Rc::clone(&page.inbox);
+    let ctx = page.ctx.clone();
+    let picker = input.clone();
+    let on_change = Closure::once_into_js(move || {
+        let Some(file) = picker.files().and_then(|f| f.get(0)) else {
+            return;
+        };
+        wasm_bindgen_futures::spawn_local(async move {
+            let name = file.name();
+            let text = wasm_bindgen_futures::JsFuture::from(file.text())
+                .await
+                .map_err(|e| format!("cannot read {name}: {e:?}"))
+                .and_then(|v| v.as_string().ok_or(format!("{name} is not text")));
+            *inbox.borrow_mut() = Some((name, text));
+            ctx.request_repaint();
+        });
+    });
+    input.set_onchange(Some(on_change.unchecked_ref()));
+    input.click();
+    Ok(())
+}

@@ -1,0 +1,295 @@
+// End-to-end test of the browser build in Debian's headless Chromium, driven
+// by playwright-core: dist/ (from `trunk build --release`) is served on
+// 127.0.0.1 and the page is checked as a user meets it.
+//
+//   node tests/browser/e2e.mjs DIST NATIVE_RINGWING DOCS_DIR
+//
+// NATIVE_RINGWING is the native command line, whose `modal` the page must
+// agree with; DOCS_DIR receives the screenshots. Exits non-zero on the first
+// failed check; prints the .wasm size and the time to first frame.
+import { chromium } from "playwright-core";
+import { execFileSync } from "node:child_process";
+import fs from "node:fs";
+import http from "node:http";
+import os from "node:os";
+import path from "node:path";
+import zlib from "node:zlib";
+
+const [dist, native, docs] = process.argv.slice(2);
+if (!dist || !native || !docs) {
+  console.error("usage: node tests/browser/e2e.mjs DIST NATIVE_RINGWING DOCS_DIR");
+  process.exit(2);
+}
+
+const MAX_WASM_BYTES = 6 * 1024 * 1024;
+const FLAGS = [
+  "--headless",
+  "--no-sandbox",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--use-angle=swiftshader",
+  "--enable-unsafe-swiftshader",
+  "--remote-debugging-pipe",
+  "--no-startup-window",
+  // Several pages animate at once: none may be throttled as a background tab.
+  "--disable-background-timer-throttling",
+  "--disable-backgrounding-occluded-windows",
+  "--disable-renderer-backgrounding",
+];
+const WEBGPU_FLAGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader"];
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
+  if (!ok) failures += 1;
+}
+
+/// The flapping frequency the command line's `modal` reports, Hz.
+function cliFlapping(design, sets = []) {
+  const args = ["modal", design, "--json", ...sets.flatMap((s) => ["--set", s])];
+  return JSON.parse(execFileSync(native, args, { encoding: "utf8" })).flapping_frequency_hz;
+}
+
+const TYPES = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript",
+  ".wasm": "application/wasm",
+  ".css": "text/css",
+  ".svg": "image/svg+xml",
+  ".json": "application/json",
+};
+
+function serve(dir) {
+  const root = path.resolve(dir);
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, "http://127.0.0.1");
+    const rel = url.pathname === "/" ? "index.html" : decodeURIComponent(url.pathname.slice(1));
+    const file = path.join(root, rel);
+    if (!file.startsWith(root + path.sep) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
+      res.writeHead(404).end();
+      return;
+    }
+    res.writeHead(200, { "content-type": TYPES[path.extname(file)] ?? "application/octet-stream" });
+    fs.createReadStream(file).pipe(res);
+  });
+  return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve(server)));
+}
+
+async function launch(extra) {
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), "ringwing-chromium-"));
+  return chromium.launch({
+    executablePath: "/usr/bin/chromium",
+    ignoreDefaultArgs: true,
+    args: [...FLAGS, ...extra, `--user-data-dir=${profile}`],
+  });
+}
+
+/// A page that records console errors and uncaught exceptions.
+async function open(context, url, errors) {
+  const page = await context.newPage();
+  const log = [];
+  page.on("console", (m) => {
+    log.push(`${m.type()}: ${m.text()}`);
+    if (m.type() === "error") errors.push(m.text());
+  });
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(url);
+  try {
+    await page.waitForFunction(
+      () => window.wasmBindings && JSON.parse(window.wasmBindings.ringwing_state()).frames >= 2,
+      null,
+      { timeout: 60000 },
+    );
+  } catch (e) {
+    throw new Error(`${url} did not start: ${e}\nconsole:\n${log.join("\n")}\nerrors: ${errors.join(" | ")}`);
+  }
+  return page;
+}
+
+async function state(page) {
+  return JSON.parse(await page.evaluate(() => window.wasmBindings.ringwing_state()));
+}
+
+/// Waits until the app has drawn `n` more frames.
+async function frames(page, n = 4) {
+  const start = (await state(page)).frames;
+  await page.waitForFunction(
+    (s) => JSON.parse(window.wasmBindings.ringwing_state()).frames >= s,
+    start + n,
+    { timeout: 30000 },
+  );
+  return state(page);
+}
+
+/// The fraction of pixels in `box` (CSS px) that differ clearly from the
+/// region's most common colour, read from a screenshot.
+async function ink(page, png, box) {
+  return page.evaluate(
+    async ({ b64, box }) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement("canvas");
+      c.width = img.width;
+      c.height = img.height;
+      const g = c.getContext("2d");
+      g.drawImage(img, 0, 0);
+      const d = g.getImageData(box.x, box.y, box.w, box.h).data;
+      const counts = new Map();
+      for (let i = 0; i < d.length; i += 4) {
+        const k = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
+        counts.set(k, (counts.get(k) ?? 0) + 1);
+      }
+      const bg = [...counts.entries()].sort((a, b) => b[1] - a[1])[0][0];
+      const [r, gg, b] = [bg >> 16, (bg >> 8) & 255, bg & 255];
+      let far = 0;
+      for (let i = 0; i < d.length; i += 4) {
+        if (Math.abs(d[i] - r) + Math.abs(d[i + 1] - gg) + Math.abs(d[i + 2] - b) > 60) far += 1;
+      }
+      return far / (d.length / 4);
+    },
+    { b64: png.toString("base64"), box },
+  );
+}
+
+/// The box around the handles (they sit on the structure), CSS px.
+function structureBox(s, margin = 30) {
+  const xs = s.handles.map((h) => h.x);
+  const ys = s.handles.map((h) => h.y);
+  const x = Math.max(0, Math.floor(Math.min(...xs) - margin));
+  const y = Math.max(0, Math.floor(Math.min(...ys) - margin));
+  return { x, y, w: Math.ceil(Math.max(...xs) + margin) - x, h: Math.ceil(Math.max(...ys) + margin) - y };
+}
+
+const wasm = fs.readdirSync(dist).filter((f) => f.endsWith(".wasm"));
+const wasmBytes = wasm.length === 1 ? fs.statSync(path.join(dist, wasm[0])).size : NaN;
+const gzipBytes = wasm.length === 1 ? zlib.gzipSync(fs.readFileSync(path.join(dist, wasm[0])), { level: 9 }).length : NaN;
+check(wasmBytes < MAX_WASM_BYTES, `release .wasm ${(wasmBytes / 2 ** 20).toFixed(2)} MiB (gzip -9: ${(gzipBytes / 2 ** 20).toFixed(2)} MiB) is under 6 MiB`);
+
+const server = await serve(dist);
+const base = `http://127.0.0.1:${server.address().port}/`;
+const f3 = cliFlapping("design3");
+
+// WebGL2 (SwiftShader): the default path of this Chromium.
+{
+  const browser = await launch([]);
+  const errors = [];
+  const laptop = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await open(laptop, base, errors);
+  const firstFrameMs = await page.evaluate(() => performance.now());
+  let s = await frames(page, 10);
+  check(s.backend === "Gl", `renders through WebGL2 (backend ${s.backend})`);
+  const shot = await page.screenshot({ path: path.join(docs, "web.png") });
+  const covered = await ink(page, shot, structureBox(s));
+  check(covered > 0.02, `the canvas shows the structure (${(100 * covered).toFixed(1)} % of its box drawn)`);
+  check(
+    Math.abs(s.flapping_frequency_hz - f3) < 0.01,
+    `shown flapping frequency ${s.flapping_frequency_hz.toFixed(4)} Hz equals the command line's ${f3.toFixed(4)} Hz`,
+  );
+
+  // A hinge dragged alone (symmetry off) detunes the flapping mode.
+  await page.mouse.click(s.symmetric_toggle.x, s.symmetric_toggle.y);
+  s = await frames(page);
+  check(s.symmetric === false, "the symmetry checkbox unlocks mirror editing");
+  const hinge = s.handles.find((h) => h.label === "wing 0 hinge handle");
+  await page.mouse.move(hinge.x, hinge.y);
+  await page.mouse.down();
+  await page.mouse.move(hinge.x - 30, hinge.y - 20, { steps: 10 });
+  await page.mouse.up();
+  const dragged = await frames(page);
+  check(
+    Math.abs(dragged.flapping_frequency_hz - f3) > 0.01,
+    `dragging wing 0's hinge changes the flapping frequency (${f3.toFixed(4)} -> ${dragged.flapping_frequency_hz.toFixed(4)} Hz)`,
+  );
+  check(
+    dragged.fragment.includes("wings.0.ring_angle=") && page.url().endsWith(`#${dragged.fragment}`),
+    `the address bar holds the dragged design (#${dragged.fragment})`,
+  );
+
+  // Reopened without a fragment, local storage brings the design back (the
+  // app writes it there every second).
+  await page.waitForTimeout(1500);
+  await page.goto(base);
+  await page.waitForFunction(() => window.wasmBindings && JSON.parse(window.wasmBindings.ringwing_state()).frames >= 2);
+  s = await frames(page);
+  check(
+    Math.abs(s.flapping_frequency_hz - dragged.flapping_frequency_hz) < 1e-9,
+    `reopened, local storage restores the dragged design (${s.flapping_frequency_hz.toFixed(4)} Hz)`,
+  );
+
+  // One page at a time: headless Chromium does not animate a page behind
+  // another one.
+  await page.close();
+
+  // The dragged design's link, in a fresh browser profile, reproduces it.
+  const fresh = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const linked = await open(fresh, `${base}#${dragged.fragment}`, errors);
+  s = await frames(linked);
+  check(
+    Math.abs(s.flapping_frequency_hz - dragged.flapping_frequency_hz) < 1e-9,
+    `its link reproduces it in a fresh profile (${s.flapping_frequency_hz.toFixed(6)} Hz)`,
+  );
+
+  // A design fragment opens that design; a typed-in one is followed.
+  const sets = ["ring.thickness=0.00026"];
+  const f2 = cliFlapping("design2", sets);
+  await linked.goto(`${base}#preset=design2&${sets[0]}`);
+  s = await frames(linked);
+  check(
+    Math.abs(s.flapping_frequency_hz - f2) < 0.01,
+    `#preset=design2&${sets[0]} opens that design (${s.flapping_frequency_hz.toFixed(4)} Hz; command line ${f2.toFixed(4)} Hz)`,
+  );
+
+  await linked.close();
+
+  // A garbage fragment is refused with a message and Design 3 opens.
+  const garbage = await open(fresh, `${base}#preset=design9&%3Cscript%3E=1&ring.radius=-1`, errors);
+  s = await frames(garbage);
+  check(
+    typeof s.message === "string" && s.message.includes("rejected") && Math.abs(s.flapping_frequency_hz - f3) < 0.01,
+    `a garbage fragment is refused and Design 3 opens (message: ${s.message})`,
+  );
+
+  await garbage.close();
+
+  // On a tablet the structure still shows, clear of the side panels.
+  const tablet = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true });
+  const small = await open(tablet, base, errors);
+  s = await frames(small, 10);
+  const tabletShot = await small.screenshot({ path: path.join(docs, "web-tablet.png") });
+  const box = structureBox(s);
+  check(
+    box.x > 150 && box.x + box.w < 1024 - 200 && (await ink(small, tabletShot, box)) > 0.02,
+    `on a 1024 x 768 tablet the structure shows between the panels (x ${box.x} to ${box.x + box.w})`,
+  );
+
+  check(errors.length === 0, `no console errors (${errors.length ? errors.join(" | ") : "none"})`);
+  console.log(`time to first frame: ${firstFrameMs.toFixed(0)} ms after navigation start (WebGL2, SwiftShader)`);
+  await browser.close();
+}
+
+// WebGPU (SwiftShader's Vulkan adapter): the path of browsers that have it.
+{
+  const browser = await launch(WEBGPU_FLAGS);
+  const errors = [];
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await open(context, base, errors);
+  const s = await frames(page, 10);
+  check(s.backend === "BrowserWebGpu", `with WebGPU enabled it renders through WebGPU (backend ${s.backend})`);
+  const shot = await page.screenshot();
+  const covered = await ink(page, shot, structureBox(s));
+  check(covered > 0.02, `the WebGPU canvas shows the structure (${(100 * covered).toFixed(1)} %)`);
+  check(Math.abs(s.flapping_frequency_hz - f3) < 0.01, "the WebGPU page shows the same flapping frequency");
+  check(errors.length === 0, `no console errors with WebGPU (${errors.length ? errors.join(" | ") : "none"})`);
+  await browser.close();
+}
+
+server.close();
+if (failures > 0) {
+  console.error(`${failures} browser check(s) failed`);
+  process.exit(1);
+}
+console.log("all browser checks passed");
