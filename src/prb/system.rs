@@ -40,7 +40,7 @@ impl Attach {
         let q = p.q;
         match self.body {
             Some(b) => {
-                let (sin, cos) = p.rot[b];
+                let (sin, cos) = p.rotation(b);
                 let a_s = [
                     cos * self.s[0] - sin * self.s[1],
                     sin * self.s[0] + cos * self.s[1],
@@ -68,17 +68,39 @@ impl Attach {
     }
 }
 
-/// A configuration with each body's (sin φ, cos φ) evaluated once.
+/// Bodies whose rotations a [`Pose`] keeps on the stack; larger mechanisms
+/// (long PRB wing chains) use the heap.
+const INLINE_BODIES: usize = 24;
+
+/// A configuration with each body's (sin φ, cos φ) evaluated once. It is
+/// built several times per time step, so small mechanisms do not allocate.
 struct Pose<'a> {
     q: &'a DVector<f64>,
-    rot: Vec<(f64, f64)>,
+    inline: [(f64, f64); INLINE_BODIES],
+    heap: Vec<(f64, f64)>,
 }
 
 impl<'a> Pose<'a> {
     fn new(q: &'a DVector<f64>) -> Pose<'a> {
-        Pose {
-            q,
-            rot: (0..q.len() / 3).map(|b| q[3 * b + 2].sin_cos()).collect(),
+        let bodies = q.len() / 3;
+        let mut inline = [(0.0, 1.0); INLINE_BODIES];
+        let mut heap = Vec::new();
+        if bodies <= INLINE_BODIES {
+            for (b, r) in inline.iter_mut().enumerate().take(bodies) {
+                *r = q[3 * b + 2].sin_cos();
+            }
+        } else {
+            heap = (0..bodies).map(|b| q[3 * b + 2].sin_cos()).collect();
+        }
+        Pose { q, inline, heap }
+    }
+
+    /// (sin φ, cos φ) of body `b`.
+    fn rotation(&self, b: usize) -> (f64, f64) {
+        if self.heap.is_empty() {
+            self.inline[b]
+        } else {
+            self.heap[b]
         }
     }
 }
@@ -309,8 +331,16 @@ impl System {
     ) {
         let pose = Pose::new(q);
         self.forces_at(&pose, v, t, drive_hz, forces);
-        self.add_constraint_forces_at(&pose, lambda, -1.0, forces);
-        self.constraint_values_at(&pose, phi);
+        // −Φ_qᵀ λ and Φ together, each joint's points placed once.
+        for (i, j) in self.joints.iter().enumerate() {
+            let f = [-lambda[2 * i], -lambda[2 * i + 1]];
+            let (pa, a_s) = j.a.place(&pose);
+            let (pb, b_s) = j.b.place(&pose);
+            add_point_force(forces, &j.a, a_s, f);
+            add_point_force(forces, &j.b, b_s, [-f[0], -f[1]]);
+            phi[2 * i] = pa[0] - pb[0];
+            phi[2 * i + 1] = pa[1] - pb[1];
+        }
     }
 
     /// Adds `scale` Φ_qᵀ λ to `out`: the joints' constraint forces λ (N),
@@ -594,9 +624,7 @@ impl System {
         }
         for bu in &self.bushings {
             let (d, jac) = Self::bushing_deformation(bu, pose);
-            let kd: Vec<f64> = (0..3)
-                .map(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum())
-                .collect();
+            let kd: [f64; 3] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
             for (k, col) in Self::bushing_columns(bu).iter().enumerate() {
                 if let Some(col) = col {
                     out[*col] -= (0..3).map(|r| jac[r][k] * kd[r]).sum::<f64>();

@@ -69,6 +69,30 @@ pub struct TransientSample {
     pub constraint_violation: f64,
 }
 
+/// The state being solved for in a step, kept between steps so that a step
+/// allocates nothing.
+struct NextState {
+    q: DVector<f64>,
+    v: DVector<f64>,
+    acc: DVector<f64>,
+    lambda: DVector<f64>,
+    /// The part of the generalised-α acceleration a_{n+1} known before the
+    /// step: (α_f q̈_n − α_m a_n) / (1 − α_m).
+    a_known: DVector<f64>,
+}
+
+impl NextState {
+    fn zeros(n: usize, m: usize) -> NextState {
+        NextState {
+            q: DVector::zeros(n),
+            v: DVector::zeros(n),
+            acc: DVector::zeros(n),
+            lambda: DVector::zeros(m),
+            a_known: DVector::zeros(n),
+        }
+    }
+}
+
 /// The state of a running transient.
 pub struct Transient {
     system: System,
@@ -96,6 +120,7 @@ pub struct Transient {
     c_t: DMatrix<f64>,
     rhs: DVector<f64>,
     delta: DVector<f64>,
+    next: NextState,
     // Energy accounting, J.
     actuator_work: f64,
     dissipated: f64,
@@ -106,14 +131,15 @@ pub struct Transient {
 
 /// Newton tolerance on position increments (m, rad).
 const INCREMENT_TOLERANCE: f64 = 1e-7;
-/// Newton tolerance on the constraints, m.
-const CONSTRAINT_TOLERANCE: f64 = 1e-11;
+/// Newton tolerance on the constraints, m (ten times below the 1e-9 m the
+/// start-up must keep).
+const CONSTRAINT_TOLERANCE: f64 = 1e-10;
 /// Largest ratio of successive Newton increments before the iteration
 /// matrix is refreshed (modified Newton otherwise reuses it across steps).
-const SLOW_CONTRACTION: f64 = 0.5;
+const SLOW_CONTRACTION: f64 = 0.9;
 /// A step that needed more Newton iterations than this refreshes the
 /// iteration matrix for the next.
-const REFACTOR_AFTER: usize = 4;
+const REFACTOR_AFTER: usize = 3;
 /// Newton iterations before giving up on a step.
 const MAX_ITERATIONS: usize = 40;
 
@@ -197,6 +223,7 @@ impl Transient {
             c_t: DMatrix::zeros(n, n),
             rhs: DVector::zeros(n + m),
             delta: DVector::zeros(n + m),
+            next: NextState::zeros(n, m),
             actuator_work: 0.0,
             dissipated: 0.0,
             last_actuator_power: 0.0,
@@ -322,8 +349,36 @@ impl Transient {
         s.view_mut((n, 0), (m, n)).copy_from(&self.jac);
     }
 
-    /// Advances one time step.
+    /// Advances one time step; after an error the state is the last step's.
     pub fn step(&mut self) -> Result<()> {
+        let n = self.system.coordinates();
+        let mut next = std::mem::replace(&mut self.next, NextState::zeros(0, 0));
+        let solved = self.solve_step(&mut next);
+        if solved.is_ok() {
+            // Accept: the new state moves in, the old one becomes work space.
+            std::mem::swap(&mut self.q, &mut next.q);
+            std::mem::swap(&mut self.v, &mut next.v);
+            std::mem::swap(&mut self.lambda, &mut next.lambda);
+            std::mem::swap(&mut self.previous_acc, &mut self.acc);
+            std::mem::swap(&mut self.acc, &mut next.acc);
+            let c = (1.0 - self.alpha_f) / (1.0 - self.alpha_m);
+            for i in 0..n {
+                self.a[i] = next.a_known[i] + c * self.acc[i];
+            }
+            let h = self.settings.time_step;
+            self.time += h;
+            let (pa0, pd0) = (self.last_actuator_power, self.last_dissipated_power);
+            self.record_powers();
+            self.actuator_work += 0.5 * h * (pa0 + self.last_actuator_power);
+            self.dissipated += 0.5 * h * (pd0 + self.last_dissipated_power);
+        }
+        self.next = next;
+        solved
+    }
+
+    /// Solves the step from the current state into `next` (q, v, q̈, λ at
+    /// t + h, and the known part of a_{n+1}), leaving `self`'s state as it is.
+    fn solve_step(&mut self, next: &mut NextState) -> Result<()> {
         let h = self.settings.time_step;
         let (am, af, g, b) = (self.alpha_m, self.alpha_f, self.gamma, self.beta);
         let n = self.system.coordinates();
@@ -332,28 +387,30 @@ impl Transient {
         // (the solution does not depend on the predictor, only the number of
         // Newton iterations does).
         let c = (1.0 - af) / (1.0 - am);
-        let a_known = (&self.acc * af - &self.a * am) / (1.0 - am);
-        let mut acc: DVector<f64> = &self.acc * 2.0 - &self.previous_acc;
-        let a_pred = &a_known + &acc * c;
-        let mut q = &self.q + &self.v * h + (&self.a * (0.5 - b) + &a_pred * b) * (h * h);
-        let mut v = &self.v + (&self.a * (1.0 - g) + &a_pred * g) * h;
-        let mut lambda = self.lambda.clone();
+        for i in 0..n {
+            let a_known = (af * self.acc[i] - am * self.a[i]) / (1.0 - am);
+            let acc = 2.0 * self.acc[i] - self.previous_acc[i];
+            let a_pred = a_known + c * acc;
+            next.a_known[i] = a_known;
+            next.acc[i] = acc;
+            next.q[i] = self.q[i] + h * self.v[i] + h * h * ((0.5 - b) * self.a[i] + b * a_pred);
+            next.v[i] = self.v[i] + h * ((1.0 - g) * self.a[i] + g * a_pred);
+        }
+        next.lambda.copy_from(&self.lambda);
+        let (q, v, acc, lambda) = (&mut next.q, &mut next.v, &mut next.acc, &mut next.lambda);
         let beta_p = (1.0 - am) / (h * h * b * (1.0 - af));
         let gamma_p = g / (h * b);
         let t_next = self.time + h;
         if self.lu.is_none() || self.last_iterations > REFACTOR_AFTER {
-            self.factor(&q, &lambda, beta_p, gamma_p)?;
+            self.factor(q, lambda, beta_p, gamma_p)?;
         }
-        let mut converged = false;
         let mut previous_size = f64::INFINITY;
-        let mut iterations = 0;
-        while iterations < MAX_ITERATIONS {
-            iterations += 1;
+        for iterations in 1..=MAX_ITERATIONS {
             // r = M q̈ + Φ_qᵀ λ − Q, scaled by 1/β'.
             self.system.residual_parts(
-                &q,
-                &v,
-                &lambda,
+                q,
+                v,
+                lambda,
                 t_next,
                 self.settings.drive_hz,
                 &mut self.forces,
@@ -383,39 +440,24 @@ impl Transient {
                 )));
             }
             let dq = delta.rows(0, n);
-            q += &dq;
+            *q += &dq;
             v.axpy(gamma_p, &dq, 1.0);
             acc.axpy(beta_p, &dq, 1.0);
             lambda.axpy(beta_p, &delta.rows(n, m), 1.0);
-            let phi_max = self.phi.amax();
-            if dq.amax() < INCREMENT_TOLERANCE && phi_max < CONSTRAINT_TOLERANCE {
-                converged = true;
-                break;
-            }
             let size = dq.amax();
+            if size < INCREMENT_TOLERANCE && self.phi.amax() < CONSTRAINT_TOLERANCE {
+                self.last_iterations = iterations;
+                return Ok(());
+            }
             if size > SLOW_CONTRACTION * previous_size {
                 // Slow convergence with an old matrix: refresh it.
-                self.factor(&q, &lambda, beta_p, gamma_p)?;
+                self.factor(q, lambda, beta_p, gamma_p)?;
             }
             previous_size = size;
         }
-        if !converged {
-            return Err(Error::Solver(format!(
-                "Newton did not converge at t = {t_next:.6} s (time step {h:.3e} s too large?)"
-            )));
-        }
-        self.last_iterations = iterations;
-        self.a = a_known + &acc * c;
-        self.q = q;
-        self.v = v;
-        self.previous_acc = std::mem::replace(&mut self.acc, acc);
-        self.lambda = lambda;
-        self.time = t_next;
-        let (pa0, pd0) = (self.last_actuator_power, self.last_dissipated_power);
-        self.record_powers();
-        self.actuator_work += 0.5 * h * (pa0 + self.last_actuator_power);
-        self.dissipated += 0.5 * h * (pd0 + self.last_dissipated_power);
-        Ok(())
+        Err(Error::Solver(format!(
+            "Newton did not converge at t = {t_next:.6} s (time step {h:.3e} s too large?)"
+        )))
     }
 
     /// Steps until `end_time` (s), recording a sample after every step
