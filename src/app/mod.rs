@@ -211,8 +211,9 @@ pub struct RingwingApp {
     value_drag_start: Option<Design>,
     /// Where the frame and solve times were drawn (tests mask it).
     timings_rect: egui::Rect,
-    /// Where the symmetry checkbox was drawn (the browser test clicks it).
-    symmetric_toggle: egui::Rect,
+    /// Where the top bar's controls were drawn in the last frame, by name
+    /// (the browser test clicks them).
+    controls: Vec<(&'static str, egui::Rect)>,
     /// The browser page around the app.
     #[cfg(target_arch = "wasm32")]
     page: Option<web::Page>,
@@ -256,7 +257,7 @@ impl RingwingApp {
             shown_flapping_hz: None,
             value_drag_start: None,
             timings_rect: egui::Rect::NOTHING,
-            symmetric_toggle: egui::Rect::NOTHING,
+            controls: Vec::new(),
             #[cfg(target_arch = "wasm32")]
             page: None,
         };
@@ -354,9 +355,10 @@ impl RingwingApp {
         self.timings_rect
     }
 
-    /// Where the symmetry checkbox was drawn in the last frame.
-    pub fn symmetric_toggle(&self) -> egui::Rect {
-        self.symmetric_toggle
+    /// Where the top bar's controls (`symmetric`, `save`, `load`,
+    /// `export csv`) were drawn in the last frame.
+    pub fn controls(&self) -> &[(&'static str, egui::Rect)] {
+        &self.controls
     }
 
     /// The message of the last refused edit.

@@ -113,10 +113,11 @@ pub fn top_bar_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                 let name = app.saved.preset.clone();
                 app.open_preset(&name);
             }
-            app.symmetric_toggle = ui
+            app.controls.clear();
+            let symmetric = ui
                 .checkbox(&mut app.saved.symmetric, "symmetric")
-                .on_hover_text("Dragging one wing, hinge or strut end moves its mirror images too")
-                .rect;
+                .on_hover_text("Dragging one wing, hinge or strut end moves its mirror images too");
+            app.controls.push(("symmetric", symmetric.rect));
             theme_ui(ui);
             files_ui(app, ui);
         });
@@ -154,21 +155,19 @@ fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     ui.add(egui::TextEdit::singleline(&mut app.saved.path).desired_width(140.0))
         .labelled_by(label.id)
         .on_hover_text("Path of the design JSON to save or load; CSV exports go beside it");
-    if ui
+    let save = ui
         .button("Save")
-        .on_hover_text("Save the design as JSON (SI units)")
-        .clicked()
-    {
+        .on_hover_text("Save the design as JSON (SI units)");
+    app.controls.push(("save", save.rect));
+    if save.clicked() {
         let text = app.saved.design.to_json() + "\n";
         app.message = std::fs::write(&app.saved.path, text)
             .err()
             .map(|e| format!("cannot write {}: {e}", app.saved.path));
     }
-    if ui
-        .button("Load")
-        .on_hover_text("Load a design JSON")
-        .clicked()
-    {
+    let load = ui.button("Load").on_hover_text("Load a design JSON");
+    app.controls.push(("load", load.rect));
+    if load.clicked() {
         match std::fs::read_to_string(&app.saved.path) {
             Ok(text) => match Design::from_json(&text, &app.saved.path) {
                 Ok(d) => {
@@ -179,11 +178,11 @@ fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
             Err(e) => app.message = Some(format!("cannot read {}: {e}", app.saved.path)),
         }
     }
-    if ui
+    let export = ui
         .button("Export CSV")
-        .on_hover_text("Write the plotted frequency response and start-up transient as CSV")
-        .clicked()
-    {
+        .on_hover_text("Write the plotted frequency response and start-up transient as CSV");
+    app.controls.push(("export csv", export.rect));
+    if export.clicked() {
         let stem = app
             .saved
             .path
@@ -204,26 +203,26 @@ fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
 fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     use super::web;
     let stem = format!("ringwing-{}", app.saved.preset);
-    if ui
+    let save = ui
         .button("Save")
-        .on_hover_text("Download the design as JSON (SI units)")
-        .clicked()
-    {
+        .on_hover_text("Download the design as JSON (SI units)");
+    app.controls.push(("save", save.rect));
+    if save.clicked() {
         let text = app.saved.design.to_json() + "\n";
         app.message = web::download(&format!("{stem}.json"), &text, "application/json").err();
     }
-    if ui
+    let load = ui
         .button("Load…")
-        .on_hover_text("Open a design JSON from a file")
-        .clicked()
-    {
+        .on_hover_text("Open a design JSON from a file");
+    app.controls.push(("load", load.rect));
+    if load.clicked() {
         app.message = web::pick_design(app).err();
     }
-    if ui
+    let export = ui
         .button("Export CSV")
-        .on_hover_text("Download the plotted frequency response and start-up transient as CSV")
-        .clicked()
-    {
+        .on_hover_text("Download the plotted frequency response and start-up transient as CSV");
+    app.controls.push(("export csv", export.rect));
+    if export.clicked() {
         app.message = csv_files(app).into_iter().find_map(|(name, text)| {
             web::download(&format!("{stem}.{name}.csv"), &text, "text/csv").err()
         });

@@ -18,8 +18,9 @@ thread_local! {
 
 /// The shown state as JSON, for the page's test: `flapping_frequency_hz`,
 /// `message`, `fragment`, `frames`, `backend`, `handles` (each `{label, x, y}`) and
-/// `symmetric` with the checkbox's `symmetric_toggle` (`{x, y}`); positions in
-/// CSS pixels from the canvas's top left corner.
+/// `symmetric`, and `controls` (the top bar's `symmetric`, `save`, `load` and
+/// `export csv`, each `{x, y}`); positions in CSS pixels from the canvas's top
+/// left corner.
 pub fn state_json() -> String {
     STATE.with(|s| s.borrow().clone())
 }
@@ -175,6 +176,17 @@ pub fn each_frame(app: &mut RingwingApp) {
         .iter()
         .map(|(h, p)| serde_json::json!({ "label": h.label(), "x": p.x, "y": p.y }))
         .collect();
+    let controls: serde_json::Map<_, _> = app
+        .controls
+        .iter()
+        .map(|(name, r)| {
+            let centre = r.center();
+            (
+                (*name).to_owned(),
+                serde_json::json!({ "x": centre.x, "y": centre.y }),
+            )
+        })
+        .collect();
     let state = serde_json::json!({
         "flapping_frequency_hz": app.shown_flapping_hz,
         "message": app.message,
@@ -183,10 +195,7 @@ pub fn each_frame(app: &mut RingwingApp) {
         "backend": page.backend,
         "handles": handles,
         "symmetric": app.saved.symmetric,
-        "symmetric_toggle": {
-            "x": app.symmetric_toggle().center().x,
-            "y": app.symmetric_toggle().center().y,
-        },
+        "controls": controls,
     });
     STATE.with(|s| *s.borrow_mut() = state.to_string());
 }

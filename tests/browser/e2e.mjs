@@ -169,6 +169,7 @@ const wasmBytes = wasm.length === 1 ? fs.statSync(path.join(dist, wasm[0])).size
 const gzipBytes = wasm.length === 1 ? zlib.gzipSync(fs.readFileSync(path.join(dist, wasm[0])), { level: 9 }).length : NaN;
 check(wasmBytes < MAX_WASM_BYTES, `release .wasm ${(wasmBytes / 2 ** 20).toFixed(2)} MiB (gzip -9: ${(gzipBytes / 2 ** 20).toFixed(2)} MiB) is under 6 MiB`);
 
+const scratch = fs.mkdtempSync(path.join(os.tmpdir(), "ringwing-e2e-"));
 const server = await serve(dist);
 const base = `http://127.0.0.1:${server.address().port}/`;
 const f3 = cliFlapping("design3");
@@ -191,7 +192,7 @@ const f3 = cliFlapping("design3");
   );
 
   // A hinge dragged alone (symmetry off) detunes the flapping mode.
-  await page.mouse.click(s.symmetric_toggle.x, s.symmetric_toggle.y);
+  await page.mouse.click(s.controls.symmetric.x, s.controls.symmetric.y);
   s = await frames(page);
   check(s.symmetric === false, "the symmetry checkbox unlocks mirror editing");
   const hinge = s.handles.find((h) => h.label === "wing 0 hinge handle");
@@ -208,6 +209,49 @@ const f3 = cliFlapping("design3");
     dragged.fragment.includes("wings.0.ring_angle=") && page.url().endsWith(`#${dragged.fragment}`),
     `the address bar holds the dragged design (#${dragged.fragment})`,
   );
+
+  // Save downloads the design as JSON that the command line reads back.
+  const [download] = await Promise.all([
+    page.waitForEvent("download"),
+    page.mouse.click(dragged.controls.save.x, dragged.controls.save.y),
+  ]);
+  const savedPath = path.join(scratch, download.suggestedFilename());
+  await download.saveAs(savedPath);
+  const savedHz = cliFlapping(savedPath);
+  check(
+    Math.abs(savedHz - dragged.flapping_frequency_hz) < 1e-9,
+    `Save downloads ${download.suggestedFilename()}, which the command line solves to the shown ${savedHz.toFixed(4)} Hz`,
+  );
+
+  // Load opens a design from the file picker; a malformed file is refused.
+  const edited = JSON.parse(fs.readFileSync(savedPath, "utf8"));
+  edited.ring.thickness = 0.00017;
+  const editedPath = path.join(scratch, "edited.json");
+  fs.writeFileSync(editedPath, JSON.stringify(edited));
+  const load = async (file) => {
+    const [chooser] = await Promise.all([
+      page.waitForEvent("filechooser"),
+      page.mouse.click(dragged.controls.load.x, dragged.controls.load.y),
+    ]);
+    await chooser.setFiles(file);
+    return frames(page, 6);
+  };
+  s = await load(editedPath);
+  const editedHz = cliFlapping(editedPath);
+  check(
+    Math.abs(s.flapping_frequency_hz - editedHz) < 1e-9,
+    `Load opens a design from the file picker (${s.flapping_frequency_hz.toFixed(4)} Hz, command line ${editedHz.toFixed(4)} Hz)`,
+  );
+  const brokenPath = path.join(scratch, "broken.json");
+  fs.writeFileSync(brokenPath, '{ "ring": ');
+  s = await load(brokenPath);
+  check(
+    typeof s.message === "string" && s.message.includes("broken.json") && Math.abs(s.flapping_frequency_hz - editedHz) < 1e-9,
+    `a malformed file is refused, naming it, and the design is kept (message: ${s.message})`,
+  );
+  await page.keyboard.press("Control+Z");
+  s = await frames(page);
+  check(Math.abs(s.flapping_frequency_hz - dragged.flapping_frequency_hz) < 1e-9, "Ctrl+Z undoes the load");
 
   // Reopened without a fragment, local storage brings the design back (the
   // app writes it there every second).
