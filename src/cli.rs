@@ -7,14 +7,24 @@
 use std::fmt::Write as _;
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 
-use crate::analysis::{Linearised, energy_balance, start_up};
+use crate::analysis::{Linearised, energy_balance, fe_modal_analysis, start_up};
 use crate::design::{Design, PRESET_NAMES, preset};
 use crate::error::{Error, Result};
+use crate::fe::MeshDensity;
 use crate::mechanism::Mechanism;
 use crate::prb::{ModeKind, frequency_response};
+
+/// Which model of a design to analyse.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Model {
+    /// The pseudo-rigid-body multibody model.
+    Prb,
+    /// The beam finite-element model.
+    Fe,
+}
 
 /// ringwing: resonant ring-type wing actuation mechanisms for flapping-wing
 /// micro air vehicles.
@@ -76,6 +86,9 @@ pub enum Command {
         /// Print JSON.
         #[arg(long)]
         json: bool,
+        /// The pseudo-rigid-body model (default) or the beam finite elements.
+        #[arg(long, value_enum, default_value = "prb")]
+        model: Model,
     },
     /// Steady-state frequency response of the wing-root rotation and stroke.
     Sweep {
@@ -157,13 +170,20 @@ pub fn load_design(args: &DesignArgs) -> Result<Design> {
 pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
+        Err(e) if e.use_stderr() => {
+            // A usage error on one line, as every other bad input.
+            let text = e.render().to_string();
+            let lines: Vec<&str> = text
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty() && !l.starts_with("For more information"))
+                .collect();
+            eprintln!("{}", lines.join("; "));
+            return ExitCode::from(2);
+        }
         Err(e) => {
             let _ = e.print();
-            return if e.use_stderr() {
-                ExitCode::from(2)
-            } else {
-                ExitCode::SUCCESS
-            };
+            return ExitCode::SUCCESS;
         }
     };
     let Some(command) = cli.command else {
@@ -230,46 +250,58 @@ pub fn run(command: &Command) -> Result<String> {
                 Ok(mechanism_text(&mech))
             }
         }
-        Command::Modal { design, json } => {
+        Command::Modal {
+            design,
+            json,
+            model: Model::Fe,
+        } => {
+            let fe = fe_modal_analysis(&load_design(design)?, MeshDensity::default())?;
+            let flapping = fe
+                .flapping_frequency_hz()
+                .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))?;
+            let modes: Vec<(f64, ModeKind, f64)> = fe
+                .modes
+                .iter()
+                .map(|m| (m.frequency_hz, m.kind, m.actuator_participation))
+                .collect();
+            let frame = &fe.model.frame;
+            if *json {
+                modal_json(
+                    flapping,
+                    &modes,
+                    json!({
+                        "model": "fe",
+                        "degrees_of_freedom": frame.dof(),
+                        "nodes": frame.nodes.len(),
+                        "beams": frame.beams.len(),
+                    }),
+                )
+            } else {
+                Ok(format!(
+                    "beam finite elements: {} nodes, {} beams\n{}",
+                    frame.nodes.len(),
+                    frame.beams.len(),
+                    modal_text(flapping, &modes)
+                ))
+            }
+        }
+        Command::Modal { design, json, .. } => {
             let lin = Linearised::new(&load_design(design)?)?;
             let flapping = lin.flapping_hz()?;
+            let modes: Vec<(f64, ModeKind, f64)> = lin
+                .modal
+                .modes
+                .iter()
+                .map(|m| (m.frequency_hz, m.kind, m.actuator_participation))
+                .collect();
             if *json {
-                let modes: Vec<_> = lin
-                    .modal
-                    .modes
-                    .iter()
-                    .map(|m| {
-                        json!({
-                            "frequency_hz": m.frequency_hz,
-                            "kind": m.kind,
-                            "actuator_participation": m.actuator_participation,
-                        })
-                    })
-                    .collect();
-                to_json(&json!({
-                    "flapping_frequency_hz": flapping,
-                    "degrees_of_freedom": lin.linear.dof(),
-                    "modes": modes,
-                }))
+                modal_json(
+                    flapping,
+                    &modes,
+                    json!({ "model": "prb", "degrees_of_freedom": lin.linear.dof() }),
+                )
             } else {
-                let mut out = format!(
-                    "flapping frequency: {flapping:.3} Hz\n\n mode  frequency (Hz)  kind      actuator participation\n"
-                );
-                for (i, m) in lin.modal.modes.iter().enumerate() {
-                    let kind = match m.kind {
-                        ModeKind::Rigid => "rigid",
-                        ModeKind::Flapping => "flapping",
-                        ModeKind::Other => "other",
-                    };
-                    let _ = writeln!(
-                        out,
-                        "{:>5}  {:>14.3}  {kind:<8}  {:>8.2} %",
-                        i + 1,
-                        m.frequency_hz,
-                        100.0 * m.actuator_participation
-                    );
-                }
-                Ok(out)
+                Ok(modal_text(flapping, &modes))
             }
         }
         Command::Sweep {
@@ -516,6 +548,47 @@ fn mechanism_text(mech: &Mechanism) -> String {
             1e3 * a.point_b[0],
             1e3 * a.point_b[1],
             a.force_amplitude
+        );
+    }
+    out
+}
+
+/// `modal --json`: the flapping frequency, the modes as (frequency Hz, kind,
+/// actuator participation), and the model's own fields in `extra`.
+fn modal_json(
+    flapping: f64,
+    modes: &[(f64, ModeKind, f64)],
+    extra: serde_json::Value,
+) -> Result<String> {
+    let modes: Vec<_> = modes
+        .iter()
+        .map(
+            |&(f, kind, p)| json!({ "frequency_hz": f, "kind": kind, "actuator_participation": p }),
+        )
+        .collect();
+    let mut out = json!({ "flapping_frequency_hz": flapping, "modes": modes });
+    if let (Some(o), serde_json::Value::Object(e)) = (out.as_object_mut(), extra) {
+        o.extend(e);
+    }
+    to_json(&out)
+}
+
+/// `modal` as a table.
+fn modal_text(flapping: f64, modes: &[(f64, ModeKind, f64)]) -> String {
+    let mut out = format!(
+        "flapping frequency: {flapping:.3} Hz\n\n mode  frequency (Hz)  kind      actuator participation\n"
+    );
+    for (i, &(f, kind, p)) in modes.iter().enumerate() {
+        let kind = match kind {
+            ModeKind::Rigid => "rigid",
+            ModeKind::Flapping => "flapping",
+            ModeKind::Other => "other",
+        };
+        let _ = writeln!(
+            out,
+            "{:>5}  {f:>14.3}  {kind:<8}  {:>8.2} %",
+            i + 1,
+            100.0 * p
         );
     }
     out

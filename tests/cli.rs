@@ -84,6 +84,32 @@ fn modal_json_has_flapping_frequency_and_sorted_modes() {
     );
 }
 
+/// `--model fe` answers in the same shape, says which model it is and how
+/// big the mesh is; `--model prb` is the default; another model is refused.
+#[test]
+fn modal_takes_the_beam_model_too() {
+    for design in ["design1", "design3"] {
+        let fe = json(&["modal", design, "--json", "--model", "fe"]);
+        assert_eq!(fe["model"], "fe");
+        assert!(fe["beams"].as_u64().unwrap() > 48);
+        let modes = fe["modes"].as_array().unwrap();
+        let kinds: Vec<&str> = modes.iter().map(|m| m["kind"].as_str().unwrap()).collect();
+        assert_eq!(kinds.iter().filter(|k| **k == "rigid").count(), 3);
+        assert_eq!(kinds.iter().filter(|k| **k == "flapping").count(), 1);
+        assert!(fe["flapping_frequency_hz"].as_f64().unwrap() > 0.0);
+        let prb = json(&["modal", design, "--json", "--model", "prb"]);
+        assert_eq!(prb, json(&["modal", design, "--json"]));
+        assert_eq!(prb["model"], "prb");
+    }
+    let text = ok(&["modal", "design3", "--model", "fe"]);
+    assert!(text.contains("beam finite elements") && text.contains("flapping frequency"));
+    let e = bad(&["modal", "design3", "--model", "abaqus"]);
+    assert!(
+        e.contains("--model") && e.contains("prb") && e.contains("fe"),
+        "{e}"
+    );
+}
+
 /// A thicker ring is stiffer: the flapping frequency rises.
 #[test]
 fn set_overrides_a_parameter_on_every_subcommand() {

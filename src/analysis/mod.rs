@@ -3,8 +3,10 @@
 //! [`Mechanism`]) and returns plain data.
 
 mod energy;
+mod fe;
 
 pub use energy::{EnergyBalance, energy_balance};
+pub use fe::{FeModalAnalysis, FeMode, fe_modal_analysis};
 
 use nalgebra::DVector;
 use num_complex::Complex64;

@@ -10,6 +10,10 @@ use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
 use crate::error::{Error, Result};
 
+mod mesh;
+
+pub use mesh::{BeamRole, FeModel, MeshDensity, WingNodes, mesh};
+
 type Vec6 = SVector<f64, 6>;
 type Mat6 = SMatrix<f64, 6, 6>;
 
@@ -199,22 +203,23 @@ impl Frame {
         let m = self.mass();
         let kr = DMatrix::from_fn(free.len(), free.len(), |i, j| k[(free[i], free[j])]);
         let mr = DMatrix::from_fn(free.len(), free.len(), |i, j| m[(free[i], free[j])]);
-        let l_inv = mr
-            .cholesky()
-            .ok_or_else(|| Error::Solver("FE mass matrix not positive definite".to_owned()))?
-            .l()
-            .try_inverse()
-            .ok_or_else(|| Error::Solver("singular FE mass factor".to_owned()))?;
-        let a = &l_inv * kr * l_inv.transpose();
-        let a = (&a + a.transpose()) * 0.5;
-        let mut f: Vec<f64> = a
-            .symmetric_eigen()
-            .eigenvalues
-            .iter()
-            .map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
-            .collect();
-        f.sort_by(f64::total_cmp);
-        Ok(f)
+        Ok(generalized_eigen(&kr, &mr)?.0)
+    }
+
+    /// Every mode about the rest configuration, free (no degree of freedom
+    /// held), with `point_masses` (node, kg) added on the nodes'
+    /// translations: frequencies (Hz, ascending) and shapes (columns, unit
+    /// modal mass).
+    pub fn modes(&self, point_masses: &[(usize, f64)]) -> Result<(Vec<f64>, DMatrix<f64>)> {
+        let (_, k) = self.internal(&DVector::zeros(self.dof()));
+        let mut m = self.mass();
+        for &(node, mass) in point_masses {
+            if 3 * node + 1 < self.dof() {
+                m[(3 * node, 3 * node)] += mass;
+                m[(3 * node + 1, 3 * node + 1)] += mass;
+            }
+        }
+        generalized_eigen(&k, &m)
     }
 
     /// Static equilibrium f_int(u) = λ f_ext for λ rising to 1 in `steps`
@@ -266,6 +271,31 @@ impl Frame {
         }
         Ok(u)
     }
+}
+
+/// K x = ω² M x for symmetric K and positive definite M, by the Cholesky
+/// reduction L⁻¹ K L⁻ᵀ: frequencies (Hz, ascending; negative eigenvalues of
+/// round-off read as 0) and the shapes as columns with unit modal mass.
+fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Result<(Vec<f64>, DMatrix<f64>)> {
+    let l_inv = m
+        .clone()
+        .cholesky()
+        .ok_or_else(|| Error::Solver("FE mass matrix not positive definite".to_owned()))?
+        .l()
+        .try_inverse()
+        .ok_or_else(|| Error::Solver("singular FE mass factor".to_owned()))?;
+    let a = &l_inv * k * l_inv.transpose();
+    let a = (&a + a.transpose()) * 0.5;
+    let eigen = a.symmetric_eigen();
+    let mut order: Vec<usize> = (0..eigen.eigenvalues.len()).collect();
+    order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
+    let frequencies = order
+        .iter()
+        .map(|&i| eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
+    let back = l_inv.transpose() * &eigen.eigenvectors;
+    let shapes = DMatrix::from_fn(back.nrows(), order.len(), |r, c| back[(r, order[c])]);
+    Ok((frequencies, shapes))
 }
 
 /// A straight cantilever of `elements` beams along +x from the origin,

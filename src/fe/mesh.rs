@@ -1,0 +1,395 @@
+//! From a [`Design`] to beams: the finite-element model that checks the
+//! pseudo-rigid-body one (the paper, §4.5).
+//!
+//! - The ring is a closed strip of straight beams with a node at every
+//!   attachment angle (each wing hinge, each strut end, the actuator's two
+//!   points at ±90°) and the gaps between them filled evenly, at least
+//!   [`MeshDensity::ring_elements`] beams in all.
+//! - A hinged wing starts with its flexure: a thin beam of the hinge's real
+//!   length, thickness and width from the ring point along the span, then
+//!   the spar (spar stiffness, spar plus membrane mass per length) to the tip
+//!   at `wing.span` from the ring point. A clamped wing (Design 1) is spar
+//!   from the ring point on.
+//! - A strut is a strut flexure at each end with the rod between them,
+//!   joined rigidly to the ring node and to the wing node at its attachment
+//!   (on the flexure where the attachment lies within it); an end offset
+//!   from the span is reached by a spar-section link.
+//! - The actuator's mass is lumped half at (0, R) and half at (0, −R), where
+//!   its force pair acts.
+//!
+//! Free flight: no node is held.
+
+use std::f64::consts::PI;
+
+use super::{Beam, Frame, Section};
+use crate::design::{Design, FlexureHinge, Rod, StrutEnd, WingRoot};
+use crate::error::{Error, Result};
+
+/// How finely a design is meshed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MeshDensity {
+    /// Least number of ring beams (the ring gets more where attachment
+    /// angles split its uniform spacing).
+    pub ring_elements: usize,
+    /// Beams along each flexure hinge.
+    pub flexure_elements: usize,
+    /// Beams along each wing spar.
+    pub spar_elements: usize,
+    /// Beams along each strut's rod between its flexures.
+    pub strut_elements: usize,
+}
+
+impl Default for MeshDensity {
+    /// 72 ring beams, 4 per flexure, 10 per spar, 4 per strut rod.
+    fn default() -> Self {
+        MeshDensity {
+            ring_elements: 72,
+            flexure_elements: 4,
+            spar_elements: 10,
+            strut_elements: 4,
+        }
+    }
+}
+
+/// What each beam of the mesh stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BeamRole {
+    /// Part of the ring.
+    Ring,
+    /// Part of wing `wing`'s hinge flexure.
+    WingFlexure {
+        /// Index into the design's wings.
+        wing: usize,
+    },
+    /// Part of wing `wing`'s spar.
+    Spar {
+        /// Index into the design's wings.
+        wing: usize,
+    },
+    /// Part of a flexure at an end of strut `strut`.
+    StrutFlexure {
+        /// Index into the design's struts.
+        strut: usize,
+    },
+    /// Part of strut `strut`'s rod.
+    StrutRod {
+        /// Index into the design's struts.
+        strut: usize,
+    },
+}
+
+/// The nodes that tell a wing's motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct WingNodes {
+    /// The ring node the wing is attached to.
+    pub ring: usize,
+    /// The spar's first node (past the flexure; the ring node itself for a
+    /// clamped wing): the wing-root rotation is its rotation relative to
+    /// the ring node's.
+    pub spar_root: usize,
+    /// The tip node.
+    pub tip: usize,
+}
+
+/// A design as beams.
+#[derive(Debug, Clone)]
+pub struct FeModel {
+    /// Nodes and beams.
+    pub frame: Frame,
+    /// What each beam of `frame.beams` stands for.
+    pub roles: Vec<BeamRole>,
+    /// Lumped point masses: (node, kg), on both translations.
+    pub point_masses: Vec<(usize, f64)>,
+    /// The actuator's nodes: (0, R), pushed towards +y, and (0, −R),
+    /// pushed towards −y.
+    pub actuator: [usize; 2],
+    /// Actuator force amplitude, N.
+    pub force_amplitude: f64,
+    /// Per wing of the design.
+    pub wings: Vec<WingNodes>,
+}
+
+fn rectangle(e: f64, rho: f64, width: f64, thickness: f64) -> Section {
+    Section {
+        axial_stiffness: e * width * thickness,
+        bending_stiffness: e * width * thickness.powi(3) / 12.0,
+        line_density: rho * width * thickness,
+    }
+}
+
+fn rod(r: &Rod, extra_line_density: f64) -> Section {
+    let d = r.diameter;
+    let e = r.material.youngs_modulus;
+    Section {
+        axial_stiffness: e * PI * d * d / 4.0,
+        bending_stiffness: e * PI * d.powi(4) / 64.0,
+        line_density: r.material.density * PI * d * d / 4.0 + extra_line_density,
+    }
+}
+
+fn flexure(h: &FlexureHinge, plane_strain: bool) -> Section {
+    let e = h.material.youngs_modulus;
+    let modulus = if plane_strain {
+        e / (1.0 - h.material.poissons_ratio.powi(2))
+    } else {
+        e
+    };
+    rectangle(modulus, h.material.density, h.width, h.thickness)
+}
+
+/// Wraps an angle to [0, 2π).
+fn turn(a: f64) -> f64 {
+    a.rem_euclid(2.0 * PI)
+}
+
+/// Angles closer than this (rad) share a ring node.
+const SAME_ANGLE: f64 = 1e-9;
+
+struct Builder {
+    frame: Frame,
+    roles: Vec<BeamRole>,
+}
+
+impl Builder {
+    fn node(&mut self, p: [f64; 2]) -> usize {
+        self.frame.nodes.push(p);
+        self.frame.nodes.len() - 1
+    }
+
+    fn beam(&mut self, a: usize, b: usize, section: Section, role: BeamRole) {
+        self.frame.beams.push(Beam { a, b, section });
+        self.roles.push(role);
+    }
+
+    /// A straight line of `count` beams from node `a` to a new node at `to`;
+    /// returns the new end node.
+    fn line(
+        &mut self,
+        a: usize,
+        to: [f64; 2],
+        count: usize,
+        section: Section,
+        role: BeamRole,
+    ) -> usize {
+        let from = self.frame.nodes[a];
+        let count = count.max(1);
+        let mut last = a;
+        for k in 1..=count {
+            let s = k as f64 / count as f64;
+            let p = [
+                from[0] + s * (to[0] - from[0]),
+                from[1] + s * (to[1] - from[1]),
+            ];
+            let next = self.node(p);
+            self.beam(last, next, section, role);
+            last = next;
+        }
+        last
+    }
+}
+
+/// Builds the beam model of `design` at `density` after validating it.
+pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
+    design.validate()?;
+    let ring = &design.ring;
+    let r = ring.radius;
+    let ring_section = rectangle(
+        ring.material.youngs_modulus,
+        ring.material.density,
+        ring.width,
+        ring.thickness,
+    );
+    let plane_strain = design.options.plane_strain_hinges;
+    let wing_flexure = flexure(&design.wing_hinge, plane_strain);
+    let strut_flexure = flexure(&design.strut_hinge, plane_strain);
+    let w = &design.wing;
+    let membrane = w.membrane.material.density * w.membrane.thickness * w.chord;
+    let spar = rod(&w.spar, membrane);
+    let strut_rod = rod(&design.strut, 0.0);
+
+    // Ring nodes at the attachment angles, the gaps filled evenly.
+    let mut fixed: Vec<f64> = vec![turn(PI / 2.0), turn(-PI / 2.0)];
+    fixed.extend(design.wings.iter().map(|m| turn(m.ring_angle)));
+    for s in &design.struts {
+        for end in [&s.from, &s.to] {
+            if let StrutEnd::Ring { angle } = end {
+                fixed.push(turn(*angle));
+            }
+        }
+    }
+    fixed.sort_by(f64::total_cmp);
+    fixed.dedup_by(|a, b| (*a - *b).abs() < SAME_ANGLE);
+    let spacing = 2.0 * PI / density.ring_elements.max(8) as f64;
+    let mut angles = Vec::new();
+    for (i, &a) in fixed.iter().enumerate() {
+        let b = if i + 1 < fixed.len() {
+            fixed[i + 1]
+        } else {
+            fixed[0] + 2.0 * PI
+        };
+        let pieces = ((b - a) / spacing).ceil().max(1.0) as usize;
+        angles.extend((0..pieces).map(|k| a + (b - a) * k as f64 / pieces as f64));
+    }
+    let mut b = Builder {
+        frame: Frame {
+            nodes: Vec::new(),
+            beams: Vec::new(),
+        },
+        roles: Vec::new(),
+    };
+    for &a in &angles {
+        b.node([r * a.cos(), r * a.sin()]);
+    }
+    let count = angles.len();
+    for i in 0..count {
+        b.beam(i, (i + 1) % count, ring_section, BeamRole::Ring);
+    }
+    let ring_node = |angle: f64| -> Result<usize> {
+        let t = turn(angle);
+        angles
+            .iter()
+            .position(|&a| {
+                let d = (a - t).abs();
+                d < SAME_ANGLE || (2.0 * PI - d).abs() < SAME_ANGLE
+            })
+            .ok_or_else(|| Error::invalid("ring", angle, "no ring node at this angle"))
+    };
+    let actuator = [ring_node(PI / 2.0)?, ring_node(-PI / 2.0)?];
+
+    // Wings: stations along the span (flexure, spar, strut attachments).
+    let mut wings = Vec::new();
+    // Per wing: (position along the span m, node) of its stations.
+    let mut stations: Vec<Vec<(f64, usize)>> = Vec::new();
+    for (i, mount) in design.wings.iter().enumerate() {
+        let root = ring_node(mount.ring_angle)?;
+        let origin = design.ring_point(mount.ring_angle);
+        let dir = mount.side.sign();
+        let flex = match mount.root {
+            WingRoot::Hinged => design.wing_hinge.length.min(w.span),
+            WingRoot::Clamped => 0.0,
+        };
+        let mut at: Vec<f64> = Vec::new();
+        let nf = density.flexure_elements.max(1);
+        if flex > 0.0 {
+            at.extend((1..=nf).map(|k| flex * k as f64 / nf as f64));
+        }
+        let ns = density.spar_elements.max(1);
+        at.extend((1..=ns).map(|k| flex + (w.span - flex) * k as f64 / ns as f64));
+        for s in &design.struts {
+            for end in [&s.from, &s.to] {
+                if let StrutEnd::Wing { wing, position, .. } = end
+                    && *wing == i
+                    && *position > 0.0
+                {
+                    at.push(position.min(w.span));
+                }
+            }
+        }
+        at.sort_by(f64::total_cmp);
+        at.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * w.span);
+        let mut last = root;
+        let mut previous = 0.0;
+        let mut list = vec![(0.0, root)];
+        let mut spar_root = root;
+        for &s in &at {
+            let node = b.node([origin[0] + dir * s, origin[1]]);
+            let role = if 0.5 * (previous + s) < flex {
+                b.beam(last, node, wing_flexure, BeamRole::WingFlexure { wing: i });
+                BeamRole::WingFlexure { wing: i }
+            } else {
+                b.beam(last, node, spar, BeamRole::Spar { wing: i });
+                BeamRole::Spar { wing: i }
+            };
+            if matches!(role, BeamRole::WingFlexure { .. }) && (s - flex).abs() < 1e-9 * w.span {
+                spar_root = node;
+            }
+            list.push((s, node));
+            last = node;
+            previous = s;
+        }
+        wings.push(WingNodes {
+            ring: root,
+            spar_root,
+            tip: last,
+        });
+        stations.push(list);
+    }
+
+    // Struts: flexure, rod, flexure.
+    for (i, s) in design.struts.iter().enumerate() {
+        let mut ends = [0usize; 2];
+        for (j, end) in [&s.from, &s.to].into_iter().enumerate() {
+            ends[j] = match *end {
+                StrutEnd::Ring { angle } => ring_node(angle)?,
+                StrutEnd::Wing {
+                    wing,
+                    position,
+                    offset,
+                } => {
+                    let list = stations.get(wing).ok_or_else(|| {
+                        Error::invalid(format!("struts.{i}.wing"), wing, "names no wing")
+                    })?;
+                    let p = position.min(w.span);
+                    let node = list
+                        .iter()
+                        .min_by(|a, b| (a.0 - p).abs().total_cmp(&(b.0 - p).abs()))
+                        .map(|&(_, n)| n)
+                        .ok_or_else(|| {
+                            Error::invalid(format!("struts.{i}.wing"), wing, "names no wing")
+                        })?;
+                    if offset == 0.0 {
+                        node
+                    } else {
+                        let q = b.frame.nodes[node];
+                        b.line(
+                            node,
+                            [q[0], q[1] + offset],
+                            1,
+                            spar,
+                            BeamRole::Spar { wing },
+                        )
+                    }
+                }
+            };
+        }
+        let (pa, pb) = (b.frame.nodes[ends[0]], b.frame.nodes[ends[1]]);
+        let length = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        // Validation keeps every strut longer than its two flexures.
+        let lf = design.strut_hinge.length;
+        let u = [(pb[0] - pa[0]) / length, (pb[1] - pa[1]) / length];
+        let at = |d: f64| [pa[0] + d * u[0], pa[1] + d * u[1]];
+        let nf = density.flexure_elements.max(1);
+        let flex_role = BeamRole::StrutFlexure { strut: i };
+        let a = b.line(ends[0], at(lf), nf, strut_flexure, flex_role);
+        let c = b.line(
+            a,
+            at(length - lf),
+            density.strut_elements,
+            strut_rod,
+            BeamRole::StrutRod { strut: i },
+        );
+        // The last flexure ends on the existing wing node.
+        let mut last = c;
+        for k in 1..nf {
+            let next = b.node(at(length - lf + lf * k as f64 / nf as f64));
+            b.beam(last, next, strut_flexure, flex_role);
+            last = next;
+        }
+        b.beam(last, ends[1], strut_flexure, flex_role);
+    }
+
+    let half = 0.5 * design.actuator.mass;
+    let point_masses = if half > 0.0 {
+        vec![(actuator[0], half), (actuator[1], half)]
+    } else {
+        Vec::new()
+    };
+    Ok(FeModel {
+        frame: b.frame,
+        roles: b.roles,
+        point_masses,
+        actuator,
+        force_amplitude: design.actuator.force_amplitude,
+        wings,
+    })
+}
