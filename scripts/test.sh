@@ -3,17 +3,17 @@
 # test suite in the release profile (so dependencies compile once), then the
 # browser build by Trunk and its end-to-end test in headless Chromium.
 # Installs what it needs when missing: Mesa's lavapipe Vulkan driver (headless
-# UI tests) and Debian's chromium, the wasm32 target, and the web tools of
+# UI tests), Debian's chromium and CalculiX (calculix-ccx), the wasm32 target, and the web tools of
 # scripts/install-web-tools.sh. Needs the Rust toolchain (rustup) with rustfmt
 # and clippy, Node.js with npm, and apt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if ! dpkg -s mesa-vulkan-drivers libvulkan1 chromium >/dev/null 2>&1; then
-    echo "== installing Mesa's software Vulkan driver (headless UI tests) and chromium (browser test)"
+if ! dpkg -s mesa-vulkan-drivers libvulkan1 chromium calculix-ccx >/dev/null 2>&1; then
+    echo "== installing Mesa's software Vulkan driver (headless UI tests), chromium (browser test) and CalculiX (FE cross-check)"
     export DEBIAN_FRONTEND=noninteractive
     apt-get update -qq
-    apt-get install -y -qq --no-install-recommends mesa-vulkan-drivers libvulkan1 chromium >/dev/null
+    apt-get install -y -qq --no-install-recommends mesa-vulkan-drivers libvulkan1 chromium calculix-ccx >/dev/null
 fi
 
 # wgpu's Wayland probe wants a runtime directory; headless machines have none.

@@ -137,6 +137,16 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Write the beam finite-element model as a CalculiX / Abaqus input deck
+    /// (B31 beams, in-plane constraints, a *FREQUENCY step).
+    ExportInp {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// The deck to write.
+        #[arg(short, long, value_name = "FILE.inp")]
+        output: std::path::PathBuf,
+    },
 }
 
 /// Loads the design named by `args` (preset or file) and applies its overrides.
@@ -432,6 +442,24 @@ pub fn run(command: &Command) -> Result<String> {
                 );
             }
             Ok(out)
+        }
+        Command::ExportInp { design, output } => {
+            let d = load_design(design)?;
+            let model = crate::fe::mesh(&d, MeshDensity::default())?;
+            let deck = crate::fe::to_inp(&d, &model);
+            std::fs::write(output, &deck.text).map_err(|e| {
+                Error::invalid(
+                    "output",
+                    output.display(),
+                    format!("cannot be written: {e}"),
+                )
+            })?;
+            Ok(format!(
+                "wrote {} ({} nodes, {} B31 beams)\n",
+                output.display(),
+                deck.nodes,
+                deck.beams
+            ))
         }
         Command::Energy { design, json } => {
             let e = energy_balance(&load_design(design)?)?;

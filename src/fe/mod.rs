@@ -10,8 +10,10 @@ use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
 use crate::error::{Error, Result};
 
+mod inp;
 mod mesh;
 
+pub use inp::{FREQUENCY_MODES, InpDeck, SUBDIVISION, to_inp};
 pub use mesh::{BeamRole, FeModel, MeshDensity, WingNodes, mesh};
 
 type Vec6 = SVector<f64, 6>;
