@@ -1,12 +1,15 @@
 //! Solver benchmarks: assembly, modal analysis and a 300-point frequency
 //! response of every preset; the app's whole per-change re-solve; and the
-//! 0.5 s start-up transient of Design 3. Run with `cargo bench`; README records the medians.
+//! 0.5 s start-up transient of Design 3; the beam finite-element modal
+//! analysis of Design 3 at the default mesh. Run with `cargo bench`; README
+//! records the medians.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ringwing::analysis::{analyze, resolve, start_up};
+use ringwing::analysis::{analyze, fe_modal_analysis, resolve, start_up};
 use ringwing::design::{PRESET_NAMES, preset};
+use ringwing::fe::MeshDensity;
 
 fn resolve_analyses(c: &mut Criterion) {
     for name in PRESET_NAMES {
@@ -40,5 +43,21 @@ fn transient(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, resolve_analyses, per_change, transient);
+/// Meshing and every mode of the beam model (dense eigen-solution).
+fn fe_modal(c: &mut Criterion) {
+    let Ok(design) = preset("design3") else {
+        return;
+    };
+    let mut group = c.benchmark_group("fe_modal");
+    group.sample_size(10);
+    group.bench_function("design3", |b| {
+        b.iter(|| {
+            fe_modal_analysis(black_box(&design), MeshDensity::default())
+                .map(|m| m.flapping_frequency_hz())
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, resolve_analyses, per_change, transient, fe_modal);
 criterion_main!(benches);
