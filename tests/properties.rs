@@ -3,7 +3,8 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use proptest::prelude::*;
-use ringwing::analysis::{analyze, start_up};
+use ringwing::analysis::{analyze, fe_modal_analysis, start_up};
+use ringwing::fe::MeshDensity;
 use ringwing::design::{Design, StrutEnd, preset};
 use ringwing::error::Error;
 
@@ -80,6 +81,24 @@ proptest! {
             }
             Err(Error::InvalidParameter { key, rule, .. }) => {
                 prop_assert!(!key.is_empty() && !rule.is_empty());
+            }
+            Err(e) => prop_assert!(!e.to_string().is_empty()),
+        }
+    }
+
+    /// The beam model of any valid design meshes and solves, or says why:
+    /// finite frequencies, three rigid modes, a flapping mode where the
+    /// actuator pushes.
+    #[test]
+    fn the_beam_model_returns_finite_modes_or_a_clear_error(d in design()) {
+        let coarse = MeshDensity { ring_elements: 48, flexure_elements: 2, spar_elements: 4, strut_elements: 2 };
+        match fe_modal_analysis(&d, coarse) {
+            Ok(fe) => {
+                prop_assert!(fe.modes.iter().all(|m| finite(m.frequency_hz) && m.shape.iter().all(|x| finite(*x))));
+                prop_assert!(fe.modes.len() > 3);
+                if d.actuator.force_amplitude > 0.0 {
+                    prop_assert!(fe.flapping_frequency_hz().is_some());
+                }
             }
             Err(e) => prop_assert!(!e.to_string().is_empty()),
         }
