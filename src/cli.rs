@@ -10,7 +10,9 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 
-use crate::analysis::{Linearised, energy_balance, fe_modal_analysis, start_up};
+use crate::analysis::{
+    Linearised, energy_balance, fe_frequency_response, fe_modal_analysis, start_up,
+};
 use crate::design::{Design, PRESET_NAMES, preset};
 use crate::error::{Error, Result};
 use crate::fe::MeshDensity;
@@ -107,6 +109,9 @@ pub enum Command {
         /// Output format.
         #[command(flatten)]
         format: TableFormat,
+        /// The pseudo-rigid-body model (default) or the beam finite elements.
+        #[arg(long, value_enum, default_value = "prb")]
+        model: Model,
     },
     /// Nonlinear start-up transient from rest (the paper's Fig. 9).
     Transient {
@@ -320,16 +325,26 @@ pub fn run(command: &Command) -> Result<String> {
             to,
             points,
             format,
+            model,
         } => {
-            let lin = Linearised::new(&load_design(design)?)?;
-            let fr = frequency_response(
-                &lin.linear,
-                &lin.modal,
-                lin.force_amplitude(),
-                *from,
-                *to,
-                *points,
-            )?;
+            let d = load_design(design)?;
+            let fr = match model {
+                Model::Prb => {
+                    let lin = Linearised::new(&d)?;
+                    frequency_response(
+                        &lin.linear,
+                        &lin.modal,
+                        lin.force_amplitude(),
+                        *from,
+                        *to,
+                        *points,
+                    )?
+                }
+                Model::Fe => {
+                    let fe = fe_modal_analysis(&d, MeshDensity::default())?;
+                    fe_frequency_response(&fe, *from, *to, *points)?
+                }
+            };
             if format.json {
                 return to_json(&fr);
             }

@@ -101,6 +101,19 @@ fn modal_takes_the_beam_model_too() {
         assert_eq!(prb, json(&["modal", design, "--json"]));
         assert_eq!(prb["model"], "prb");
     }
+    let sweep = json(&[
+        "sweep", "design1", "--from", "150", "--to", "210", "--points", "50", "--json", "--model",
+        "fe",
+    ]);
+    let peak = sweep["peak"]["frequency_hz"].as_f64().unwrap();
+    let fe_flapping =
+        json(&["modal", "design1", "--json", "--model", "fe"])["flapping_frequency_hz"]
+            .as_f64()
+            .unwrap();
+    assert!(
+        (peak - fe_flapping).abs() < 1e-3 * fe_flapping,
+        "{peak} vs {fe_flapping}"
+    );
     let text = ok(&["modal", "design3", "--model", "fe"]);
     assert!(text.contains("beam finite elements") && text.contains("flapping frequency"));
     let e = bad(&["modal", "design3", "--model", "abaqus"]);

@@ -198,3 +198,89 @@ fn the_flapping_frequency_converges_under_refinement() {
         assert!((f1 - f0).abs() < 5e-3 * f1, "{name}: {f0} -> {f1} Hz");
     }
 }
+
+/// The FE frequency response by modal superposition against the direct
+/// complex solve (K − ω²M + iωC) x = f F₀ of the whole beam model, at three
+/// frequencies around Design 1's and Design 3's flapping modes: wing-root
+/// rotation and stroke within 0.5 %.
+#[test]
+fn the_fe_frequency_response_matches_the_direct_solve() {
+    use nalgebra::{DMatrix, DVector};
+    use num_complex::Complex64;
+    use ringwing::analysis::fe_frequency_response;
+
+    for name in ["design1", "design3"] {
+        let fe = fe_modal_analysis(&preset(name).unwrap(), MeshDensity::default()).unwrap();
+        let f0 = fe.flapping_frequency_hz().unwrap();
+        let model = &fe.model;
+        let n = model.frame.dof();
+        let (_, k) = model.frame.internal(&DVector::zeros(n));
+        let mut m = model.frame.mass();
+        for &(node, mass) in &model.point_masses {
+            m[(3 * node, 3 * node)] += mass;
+            m[(3 * node + 1, 3 * node + 1)] += mass;
+        }
+        let mut c = DMatrix::<f64>::zeros(n, n);
+        for &(dof, coefficient) in &model.dampers {
+            c[(dof, dof)] += coefficient;
+        }
+        let [top, bottom] = model.actuator;
+        let mut f = DVector::zeros(n);
+        f[3 * top + 1] = model.force_amplitude;
+        f[3 * bottom + 1] = -model.force_amplitude;
+        let sweep = fe_frequency_response(&fe, 0.9 * f0, 1.1 * f0, 3).unwrap();
+        for p in &sweep.points {
+            let w = 2.0 * PI * p.frequency_hz;
+            let a = DMatrix::from_fn(n, n, |i, j| {
+                Complex64::new(k[(i, j)] - w * w * m[(i, j)], w * c[(i, j)])
+            });
+            let x = a.lu().solve(&f.map(|v| Complex64::new(v, 0.0))).unwrap();
+            let stroke = (x[3 * top + 1] - x[3 * bottom + 1]).norm();
+            assert!(
+                (p.stroke_amplitude - stroke).abs() < 5e-3 * stroke,
+                "{name} at {} Hz: stroke {} vs {stroke}",
+                p.frequency_hz,
+                p.stroke_amplitude
+            );
+            let wing = model.wings[0];
+            if wing.spar_root != wing.ring {
+                let rotation = (x[3 * wing.spar_root + 2] - x[3 * wing.ring + 2]).norm();
+                assert!(
+                    (p.wing_root_rotation_amplitude - rotation).abs() < 5e-3 * rotation,
+                    "{name}: rotation {} vs {rotation}",
+                    p.wing_root_rotation_amplitude
+                );
+            }
+        }
+    }
+}
+
+/// Design 1, whose wings are clamped beams, resonates alike in both models:
+/// FE and PRB peaks within 1 %, quality factors within 10 %.
+#[test]
+fn design1_resonates_alike_in_the_fe_and_prb_models() {
+    use ringwing::analysis::{Linearised, fe_frequency_response};
+    use ringwing::prb::frequency_response;
+
+    let d = preset("design1").unwrap();
+    let lin = Linearised::new(&d).unwrap();
+    let prb = frequency_response(
+        &lin.linear,
+        &lin.modal,
+        lin.force_amplitude(),
+        150.0,
+        210.0,
+        200,
+    )
+    .unwrap()
+    .peak
+    .unwrap();
+    let fe = fe_modal_analysis(&d, MeshDensity::default()).unwrap();
+    let fe = fe_frequency_response(&fe, 150.0, 210.0, 200)
+        .unwrap()
+        .peak
+        .unwrap();
+    assert!((fe.frequency_hz - prb.frequency_hz).abs() < 0.01 * prb.frequency_hz);
+    let (qf, qp) = (fe.quality_factor.unwrap(), prb.quality_factor.unwrap());
+    assert!((qf - qp).abs() < 0.1 * qp, "Q: FE {qf}, PRB {qp}");
+}

@@ -4,9 +4,9 @@
 
 use proptest::prelude::*;
 use ringwing::analysis::{analyze, fe_modal_analysis, start_up};
-use ringwing::fe::MeshDensity;
 use ringwing::design::{Design, StrutEnd, preset};
 use ringwing::error::Error;
+use ringwing::fe::MeshDensity;
 
 /// A preset with its geometry and sections perturbed over wide ranges.
 fn design() -> impl Strategy<Value = Design> {

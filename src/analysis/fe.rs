@@ -1,12 +1,17 @@
 //! The finite-element check of a design (the paper, §4.5): the beam model's
 //! modes, classified as the pseudo-rigid-body model's are.
 
-use nalgebra::DVector;
+use std::f64::consts::PI;
+
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 
 use crate::design::Design;
-use crate::error::Result;
-use crate::fe::{FeModel, MeshDensity, mesh};
-use crate::prb::ModeKind;
+use crate::error::{Error, Result};
+use crate::fe::{BeamRole, FeModel, MeshDensity, mesh};
+use crate::prb::{
+    FrequencyResponse, ModeKind, ResponsePoint, ellipse_semi_major_axis, response_point, sweep,
+};
 
 /// One mode of the beam model.
 #[derive(Debug, Clone, PartialEq)]
@@ -99,4 +104,90 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
         modes,
         flapping,
     })
+}
+
+/// Modes kept in [`fe_frequency_response`]: every mode up to ten times the
+/// sweep's last frequency, at least this many.
+const LEAST_RESPONSE_MODES: usize = 30;
+
+/// The beam model's steady response to the actuator's force F₀ sin ωt over
+/// `points` frequencies from `from_hz` to `to_hz`, by modal superposition:
+/// (Ω² − ω² + iω Φᵀ C Φ) q = Φᵀ f F₀ on the modes up to ten times `to_hz`
+/// (at least 30), with the drag dampers of [`crate::fe::mesh`] coupling them.
+/// Wing 0's root rotation is its spar's first node's rotation relative to
+/// its ring node (for a clamped wing: the spar's slope at its first node
+/// past the ring); the stroke is the change of the actuator points'
+/// distance; peak, Q and amplification as in the PRB model.
+pub fn fe_frequency_response(
+    fe: &FeModalAnalysis,
+    from_hz: f64,
+    to_hz: f64,
+    points: usize,
+) -> Result<FrequencyResponse> {
+    let model = &fe.model;
+    let keep = fe
+        .modes
+        .iter()
+        .position(|m| m.frequency_hz > 10.0 * to_hz.abs())
+        .unwrap_or(fe.modes.len())
+        .max(LEAST_RESPONSE_MODES)
+        .min(fe.modes.len());
+    let modes = &fe.modes[..keep];
+    let omega2: Vec<f64> = modes
+        .iter()
+        .map(|m| (2.0 * PI * m.frequency_hz).powi(2))
+        .collect();
+    let row = |dof: usize| DVector::from_fn(keep, |i, _| modes[i].shape[dof]);
+    let [top, bottom] = model.actuator;
+    let force_row = &row(3 * top + 1) - &row(3 * bottom + 1);
+    let damping = DMatrix::from_fn(keep, keep, |i, j| {
+        model
+            .dampers
+            .iter()
+            .map(|&(dof, c)| c * modes[i].shape[dof] * modes[j].shape[dof])
+            .sum::<f64>()
+    });
+    // Wing 0's root rotation (the spar's first node past the ring for a
+    // clamped wing) and its tip's x and y.
+    let wing = model.wings.first().map(|w| {
+        let spar = if w.spar_root == w.ring {
+            model
+                .frame
+                .beams
+                .iter()
+                .zip(&model.roles)
+                .find(|(b, r)| b.a == w.ring && **r == BeamRole::Spar { wing: 0 })
+                .map_or(w.tip, |(b, _)| b.b)
+        } else {
+            w.spar_root
+        };
+        (
+            &row(3 * spar + 2) - &row(3 * w.ring + 2),
+            row(3 * w.tip),
+            row(3 * w.tip + 1),
+        )
+    });
+    let force = model.force_amplitude;
+    let eval = |frequency_hz: f64| -> Result<ResponsePoint> {
+        let w = 2.0 * PI * frequency_hz;
+        let a = DMatrix::from_fn(keep, keep, |i, j| {
+            let diagonal = if i == j { omega2[i] - w * w } else { 0.0 };
+            Complex64::new(diagonal, w * damping[(i, j)])
+        });
+        let rhs = DVector::from_fn(keep, |i, _| Complex64::new(force * force_row[i], 0.0));
+        let q = a.lu().solve(&rhs).ok_or_else(|| {
+            Error::Solver(format!(
+                "undamped FE resonance at {frequency_hz} Hz: the response is unbounded"
+            ))
+        })?;
+        let dot =
+            |r: &DVector<f64>| -> Complex64 { r.iter().zip(q.iter()).map(|(a, b)| b * *a).sum() };
+        let (rotation, tip) = match &wing {
+            Some((r, x, y)) => (dot(r), ellipse_semi_major_axis(dot(x), dot(y))),
+            None => (Complex64::new(0.0, 0.0), 0.0),
+        };
+        response_point(frequency_hz, rotation, dot(&force_row), tip)
+            .ok_or_else(|| Error::Solver(format!("non-finite FE response at {frequency_hz} Hz")))
+    };
+    sweep(&eval, wing.is_some(), from_hz, to_hz, points)
 }

@@ -6,7 +6,7 @@ mod energy;
 mod fe;
 
 pub use energy::{EnergyBalance, energy_balance};
-pub use fe::{FeModalAnalysis, FeMode, fe_modal_analysis};
+pub use fe::{FeModalAnalysis, FeMode, fe_frequency_response, fe_modal_analysis};
 
 use nalgebra::DVector;
 use num_complex::Complex64;

@@ -16,6 +16,10 @@
 //!   from the span is reached by a spar-section link.
 //! - The actuator's mass is lumped half at (0, R) and half at (0, −R), where
 //!   its force pair acts.
+//! - Drag: a hinged wing's is a rotational damper c r² on its spar's first
+//!   node (r: the centre of pressure's distance from the hinge); a clamped
+//!   wing's, a damper c on both translations of the node at its centre of
+//!   pressure.
 //!
 //! Free flight: no node is held.
 
@@ -89,6 +93,8 @@ pub struct WingNodes {
     pub spar_root: usize,
     /// The tip node.
     pub tip: usize,
+    /// The node at the centre of pressure.
+    pub centre_of_pressure: usize,
 }
 
 /// A design as beams.
@@ -107,6 +113,9 @@ pub struct FeModel {
     pub force_amplitude: f64,
     /// Per wing of the design.
     pub wings: Vec<WingNodes>,
+    /// Aerodynamic drag as viscous dampers on single degrees of freedom:
+    /// (degree of freedom, coefficient in N s/m or N m s/rad).
+    pub dampers: Vec<(usize, f64)>,
 }
 
 fn rectangle(e: f64, rho: f64, width: f64, thickness: f64) -> Section {
@@ -258,6 +267,7 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
 
     // Wings: stations along the span (flexure, spar, strut attachments).
     let mut wings = Vec::new();
+    let mut dampers = Vec::new();
     // Per wing: (position along the span m, node) of its stations.
     let mut stations: Vec<Vec<(f64, usize)>> = Vec::new();
     for (i, mount) in design.wings.iter().enumerate() {
@@ -268,7 +278,8 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
             WingRoot::Hinged => design.wing_hinge.length.min(w.span),
             WingRoot::Clamped => 0.0,
         };
-        let mut at: Vec<f64> = Vec::new();
+        let cp = w.centre_of_pressure_fraction * w.span;
+        let mut at: Vec<f64> = vec![cp];
         let nf = density.flexure_elements.max(1);
         if flex > 0.0 {
             at.extend((1..=nf).map(|k| flex * k as f64 / nf as f64));
@@ -287,10 +298,12 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
         }
         at.sort_by(f64::total_cmp);
         at.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * w.span);
+        at.retain(|&s| s > 1e-9 * w.span);
         let mut last = root;
         let mut previous = 0.0;
         let mut list = vec![(0.0, root)];
         let mut spar_root = root;
+        let mut cp_node = root;
         for &s in &at {
             let node = b.node([origin[0] + dir * s, origin[1]]);
             let role = if 0.5 * (previous + s) < flex {
@@ -303,14 +316,26 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
             if matches!(role, BeamRole::WingFlexure { .. }) && (s - flex).abs() < 1e-9 * w.span {
                 spar_root = node;
             }
+            if (s - cp).abs() < 1e-9 * w.span {
+                cp_node = node;
+            }
             list.push((s, node));
             last = node;
             previous = s;
+        }
+        let c = design.aerodynamics.damping_coefficient;
+        match mount.root {
+            WingRoot::Hinged => dampers.push((3 * spar_root + 2, c * cp * cp)),
+            WingRoot::Clamped => {
+                dampers.push((3 * cp_node, c));
+                dampers.push((3 * cp_node + 1, c));
+            }
         }
         wings.push(WingNodes {
             ring: root,
             spar_root,
             tip: last,
+            centre_of_pressure: cp_node,
         });
         stations.push(list);
     }
@@ -391,5 +416,6 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
         actuator,
         force_amplitude: design.actuator.force_amplitude,
         wings,
+        dampers,
     })
 }

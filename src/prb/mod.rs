@@ -15,7 +15,8 @@ pub use linalg::null_space;
 pub use linear::LinearModel;
 pub use modal::{ModalAnalysis, Mode, ModeKind, modal_analysis, static_response};
 pub use response::{
-    FrequencyResponse, Peak, ResponsePoint, frequency_response, harmonic_solution, response_at,
+    FrequencyResponse, Peak, ResponsePoint, ellipse_semi_major_axis, frequency_response,
+    harmonic_solution, response_at, response_point, sweep,
 };
 pub use system::System;
 pub use transient::{Transient, TransientSample, TransientSettings};

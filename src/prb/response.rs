@@ -96,7 +96,7 @@ pub fn response_at(lin: &LinearModel, force: f64, frequency_hz: f64) -> Result<R
 
 /// A response point from the complex amplitudes of the root rotation (rad)
 /// and stroke (m) and the tip's amplitude (m); `None` if any is not finite.
-fn response_point(
+pub fn response_point(
     frequency_hz: f64,
     root: Complex64,
     stroke: Complex64,
@@ -123,7 +123,7 @@ fn response_point(
 /// The largest displacement of a point moving as (Im(X e^{iωt}), Im(Y e^{iωt})):
 /// the semi-major axis of its ellipse, the largest singular value of
 /// [[Re X, Im X], [Re Y, Im Y]].
-fn ellipse_semi_major_axis(x: Complex64, y: Complex64) -> f64 {
+pub fn ellipse_semi_major_axis(x: Complex64, y: Complex64) -> f64 {
     let half_sum = 0.5 * (x.norm_sqr() + y.norm_sqr());
     let det = x.re * y.im - x.im * y.re;
     (half_sum + (half_sum * half_sum - det * det).max(0.0).sqrt()).sqrt()
@@ -254,6 +254,34 @@ pub fn frequency_response(
     to_hz: f64,
     points: usize,
 ) -> Result<FrequencyResponse> {
+    // The modal solve pays where the damping's rank is well below the
+    // number of degrees of freedom (a flexible wing); else the direct solve.
+    let solver = ModalResponse::new(lin, modal)?;
+    let use_modal = 2 * solver.damping.ncols() < lin.dof();
+    let eval = |f: f64| match use_modal.then(|| solver.at(force, f)).flatten() {
+        Some(p) => Ok(p),
+        None => response_at(lin, force, f),
+    };
+    sweep(
+        &eval,
+        !lin.wing_root_rows.is_empty(),
+        from_hz,
+        to_hz,
+        points,
+    )
+}
+
+/// Sweeps `eval` (the response at a frequency in Hz) over `points`
+/// frequencies evenly from `from_hz` to `to_hz`, and finds the peak of wing
+/// 0's root rotation (of the stroke without wings), its quality factor from
+/// the half-power points and the amplification there.
+pub fn sweep(
+    eval: &dyn Fn(f64) -> Result<ResponsePoint>,
+    has_wings: bool,
+    from_hz: f64,
+    to_hz: f64,
+    points: usize,
+) -> Result<FrequencyResponse> {
     if !(from_hz.is_finite() && from_hz > 0.0) {
         return Err(Error::invalid(
             "from",
@@ -275,19 +303,11 @@ pub fn frequency_response(
             "must be between 2 and 100000",
         ));
     }
-    // The modal solve pays where the damping's rank is well below the
-    // number of degrees of freedom (a flexible wing); else the direct solve.
-    let solver = ModalResponse::new(lin, modal)?;
-    let use_modal = 2 * solver.damping.ncols() < lin.dof();
-    let eval = |f: f64| match use_modal.then(|| solver.at(force, f)).flatten() {
-        Some(p) => Ok(p),
-        None => response_at(lin, force, f),
-    };
     let step = (to_hz - from_hz) / (points - 1) as f64;
     let sweep = (0..points)
         .map(|i| eval(from_hz + step * i as f64))
         .collect::<Result<Vec<_>>>()?;
-    let peak = find_peak(&eval, !lin.wing_root_rows.is_empty(), &sweep, step)?;
+    let peak = find_peak(eval, has_wings, &sweep, step)?;
     Ok(FrequencyResponse {
         points: sweep,
         peak,
