@@ -1,13 +1,14 @@
 //! Solver benchmarks: assembly, modal analysis and a 300-point frequency
 //! response of every preset; the app's whole per-change re-solve; and the
 //! 0.5 s start-up transient of Design 3; the beam finite-element modal
-//! analysis of Design 3 at the default mesh. Run with `cargo bench`; README
+//! analysis of Design 3 at the default mesh and the beam model's 0.5 s
+//! start-up of Design 1. Run with `cargo bench`; README
 //! records the medians.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ringwing::analysis::{analyze, fe_modal_analysis, resolve, start_up};
+use ringwing::analysis::{analyze, fe_modal_analysis, fe_start_up, resolve, start_up};
 use ringwing::design::{PRESET_NAMES, preset};
 use ringwing::fe::MeshDensity;
 
@@ -59,5 +60,29 @@ fn fe_modal(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, resolve_analyses, per_change, transient, fe_modal);
+/// The beam model's 0.5 s nonlinear start-up of Design 1 (Designs 2 to 4
+/// stop where their strut flexures buckle; README says why).
+fn fe_transient(c: &mut Criterion) {
+    let Ok(design) = preset("design1") else {
+        return;
+    };
+    let Ok(fe) = fe_modal_analysis(&design, MeshDensity::default()) else {
+        return;
+    };
+    let mut group = c.benchmark_group("fe_start_up");
+    group.sample_size(10);
+    group.bench_function("design1_0.5s", |b| {
+        b.iter(|| fe_start_up(black_box(&fe), &design, 0.5, None).map(|s| s.len()))
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    resolve_analyses,
+    per_change,
+    transient,
+    fe_modal,
+    fe_transient
+);
 criterion_main!(benches);

@@ -11,7 +11,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 
 use crate::analysis::{
-    Linearised, energy_balance, fe_frequency_response, fe_modal_analysis, start_up,
+    Linearised, energy_balance, fe_frequency_response, fe_modal_analysis, fe_start_up, start_up,
 };
 use crate::design::{Design, PRESET_NAMES, preset};
 use crate::error::{Error, Result};
@@ -132,6 +132,9 @@ pub enum Command {
         /// Output format.
         #[command(flatten)]
         format: TableFormat,
+        /// The pseudo-rigid-body model (default) or the beam finite elements.
+        #[arg(long, value_enum, default_value = "prb")]
+        model: Model,
     },
     /// Energy balance of a steady cycle (the paper's Eq. 2).
     Energy {
@@ -399,6 +402,50 @@ pub fn run(command: &Command) -> Result<String> {
             duration,
             frequency,
             format,
+            model: Model::Fe,
+        } => {
+            let d = load_design(design)?;
+            let fe = fe_modal_analysis(&d, MeshDensity::default())?;
+            let samples = fe_start_up(&fe, &d, *duration, *frequency)?;
+            if format.json {
+                return to_json(&json!({ "model": "fe", "samples": samples }));
+            }
+            let mut out = String::new();
+            if format.csv {
+                out.push_str("time_s,wing_root_rotation_rad,stroke_m,force_n,energy_j\n");
+                for s in &samples {
+                    let _ = writeln!(
+                        out,
+                        "{},{},{},{},{}",
+                        s.time, s.wing_root_rotation, s.stroke, s.force, s.energy
+                    );
+                }
+                return Ok(out);
+            }
+            let peak = samples
+                .iter()
+                .map(|s| s.wing_root_rotation.abs())
+                .fold(0.0, f64::max);
+            let stroke = samples.iter().map(|s| s.stroke.abs()).fold(0.0, f64::max);
+            let _ = writeln!(
+                out,
+                "beam finite elements, HHT-alpha\nlargest wing-root rotation: {:.3} deg\nlargest stroke: {:.4} mm",
+                peak.to_degrees(),
+                1e3 * stroke
+            );
+            let rows: Vec<_> = samples
+                .iter()
+                .map(|s| (s.time, s.wing_root_rotation, s.stroke))
+                .collect();
+            out.push_str(&transient_table(&rows));
+            Ok(out)
+        }
+        Command::Transient {
+            design,
+            duration,
+            frequency,
+            format,
+            ..
         } => {
             let samples = start_up(&load_design(design)?, *duration, *frequency)?;
             if format.json {
@@ -445,17 +492,11 @@ pub fn run(command: &Command) -> Result<String> {
                     first.time
                 );
             }
-            out.push_str("\ntime (s)  wing-root rotation (deg)  stroke (mm)\n");
-            let every = (samples.len() / 40).max(1);
-            for s in samples.iter().step_by(every) {
-                let _ = writeln!(
-                    out,
-                    "{:>8.4}  {:>24.3}  {:>11.5}",
-                    s.time,
-                    s.wing_root_rotation.to_degrees(),
-                    1e3 * s.stroke
-                );
-            }
+            let rows: Vec<_> = samples
+                .iter()
+                .map(|s| (s.time, s.wing_root_rotation, s.stroke))
+                .collect();
+            out.push_str(&transient_table(&rows));
             Ok(out)
         }
         Command::ExportInp { design, output } => {
@@ -632,6 +673,22 @@ fn modal_text(flapping: f64, modes: &[(f64, ModeKind, f64)]) -> String {
             "{:>5}  {f:>14.3}  {kind:<8}  {:>8.2} %",
             i + 1,
             100.0 * p
+        );
+    }
+    out
+}
+
+/// About 40 rows of (time s, wing-root rotation rad, stroke m) as text, in
+/// s, degrees and mm.
+fn transient_table(rows: &[(f64, f64, f64)]) -> String {
+    let mut out = String::from("\ntime (s)  wing-root rotation (deg)  stroke (mm)\n");
+    let every = (rows.len() / 40).max(1);
+    for (t, rotation, stroke) in rows.iter().step_by(every) {
+        let _ = writeln!(
+            out,
+            "{t:>8.4}  {:>24.3}  {:>11.5}",
+            rotation.to_degrees(),
+            1e3 * stroke
         );
     }
     out

@@ -106,6 +106,26 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
     })
 }
 
+/// Wing 0's (spar node, ring node, tip node): its root rotation is the spar
+/// node's rotation relative to the ring node's. The spar node is the first
+/// past the flexure, or for a clamped wing the spar's first node past the
+/// ring (its slope there).
+fn wing_root(model: &FeModel) -> Option<(usize, usize, usize)> {
+    let w = model.wings.first()?;
+    let spar = if w.spar_root == w.ring {
+        model
+            .frame
+            .beams
+            .iter()
+            .zip(&model.roles)
+            .find(|(b, r)| b.a == w.ring && **r == BeamRole::Spar { wing: 0 })
+            .map_or(w.tip, |(b, _)| b.b)
+    } else {
+        w.spar_root
+    };
+    Some((spar, w.ring, w.tip))
+}
+
 /// Modes kept in [`fe_frequency_response`]: every mode up to ten times the
 /// sweep's last frequency, at least this many.
 const LEAST_RESPONSE_MODES: usize = 30;
@@ -147,24 +167,12 @@ pub fn fe_frequency_response(
             .map(|&(dof, c)| c * modes[i].shape[dof] * modes[j].shape[dof])
             .sum::<f64>()
     });
-    // Wing 0's root rotation (the spar's first node past the ring for a
-    // clamped wing) and its tip's x and y.
-    let wing = model.wings.first().map(|w| {
-        let spar = if w.spar_root == w.ring {
-            model
-                .frame
-                .beams
-                .iter()
-                .zip(&model.roles)
-                .find(|(b, r)| b.a == w.ring && **r == BeamRole::Spar { wing: 0 })
-                .map_or(w.tip, |(b, _)| b.b)
-        } else {
-            w.spar_root
-        };
+    // Wing 0's root rotation and its tip's x and y.
+    let wing = wing_root(model).map(|(spar, ring, tip)| {
         (
-            &row(3 * spar + 2) - &row(3 * w.ring + 2),
-            row(3 * w.tip),
-            row(3 * w.tip + 1),
+            &row(3 * spar + 2) - &row(3 * ring + 2),
+            row(3 * tip),
+            row(3 * tip + 1),
         )
     });
     let force = model.force_amplitude;
@@ -190,4 +198,113 @@ pub fn fe_frequency_response(
             .ok_or_else(|| Error::Solver(format!("non-finite FE response at {frequency_hz} Hz")))
     };
     sweep(&eval, wing.is_some(), from_hz, to_hz, points)
+}
+
+/// One instant of the beam model's start-up.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct FeSample {
+    /// Time, s.
+    pub time: f64,
+    /// Wing 0's root rotation (its spar's first node relative to its ring
+    /// node; for a clamped wing the spar's slope at its first node past the
+    /// ring), rad; 0 without wings.
+    pub wing_root_rotation: f64,
+    /// Change of the distance between the actuator's points, m.
+    pub stroke: f64,
+    /// Actuator force, N.
+    pub force: f64,
+    /// Kinetic plus strain energy, J.
+    pub energy: f64,
+}
+
+/// HHT's α for the start-up: a little numerical damping of the beams'
+/// unresolved axial modes.
+pub const FE_START_UP_ALPHA: f64 = -0.05;
+
+/// Steps per drive period of the beam model's start-up.
+pub const FE_STEPS_PER_PERIOD: u32 = 48;
+
+/// The beam model's nonlinear start-up from rest under the actuator force
+/// F₀ sin 2πft over `duration` s, at `frequency_hz` or else the design's
+/// drive frequency or else the FE flapping frequency (the paper's Fig. 9 for
+/// the beam model): HHT-α on the co-rotational beams, lumped mass.
+pub fn fe_start_up(
+    fe: &FeModalAnalysis,
+    design: &Design,
+    duration: f64,
+    frequency_hz: Option<f64>,
+) -> Result<Vec<FeSample>> {
+    if !(duration.is_finite() && duration > 0.0 && duration <= 100.0) {
+        return Err(Error::invalid(
+            "duration",
+            duration,
+            "must be a positive time in seconds, at most 100",
+        ));
+    }
+    let drive = match frequency_hz.or(design.actuator.drive_frequency_hz) {
+        Some(f) if f.is_finite() && f > 0.0 => f,
+        Some(f) => {
+            return Err(Error::invalid(
+                "frequency",
+                f,
+                "must be a positive frequency in Hz",
+            ));
+        }
+        None => fe
+            .flapping_frequency_hz()
+            .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))?,
+    };
+    let steps = (duration * drive * f64::from(FE_STEPS_PER_PERIOD)).ceil();
+    if steps > 2.0e6 {
+        return Err(Error::invalid(
+            "duration",
+            duration,
+            format!("needs {steps:.0} steps at {drive} Hz; at most 2000000"),
+        ));
+    }
+    let model = &fe.model;
+    let mut mass = model.frame.lumped_mass();
+    for &(node, m) in &model.point_masses {
+        mass[3 * node] += m;
+        mass[3 * node + 1] += m;
+    }
+    let n = model.frame.dof();
+    let [top, bottom] = model.actuator;
+    let mut pattern = DVector::zeros(n);
+    pattern[3 * top + 1] = 1.0;
+    pattern[3 * bottom + 1] = -1.0;
+    let dynamics = crate::fe::FeDynamics {
+        frame: model.frame.clone(),
+        mass,
+        dampers: model.dampers.clone(),
+        force_pattern: pattern,
+        force_amplitude: model.force_amplitude,
+        drive_hz: drive,
+        fixed: Vec::new(),
+    };
+    let h = 1.0 / (drive * f64::from(FE_STEPS_PER_PERIOD));
+    let mut run = crate::fe::FeTransient::from_rest(dynamics, FE_START_UP_ALPHA, h)?;
+    let root = wing_root(model);
+    let nodes = &model.frame.nodes;
+    let rest = (nodes[top][1] - nodes[bottom][1]).hypot(nodes[top][0] - nodes[bottom][0]);
+    let sample = |run: &crate::fe::FeTransient| {
+        let u = run.displacements();
+        let rotation = root.map_or(0.0, |(spar, ring, _)| u[3 * spar + 2] - u[3 * ring + 2]);
+        let dx = nodes[top][0] + u[3 * top] - nodes[bottom][0] - u[3 * bottom];
+        let dy = nodes[top][1] + u[3 * top + 1] - nodes[bottom][1] - u[3 * bottom + 1];
+        let t = run.time();
+        FeSample {
+            time: t,
+            wing_root_rotation: rotation,
+            stroke: dx.hypot(dy) - rest,
+            force: model.force_amplitude * (2.0 * PI * drive * t).sin(),
+            energy: run.energy(),
+        }
+    };
+    let mut samples = vec![sample(&run)];
+    while run.time() < duration - 0.5 * h {
+        run.step()?;
+        samples.push(sample(&run));
+    }
+    Ok(samples)
 }

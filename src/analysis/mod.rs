@@ -6,7 +6,10 @@ mod energy;
 mod fe;
 
 pub use energy::{EnergyBalance, energy_balance};
-pub use fe::{FeModalAnalysis, FeMode, fe_frequency_response, fe_modal_analysis};
+pub use fe::{
+    FE_START_UP_ALPHA, FE_STEPS_PER_PERIOD, FeModalAnalysis, FeMode, FeSample,
+    fe_frequency_response, fe_modal_analysis, fe_start_up,
+};
 
 use nalgebra::DVector;
 use num_complex::Complex64;

@@ -12,9 +12,11 @@ use crate::error::{Error, Result};
 
 mod inp;
 mod mesh;
+mod transient;
 
 pub use inp::{FREQUENCY_MODES, InpDeck, SUBDIVISION, to_inp};
 pub use mesh::{BeamRole, FeModel, MeshDensity, WingNodes, mesh};
+pub use transient::{FeDynamics, FeTransient};
 
 type Vec6 = SVector<f64, 6>;
 type Mat6 = SMatrix<f64, 6, 6>;
@@ -61,20 +63,17 @@ fn wrap(a: f64) -> f64 {
 /// r = [−c, −s, 0, c, s, 0], z = [s, −c, 0, −s, c, 0]; B rows r,
 /// −z/l + e₃, −z/l + e₆.
 pub fn corotational(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Mat6) {
-    let d0 = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
-    let l0 = d0[0].hypot(d0[1]);
-    let beta0 = d0[1].atan2(d0[0]);
-    let d = [d0[0] + u[3] - u[0], d0[1] + u[4] - u[1]];
-    let l = d[0].hypot(d[1]);
-    let (c, s) = (d[0] / l, d[1] / l);
-    let rigid = wrap(d[1].atan2(d[0]) - beta0);
-    let ubar = (l * l - l0 * l0) / (l + l0);
-    let t1 = wrap(u[2] - rigid);
-    let t2 = wrap(u[5] - rigid);
+    let Local {
+        l0,
+        l,
+        c,
+        s,
+        n,
+        m1,
+        m2,
+        ..
+    } = local(section, x0, u);
     let (ea, ei) = (section.axial_stiffness, section.bending_stiffness);
-    let n = ea * ubar / l0;
-    let m1 = 2.0 * ei / l0 * (2.0 * t1 + t2);
-    let m2 = 2.0 * ei / l0 * (t1 + 2.0 * t2);
     let r = Vec6::from([-c, -s, 0.0, c, s, 0.0]);
     let z = Vec6::from([s, -c, 0.0, -s, c, 0.0]);
     let mut b = SMatrix::<f64, 3, 6>::zeros();
@@ -101,6 +100,55 @@ pub fn corotational(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Ma
         + z * z.transpose() * (n / l)
         + (r * z.transpose() + z * r.transpose()) * ((m1 + m2) / (l * l));
     (f, k)
+}
+
+/// An element's deformation in its co-rotated frame.
+struct Local {
+    /// Initial and current chord length, m.
+    l0: f64,
+    l: f64,
+    /// Cosine and sine of the current chord's angle.
+    c: f64,
+    s: f64,
+    /// Stretch ū (m) and local end rotations θ̄₁, θ̄₂ (rad).
+    ubar: f64,
+    t1: f64,
+    t2: f64,
+    /// Axial force N (N) and end moments M̄₁, M̄₂ (N m).
+    n: f64,
+    m1: f64,
+    m2: f64,
+}
+
+fn local(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> Local {
+    let d0 = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
+    let l0 = d0[0].hypot(d0[1]);
+    let beta0 = d0[1].atan2(d0[0]);
+    let d = [d0[0] + u[3] - u[0], d0[1] + u[4] - u[1]];
+    let l = d[0].hypot(d[1]);
+    let rigid = wrap(d[1].atan2(d[0]) - beta0);
+    let ubar = (l * l - l0 * l0) / (l + l0);
+    let t1 = wrap(u[2] - rigid);
+    let t2 = wrap(u[5] - rigid);
+    let (ea, ei) = (section.axial_stiffness, section.bending_stiffness);
+    Local {
+        l0,
+        l,
+        c: d[0] / l,
+        s: d[1] / l,
+        ubar,
+        t1,
+        t2,
+        n: ea * ubar / l0,
+        m1: 2.0 * ei / l0 * (2.0 * t1 + t2),
+        m2: 2.0 * ei / l0 * (t1 + 2.0 * t2),
+    }
+}
+
+/// The element's strain energy ½ (N ū + M̄₁ θ̄₁ + M̄₂ θ̄₂), J.
+pub fn strain_energy(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> f64 {
+    let e = local(section, x0, u);
+    0.5 * (e.n * e.ubar + e.m1 * e.t1 + e.m2 * e.t2)
 }
 
 /// Consistent mass of a beam of length `l0` (m) at angle `beta0` (rad):
@@ -177,6 +225,52 @@ impl Frame {
             }
         }
         (f, k)
+    }
+
+    /// Internal forces at displacements `u`, without the tangent.
+    pub fn internal_forces(&self, u: &DVector<f64>) -> DVector<f64> {
+        let mut f = DVector::zeros(self.dof());
+        for beam in &self.beams {
+            let dofs = Self::element_dofs(beam);
+            let ue = Vec6::from_fn(|i, _| u[dofs[i]]);
+            let x0 = [self.nodes[beam.a], self.nodes[beam.b]];
+            let (fe, _) = corotational(&beam.section, x0, &ue);
+            for i in 0..6 {
+                f[dofs[i]] += fe[i];
+            }
+        }
+        f
+    }
+
+    /// Strain energy at displacements `u`, J.
+    pub fn strain_energy(&self, u: &DVector<f64>) -> f64 {
+        self.beams
+            .iter()
+            .map(|beam| {
+                let dofs = Self::element_dofs(beam);
+                let ue = Vec6::from_fn(|i, _| u[dofs[i]]);
+                strain_energy(&beam.section, [self.nodes[beam.a], self.nodes[beam.b]], &ue)
+            })
+            .sum()
+    }
+
+    /// Lumped (diagonal) mass: each beam's mass m split half to each end
+    /// node's translations, and m L²/24 to each end's rotation (each half
+    /// beam about its node). Frame-invariant, so the nonlinear transient
+    /// uses it; the modes use the consistent mass.
+    pub fn lumped_mass(&self) -> DVector<f64> {
+        let mut m = DVector::zeros(self.dof());
+        for beam in &self.beams {
+            let (pa, pb) = (self.nodes[beam.a], self.nodes[beam.b]);
+            let l = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+            let mass = beam.section.line_density * l;
+            for node in [beam.a, beam.b] {
+                m[3 * node] += 0.5 * mass;
+                m[3 * node + 1] += 0.5 * mass;
+                m[3 * node + 2] += mass * l * l / 24.0;
+            }
+        }
+        m
     }
 
     /// Consistent mass matrix in the rest configuration.

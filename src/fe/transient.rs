@@ -1,0 +1,318 @@
+//! Nonlinear transient of a beam frame: HHT-α (Hilber, Hughes & Taylor
+//! 1977; physics card §4) on the co-rotational beams, Newton's method in each
+//! step.
+//!
+//! M a_{n+1} + C [(1+α) v_{n+1} − α v_n] + (1+α) f_int(u_{n+1}) − α f_int(u_n)
+//! = (1+α) f_ext(t_{n+1}) − α f_ext(t_n), with Newmark's
+//! u_{n+1} = u_n + h v_n + h² [(½ − β) a_n + β a_{n+1}],
+//! v_{n+1} = v_n + h [(1 − γ) a_n + γ a_{n+1}], α ∈ [−⅓, 0], γ = ½ − α,
+//! β = (1 − α)²/4. The mass is lumped (frame-invariant: no gyroscopic
+//! terms at large rotation), the damping viscous on single degrees of
+//! freedom, the external force a fixed pattern times F₀ sin 2πft (dead: it
+//! keeps its direction). Newton converges on the displacement increment (the
+//! axially stiff beams make force residuals meaningless near round-off) and
+//! reuses its factors across steps until convergence slows.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::Frame;
+use crate::error::{Error, Result};
+
+/// A frame's dynamics.
+#[derive(Debug, Clone)]
+pub struct FeDynamics {
+    /// The beams.
+    pub frame: Frame,
+    /// Diagonal mass (kg, kg m²) per degree of freedom.
+    pub mass: DVector<f64>,
+    /// Viscous dampers: (degree of freedom, N s/m or N m s/rad).
+    pub dampers: Vec<(usize, f64)>,
+    /// The external force per newton of amplitude (N per N, N m per N).
+    pub force_pattern: DVector<f64>,
+    /// Force amplitude F₀, N.
+    pub force_amplitude: f64,
+    /// Drive frequency, Hz.
+    pub drive_hz: f64,
+    /// Degrees of freedom held at zero.
+    pub fixed: Vec<usize>,
+}
+
+/// Newton stops when the largest increment is below this share of the
+/// frame's size (m) or this many radians.
+const INCREMENT_TOLERANCE: f64 = 1e-9;
+/// Newton iterations before a step gives up.
+const MAX_ITERATIONS: usize = 30;
+/// A step that needed more iterations than this refreshes the factors.
+const REFACTOR_AFTER: usize = 4;
+/// Largest ratio of successive increments before the factors are refreshed.
+const SLOW_CONTRACTION: f64 = 0.5;
+/// Shorter steps a failed step is retried as.
+const SUBSTEPS: usize = 8;
+
+/// A running transient.
+pub struct FeTransient {
+    dynamics: FeDynamics,
+    alpha: f64,
+    gamma: f64,
+    beta: f64,
+    /// Time step, s.
+    h: f64,
+    time: f64,
+    u: DVector<f64>,
+    v: DVector<f64>,
+    a: DVector<f64>,
+    f_int: DVector<f64>,
+    damping: DVector<f64>,
+    free: Vec<bool>,
+    length_scale: f64,
+    /// The factored iteration matrix and the step it was built for, s.
+    lu: Option<(nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>, f64)>,
+    last_iterations: usize,
+}
+
+impl FeTransient {
+    /// Starts from rest at t = 0 with HHT's `alpha` (in [−⅓, 0]; 0 is the
+    /// energy-conserving trapezoidal rule) and time step `h` (s).
+    pub fn from_rest(dynamics: FeDynamics, alpha: f64, h: f64) -> Result<FeTransient> {
+        let n = dynamics.frame.dof();
+        Self::new(dynamics, alpha, h, DVector::zeros(n), DVector::zeros(n))
+    }
+
+    /// Starts at displacements `u` (m, rad) and velocities `v` at t = 0.
+    pub fn new(
+        dynamics: FeDynamics,
+        alpha: f64,
+        h: f64,
+        u: DVector<f64>,
+        v: DVector<f64>,
+    ) -> Result<FeTransient> {
+        if !(-1.0 / 3.0..=0.0).contains(&alpha) {
+            return Err(Error::invalid("alpha", alpha, "must be in [-1/3, 0]"));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error::invalid(
+                "time_step",
+                h,
+                "must be a positive number of seconds",
+            ));
+        }
+        let n = dynamics.frame.dof();
+        if dynamics.mass.len() != n || u.len() != n || v.len() != n {
+            return Err(Error::Solver("FE transient: sizes disagree".to_owned()));
+        }
+        if dynamics.mass.iter().any(|m| !(m.is_finite() && *m > 0.0)) {
+            return Err(Error::Solver(
+                "FE transient: every degree of freedom needs mass".to_owned(),
+            ));
+        }
+        let mut free = vec![true; n];
+        for &d in &dynamics.fixed {
+            if let Some(f) = free.get_mut(d) {
+                *f = false;
+            }
+        }
+        let mut damping = DVector::zeros(n);
+        for &(d, c) in &dynamics.dampers {
+            if d < n {
+                damping[d] += c;
+            }
+        }
+        let length_scale = dynamics
+            .frame
+            .nodes
+            .iter()
+            .flat_map(|p| p.iter())
+            .fold(0.0f64, |a, b| a.max(b.abs()))
+            .max(1e-3);
+        let f_int = dynamics.frame.internal_forces(&u);
+        let mut t = FeTransient {
+            alpha,
+            gamma: 0.5 - alpha,
+            beta: 0.25 * (1.0 - alpha).powi(2),
+            h,
+            time: 0.0,
+            a: DVector::zeros(n),
+            f_int,
+            damping,
+            free,
+            length_scale,
+            lu: None,
+            last_iterations: 0,
+            dynamics,
+            u,
+            v,
+        };
+        // Consistent initial acceleration: M a = f_ext − C v − f_int.
+        let f = t.external(0.0);
+        for i in 0..n {
+            t.a[i] = if t.free[i] {
+                (f[i] - t.damping[i] * t.v[i] - t.f_int[i]) / t.dynamics.mass[i]
+            } else {
+                0.0
+            };
+        }
+        Ok(t)
+    }
+
+    fn external(&self, time: f64) -> DVector<f64> {
+        let d = &self.dynamics;
+        let phase = 2.0 * std::f64::consts::PI * d.drive_hz * time;
+        &d.force_pattern * (d.force_amplitude * phase.sin())
+    }
+
+    /// Factors J = M/(βh²) + (1+α) γ/(βh) C + (1+α) K_t(u) for the step
+    /// `h`, fixed degrees of freedom replaced by identity rows.
+    fn factor(&mut self, u: &DVector<f64>, h: f64) -> Result<()> {
+        let n = self.u.len();
+        let (_, k) = self.dynamics.frame.internal(u);
+        let (b, g, al) = (self.beta, self.gamma, self.alpha);
+        let j = DMatrix::from_fn(n, n, |r, c| {
+            if !self.free[r] || !self.free[c] {
+                return if r == c { 1.0 } else { 0.0 };
+            }
+            let mut x = (1.0 + al) * k[(r, c)];
+            if r == c {
+                x += self.dynamics.mass[r] / (b * h * h)
+                    + (1.0 + al) * g / (b * h) * self.damping[r];
+            }
+            x
+        });
+        let lu = j.lu();
+        if !lu.is_invertible() {
+            return Err(Error::Solver(
+                "FE transient: singular iteration matrix".to_owned(),
+            ));
+        }
+        self.lu = Some((lu, h));
+        Ok(())
+    }
+
+    /// Advances one time step. Where Newton fails (a flexure buckling under
+    /// a strut's load, say) the step is retried as [`SUBSTEPS`] shorter
+    /// ones; after an error the state is the last step's.
+    pub fn step(&mut self) -> Result<()> {
+        let h = self.h;
+        if self.advance(h).is_ok() {
+            return Ok(());
+        }
+        let saved = (
+            self.u.clone(),
+            self.v.clone(),
+            self.a.clone(),
+            self.f_int.clone(),
+            self.time,
+        );
+        let target = self.time + h;
+        let mut result = Ok(());
+        for k in 1..=SUBSTEPS {
+            let to = if k == SUBSTEPS {
+                target
+            } else {
+                saved.4 + h * k as f64 / SUBSTEPS as f64
+            };
+            result = self.advance(to - self.time);
+            if result.is_err() {
+                break;
+            }
+        }
+        if result.is_err() {
+            (self.u, self.v, self.a, self.f_int, self.time) = saved;
+        }
+        self.lu = None;
+        result
+    }
+
+    /// Advances by `h` s.
+    fn advance(&mut self, h: f64) -> Result<()> {
+        let n = self.u.len();
+        let (b, g, al) = (self.beta, self.gamma, self.alpha);
+        let t1 = self.time + h;
+        let f_alpha = self.external(t1) * (1.0 + al) - self.external(self.time) * al;
+        // Predictor: the step at constant acceleration.
+        let mut u = &self.u + &self.v * h + &self.a * (0.5 * h * h);
+        let stale = !matches!(&self.lu, Some((_, step)) if *step == h);
+        if stale || self.last_iterations > REFACTOR_AFTER {
+            self.factor(&u, h)?;
+        }
+        let mut previous = f64::INFINITY;
+        for iteration in 1..=MAX_ITERATIONS {
+            let f_int = self.dynamics.frame.internal_forces(&u);
+            let mut r = DVector::zeros(n);
+            for i in 0..n {
+                if !self.free[i] {
+                    continue;
+                }
+                let a =
+                    (u[i] - self.u[i] - h * self.v[i]) / (b * h * h) - (0.5 - b) / b * self.a[i];
+                let v = self.v[i] + h * ((1.0 - g) * self.a[i] + g * a);
+                r[i] = -(self.dynamics.mass[i] * a
+                    + self.damping[i] * ((1.0 + al) * v - al * self.v[i])
+                    + (1.0 + al) * f_int[i]
+                    - al * self.f_int[i]
+                    - f_alpha[i]);
+            }
+            let du = match &self.lu {
+                Some((lu, _)) => lu.solve(&r),
+                None => None,
+            }
+            .ok_or_else(|| Error::Solver("FE transient: Newton step failed".to_owned()))?;
+            if !du.iter().all(|x| x.is_finite()) {
+                return Err(Error::Solver(format!(
+                    "FE transient: non-finite Newton step at t = {t1:.6} s"
+                )));
+            }
+            u += &du;
+            let size = (0..n)
+                .map(|i| {
+                    let scale = if i % 3 == 2 { 1.0 } else { self.length_scale };
+                    du[i].abs() / scale
+                })
+                .fold(0.0, f64::max);
+            if size < INCREMENT_TOLERANCE {
+                let a_new = DVector::from_fn(n, |i, _| {
+                    if self.free[i] {
+                        (u[i] - self.u[i] - h * self.v[i]) / (b * h * h) - (0.5 - b) / b * self.a[i]
+                    } else {
+                        0.0
+                    }
+                });
+                let v_new = &self.v + (&self.a * (1.0 - g) + &a_new * g) * h;
+                self.f_int = self.dynamics.frame.internal_forces(&u);
+                self.u = u;
+                self.v = v_new;
+                self.a = a_new;
+                self.time = t1;
+                self.last_iterations = iteration;
+                return Ok(());
+            }
+            if size > SLOW_CONTRACTION * previous {
+                self.factor(&u, h)?;
+            }
+            previous = size;
+        }
+        Err(Error::Solver(format!(
+            "FE transient: Newton did not converge at t = {t1:.6} s"
+        )))
+    }
+
+    /// Current time, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Current displacements (m, rad).
+    pub fn displacements(&self) -> &DVector<f64> {
+        &self.u
+    }
+
+    /// Kinetic plus strain energy, J.
+    pub fn energy(&self) -> f64 {
+        let kinetic: f64 = self
+            .v
+            .iter()
+            .zip(self.dynamics.mass.iter())
+            .map(|(v, m)| 0.5 * m * v * v)
+            .sum();
+        kinetic + self.dynamics.frame.strain_energy(&self.u)
+    }
+}
