@@ -295,3 +295,79 @@ fn a_garbage_link_opens_design3_and_says_why() {
         harness.run_steps(1);
     }
 }
+
+/// Runs frames until the FE solve of the shown design is done (it runs on a
+/// background thread).
+fn wait_for_fe(harness: &mut Harness<'static, RingwingApp>) -> f64 {
+    for _ in 0..1000 {
+        harness.run_steps(1);
+        if let Some(f) = harness.state().fe_flapping_hz() {
+            return f;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    panic!("the FE solve did not finish");
+}
+
+/// The FE switch solves the beam model of the shown design in the
+/// background, shows its flapping frequency (the same as the library's),
+/// its modes and the comparison with the PRB model and Table 1, and solves
+/// again after an edit.
+#[test]
+fn the_fe_switch_solves_the_beam_model_in_the_background() {
+    use ringwing::analysis::fe_modal_analysis;
+    use ringwing::fe::MeshDensity;
+
+    let mut harness = harness("design3");
+    harness.get_by_label("FE beams").click();
+    harness.run_steps(1);
+    let f = wait_for_fe(&mut harness);
+    let expected = fe_modal_analysis(&preset("design3").unwrap(), MeshDensity::default())
+        .unwrap()
+        .flapping_frequency_hz()
+        .unwrap();
+    assert!((f - expected).abs() < 1e-9, "{f} vs {expected}");
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label(&format!("FE flapping frequency {f:.2} Hz"))
+            .is_some()
+    );
+    assert!(harness.query_by_label("this FE").is_some());
+    assert!(
+        harness.query_by_label(&format!("{f:.2}")).is_some(),
+        "Table 1 row"
+    );
+    // An edit makes the FE result stale until it is solved again.
+    harness.get_by_label("symmetric").click();
+    harness.run_steps(1);
+    drag(&mut harness, Handle::WingRoot(0), egui::vec2(-30.0, -20.0));
+    let g = wait_for_fe(&mut harness);
+    assert!((g - f).abs() > 1e-6, "re-solved: {f} -> {g}");
+    harness.get_by_label("PRB").click();
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label(&shown_label(harness.state().flapping_hz().unwrap()))
+            .is_some()
+    );
+}
+
+/// The FE view of Design 3, paused at t = 0: the beam mesh in its flapping
+/// mode (the ring's own mode stiffened by the struts) over the undeformed
+/// mesh, drawn by the project's renderer, beside the FE results; compared
+/// with `tests/snapshots/design3_fe.png`, timings masked.
+#[test]
+fn design3_fe_snapshot() {
+    let mut harness = harness_sized("design3", [1100.0, 700.0]);
+    harness.get_by_label("FE beams").click();
+    harness.run_steps(1);
+    wait_for_fe(&mut harness);
+    harness.run_steps(3);
+    let timings = harness.state().timings_rect();
+    harness.mask(timings.expand(2.0));
+    harness.snapshot_options(
+        "design3_fe",
+        &egui_kittest::SnapshotOptions::new().threshold(2.0),
+    );
+}

@@ -9,6 +9,7 @@
 //! comes back.
 
 mod canvas;
+mod fe_view;
 mod history;
 mod panels;
 mod theme;
@@ -16,6 +17,7 @@ mod theme;
 pub mod web;
 
 pub use canvas::{End, Handle};
+pub use fe_view::ModelView;
 
 use std::time::Duration;
 
@@ -211,6 +213,12 @@ pub struct RingwingApp {
     value_drag_start: Option<Design>,
     /// Where the frame and solve times were drawn (tests mask it).
     timings_rect: egui::Rect,
+    /// Which model the results and mode animation show.
+    model_view: ModelView,
+    /// The FE solve of `fe_design`.
+    fe: fe_view::FeState,
+    /// The design the FE state belongs to.
+    fe_design: Option<Design>,
     /// Where the top bar's controls were drawn in the last frame, by name
     /// (the browser test clicks them).
     controls: Vec<(&'static str, egui::Rect)>,
@@ -258,6 +266,9 @@ impl RingwingApp {
             value_drag_start: None,
             timings_rect: egui::Rect::NOTHING,
             controls: Vec::new(),
+            model_view: ModelView::Prb,
+            fe: fe_view::FeState::Idle,
+            fe_design: None,
             #[cfg(target_arch = "wasm32")]
             page: None,
         };
@@ -353,6 +364,36 @@ impl RingwingApp {
     /// change from run to run; image tests mask them).
     pub fn timings_rect(&self) -> egui::Rect {
         self.timings_rect
+    }
+
+    /// Shows the PRB or the FE model in the results and mode animation; the
+    /// FE model is solved when first shown for a design.
+    pub fn set_model_view(&mut self, view: ModelView) {
+        self.model_view = view;
+    }
+
+    /// The FE flapping frequency, Hz, once the FE model of the current
+    /// design is solved.
+    pub fn fe_flapping_hz(&self) -> Option<f64> {
+        if self.fe_design.as_ref() != Some(&self.saved.design) {
+            return None;
+        }
+        self.fe.result()?.modal.flapping_frequency_hz()
+    }
+
+    /// Whether the FE model is being solved.
+    pub fn fe_running(&self) -> bool {
+        matches!(self.fe, fe_view::FeState::Running(_))
+    }
+
+    /// Keeps the FE solve in step with the design while the FE model is
+    /// shown.
+    fn step_fe(&mut self) {
+        if self.model_view == ModelView::Fe && self.fe_design.as_ref() != Some(&self.saved.design) {
+            self.fe = fe_view::FeState::start(&self.saved.design);
+            self.fe_design = Some(self.saved.design.clone());
+        }
+        self.fe.poll();
     }
 
     /// Where the top bar's controls (`symmetric`, `save`, `load`,
@@ -563,10 +604,12 @@ impl eframe::App for RingwingApp {
         #[cfg(target_arch = "wasm32")]
         web::each_frame(self);
         self.step_start_up();
+        self.step_fe();
         let computing = self
             .start_up
             .as_ref()
-            .is_some_and(|j| j.failed.is_none() && j.run.time() < START_UP_SECONDS);
+            .is_some_and(|j| j.failed.is_none() && j.run.time() < START_UP_SECONDS)
+            || self.fe_running();
         if self.playing || computing {
             ctx.request_repaint();
         }

@@ -6,6 +6,7 @@ use eframe::egui::{self, Align2, Color32, FontId, RichText};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
 use super::canvas::{self, Handle};
+use super::fe_view::{self, FeState, ModelView};
 use super::theme::{self, Palette};
 use super::{Drag, Motion, RingwingApp, START_UP_SECONDS};
 use crate::design::{Design, PRESET_NAMES, preset};
@@ -525,6 +526,22 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
 /// Summary, animation controls, plots, mode table and Table 1.
 pub fn results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.horizontal(|ui| {
+            ui.label("model");
+            ui.selectable_value(&mut app.model_view, ModelView::Prb, "PRB")
+                .on_hover_text("The pseudo-rigid-body multibody model, re-solved on every change");
+            ui.selectable_value(&mut app.model_view, ModelView::Fe, "FE beams")
+                .on_hover_text(
+                    "The beam finite-element model of the same design (real flexures, the \
+                     ring's own modes), solved in the background",
+                );
+        });
+        if app.model_view == ModelView::Fe {
+            fe_results_ui(app, ui);
+            ui.separator();
+            table_1_ui(app, ui);
+            return;
+        }
         let Some(solved) = &app.solved else {
             ui.label("no solution");
             return;
@@ -636,8 +653,28 @@ fn plots_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
 fn modes_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     let Some(solved) = &app.solved else { return };
     ui.label("modes (click to animate)");
+    let rows: Vec<_> = solved
+        .analysis
+        .modal
+        .modes
+        .iter()
+        .map(|m| (m.frequency_hz, m.kind, m.actuator_participation))
+        .collect();
+    if let Some(i) = mode_table_ui(ui, "modes", &rows, app.motion) {
+        app.motion = Motion::Mode(i);
+    }
+}
+
+/// A mode table of (frequency Hz, kind, actuator share) rows; returns the
+/// mode clicked.
+fn mode_table_ui(
+    ui: &mut egui::Ui,
+    id: &str,
+    rows: &[(f64, ModeKind, f64)],
+    motion: Motion,
+) -> Option<usize> {
     let mut chosen = None;
-    egui::Grid::new("modes")
+    egui::Grid::new(id)
         .striped(true)
         .num_columns(4)
         .show(ui, |ui| {
@@ -646,57 +683,144 @@ fn modes_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
             ui.strong("kind");
             ui.strong("actuator share");
             ui.end_row();
-            for (i, m) in solved.analysis.modal.modes.iter().enumerate() {
-                let kind = match m.kind {
-                    ModeKind::Rigid => "rigid",
-                    ModeKind::Flapping => "flapping",
-                    ModeKind::Other => "other",
-                };
-                let selected = app.motion == Motion::Mode(i);
+            for (i, &(f, kind, share)) in rows.iter().enumerate() {
                 if ui
-                    .selectable_label(selected, format!("{}", i + 1))
+                    .selectable_label(motion == Motion::Mode(i), format!("{}", i + 1))
                     .on_hover_text("Animate this mode shape")
                     .clicked()
                 {
                     chosen = Some(i);
                 }
-                ui.label(format!("{:.3}", m.frequency_hz));
-                ui.label(kind);
-                ui.label(format!("{:.1} %", 100.0 * m.actuator_participation));
+                ui.label(format!("{f:.3}"));
+                ui.label(kind_name(kind));
+                ui.label(format!("{:.1} %", 100.0 * share));
                 ui.end_row();
             }
         });
-    if let Some(i) = chosen {
-        app.motion = Motion::Mode(i);
-    }
+    chosen
 }
 
 fn table_1_ui(app: &RingwingApp, ui: &mut egui::Ui) {
-    ui.label("the paper's Table 1: flapping eigenfrequency (Hz)");
+    ui.label("the paper's Table 1 beside this design: flapping eigenfrequency (Hz)");
+    let ours = |value: Option<f64>| {
+        value.map_or(RichText::new("—"), |f| {
+            RichText::new(format!("{f:.2}")).strong()
+        })
+    };
     egui::Grid::new("table 1")
         .striped(true)
-        .num_columns(4)
+        .num_columns(5)
         .show(ui, |ui| {
             ui.strong("design");
             ui.strong("paper FE");
             ui.strong("paper test");
             ui.strong("this PRB");
+            ui.strong("this FE");
             ui.end_row();
             for (name, fe, test) in TABLE_1 {
                 ui.label(name);
                 ui.label(format!("{fe:.2}"));
                 ui.label(format!("{test:.0}"));
-                if app.saved.preset == name {
-                    ui.label(
-                        RichText::new(format!("{:.2}", app.shown_flapping_hz.unwrap_or(0.0)))
-                            .strong(),
-                    );
-                } else {
-                    ui.label("—");
-                }
+                let this = app.saved.preset == name;
+                ui.label(ours(app.shown_flapping_hz.filter(|_| this)));
+                ui.label(ours(app.fe_flapping_hz().filter(|_| this)));
                 ui.end_row();
             }
         });
+}
+
+/// The FE model's results: progress while solving, then its flapping
+/// frequency, response, and mode table (click a mode to animate the mesh).
+fn fe_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    let mut chosen = None;
+    match &app.fe {
+        FeState::Idle => {
+            ui.label("the beam model is solved when shown");
+        }
+        FeState::Running(job) => {
+            ui.horizontal(|ui| {
+                ui.spinner();
+                ui.label(format!(
+                    "solving the beam model: {} ({:.1} s)",
+                    job.stage(),
+                    job.elapsed()
+                ));
+            });
+        }
+        FeState::Failed(e) => {
+            ui.colored_label(
+                Color32::from_rgb(220, 60, 60),
+                format!("the beam model failed: {e}"),
+            );
+        }
+        FeState::Done(result) => {
+            let modal = &result.modal;
+            let frame = &modal.model.frame;
+            ui.heading(format!(
+                "FE flapping frequency {:.2} Hz",
+                modal.flapping_frequency_hz().unwrap_or(0.0)
+            ))
+            .on_hover_text(format!(
+                "solved in {:.0} ms",
+                result.solve_time.as_secs_f64() * 1e3
+            ));
+            ui.label(format!(
+                "beam model: {} nodes, {} beams",
+                frame.nodes.len(),
+                frame.beams.len()
+            ));
+            if let Some(response) = &result.response {
+                if let Some(peak) = &response.peak {
+                    ui.label(format!(
+                        "response peak {:.2} Hz, Q {}, amplification {:.2}",
+                        peak.frequency_hz,
+                        peak.quality_factor
+                            .map_or("—".to_owned(), |q| format!("{q:.1}")),
+                        peak.amplification
+                    ));
+                }
+                let points: Vec<[f64; 2]> = response
+                    .points
+                    .iter()
+                    .map(|p| [p.frequency_hz, p.wing_root_rotation_amplitude.to_degrees()])
+                    .collect();
+                ui.label("FE frequency response: wing-root rotation amplitude");
+                Plot::new("FE frequency response")
+                    .height(160.0)
+                    .x_axis_label("frequency (Hz)")
+                    .y_axis_label("rotation (deg)")
+                    .allow_scroll(false)
+                    .show(ui, |plot| {
+                        plot.line(Line::new(
+                            "wing-root rotation (FE)",
+                            PlotPoints::from(points),
+                        ));
+                    });
+            }
+            ui.label("FE modes (click to animate the mesh)");
+            let rows: Vec<_> = modal
+                .modes
+                .iter()
+                .take(FE_MODES_SHOWN)
+                .map(|m| (m.frequency_hz, m.kind, m.actuator_participation))
+                .collect();
+            chosen = mode_table_ui(ui, "FE modes", &rows, app.motion);
+        }
+    }
+    if let Some(i) = chosen {
+        app.motion = Motion::Mode(i);
+    }
+}
+
+/// FE modes listed in the table (the rest are far above the flapping mode).
+const FE_MODES_SHOWN: usize = 16;
+
+fn kind_name(kind: ModeKind) -> &'static str {
+    match kind {
+        ModeKind::Rigid => "rigid",
+        ModeKind::Flapping => "flapping",
+        ModeKind::Other => "other",
+    }
 }
 
 /// The canvas: the structure to scale, its animation and the handles.
@@ -708,7 +832,27 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     let design = app.saved.design.clone();
     let view = canvas::fit_view(&design, rect);
     let mut scene = Scene::default();
-    if let Some(solved) = &app.solved {
+    let fe = app
+        .fe_flapping_hz()
+        .and(app.fe.result())
+        .filter(|_| app.model_view == ModelView::Fe);
+    if let Some(result) = fe {
+        // The beam model in a mode: the chosen one, else the flapping mode.
+        let mode = match app.motion {
+            Motion::Mode(i) => i,
+            _ => result.modal.flapping.unwrap_or(0),
+        };
+        let f = result
+            .modal
+            .modes
+            .get(mode)
+            .map_or(1.0, |m| m.frequency_hz.max(1.0));
+        // Cosine: paused at t = 0 the shape shows at full amplitude.
+        let phase = (2.0 * std::f64::consts::PI * f * app.sim_time).cos();
+        let scale =
+            fe_view::mode_scale(result, mode, design.ring.radius) * app.exaggeration * phase;
+        fe_view::mode_scene(result, mode, scale, &palette, &mut scene);
+    } else if let Some(solved) = &app.solved {
         let mech = &solved.lin.mechanism;
         let rest = solved.lin.linear.system.rest().clone();
         canvas::structure(&design, mech, &rest, &palette, true, &mut scene);
@@ -718,10 +862,12 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     }
     render::paint(&painter, &scene, &view, app.wgpu);
     canvas::scale_bar(&painter, &view, &palette);
-    let label = match app.motion {
-        Motion::Forced => "forced response at the drive frequency".to_owned(),
-        Motion::StartUp => "start-up transient, replayed".to_owned(),
-        Motion::Mode(i) => format!("mode {} (amplitude arbitrary)", i + 1),
+    let label = match (fe.is_some(), app.motion) {
+        (true, Motion::Mode(i)) => format!("beam model, mode {} (amplitude arbitrary)", i + 1),
+        (true, _) => "beam model, flapping mode (amplitude arbitrary)".to_owned(),
+        (false, Motion::Forced) => "forced response at the drive frequency".to_owned(),
+        (false, Motion::StartUp) => "start-up transient, replayed".to_owned(),
+        (false, Motion::Mode(i)) => format!("mode {} (amplitude arbitrary)", i + 1),
     };
     let exaggeration = if (app.exaggeration - 1.0).abs() > 1e-9 {
         format!(", displacements ×{:.1}", app.exaggeration)
