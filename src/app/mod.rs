@@ -219,7 +219,7 @@ pub struct RingwingApp {
     fe: fe_view::FeState,
     /// The design the FE state belongs to.
     fe_design: Option<Design>,
-    /// Where the top bar's controls were drawn in the last frame, by name
+    /// Where the named controls were drawn in the last frame
     /// (the browser test clicks them).
     controls: Vec<(&'static str, egui::Rect)>,
     /// The browser page around the app.
@@ -381,6 +381,12 @@ impl RingwingApp {
         self.fe.result()?.modal.flapping_frequency_hz()
     }
 
+    /// How long the FE solve of the shown design took, s.
+    pub fn fe_solve_seconds(&self) -> Option<f64> {
+        self.fe_flapping_hz()?;
+        Some(self.fe.result()?.solve_time.as_secs_f64())
+    }
+
     /// Whether the FE model is being solved.
     pub fn fe_running(&self) -> bool {
         matches!(self.fe, fe_view::FeState::Running(_))
@@ -396,8 +402,8 @@ impl RingwingApp {
         self.fe.poll();
     }
 
-    /// Where the top bar's controls (`symmetric`, `save`, `load`,
-    /// `export csv`) were drawn in the last frame.
+    /// Where the named controls (`symmetric`, `save`, `load`, `export csv`,
+    /// `model prb`, `model fe`) were drawn in the last frame.
     pub fn controls(&self) -> &[(&'static str, egui::Rect)] {
         &self.controls
     }

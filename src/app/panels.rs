@@ -528,13 +528,17 @@ pub fn results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     egui::ScrollArea::vertical().show(ui, |ui| {
         ui.horizontal(|ui| {
             ui.label("model");
-            ui.selectable_value(&mut app.model_view, ModelView::Prb, "PRB")
+            let prb = ui
+                .selectable_value(&mut app.model_view, ModelView::Prb, "PRB")
                 .on_hover_text("The pseudo-rigid-body multibody model, re-solved on every change");
-            ui.selectable_value(&mut app.model_view, ModelView::Fe, "FE beams")
+            let fe = ui
+                .selectable_value(&mut app.model_view, ModelView::Fe, "FE beams")
                 .on_hover_text(
                     "The beam finite-element model of the same design (real flexures, the \
                      ring's own modes), solved in the background",
                 );
+            app.controls.push(("model prb", prb.rect));
+            app.controls.push(("model fe", fe.rect));
         });
         if app.model_view == ModelView::Fe {
             fe_results_ui(app, ui);

@@ -17,9 +17,11 @@ thread_local! {
 }
 
 /// The shown state as JSON, for the page's test: `flapping_frequency_hz`,
+/// `fe_flapping_frequency_hz` and `fe_solve_seconds` (once the FE view has
+/// solved the design),
 /// `message`, `fragment`, `frames`, `backend`, `handles` (each `{label, x, y}`) and
-/// `symmetric`, and `controls` (the top bar's `symmetric`, `save`, `load` and
-/// `export csv`, each `{x, y}`); positions in CSS pixels from the canvas's top
+/// `symmetric`, and `controls` (`symmetric`, `save`, `load`, `export csv`,
+/// `model prb`, `model fe`, each `{x, y}`); positions in CSS pixels from the canvas's top
 /// left corner.
 pub fn state_json() -> String {
     STATE.with(|s| s.borrow().clone())
@@ -158,6 +160,8 @@ pub fn each_frame(app: &mut RingwingApp) {
         app.open_link(&typed);
     }
     let fragment = app.link_fragment();
+    let fe_flapping = app.fe_flapping_hz();
+    let fe_seconds = app.fe_solve_seconds();
     let Some(page) = app.page.as_mut() else {
         return;
     };
@@ -189,6 +193,8 @@ pub fn each_frame(app: &mut RingwingApp) {
         .collect();
     let state = serde_json::json!({
         "flapping_frequency_hz": app.shown_flapping_hz,
+        "fe_flapping_frequency_hz": fe_flapping,
+        "fe_solve_seconds": fe_seconds,
         "message": app.message,
         "fragment": fragment,
         "frames": page.frames,

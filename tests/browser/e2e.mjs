@@ -47,9 +47,10 @@ function check(ok, what) {
   if (!ok) failures += 1;
 }
 
-/// The flapping frequency the command line's `modal` reports, Hz.
-function cliFlapping(design, sets = []) {
-  const args = ["modal", design, "--json", ...sets.flatMap((s) => ["--set", s])];
+/// The flapping frequency the command line's `modal` reports for `model`
+/// (prb or fe), Hz.
+function cliFlapping(design, sets = [], model = "prb") {
+  const args = ["modal", design, "--json", "--model", model, ...sets.flatMap((s) => ["--set", s])];
   return JSON.parse(execFileSync(native, args, { encoding: "utf8" })).flapping_frequency_hz;
 }
 
@@ -191,6 +192,24 @@ const f3 = cliFlapping("design3");
     `shown flapping frequency ${s.flapping_frequency_hz.toFixed(4)} Hz equals the command line's ${f3.toFixed(4)} Hz`,
   );
 
+  // The FE switch solves the beam model in the browser, stage by stage.
+  const f3fe = cliFlapping("design3", [], "fe");
+  await page.mouse.click(s.controls["model fe"].x, s.controls["model fe"].y);
+  await page.waitForFunction(
+    () => JSON.parse(window.wasmBindings.ringwing_state()).fe_flapping_frequency_hz !== null,
+    null,
+    { timeout: 60000 },
+  );
+  s = await frames(page);
+  check(
+    Math.abs(s.fe_flapping_frequency_hz - f3fe) < 0.01,
+    `the FE switch shows the beam model's flapping frequency ${s.fe_flapping_frequency_hz.toFixed(3)} Hz (command line --model fe: ${f3fe.toFixed(3)} Hz)`,
+  );
+  console.log(`FE solve in the browser: ${(1e3 * s.fe_solve_seconds).toFixed(0)} ms over its two frames`);
+  await page.screenshot({ path: path.join(docs, "web-fe.png") });
+  await page.mouse.click(s.controls["model prb"].x, s.controls["model prb"].y);
+  s = await frames(page);
+
   // A hinge dragged alone (symmetry off) detunes the flapping mode.
   await page.mouse.click(s.controls.symmetric.x, s.controls.symmetric.y);
   s = await frames(page);
@@ -229,12 +248,20 @@ const f3 = cliFlapping("design3");
   const editedPath = path.join(scratch, "edited.json");
   fs.writeFileSync(editedPath, JSON.stringify(edited));
   const load = async (file) => {
-    const [chooser] = await Promise.all([
-      page.waitForEvent("filechooser"),
-      page.mouse.click(dragged.controls.load.x, dragged.controls.load.y),
-    ]);
-    await chooser.setFiles(file);
-    return frames(page, 6);
+    // The app opens the picker in the frame after the click; a click that
+    // lands while a frame is busy is tried again.
+    for (let attempt = 1; ; attempt += 1) {
+      try {
+        const [chooser] = await Promise.all([
+          page.waitForEvent("filechooser", { timeout: 8000 }),
+          page.mouse.click(dragged.controls.load.x, dragged.controls.load.y),
+        ]);
+        await chooser.setFiles(file);
+        return frames(page, 6);
+      } catch (e) {
+        if (attempt === 3) throw e;
+      }
+    }
   };
   s = await load(editedPath);
   const editedHz = cliFlapping(editedPath);
