@@ -171,6 +171,7 @@ pub fn load_design(args: &DesignArgs) -> Result<Design> {
         })?;
         Design::from_json(&text, &args.design)?
     };
+    let mut pairs = Vec::with_capacity(args.set.len());
     for item in &args.set {
         let Some((key, value)) = item.split_once('=') else {
             return Err(Error::invalid(
@@ -179,7 +180,10 @@ pub fn load_design(args: &DesignArgs) -> Result<Design> {
                 "must have the form key=value, e.g. ring.thickness=0.0003",
             ));
         };
-        design = design.with_override(key.trim(), value.trim())?;
+        pairs.push((key.trim(), value.trim()));
+    }
+    if !pairs.is_empty() {
+        design = design.with_overrides(&pairs)?;
     }
     Ok(design)
 }

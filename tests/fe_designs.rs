@@ -28,6 +28,13 @@ fn the_bare_ring_preset_rings_at_hoppes_frequencies() {
     let ei = r.material.youngs_modulus * r.width * r.thickness.powi(3) / 12.0;
     let rho_a = r.material.density * r.width * r.thickness;
     let base = (ei / (rho_a * r.radius.powi(4))).sqrt() / (2.0 * PI);
+    // The actuator's force pair drives the n = 2 pair hardest.
+    let f2 = 6.0 / 5f64.sqrt() * base;
+    let flapping = fe.flapping_frequency_hz().unwrap();
+    assert!(
+        (flapping - f2).abs() < 5e-3 * f2,
+        "flapping {flapping} vs {f2}"
+    );
     for (k, n) in [2.0_f64, 3.0, 4.0].iter().enumerate() {
         let hoppe = n * (n * n - 1.0) / (n * n + 1.0).sqrt() * base;
         for m in [&fe.modes[3 + 2 * k], &fe.modes[4 + 2 * k]] {

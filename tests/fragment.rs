@@ -76,3 +76,30 @@ fn bad_fragments_are_refused_with_a_reason() {
         );
     }
 }
+
+/// Keys that only make sense together round-trip in whatever order the
+/// fragment lists them: a longer span with a strut end beyond the old span
+/// (the fragment lists `struts…` before `wing.span`), and a wider ring with a
+/// thicker strip.
+#[test]
+fn keys_that_belong_together_round_trip_in_any_order() {
+    let design = preset("design3")
+        .unwrap()
+        .with_overrides(&[("wing.span", "0.05"), ("struts.0.to.position", "0.04")])
+        .unwrap();
+    let link = to_fragment(&design, "design3").unwrap();
+    assert!(
+        link.find("struts.0").unwrap() < link.find("wing.span").unwrap(),
+        "{link}"
+    );
+    let (name, back) = from_fragment(&link).unwrap();
+    assert_eq!(name, "design3");
+    assert_eq!(back, design);
+    // One at a time, in that order, the first would be refused.
+    assert!(
+        preset("design3")
+            .unwrap()
+            .with_override("struts.0.to.position", "0.04")
+            .is_err()
+    );
+}

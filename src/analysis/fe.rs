@@ -21,8 +21,9 @@ pub struct FeMode {
     pub frequency_hz: f64,
     /// Rigid, flapping or other.
     pub kind: ModeKind,
-    /// Share of the actuator's participation (φᵀ f_act)² among the elastic
-    /// modes (0 to 1), φ at unit modal mass and f_act the unit force pair.
+    /// Share of the actuator's participation (φᵀ f_act)²/ω² among the
+    /// elastic modes (0 to 1): the mode's share of the static stroke under
+    /// the actuator, φ at unit modal mass and f_act the unit force pair.
     pub actuator_participation: f64,
     /// Nodal displacements (u, v, θ per node; m, m, rad), unit modal mass.
     pub shape: DVector<f64>,
@@ -53,8 +54,12 @@ const RIGID_MODES: usize = 3;
 
 /// Meshes `design` at `density` and finds its modes. A free planar frame
 /// has exactly three rigid-body modes, its three lowest; the flapping mode is
-/// the elastic mode with the largest actuator participation, as in the PRB
-/// model.
+/// the elastic mode the actuator drives hardest. As in the PRB model that is
+/// the largest actuator participation (φᵀf)², here weighted by 1/ω² (the
+/// mode's share of the static stroke): on a fine mesh the actuator's point
+/// loads excite every local mode of the ring, whose (φᵀf)² at unit modal
+/// mass grows with the mode number, and without the weight a bare ring's
+/// flapping mode would be one of its highest.
 pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModalAnalysis> {
     let model = mesh(design, density)?;
     let (frequencies, shapes) = model.frame.modes(&model.point_masses)?;
@@ -75,10 +80,10 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
                 } else {
                     ModeKind::Other
                 },
-                actuator_participation: if rigid {
+                actuator_participation: if rigid || f <= 0.0 {
                     0.0
                 } else {
-                    shape.dot(&actuator).powi(2)
+                    shape.dot(&actuator).powi(2) / (2.0 * PI * f).powi(2)
                 },
                 shape,
             }
@@ -129,11 +134,13 @@ fn wing_root(model: &FeModel) -> Option<(usize, usize, usize)> {
 /// Modes kept in [`fe_frequency_response`]: every mode up to ten times the
 /// sweep's last frequency, at least this many.
 const LEAST_RESPONSE_MODES: usize = 30;
+/// At most this many.
+const MOST_RESPONSE_MODES: usize = 120;
 
 /// The beam model's steady response to the actuator's force F₀ sin ωt over
 /// `points` frequencies from `from_hz` to `to_hz`, by modal superposition:
 /// (Ω² − ω² + iω Φᵀ C Φ) q = Φᵀ f F₀ on the modes up to ten times `to_hz`
-/// (at least 30), with the drag dampers of [`crate::fe::mesh`] coupling them.
+/// (at least 30, at most 120), with the drag dampers of [`crate::fe::mesh`] coupling them.
 /// Wing 0's root rotation is its spar's first node's rotation relative to
 /// its ring node (for a clamped wing: the spar's slope at its first node
 /// past the ring); the stroke is the change of the actuator points'
@@ -150,7 +157,7 @@ pub fn fe_frequency_response(
         .iter()
         .position(|m| m.frequency_hz > 10.0 * to_hz.abs())
         .unwrap_or(fe.modes.len())
-        .max(LEAST_RESPONSE_MODES)
+        .clamp(LEAST_RESPONSE_MODES, MOST_RESPONSE_MODES)
         .min(fe.modes.len());
     let modes = &fe.modes[..keep];
     let omega2: Vec<f64> = modes

@@ -395,7 +395,13 @@ impl RingwingApp {
     /// Keeps the FE solve in step with the design while the FE model is
     /// shown.
     fn step_fe(&mut self) {
-        if self.model_view == ModelView::Fe && self.fe_design.as_ref() != Some(&self.saved.design) {
+        // Not while a handle or a value is being dragged: each frame's
+        // design would start a solve that the next frame throws away.
+        let dragging = self.drag.is_some() || self.value_drag_start.is_some();
+        if self.model_view == ModelView::Fe
+            && !dragging
+            && self.fe_design.as_ref() != Some(&self.saved.design)
+        {
             self.fe = fe_view::FeState::start(&self.saved.design);
             self.fe_design = Some(self.saved.design.clone());
         }

@@ -224,8 +224,20 @@ pub fn download(name: &str, text: &str, mime: &str) -> Result<(), String> {
     anchor.set_href(&url);
     anchor.set_download(name);
     anchor.click();
-    web_sys::Url::revoke_object_url(&url).map_err(|e| fail("url", e))
+    // Revoked a little later: some browsers still read the blob after the
+    // click returns.
+    let revoke = Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    web_sys::window()
+        .ok_or("the page has no window")?
+        .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000)
+        .map(|_| ())
+        .map_err(|e| fail("timer", e))
 }
+
+/// The largest design file the picker reads, bytes (a design is a few kB).
+const MAX_DESIGN_FILE_BYTES: f64 = 1e6;
 
 /// Opens the browser's file picker for a design JSON; the file's text
 /// arrives in a later frame.
@@ -249,6 +261,19 @@ pub fn pick_design(app: &mut RingwingApp) -> Result<(), String> {
         let Some(file) = picker.files().and_then(|f| f.get(0)) else {
             return;
         };
+        if file.size() > MAX_DESIGN_FILE_BYTES {
+            *inbox.borrow_mut() = Some((
+                file.name(),
+                Err(format!(
+                    "{} is {:.0} kB; a design file is at most {:.0} kB",
+                    file.name(),
+                    file.size() / 1e3,
+                    MAX_DESIGN_FILE_BYTES / 1e3
+                )),
+            ));
+            ctx.request_repaint();
+            return;
+        }
         wasm_bindgen_futures::spawn_local(async move {
             let name = file.name();
             let text = wasm_bindgen_futures::JsFuture::from(file.text())

@@ -3,7 +3,8 @@
 //! reproduces a design exactly and reads like the command line:
 //! `preset=design3&ring.thickness=0.0002&struts.0.to.position=0.0013`.
 //!
-//! Decoding goes through [`Design::with_override`], so a malformed or hostile
+//! Decoding goes through [`Design::with_overrides`] (every key set, then one
+//! validation), so a malformed or hostile
 //! fragment is refused with the same messages as a bad `--set`.
 
 use percent_encoding::{AsciiSet, NON_ALPHANUMERIC, percent_decode_str, utf8_percent_encode};
@@ -75,6 +76,11 @@ pub fn to_fragment(design: &Design, base: &str) -> Result<String> {
         out.push('=');
         out.extend(utf8_percent_encode(&v, ESCAPED));
     }
+    if out.len() > MAX_FRAGMENT_BYTES {
+        return Err(malformed(format!(
+            "the design differs from {base} in more than a {MAX_FRAGMENT_BYTES}-byte link holds"
+        )));
+    }
     Ok(out)
 }
 
@@ -95,7 +101,8 @@ pub fn from_fragment(fragment: &str) -> Result<(String, Design)> {
             PRESET_NAMES.join(", ")
         )));
     };
-    let mut design = preset(name)?;
+    let design = preset(name)?;
+    let mut values: Vec<(&str, String)> = Vec::new();
     for (count, part) in parts.enumerate() {
         if count >= MAX_FRAGMENT_ENTRIES {
             return Err(malformed(format!(
@@ -108,7 +115,8 @@ pub fn from_fragment(fragment: &str) -> Result<(String, Design)> {
         let value = percent_decode_str(raw)
             .decode_utf8()
             .map_err(|_| malformed(format!("the value of {key} is not UTF-8")))?;
-        design = design.with_override(key, &value)?;
+        values.push((key, value.into_owned()));
     }
-    Ok((name.to_owned(), design))
+    let pairs: Vec<(&str, &str)> = values.iter().map(|(k, v)| (*k, v.as_str())).collect();
+    Ok((name.to_owned(), design.with_overrides(&pairs)?))
 }

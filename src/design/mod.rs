@@ -300,7 +300,14 @@ impl Design {
     /// `ring.material.youngs_modulus`, `wings.0.ring_angle`,
     /// `struts.1.to.position`.
     pub fn with_override(&self, key: &str, value: &str) -> Result<Design> {
-        overrides::apply(self, key, value)
+        overrides::apply_all(self, &[(key, value)])
+    }
+
+    /// This design with every (dotted key, value text) pair set in order and
+    /// validated once at the end, so that keys that only make sense together
+    /// may come in any order.
+    pub fn with_overrides(&self, pairs: &[(&str, &str)]) -> Result<Design> {
+        overrides::apply_all(self, pairs)
     }
 
     /// Checks every rule a design must satisfy, reporting the first broken one.

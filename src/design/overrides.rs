@@ -1,5 +1,6 @@
 //! `--set key=value`: dotted-key overrides of any design parameter.
 
+use serde::Deserialize;
 use serde_json::Value;
 
 use super::Design;
@@ -34,11 +35,30 @@ fn describe(v: &Value) -> &'static str {
     }
 }
 
-pub(super) fn apply(design: &Design, key: &str, text: &str) -> Result<Design> {
+/// `design` with every (dotted key, value text) pair of `pairs` applied in
+/// order, validated once at the end (so that keys that only make sense
+/// together, such as a longer span and a strut end further out, may come in
+/// any order).
+pub(super) fn apply_all(design: &Design, pairs: &[(&str, &str)]) -> Result<Design> {
     let mut root = serde_json::to_value(design).map_err(|e| Error::Malformed {
         source_name: "design".to_owned(),
         message: e.to_string(),
     })?;
+    for &(key, text) in pairs {
+        set(&mut root, key, text)?;
+    }
+    let updated: Design = serde_json::from_value(root).map_err(|e| Error::Malformed {
+        source_name: "the overrides".to_owned(),
+        message: e.to_string(),
+    })?;
+    updated.validate()?;
+    Ok(updated)
+}
+
+/// Sets `key` to the value `text` in the design's JSON tree `root`,
+/// checking that the key exists, the value has the old value's type and the
+/// tree still reads as a design.
+fn set(root: &mut Value, key: &str, text: &str) -> Result<()> {
     let parts: Vec<&str> = key.split('.').collect();
     if key.is_empty() || parts.iter().any(|p| p.is_empty()) {
         return Err(Error::UnknownKey {
@@ -46,7 +66,7 @@ pub(super) fn apply(design: &Design, key: &str, text: &str) -> Result<Design> {
             hint: " (a key is dotted names such as ring.thickness)".to_owned(),
         });
     }
-    let mut node = &mut root;
+    let mut node = &mut *root;
     for (depth, part) in parts.iter().enumerate() {
         let hint = known_keys(node);
         let next = match node {
@@ -82,8 +102,7 @@ pub(super) fn apply(design: &Design, key: &str, text: &str) -> Result<Design> {
             format!("must be {}", describe(&old)),
         ));
     }
-    let updated: Design = serde_json::from_value(root)
-        .map_err(|e| Error::invalid(key, text, format!("does not fit the design: {e}")))?;
-    updated.validate()?;
-    Ok(updated)
+    Design::deserialize(&*root)
+        .map(|_| ())
+        .map_err(|e| Error::invalid(key, text, format!("does not fit the design: {e}")))
 }

@@ -17,7 +17,8 @@
 //! - The actuator's mass is lumped half at (0, R) and half at (0, −R), where
 //!   its force pair acts.
 //! - Drag: a hinged wing's is a rotational damper c r² on its spar's first
-//!   node (r: the centre of pressure's distance from the hinge); a clamped
+//!   node (r: the centre of pressure's distance from the ring point, the PRB
+//!   model's hinge pivot); a clamped
 //!   wing's, a damper c on both translations of the node at its centre of
 //!   pressure.
 //!
@@ -150,6 +151,9 @@ fn flexure(h: &FlexureHinge, plane_strain: bool) -> Section {
 fn turn(a: f64) -> f64 {
     a.rem_euclid(2.0 * PI)
 }
+
+/// The shortest beam the mesher makes, as a share of the ring radius.
+const MIN_BEAM_FRACTION: f64 = 1e-6;
 
 /// Angles closer than this (rad) share a ring node.
 const SAME_ANGLE: f64 = 1e-9;
@@ -403,6 +407,30 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
         b.beam(last, ends[1], strut_flexure, flex_role);
     }
 
+    // Attachments a hair apart would leave beams too short to be stiff
+    // finitely (EA/L): refuse them, naming the part.
+    let shortest = MIN_BEAM_FRACTION * r;
+    for (beam, role) in b.frame.beams.iter().zip(&b.roles) {
+        let (pa, pb) = (b.frame.nodes[beam.a], b.frame.nodes[beam.b]);
+        let length = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        if length.is_nan() || length <= shortest {
+            let part = match *role {
+                BeamRole::Ring => "ring".to_owned(),
+                BeamRole::WingFlexure { wing } | BeamRole::Spar { wing } => format!("wings.{wing}"),
+                BeamRole::StrutFlexure { strut } | BeamRole::StrutRod { strut } => {
+                    format!("struts.{strut}")
+                }
+            };
+            return Err(Error::invalid(
+                part,
+                format!("a beam {length:.3e} m long"),
+                format!(
+                    "attachments must be at least {shortest:.1e} m apart to be meshed \
+                     (merge them or move them apart)"
+                ),
+            ));
+        }
+    }
     let half = 0.5 * design.actuator.mass;
     let point_masses = if half > 0.0 {
         vec![(actuator[0], half), (actuator[1], half)]

@@ -373,6 +373,11 @@ impl Frame {
 /// reduction L⁻¹ K L⁻ᵀ: frequencies (Hz, ascending; negative eigenvalues of
 /// round-off read as 0) and the shapes as columns with unit modal mass.
 fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Result<(Vec<f64>, DMatrix<f64>)> {
+    if !(k.iter().all(|x| x.is_finite()) && m.iter().all(|x| x.is_finite())) {
+        return Err(Error::Solver(
+            "FE matrices are not finite (a beam of zero length?)".to_owned(),
+        ));
+    }
     let l_inv = m
         .clone()
         .cholesky()

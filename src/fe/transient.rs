@@ -97,7 +97,11 @@ impl FeTransient {
             ));
         }
         let n = dynamics.frame.dof();
-        if dynamics.mass.len() != n || u.len() != n || v.len() != n {
+        if dynamics.mass.len() != n
+            || dynamics.force_pattern.len() != n
+            || u.len() != n
+            || v.len() != n
+        {
             return Err(Error::Solver("FE transient: sizes disagree".to_owned()));
         }
         if dynamics.mass.iter().any(|m| !(m.is_finite() && *m > 0.0)) {
