@@ -307,3 +307,12 @@ fn malformed_files_are_rejected() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A ring angle beyond one turn either way is refused, naming it.
+#[test]
+fn ring_angles_beyond_a_turn_are_refused() {
+    let e = bad(&["modal", "design3", "--set", "wings.0.ring_angle=1e9"]);
+    assert!(e.contains("wings.0.ring_angle") && e.contains("2π"), "{e}");
+    let e = bad(&["modal", "design3", "--set", "struts.0.from.angle=-7"]);
+    assert!(e.contains("struts.0.from.angle"), "{e}");
+}

@@ -76,6 +76,13 @@ fn rod(key: &str, r: &Rod) -> Result<()> {
 
 fn ring_angle(key: &str, angle: f64) -> Result<()> {
     finite(key, angle)?;
+    if angle.abs() > 2.0 * std::f64::consts::PI {
+        return Err(Error::invalid(
+            key,
+            angle,
+            "must be between -2π and 2π rad (one turn either way)",
+        ));
+    }
     if angle.sin().abs() < MIN_EQUATOR_ANGLE.sin() {
         return Err(Error::invalid(
             key,

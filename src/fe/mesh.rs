@@ -370,11 +370,13 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
                         node
                     } else {
                         let q = b.frame.nodes[node];
+                        // A rigid arm of the spar's section, without the
+                        // membrane's mass.
                         b.line(
                             node,
                             [q[0], q[1] + offset],
                             1,
-                            spar,
+                            rod(&w.spar, 0.0),
                             BeamRole::Spar { wing },
                         )
                     }
