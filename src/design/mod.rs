@@ -70,6 +70,19 @@ pub struct FlexureHinge {
     pub material: Material,
 }
 
+impl FlexureHinge {
+    /// The modulus its bending uses, Pa: Young's E, or the plane-strain
+    /// E/(1 − ν²) of a strip much wider than thick.
+    pub fn bending_modulus(&self, plane_strain: bool) -> f64 {
+        let e = self.material.youngs_modulus;
+        if plane_strain {
+            e / (1.0 - self.material.poissons_ratio.powi(2))
+        } else {
+            e
+        }
+    }
+}
+
 /// A round rod (wing spar, strut).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -24,7 +24,7 @@
 use std::fmt::Write as _;
 
 use super::mesh::{BeamRole, FeModel};
-use crate::design::{Design, Material};
+use crate::design::Design;
 
 /// B31 beams per beam of the project's mesh.
 pub const SUBDIVISION: usize = 4;
@@ -58,14 +58,6 @@ fn rod_rectangle(diameter: f64) -> (f64, f64) {
     )
 }
 
-fn modulus(material: &Material, plane_strain: bool) -> f64 {
-    if plane_strain {
-        material.youngs_modulus / (1.0 - material.poissons_ratio.powi(2))
-    } else {
-        material.youngs_modulus
-    }
-}
-
 fn groups(design: &Design) -> [Group; 5] {
     let plane_strain = design.options.plane_strain_hinges;
     let w = &design.wing;
@@ -83,7 +75,7 @@ fn groups(design: &Design) -> [Group; 5] {
         },
         Group {
             name: "WING_FLEXURES",
-            modulus: modulus(&design.wing_hinge.material, plane_strain),
+            modulus: design.wing_hinge.bending_modulus(plane_strain),
             density: design.wing_hinge.material.density,
             width: design.wing_hinge.width,
             thickness: design.wing_hinge.thickness,
@@ -97,7 +89,7 @@ fn groups(design: &Design) -> [Group; 5] {
         },
         Group {
             name: "STRUT_FLEXURES",
-            modulus: modulus(&design.strut_hinge.material, plane_strain),
+            modulus: design.strut_hinge.bending_modulus(plane_strain),
             density: design.strut_hinge.material.density,
             width: design.strut_hinge.width,
             thickness: design.strut_hinge.thickness,

@@ -138,13 +138,12 @@ fn rod(r: &Rod, extra_line_density: f64) -> Section {
 }
 
 fn flexure(h: &FlexureHinge, plane_strain: bool) -> Section {
-    let e = h.material.youngs_modulus;
-    let modulus = if plane_strain {
-        e / (1.0 - h.material.poissons_ratio.powi(2))
-    } else {
-        e
-    };
-    rectangle(modulus, h.material.density, h.width, h.thickness)
+    rectangle(
+        h.bending_modulus(plane_strain),
+        h.material.density,
+        h.width,
+        h.thickness,
+    )
 }
 
 /// Wraps an angle to [0, 2π).

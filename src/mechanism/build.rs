@@ -58,12 +58,7 @@ pub fn ring_bushing_stiffness(bending_stiffness: f64, radius: f64) -> Option<[[f
 /// Torsional stiffness K = E w t³ / (12 l) of a small-length flexural pivot
 /// (Howell & Midha 1994), N m/rad, with its rating.
 fn flexure(h: &FlexureHinge, plane_strain: bool) -> (f64, FlexureRating) {
-    let e = h.material.youngs_modulus;
-    let modulus = if plane_strain {
-        e / (1.0 - h.material.poissons_ratio.powi(2))
-    } else {
-        e
-    };
+    let modulus = h.bending_modulus(plane_strain);
     let k = modulus * h.width * h.thickness.powi(3) / (12.0 * h.length);
     (
         k,
