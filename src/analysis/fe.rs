@@ -241,26 +241,12 @@ pub fn fe_start_up(
     duration: f64,
     frequency_hz: Option<f64>,
 ) -> Result<Vec<FeSample>> {
-    if !(duration.is_finite() && duration > 0.0 && duration <= 100.0) {
-        return Err(Error::invalid(
-            "duration",
-            duration,
-            "must be a positive time in seconds, at most 100",
-        ));
-    }
-    let drive = match frequency_hz.or(design.actuator.drive_frequency_hz) {
-        Some(f) if f.is_finite() && f > 0.0 => f,
-        Some(f) => {
-            return Err(Error::invalid(
-                "frequency",
-                f,
-                "must be a positive frequency in Hz",
-            ));
-        }
-        None => fe
-            .flapping_frequency_hz()
-            .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))?,
-    };
+    super::check_duration(duration)?;
+    let drive =
+        super::drive_frequency(frequency_hz.or(design.actuator.drive_frequency_hz), || {
+            fe.flapping_frequency_hz()
+                .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))
+        })?;
     let steps = (duration * drive * f64::from(FE_STEPS_PER_PERIOD)).ceil();
     if steps > 2.0e6 {
         return Err(Error::invalid(

@@ -157,6 +157,35 @@ pub fn resolve(design: &Design) -> Result<Resolved> {
     })
 }
 
+/// Refuses a start-up `duration` (s) that is not positive or over 100 s.
+fn check_duration(duration: f64) -> Result<()> {
+    if !(duration.is_finite() && duration > 0.0 && duration <= 100.0) {
+        return Err(Error::invalid(
+            "duration",
+            duration,
+            "must be a positive time in seconds, at most 100",
+        ));
+    }
+    Ok(())
+}
+
+/// The drive frequency of a start-up, Hz: `frequency_hz` when given (and
+/// positive), else `default`.
+fn drive_frequency(
+    frequency_hz: Option<f64>,
+    default: impl FnOnce() -> Result<f64>,
+) -> Result<f64> {
+    match frequency_hz {
+        Some(f) if f.is_finite() && f > 0.0 => Ok(f),
+        Some(f) => Err(Error::invalid(
+            "frequency",
+            f,
+            "must be a positive frequency in Hz",
+        )),
+        None => default(),
+    }
+}
+
 /// The nonlinear start-up transient from rest over `duration` s at
 /// `frequency_hz` (default: the design's drive frequency), as the paper's
 /// Fig. 9.
@@ -165,25 +194,9 @@ pub fn start_up(
     duration: f64,
     frequency_hz: Option<f64>,
 ) -> Result<Vec<TransientSample>> {
-    if !(duration.is_finite() && duration > 0.0 && duration <= 100.0) {
-        return Err(Error::invalid(
-            "duration",
-            duration,
-            "must be a positive time in seconds, at most 100",
-        ));
-    }
+    check_duration(duration)?;
     let lin = Linearised::new(design)?;
-    let drive = match frequency_hz {
-        Some(f) if f.is_finite() && f > 0.0 => f,
-        Some(f) => {
-            return Err(Error::invalid(
-                "frequency",
-                f,
-                "must be a positive frequency in Hz",
-            ));
-        }
-        None => lin.drive_hz()?,
-    };
+    let drive = drive_frequency(frequency_hz, || lin.drive_hz())?;
     let periods = duration * drive;
     if periods > MAX_START_UP_PERIODS {
         return Err(Error::invalid(
