@@ -210,33 +210,42 @@ impl Frame {
     /// Internal forces and tangent stiffness at displacements `u`.
     pub fn internal(&self, u: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>) {
         let n = self.dof();
-        let mut f = DVector::zeros(n);
         let mut k = DMatrix::zeros(n, n);
-        for beam in &self.beams {
-            let dofs = Self::element_dofs(beam);
-            let ue = Vec6::from_fn(|i, _| u[dofs[i]]);
-            let x0 = [self.nodes[beam.a], self.nodes[beam.b]];
-            let (fe, ke) = corotational(&beam.section, x0, &ue);
-            for i in 0..6 {
-                f[dofs[i]] += fe[i];
-                for j in 0..6 {
-                    k[(dofs[i], dofs[j])] += ke[(i, j)];
-                }
-            }
-        }
+        let f = self.assemble(u, Some(&mut k));
         (f, k)
     }
 
     /// Internal forces at displacements `u`, without the tangent.
     pub fn internal_forces(&self, u: &DVector<f64>) -> DVector<f64> {
-        let mut f = DVector::zeros(self.dof());
-        for beam in &self.beams {
+        self.assemble(u, None)
+    }
+
+    /// Each beam's displacements (u, v, θ at both ends), its degrees of
+    /// freedom and its initial end points.
+    fn elements<'a>(
+        &'a self,
+        u: &'a DVector<f64>,
+    ) -> impl Iterator<Item = (&'a Beam, [usize; 6], Vec6, [[f64; 2]; 2])> + 'a {
+        self.beams.iter().map(move |beam| {
             let dofs = Self::element_dofs(beam);
             let ue = Vec6::from_fn(|i, _| u[dofs[i]]);
-            let x0 = [self.nodes[beam.a], self.nodes[beam.b]];
-            let (fe, _) = corotational(&beam.section, x0, &ue);
+            (beam, dofs, ue, [self.nodes[beam.a], self.nodes[beam.b]])
+        })
+    }
+
+    /// The internal forces at `u`, adding the tangent into `tangent` when
+    /// given.
+    fn assemble(&self, u: &DVector<f64>, mut tangent: Option<&mut DMatrix<f64>>) -> DVector<f64> {
+        let mut f = DVector::zeros(self.dof());
+        for (beam, dofs, ue, x0) in self.elements(u) {
+            let (fe, ke) = corotational(&beam.section, x0, &ue);
             for i in 0..6 {
                 f[dofs[i]] += fe[i];
+                if let Some(k) = tangent.as_deref_mut() {
+                    for j in 0..6 {
+                        k[(dofs[i], dofs[j])] += ke[(i, j)];
+                    }
+                }
             }
         }
         f
@@ -244,13 +253,8 @@ impl Frame {
 
     /// Strain energy at displacements `u`, J.
     pub fn strain_energy(&self, u: &DVector<f64>) -> f64 {
-        self.beams
-            .iter()
-            .map(|beam| {
-                let dofs = Self::element_dofs(beam);
-                let ue = Vec6::from_fn(|i, _| u[dofs[i]]);
-                strain_energy(&beam.section, [self.nodes[beam.a], self.nodes[beam.b]], &ue)
-            })
+        self.elements(u)
+            .map(|(beam, _, ue, x0)| strain_energy(&beam.section, x0, &ue))
             .sum()
     }
 

@@ -226,10 +226,27 @@ impl FeTransient {
         result
     }
 
+    /// Newmark's acceleration and velocity at the end of a step of `h` s
+    /// that ends at displacements `u`: a = (u − u_n − h v_n)/(βh²) −
+    /// (½ − β)/β a_n (0 on held degrees of freedom), v = v_n + h [(1 − γ) a_n
+    /// + γ a].
+    fn newmark(&self, u: &DVector<f64>, h: f64) -> (DVector<f64>, DVector<f64>) {
+        let (b, g) = (self.beta, self.gamma);
+        let a = DVector::from_fn(u.len(), |i, _| {
+            if self.free[i] {
+                (u[i] - self.u[i] - h * self.v[i]) / (b * h * h) - (0.5 - b) / b * self.a[i]
+            } else {
+                0.0
+            }
+        });
+        let v = &self.v + (&self.a * (1.0 - g) + &a * g) * h;
+        (a, v)
+    }
+
     /// Advances by `h` s.
     fn advance(&mut self, h: f64) -> Result<()> {
         let n = self.u.len();
-        let (b, g, al) = (self.beta, self.gamma, self.alpha);
+        let al = self.alpha;
         let t1 = self.time + h;
         let f_alpha = self.external(t1) * (1.0 + al) - self.external(self.time) * al;
         // Predictor: the step at constant acceleration.
@@ -241,16 +258,14 @@ impl FeTransient {
         let mut previous = f64::INFINITY;
         for iteration in 1..=MAX_ITERATIONS {
             let f_int = self.dynamics.frame.internal_forces(&u);
+            let (a, v) = self.newmark(&u, h);
             let mut r = DVector::zeros(n);
             for i in 0..n {
                 if !self.free[i] {
                     continue;
                 }
-                let a =
-                    (u[i] - self.u[i] - h * self.v[i]) / (b * h * h) - (0.5 - b) / b * self.a[i];
-                let v = self.v[i] + h * ((1.0 - g) * self.a[i] + g * a);
-                r[i] = -(self.dynamics.mass[i] * a
-                    + self.damping[i] * ((1.0 + al) * v - al * self.v[i])
+                r[i] = -(self.dynamics.mass[i] * a[i]
+                    + self.damping[i] * ((1.0 + al) * v[i] - al * self.v[i])
                     + (1.0 + al) * f_int[i]
                     - al * self.f_int[i]
                     - f_alpha[i]);
@@ -273,14 +288,7 @@ impl FeTransient {
                 })
                 .fold(0.0, f64::max);
             if size < INCREMENT_TOLERANCE {
-                let a_new = DVector::from_fn(n, |i, _| {
-                    if self.free[i] {
-                        (u[i] - self.u[i] - h * self.v[i]) / (b * h * h) - (0.5 - b) / b * self.a[i]
-                    } else {
-                        0.0
-                    }
-                });
-                let v_new = &self.v + (&self.a * (1.0 - g) + &a_new * g) * h;
+                let (a_new, v_new) = self.newmark(&u, h);
                 self.f_int = self.dynamics.frame.internal_forces(&u);
                 self.u = u;
                 self.v = v_new;
