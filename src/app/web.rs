@@ -41,6 +41,9 @@ pub struct Page {
     /// The wgpu backend the canvas renders with (`Gl` for WebGL2,
     /// `BrowserWebGpu`), or `none` without wgpu.
     backend: String,
+    /// The design and preset whose fragment was last computed, and that
+    /// fragment: recomputed only when the design changes, not every frame.
+    fragment_of: Option<(crate::design::Design, String, Option<String>)>,
 }
 
 impl Page {
@@ -51,6 +54,7 @@ impl Page {
             inbox: Rc::new(RefCell::new(None)),
             frames: 0,
             backend: String::from("none"),
+            fragment_of: None,
         }
     }
 }
@@ -159,7 +163,26 @@ pub fn each_frame(app: &mut RingwingApp) {
         page.written = typed.clone();
         app.open_link(&typed);
     }
-    let fragment = app.link_fragment();
+    let fresh = app.page.as_ref().is_some_and(|p| {
+        p.fragment_of
+            .as_ref()
+            .is_some_and(|(d, preset, _)| *d == app.saved.design && *preset == app.saved.preset)
+    });
+    if !fresh {
+        let computed = (
+            app.saved.design.clone(),
+            app.saved.preset.clone(),
+            app.link_fragment(),
+        );
+        if let Some(page) = app.page.as_mut() {
+            page.fragment_of = Some(computed);
+        }
+    }
+    let fragment = app
+        .page
+        .as_ref()
+        .and_then(|p| p.fragment_of.as_ref())
+        .and_then(|(_, _, f)| f.clone());
     let fe_flapping = app.fe_flapping_hz();
     let fe_seconds = app.fe_solve_seconds();
     let Some(page) = app.page.as_mut() else {
