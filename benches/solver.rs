@@ -72,7 +72,7 @@ fn fe_transient(c: &mut Criterion) {
     let mut group = c.benchmark_group("fe_start_up");
     group.sample_size(10);
     group.bench_function("design1_0.5s", |b| {
-        b.iter(|| fe_start_up(black_box(&fe), &design, 0.5, None).map(|s| s.len()))
+        b.iter(|| fe_start_up(black_box(&fe), &design, 0.5, None).map(|s| s.samples().len()))
     });
     group.finish();
 }

@@ -281,10 +281,17 @@ pub fn run(command: &Command) -> Result<String> {
             let flapping = fe
                 .flapping_frequency_hz()
                 .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))?;
-            let modes: Vec<(f64, ModeKind, f64)> = fe
+            let modes: Vec<ModeRow> = fe
                 .modes
                 .iter()
-                .map(|m| (m.frequency_hz, m.kind, m.actuator_participation))
+                .map(|m| {
+                    (
+                        m.frequency_hz,
+                        m.kind,
+                        m.actuator_participation,
+                        Some(m.wing_rotation_share),
+                    )
+                })
                 .collect();
             let frame = &fe.model.frame;
             if *json {
@@ -310,11 +317,11 @@ pub fn run(command: &Command) -> Result<String> {
         Command::Modal { design, json, .. } => {
             let lin = Linearised::new(&load_design(design)?)?;
             let flapping = lin.flapping_hz()?;
-            let modes: Vec<(f64, ModeKind, f64)> = lin
+            let modes: Vec<ModeRow> = lin
                 .modal
                 .modes
                 .iter()
-                .map(|m| (m.frequency_hz, m.kind, m.actuator_participation))
+                .map(|m| (m.frequency_hz, m.kind, m.actuator_participation, None))
                 .collect();
             if *json {
                 modal_json(
@@ -410,14 +417,15 @@ pub fn run(command: &Command) -> Result<String> {
         } => {
             let d = load_design(design)?;
             let fe = fe_modal_analysis(&d, MeshDensity::default())?;
-            let samples = fe_start_up(&fe, &d, *duration, *frequency)?;
+            let start = fe_start_up(&fe, &d, *duration, *frequency)?;
+            let samples = start.samples();
             if format.json {
                 return to_json(&json!({ "model": "fe", "samples": samples }));
             }
             let mut out = String::new();
             if format.csv {
                 out.push_str("time_s,wing_root_rotation_rad,stroke_m,force_n,energy_j\n");
-                for s in &samples {
+                for s in samples {
                     let _ = writeln!(
                         out,
                         "{},{},{},{},{}",
@@ -641,18 +649,22 @@ fn mechanism_text(mech: &Mechanism) -> String {
     out
 }
 
-/// `modal --json`: the flapping frequency, the modes as (frequency Hz, kind,
-/// actuator participation), and the model's own fields in `extra`.
-fn modal_json(
-    flapping: f64,
-    modes: &[(f64, ModeKind, f64)],
-    extra: serde_json::Value,
-) -> Result<String> {
+/// A mode as (frequency Hz, kind, actuator participation, and for the beam
+/// model the share of the wing's static root rotation), shares 0 to 1.
+type ModeRow = (f64, ModeKind, f64, Option<f64>);
+
+/// `modal --json`: the flapping frequency, the modes, and the model's own
+/// fields in `extra`.
+fn modal_json(flapping: f64, modes: &[ModeRow], extra: serde_json::Value) -> Result<String> {
     let modes: Vec<_> = modes
         .iter()
-        .map(
-            |&(f, kind, p)| json!({ "frequency_hz": f, "kind": kind, "actuator_participation": p }),
-        )
+        .map(|&(f, kind, p, wing)| {
+            let mut mode = json!({ "frequency_hz": f, "kind": kind, "actuator_participation": p });
+            if let (Some(w), Some(o)) = (wing, mode.as_object_mut()) {
+                o.insert("wing_rotation_share".to_owned(), json!(w));
+            }
+            mode
+        })
         .collect();
     let mut out = json!({ "flapping_frequency_hz": flapping, "modes": modes });
     if let (Some(o), serde_json::Value::Object(e)) = (out.as_object_mut(), extra) {
@@ -662,22 +674,30 @@ fn modal_json(
 }
 
 /// `modal` as a table.
-fn modal_text(flapping: f64, modes: &[(f64, ModeKind, f64)]) -> String {
+fn modal_text(flapping: f64, modes: &[ModeRow]) -> String {
+    let wing = modes.iter().any(|m| m.3.is_some());
     let mut out = format!(
-        "flapping frequency: {flapping:.3} Hz\n\n mode  frequency (Hz)  kind      actuator participation\n"
+        "flapping frequency: {flapping:.3} Hz\n\n mode  frequency (Hz)  kind      actuator participation{}\n",
+        if wing { "  wing rotation share" } else { "" }
     );
-    for (i, &(f, kind, p)) in modes.iter().enumerate() {
+    // Round-off shares of a millionth or less print as 0, not −0.00.
+    let tidy = |x: f64| if x.abs() < 5e-7 { 0.0 } else { x };
+    for (i, &(f, kind, p, w)) in modes.iter().enumerate() {
         let kind = match kind {
             ModeKind::Rigid => "rigid",
             ModeKind::Flapping => "flapping",
             ModeKind::Other => "other",
         };
-        let _ = writeln!(
+        let _ = write!(
             out,
-            "{:>5}  {f:>14.3}  {kind:<8}  {:>8.2} %",
+            "{:>5}  {f:>14.3}  {kind:<8}  {:>20.2} %",
             i + 1,
-            100.0 * p
+            100.0 * tidy(p)
         );
+        if let Some(w) = w {
+            let _ = write!(out, "  {:>18.2} %", 100.0 * tidy(w));
+        }
+        out.push('\n');
     }
     out
 }

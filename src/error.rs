@@ -56,5 +56,16 @@ impl Error {
     }
 }
 
+impl Error {
+    /// A solver error with `context` put before its message (where the
+    /// failure happened); other errors unchanged.
+    pub fn in_context(self, context: impl std::fmt::Display) -> Self {
+        match self {
+            Error::Solver(message) => Error::Solver(format!("{context}: {message}")),
+            other => other,
+        }
+    }
+}
+
 /// Result with the crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;

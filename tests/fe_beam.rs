@@ -53,7 +53,7 @@ fn cantilever_frequencies() {
     let s = strip();
     let l = 0.05;
     let frame = straight(l, 10, s);
-    let f = frame.frequencies(&[0, 1, 2]).unwrap();
+    let f = frame.frequencies(&[0, 1, 2], 3).unwrap();
     let base = (s.bending_stiffness / (s.line_density * l.powi(4))).sqrt() / (2.0 * PI);
     // The axial modes are far above; the bending ones come first.
     for (i, bl) in [1.875104_f64, 4.694091, 7.854757].iter().enumerate() {
@@ -122,7 +122,7 @@ fn free_ring_matches_hoppe() {
     let s = strip();
     let r = 0.015;
     let frame = ring(r, 48, s);
-    let f = frame.frequencies(&[]).unwrap();
+    let f = frame.frequencies(&[], 9).unwrap();
     assert!(f[..3].iter().all(|&x| x < 1.0), "rigid: {:?}", &f[..3]);
     let base = (s.bending_stiffness / (s.line_density * r.powi(4))).sqrt() / (2.0 * PI);
     for (k, n) in [2.0_f64, 3.0, 4.0].iter().enumerate() {

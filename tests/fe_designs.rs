@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use ringwing::analysis::fe_modal_analysis;
 use ringwing::design::{PRESET_NAMES, StrutEnd, WingRoot, preset};
-use ringwing::fe::{BeamRole, MeshDensity, mesh};
+use ringwing::fe::{BeamRole, MeshDensity, Sparsity, mesh};
 use ringwing::prb::ModeKind;
 
 fn length(frame: &ringwing::fe::Frame, beam: &ringwing::fe::Beam) -> f64 {
@@ -120,7 +120,10 @@ fn every_preset_meshes_to_its_real_geometry_and_mass() {
             );
         }
         // Mass from the design: ring, flexures, spars and membranes, strut
-        // rods and their flexures, actuator.
+        // rods and their flexures, actuator; a hinged wing's flexure is
+        // centred on its ring point, with a mount of the bare spar rod from
+        // the ring point to the flexure's start and a lever of it from the
+        // flexure's end back to each strut end within the flexure.
         let ring_mass = d.ring.material.density * 2.0 * PI * r * d.ring.width * d.ring.thickness;
         let w = &d.wing;
         let spar_density = w.spar.material.density * PI * w.spar.diameter.powi(2) / 4.0
@@ -128,12 +131,24 @@ fn every_preset_meshes_to_its_real_geometry_and_mass() {
         let flexure_density =
             |f: &ringwing::design::FlexureHinge| f.material.density * f.width * f.thickness;
         let mut expected = ring_mass + d.actuator.mass;
-        for mount in &d.wings {
-            let flex = match mount.root {
-                WingRoot::Hinged => h.length,
+        let rod = w.spar.material.density * PI * w.spar.diameter.powi(2) / 4.0;
+        for (i, mount) in d.wings.iter().enumerate() {
+            let half = match mount.root {
+                WingRoot::Hinged => 0.5 * h.length,
                 WingRoot::Clamped => 0.0,
             };
-            expected += flexure_density(h) * flex + spar_density * (w.span - flex);
+            expected +=
+                flexure_density(h) * 2.0 * half + spar_density * (w.span - half) + rod * half;
+            for s in &d.struts {
+                for end in [&s.from, &s.to] {
+                    if let StrutEnd::Wing { wing, position, .. } = end
+                        && *wing == i
+                        && *position < half
+                    {
+                        expected += rod * (half - position);
+                    }
+                }
+            }
         }
         let rod_density = d.strut.material.density * PI * d.strut.diameter.powi(2) / 4.0;
         for s in &d.struts {
@@ -221,8 +236,13 @@ fn the_fe_frequency_response_matches_the_direct_solve() {
         let f0 = fe.flapping_frequency_hz().unwrap();
         let model = &fe.model;
         let n = model.frame.dof();
-        let (_, k) = model.frame.internal(&DVector::zeros(n));
-        let mut m = model.frame.mass();
+        let sparsity = Sparsity::of(&model.frame);
+        let k = model
+            .frame
+            .internal(&DVector::zeros(n), &sparsity)
+            .1
+            .to_dense();
+        let mut m = model.frame.mass(&sparsity).to_dense();
         for &(node, mass) in &model.point_masses {
             m[(3 * node, 3 * node)] += mass;
             m[(3 * node + 1, 3 * node + 1)] += mass;
@@ -290,4 +310,61 @@ fn design1_resonates_alike_in_the_fe_and_prb_models() {
     assert!((fe.frequency_hz - prb.frequency_hz).abs() < 0.01 * prb.frequency_hz);
     let (qf, qp) = (fe.quality_factor.unwrap(), prb.quality_factor.unwrap());
     assert!((qf - qp).abs() < 0.1 * qp, "Q: FE {qf}, PRB {qp}");
+}
+
+/// The sparse shift-invert block Krylov eigensolver (`fe::lowest_modes`)
+/// against nalgebra's dense symmetric eigensolver on the Cholesky-reduced
+/// pencil L⁻¹ K L⁻ᵀ of every preset's whole beam model: the 60 lowest
+/// frequencies within 10⁻⁶ (relative, or 10⁻³ Hz for the rigid modes), and
+/// the actuator participation shares of the modes found adding up to at most
+/// 1 (to the round-off of the static solve, 10⁻⁵) and more than 0.9.
+#[test]
+fn sparse_modes_match_the_dense_eigensolver() {
+    use nalgebra::DVector;
+    use ringwing::analysis::FE_MODES;
+
+    for name in PRESET_NAMES {
+        let fe = fe_modal_analysis(&preset(name).unwrap(), MeshDensity::default()).unwrap();
+        let model = &fe.model;
+        let n = model.frame.dof();
+        let sparsity = Sparsity::of(&model.frame);
+        let k = model
+            .frame
+            .internal(&DVector::zeros(n), &sparsity)
+            .1
+            .to_dense();
+        let mut m = model.frame.mass(&sparsity).to_dense();
+        for &(node, mass) in &model.point_masses {
+            m[(3 * node, 3 * node)] += mass;
+            m[(3 * node + 1, 3 * node + 1)] += mass;
+        }
+        let l_inv = m.cholesky().unwrap().l().try_inverse().unwrap();
+        let a = &l_inv * &k * l_inv.transpose();
+        let mut dense: Vec<f64> = (&a + a.transpose())
+            .scale(0.5)
+            .symmetric_eigenvalues()
+            .iter()
+            .map(|l| l.max(0.0).sqrt() / (2.0 * PI))
+            .collect();
+        dense.sort_by(f64::total_cmp);
+        assert_eq!(fe.modes.len(), FE_MODES.min(n), "{name}");
+        for (i, mode) in fe.modes.iter().enumerate().skip(3) {
+            let d = dense[i];
+            assert!(
+                (mode.frequency_hz - d).abs() <= 1e-6 * d + 1e-3,
+                "{name} mode {i}: {} vs dense {d} Hz",
+                mode.frequency_hz
+            );
+        }
+        assert!(
+            dense[..3].iter().all(|&f| f < 1.0),
+            "{name}: {:?}",
+            &dense[..3]
+        );
+        let shares: f64 = fe.modes.iter().map(|m| m.actuator_participation).sum();
+        assert!(
+            shares <= 1.0 + 1e-5 && shares > 0.9,
+            "{name}: shares {shares}"
+        );
+    }
 }

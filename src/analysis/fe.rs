@@ -21,15 +21,22 @@ pub struct FeMode {
     pub frequency_hz: f64,
     /// Rigid, flapping or other.
     pub kind: ModeKind,
-    /// Share of the actuator's participation (φᵀ f_act)²/ω² among the
-    /// elastic modes (0 to 1): the mode's share of the static stroke under
-    /// the actuator, φ at unit modal mass and f_act the unit force pair.
+    /// The mode's share (φᵀ f_act)²/ω² of the static stroke f_actᵀ K⁺ f_act
+    /// under the actuator (0 to 1; the shares of every elastic mode add up
+    /// to 1), φ at unit modal mass and f_act the unit force pair.
     pub actuator_participation: f64,
+    /// The mode's share (φᵀ f_act)(φ_θ)/ω² of wing 0's static root rotation
+    /// θ = (K⁺ f_act)_θ under the actuator (the shares of every elastic
+    /// mode add up to 1; a mode that turns the wing against the static
+    /// rotation has a negative share), φ_θ the mode's wing-root rotation; 0
+    /// without wings.
+    pub wing_rotation_share: f64,
     /// Nodal displacements (u, v, θ per node; m, m, rad), unit modal mass.
     pub shape: DVector<f64>,
 }
 
-/// The modes of a design's beam model, ascending in frequency.
+/// The modes of a design's beam model, ascending in frequency: the
+/// [`FE_MODES`] lowest.
 #[derive(Debug, Clone)]
 pub struct FeModalAnalysis {
     /// The beam model.
@@ -52,55 +59,86 @@ impl FeModalAnalysis {
 /// Rigid-body modes of a free planar frame: two translations and a rotation.
 const RIGID_MODES: usize = 3;
 
-/// Meshes `design` at `density` and finds its modes. A free planar frame
-/// has exactly three rigid-body modes, its three lowest; the flapping mode is
-/// the elastic mode the actuator drives hardest. As in the PRB model that is
-/// the largest actuator participation (φᵀf)², here weighted by 1/ω² (the
-/// mode's share of the static stroke): on a fine mesh the actuator's point
-/// loads excite every local mode of the ring, whose (φᵀf)² at unit modal
-/// mass grows with the mode number, and without the weight a bare ring's
-/// flapping mode would be one of its highest.
+/// Modes the FE modal analysis finds: the lowest 60 (three of them rigid),
+/// or all of a smaller model's.
+pub const FE_MODES: usize = 60;
+
+/// Meshes `design` at `density` and finds its [`FE_MODES`] lowest modes
+/// (sparse, [`crate::fe::lowest_modes`]). A free planar frame has exactly
+/// three rigid-body modes, its three lowest. The flapping mode is the
+/// elastic mode that carries the largest share of wing 0's static root
+/// rotation under the actuator, (φᵀf)(φ_θ)/ω² of θ = (K⁺f)_θ, or for a
+/// design without wings the largest share of the static stroke,
+/// (φᵀf)²/ω² of fᵀK⁺f; a static solve gives both wholes, so the shares are
+/// of every mode, found or not. The PRB model's rigid struts tie the
+/// ring's ovalisation to the wings in one symmetric mode, which the
+/// actuator drives alone; in the beam model the ring also ovalises against
+/// nearly still wings, a mode of its own that takes most of the stroke, so
+/// here the wings' motion tells the flapping mode. The weight 1/ω² keeps
+/// the fine mesh's local ring modes, whose (φᵀf)² at unit modal mass grows
+/// with the mode number, from winning.
 pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModalAnalysis> {
     let model = mesh(design, density)?;
-    let (frequencies, shapes) = model.frame.modes(&model.point_masses)?;
+    let (frequencies, shapes) = model.frame.modes(&model.point_masses, FE_MODES)?;
     let mut actuator = DVector::zeros(model.frame.dof());
     let [top, bottom] = model.actuator;
     actuator[3 * top + 1] += 1.0;
     actuator[3 * bottom + 1] -= 1.0;
+    // K⁺f from a static solve with one node held: the pair is in
+    // equilibrium, so the held node takes no reaction.
+    let deflection = model.frame.solve_linear(&actuator, &[0, 1, 2])?;
+    let static_stroke = actuator.dot(&deflection);
+    let root = wing_root(&model).map(|(spar, ring, _)| (3 * spar + 2, 3 * ring + 2));
+    let static_rotation = root.map_or(0.0, |(s, r)| deflection[s] - deflection[r]);
+    let share = |whole: f64, part: f64| if whole != 0.0 { part / whole } else { 0.0 };
     let mut modes: Vec<FeMode> = frequencies
         .iter()
         .enumerate()
         .map(|(i, &f)| {
             let shape = shapes.column(i).into_owned();
-            let rigid = i < RIGID_MODES;
+            let rigid = i < RIGID_MODES || f <= 0.0;
+            let (stroke, rotation) = if rigid {
+                (0.0, 0.0)
+            } else {
+                let w2 = (2.0 * PI * f).powi(2);
+                let drive = shape.dot(&actuator);
+                let turn = root.map_or(0.0, |(s, r)| shape[s] - shape[r]);
+                (drive * drive / w2, drive * turn / w2)
+            };
             FeMode {
-                frequency_hz: if rigid { 0.0 } else { f },
-                kind: if rigid {
+                frequency_hz: if i < RIGID_MODES { 0.0 } else { f },
+                kind: if i < RIGID_MODES {
                     ModeKind::Rigid
                 } else {
                     ModeKind::Other
                 },
-                actuator_participation: if rigid || f <= 0.0 {
+                actuator_participation: if rigid {
                     0.0
                 } else {
-                    shape.dot(&actuator).powi(2) / (2.0 * PI * f).powi(2)
+                    share(static_stroke, stroke)
+                },
+                wing_rotation_share: if rigid {
+                    0.0
+                } else {
+                    share(static_rotation, rotation)
                 },
                 shape,
             }
         })
         .collect();
-    let total: f64 = modes.iter().map(|m| m.actuator_participation).sum();
-    let mut flapping = None;
-    let mut best = 0.0;
-    for (i, m) in modes.iter_mut().enumerate() {
-        if total > 0.0 {
-            m.actuator_participation /= total;
+    let score = |m: &FeMode| {
+        if root.is_some() && static_rotation != 0.0 {
+            m.wing_rotation_share
+        } else {
+            m.actuator_participation
         }
-        if m.actuator_participation > best {
-            best = m.actuator_participation;
-            flapping = Some(i);
-        }
-    }
+    };
+    let flapping = modes
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.kind != ModeKind::Rigid && score(m) > 0.0)
+        .max_by(|(_, a), (_, b)| score(a).total_cmp(&score(b)))
+        .map(|(i, _)| i);
     if let Some(i) = flapping {
         modes[i].kind = ModeKind::Flapping;
     }
@@ -131,16 +169,15 @@ fn wing_root(model: &FeModel) -> Option<(usize, usize, usize)> {
     Some((spar, w.ring, w.tip))
 }
 
-/// Modes kept in [`fe_frequency_response`]: every mode up to ten times the
-/// sweep's last frequency, at least this many.
+/// Modes kept in [`fe_frequency_response`]: every mode found up to ten times
+/// the sweep's last frequency, at least this many.
 const LEAST_RESPONSE_MODES: usize = 30;
-/// At most this many.
-const MOST_RESPONSE_MODES: usize = 120;
 
 /// The beam model's steady response to the actuator's force F₀ sin ωt over
 /// `points` frequencies from `from_hz` to `to_hz`, by modal superposition:
-/// (Ω² − ω² + iω Φᵀ C Φ) q = Φᵀ f F₀ on the modes up to ten times `to_hz`
-/// (at least 30, at most 120), with the drag dampers of [`crate::fe::mesh`] coupling them.
+/// (Ω² − ω² + iω Φᵀ C Φ) q = Φᵀ f F₀ on the modes found up to ten times
+/// `to_hz` (at least 30), with the drag dampers of [`crate::fe::mesh`]
+/// coupling them.
 /// Wing 0's root rotation is its spar's first node's rotation relative to
 /// its ring node (for a clamped wing: the spar's slope at its first node
 /// past the ring); the stroke is the change of the actuator points'
@@ -157,7 +194,7 @@ pub fn fe_frequency_response(
         .iter()
         .position(|m| m.frequency_hz > 10.0 * to_hz.abs())
         .unwrap_or(fe.modes.len())
-        .clamp(LEAST_RESPONSE_MODES, MOST_RESPONSE_MODES)
+        .max(LEAST_RESPONSE_MODES)
         .min(fe.modes.len());
     let modes = &fe.modes[..keep];
     let omega2: Vec<f64> = modes
@@ -231,73 +268,210 @@ pub const FE_START_UP_ALPHA: f64 = -0.05;
 /// Steps per drive period of the beam model's start-up.
 pub const FE_STEPS_PER_PERIOD: u32 = 48;
 
+/// The beam model's displacements at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeSnapshot {
+    /// Time, s.
+    pub time: f64,
+    /// Nodal displacements (u, v, θ per node; m, m, rad) from the mesh's
+    /// rest positions.
+    pub displacements: DVector<f64>,
+}
+
 /// The beam model's nonlinear start-up from rest under the actuator force
-/// F₀ sin 2πft over `duration` s, at `frequency_hz` or else the design's
-/// drive frequency or else the FE flapping frequency (the paper's Fig. 9 for
-/// the beam model): HHT-α on the co-rotational beams, lumped mass.
+/// F₀ sin 2πft (the paper's Fig. 9 for the beam model, and its Fig. 8, the
+/// deformed shape at the largest amplitude): HHT-α on the co-rotational
+/// beams, lumped mass, [`FE_STEPS_PER_PERIOD`] steps per drive period. It is
+/// stepped, so that a caller can spread it over frames: [`FeStartUp::new`],
+/// then [`FeStartUp::advance`] until it is finished.
+pub struct FeStartUp {
+    run: crate::fe::FeTransient,
+    /// Duration, s.
+    duration: f64,
+    /// Time step, s.
+    step: f64,
+    drive_hz: f64,
+    force_amplitude: f64,
+    actuator: [usize; 2],
+    /// Rest distance of the actuator's points, m.
+    rest_gap: f64,
+    root: Option<(usize, usize, usize)>,
+    nodes: Vec<[f64; 2]>,
+    samples: Vec<FeSample>,
+    peak: FeSnapshot,
+    /// Index of `peak` in `samples`.
+    peak_sample: usize,
+    /// The amplitude at `peak`: rad, or m without wings.
+    peak_amplitude: f64,
+}
+
+impl FeStartUp {
+    /// Sets up the start-up of `fe`'s beam model over `duration` s, at
+    /// `frequency_hz` or else the design's drive frequency or else the FE
+    /// flapping frequency. Refuses a duration that is not positive and
+    /// finite, and one that needs more than 2 000 000 steps.
+    pub fn new(
+        fe: &FeModalAnalysis,
+        design: &Design,
+        duration: f64,
+        frequency_hz: Option<f64>,
+    ) -> Result<FeStartUp> {
+        super::check_duration(duration)?;
+        let drive =
+            super::drive_frequency(frequency_hz.or(design.actuator.drive_frequency_hz), || {
+                fe.flapping_frequency_hz()
+                    .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))
+            })?;
+        let steps = (duration * drive * f64::from(FE_STEPS_PER_PERIOD)).ceil();
+        if steps > 2.0e6 {
+            return Err(Error::invalid(
+                "duration",
+                duration,
+                format!("needs {steps:.0} steps at {drive} Hz; at most 2000000"),
+            ));
+        }
+        let model = &fe.model;
+        let mut mass = model.frame.lumped_mass();
+        for &(node, m) in &model.point_masses {
+            mass[3 * node] += m;
+            mass[3 * node + 1] += m;
+        }
+        let n = model.frame.dof();
+        let [top, bottom] = model.actuator;
+        let mut pattern = DVector::zeros(n);
+        pattern[3 * top + 1] = 1.0;
+        pattern[3 * bottom + 1] = -1.0;
+        let dynamics = crate::fe::FeDynamics {
+            frame: model.frame.clone(),
+            mass,
+            dampers: model.dampers.clone(),
+            force_pattern: pattern,
+            force_amplitude: model.force_amplitude,
+            drive_hz: drive,
+            fixed: Vec::new(),
+        };
+        let step = 1.0 / (drive * f64::from(FE_STEPS_PER_PERIOD));
+        let run = crate::fe::FeTransient::from_rest(dynamics, FE_START_UP_ALPHA, step)?;
+        let nodes = model.frame.nodes.clone();
+        let rest_gap = (nodes[top][1] - nodes[bottom][1]).hypot(nodes[top][0] - nodes[bottom][0]);
+        let mut start = FeStartUp {
+            peak: FeSnapshot {
+                time: 0.0,
+                displacements: DVector::zeros(n),
+            },
+            run,
+            duration,
+            step,
+            drive_hz: drive,
+            force_amplitude: model.force_amplitude,
+            actuator: model.actuator,
+            rest_gap,
+            root: wing_root(model),
+            nodes,
+            samples: Vec::new(),
+            peak_sample: 0,
+            peak_amplitude: 0.0,
+        };
+        start.samples.push(start.sample());
+        Ok(start)
+    }
+
+    fn sample(&self) -> FeSample {
+        let u = self.run.displacements();
+        let [top, bottom] = self.actuator;
+        let nodes = &self.nodes;
+        let rotation = self
+            .root
+            .map_or(0.0, |(spar, ring, _)| u[3 * spar + 2] - u[3 * ring + 2]);
+        let dx = nodes[top][0] + u[3 * top] - nodes[bottom][0] - u[3 * bottom];
+        let dy = nodes[top][1] + u[3 * top + 1] - nodes[bottom][1] - u[3 * bottom + 1];
+        let t = self.run.time();
+        FeSample {
+            time: t,
+            wing_root_rotation: rotation,
+            stroke: dx.hypot(dy) - self.rest_gap,
+            force: self.force_amplitude * (2.0 * PI * self.drive_hz * t).sin(),
+            energy: self.run.energy(),
+        }
+    }
+
+    /// Advances by at most `steps` time steps; true once the start-up has
+    /// reached its duration. After an error the samples so far remain.
+    pub fn advance(&mut self, steps: usize) -> Result<bool> {
+        for _ in 0..steps {
+            if self.is_finished() {
+                break;
+            }
+            self.run.step()?;
+            let s = self.sample();
+            let amplitude = if self.root.is_some() {
+                s.wing_root_rotation.abs()
+            } else {
+                s.stroke.abs()
+            };
+            if amplitude > self.peak_amplitude {
+                self.peak_amplitude = amplitude;
+                self.peak_sample = self.samples.len();
+                self.peak = FeSnapshot {
+                    time: s.time,
+                    displacements: self.run.displacements().clone(),
+                };
+            }
+            self.samples.push(s);
+        }
+        Ok(self.is_finished())
+    }
+
+    /// Whether the start-up has reached its duration.
+    pub fn is_finished(&self) -> bool {
+        self.run.time() >= self.duration - 0.5 * self.step
+    }
+
+    /// Share of the duration done, 0 to 1.
+    pub fn progress(&self) -> f64 {
+        (self.run.time() / self.duration).clamp(0.0, 1.0)
+    }
+
+    /// Drive frequency, Hz.
+    pub fn drive_hz(&self) -> f64 {
+        self.drive_hz
+    }
+
+    /// Time step, s.
+    pub fn time_step(&self) -> f64 {
+        self.step
+    }
+
+    /// Index into [`FeStartUp::samples`] of [`FeStartUp::peak`].
+    pub fn peak_sample(&self) -> usize {
+        self.peak_sample
+    }
+
+    /// The samples so far, one per time step from t = 0.
+    pub fn samples(&self) -> &[FeSample] {
+        &self.samples
+    }
+
+    /// The displacements now.
+    pub fn displacements(&self) -> &DVector<f64> {
+        self.run.displacements()
+    }
+
+    /// The displacements at the largest amplitude so far: the largest
+    /// wing-root rotation, or without wings the largest stroke.
+    pub fn peak(&self) -> &FeSnapshot {
+        &self.peak
+    }
+}
+
+/// The beam model's start-up ([`FeStartUp`]) run to its end.
 pub fn fe_start_up(
     fe: &FeModalAnalysis,
     design: &Design,
     duration: f64,
     frequency_hz: Option<f64>,
-) -> Result<Vec<FeSample>> {
-    super::check_duration(duration)?;
-    let drive =
-        super::drive_frequency(frequency_hz.or(design.actuator.drive_frequency_hz), || {
-            fe.flapping_frequency_hz()
-                .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))
-        })?;
-    let steps = (duration * drive * f64::from(FE_STEPS_PER_PERIOD)).ceil();
-    if steps > 2.0e6 {
-        return Err(Error::invalid(
-            "duration",
-            duration,
-            format!("needs {steps:.0} steps at {drive} Hz; at most 2000000"),
-        ));
-    }
-    let model = &fe.model;
-    let mut mass = model.frame.lumped_mass();
-    for &(node, m) in &model.point_masses {
-        mass[3 * node] += m;
-        mass[3 * node + 1] += m;
-    }
-    let n = model.frame.dof();
-    let [top, bottom] = model.actuator;
-    let mut pattern = DVector::zeros(n);
-    pattern[3 * top + 1] = 1.0;
-    pattern[3 * bottom + 1] = -1.0;
-    let dynamics = crate::fe::FeDynamics {
-        frame: model.frame.clone(),
-        mass,
-        dampers: model.dampers.clone(),
-        force_pattern: pattern,
-        force_amplitude: model.force_amplitude,
-        drive_hz: drive,
-        fixed: Vec::new(),
-    };
-    let h = 1.0 / (drive * f64::from(FE_STEPS_PER_PERIOD));
-    let mut run = crate::fe::FeTransient::from_rest(dynamics, FE_START_UP_ALPHA, h)?;
-    let root = wing_root(model);
-    let nodes = &model.frame.nodes;
-    let rest = (nodes[top][1] - nodes[bottom][1]).hypot(nodes[top][0] - nodes[bottom][0]);
-    let sample = |run: &crate::fe::FeTransient| {
-        let u = run.displacements();
-        let rotation = root.map_or(0.0, |(spar, ring, _)| u[3 * spar + 2] - u[3 * ring + 2]);
-        let dx = nodes[top][0] + u[3 * top] - nodes[bottom][0] - u[3 * bottom];
-        let dy = nodes[top][1] + u[3 * top + 1] - nodes[bottom][1] - u[3 * bottom + 1];
-        let t = run.time();
-        FeSample {
-            time: t,
-            wing_root_rotation: rotation,
-            stroke: dx.hypot(dy) - rest,
-            force: model.force_amplitude * (2.0 * PI * drive * t).sin(),
-            energy: run.energy(),
-        }
-    };
-    let mut samples = vec![sample(&run)];
-    while run.time() < duration - 0.5 * h {
-        run.step()?;
-        samples.push(sample(&run));
-    }
-    Ok(samples)
+) -> Result<FeStartUp> {
+    let mut start = FeStartUp::new(fe, design, duration, frequency_hz)?;
+    while !start.advance(usize::MAX)? {}
+    Ok(start)
 }

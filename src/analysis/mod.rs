@@ -7,8 +7,8 @@ mod fe;
 
 pub use energy::{EnergyBalance, energy_balance};
 pub use fe::{
-    FE_START_UP_ALPHA, FE_STEPS_PER_PERIOD, FeModalAnalysis, FeMode, FeSample,
-    fe_frequency_response, fe_modal_analysis, fe_start_up,
+    FE_MODES, FE_START_UP_ALPHA, FE_STEPS_PER_PERIOD, FeModalAnalysis, FeMode, FeSample,
+    FeSnapshot, FeStartUp, fe_frequency_response, fe_modal_analysis, fe_start_up,
 };
 
 use nalgebra::DVector;

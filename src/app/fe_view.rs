@@ -1,15 +1,17 @@
-//! The beam finite-element check in the app: the FE modes and frequency
-//! response of the current design, solved without freezing the app
-//! (natively on a background thread; in the browser, which has no threads
-//! here, one stage per frame: the modes, then the sweep), and the FE mesh
-//! drawn in a mode shape by the same renderer.
+//! The beam finite-element check in the app: the FE modes, frequency
+//! response and nonlinear start-up of the current design, solved without
+//! freezing the app (natively on a background thread; in the browser, which
+//! has no threads here, in stages across frames: the modes, the sweep, then
+//! the start-up a frame's budget at a time), and the FE mesh drawn in a mode
+//! shape, replaying the start-up, or at the start-up's largest amplitude by
+//! the same renderer.
 
 use std::time::Duration;
 
 use eframe::egui::Color32;
 use web_time::Instant;
 
-use crate::analysis::{FeModalAnalysis, fe_frequency_response, fe_modal_analysis};
+use crate::analysis::{FeModalAnalysis, FeStartUp, fe_frequency_response, fe_modal_analysis};
 use crate::design::Design;
 use crate::fe::{BeamRole, MeshDensity};
 use crate::prb::FrequencyResponse;
@@ -33,12 +35,114 @@ pub struct FeResult {
     /// Its response from half to one and a half times the FE flapping
     /// frequency.
     pub response: Option<FrequencyResponse>,
+    /// Its start-up from rest at the FE flapping frequency, as far as it
+    /// got.
+    pub start_up: Option<FeStartUpRecord>,
     /// Time the solve took.
     pub solve_time: Duration,
 }
 
+/// The beam model's start-up as the app shows it.
+pub struct FeStartUpRecord {
+    /// (time s, wing-root rotation rad), one per step.
+    pub samples: Vec<[f64; 2]>,
+    /// Each step's nodal displacements (u, v per node, m; f32 to keep the
+    /// record light).
+    pub frames: Vec<Vec<f32>>,
+    /// Index into `frames` of the largest amplitude.
+    pub peak: usize,
+    /// Drive frequency, Hz.
+    pub drive_hz: f64,
+    /// Time step, s.
+    pub step: f64,
+    /// Why it stopped short of its duration, if it did.
+    pub failure: Option<String>,
+}
+
+impl FeStartUpRecord {
+    /// Largest wing-root rotation, rad.
+    pub fn largest_rotation(&self) -> f64 {
+        self.samples.iter().map(|s| s[1].abs()).fold(0.0, f64::max)
+    }
+}
+
 /// Points of the app's FE sweep.
 const FE_SWEEP_POINTS: usize = 200;
+
+/// Duration of the app's FE start-up, s (the paper's Fig. 9).
+pub const FE_START_UP_SECONDS: f64 = 0.5;
+
+/// Share of a browser frame the FE start-up may take.
+#[cfg(target_arch = "wasm32")]
+const START_UP_BUDGET: Duration = Duration::from_millis(20);
+
+/// A start-up being stepped and recorded.
+struct Recorder {
+    run: FeStartUp,
+    frames: Vec<Vec<f32>>,
+}
+
+impl Recorder {
+    fn new(modal: &FeModalAnalysis, design: &Design) -> Result<Recorder, String> {
+        // At the FE flapping frequency whatever the design's own drive.
+        let f = modal.flapping_frequency_hz();
+        let run =
+            FeStartUp::new(modal, design, FE_START_UP_SECONDS, f).map_err(|e| e.to_string())?;
+        let mut r = Recorder {
+            frames: Vec::new(),
+            run,
+        };
+        r.record();
+        Ok(r)
+    }
+
+    fn record(&mut self) {
+        let u = self.run.displacements();
+        self.frames.push(
+            (0..u.len() / 3)
+                .flat_map(|n| [u[3 * n] as f32, u[3 * n + 1] as f32])
+                .collect(),
+        );
+    }
+
+    /// Steps until finished, failed, or `budget` is spent; true when done
+    /// either way.
+    fn advance(&mut self, budget: Option<Duration>) -> Result<bool, String> {
+        let t0 = Instant::now();
+        while !self.run.is_finished() {
+            if budget.is_some_and(|b| t0.elapsed() >= b) {
+                return Ok(false);
+            }
+            self.run.advance(1).map_err(|e| e.to_string())?;
+            self.record();
+        }
+        Ok(true)
+    }
+
+    fn finish(self, failure: Option<String>) -> FeStartUpRecord {
+        FeStartUpRecord {
+            samples: self
+                .run
+                .samples()
+                .iter()
+                .map(|s| [s.time, s.wing_root_rotation])
+                .collect(),
+            frames: self.frames,
+            peak: self.run.peak_sample(),
+            drive_hz: self.run.drive_hz(),
+            step: self.run.time_step(),
+            failure,
+        }
+    }
+}
+
+/// The start-up of `modal`'s model, run to its end or its failure.
+#[cfg(not(target_arch = "wasm32"))]
+fn start_up(modal: &FeModalAnalysis, design: &Design) -> Option<FeStartUpRecord> {
+    let mut r = Recorder::new(modal, design).ok()?;
+    let failure = r.advance(None).err();
+    Some(r.finish(failure))
+}
 
 /// Where the FE solve of the current design stands.
 pub enum FeState {
@@ -60,17 +164,33 @@ pub struct Job {
     #[cfg(target_arch = "wasm32")]
     design: Design,
     #[cfg(target_arch = "wasm32")]
-    modal: Option<FeModalAnalysis>,
+    stage: Stage,
+}
+
+/// Where a browser FE solve is.
+#[cfg(target_arch = "wasm32")]
+enum Stage {
+    Modes,
+    Sweep(FeModalAnalysis),
+    StartUp(Box<(FeModalAnalysis, Option<FrequencyResponse>, Recorder)>),
+    Between,
 }
 
 impl Job {
     /// What the job is doing, for the progress line.
-    pub fn stage(&self) -> &'static str {
+    pub fn stage(&self) -> String {
         #[cfg(target_arch = "wasm32")]
-        if self.modal.is_some() {
-            return "frequency response";
+        match &self.stage {
+            Stage::Sweep(_) => return "frequency response".to_owned(),
+            Stage::StartUp(s) => {
+                return format!("start-up, {:.0} %", 100.0 * s.2.run.progress());
+            }
+            Stage::Modes | Stage::Between => {}
         }
-        "modes"
+        #[cfg(not(target_arch = "wasm32"))]
+        return "modes, frequency response, start-up".to_owned();
+        #[cfg(target_arch = "wasm32")]
+        "modes".to_owned()
     }
 
     /// Seconds since the job started.
@@ -89,9 +209,11 @@ fn solve(design: &Design) -> Result<FeResult, String> {
     let t0 = Instant::now();
     let modal = fe_modal_analysis(design, MeshDensity::default()).map_err(|e| e.to_string())?;
     let response = response(&modal);
+    let start_up = start_up(&modal, design);
     Ok(FeResult {
         modal,
         response,
+        start_up,
         solve_time: t0.elapsed(),
     })
 }
@@ -121,7 +243,7 @@ impl FeState {
             FeState::Running(Box::new(Job {
                 started: Instant::now(),
                 design: design.clone(),
-                modal: None,
+                stage: Stage::Modes,
             }))
         }
     }
@@ -146,20 +268,41 @@ impl FeState {
         }
         #[cfg(target_arch = "wasm32")]
         {
-            match job.modal.take() {
-                None => match fe_modal_analysis(&job.design, MeshDensity::default()) {
-                    Ok(m) => job.modal = Some(m),
-                    Err(e) => *self = FeState::Failed(e.to_string()),
-                },
-                Some(modal) => {
-                    let response = response(&modal);
-                    let solve_time = job.started.elapsed();
-                    *self = FeState::Done(Box::new(FeResult {
-                        modal,
-                        response,
-                        solve_time,
-                    }));
+            match std::mem::replace(&mut job.stage, Stage::Between) {
+                Stage::Modes | Stage::Between => {
+                    match fe_modal_analysis(&job.design, MeshDensity::default()) {
+                        Ok(m) => job.stage = Stage::Sweep(m),
+                        Err(e) => *self = FeState::Failed(e.to_string()),
+                    }
                 }
+                Stage::Sweep(modal) => {
+                    let response = response(&modal);
+                    match Recorder::new(&modal, &job.design) {
+                        Ok(r) => job.stage = Stage::StartUp(Box::new((modal, response, r))),
+                        Err(_) => {
+                            let solve_time = job.started.elapsed();
+                            *self = FeState::Done(Box::new(FeResult {
+                                modal,
+                                response,
+                                start_up: None,
+                                solve_time,
+                            }));
+                        }
+                    }
+                }
+                Stage::StartUp(mut s) => match s.2.advance(Some(START_UP_BUDGET)) {
+                    Ok(false) => job.stage = Stage::StartUp(s),
+                    done => {
+                        let (modal, response, recorder) = *s;
+                        let solve_time = job.started.elapsed();
+                        *self = FeState::Done(Box::new(FeResult {
+                            modal,
+                            response,
+                            start_up: Some(recorder.finish(done.err())),
+                            solve_time,
+                        }));
+                    }
+                },
             }
         }
     }
@@ -182,21 +325,61 @@ pub fn mode_scene(
     palette: &Palette,
     scene: &mut Scene,
 ) {
-    let model = &result.modal.model;
     let Some(m) = result.modal.modes.get(mode) else {
         return;
     };
-    let nodes = &model.frame.nodes;
-    let at = |node: usize, k: f64| {
+    deformed_scene(
+        result,
+        &|node| [m.shape[3 * node] * scale, m.shape[3 * node + 1] * scale],
+        palette,
+        scene,
+    );
+}
+
+/// The FE mesh in start-up frame `frame`, displacements times `scale`,
+/// into `scene`; the undeformed mesh as a ghost first.
+pub fn start_up_scene(
+    result: &FeResult,
+    record: &FeStartUpRecord,
+    frame: usize,
+    scale: f64,
+    palette: &Palette,
+    scene: &mut Scene,
+) {
+    let Some(u) = record.frames.get(frame) else {
+        return;
+    };
+    let at = |node: usize| {
         [
-            nodes[node][0] + k * m.shape[3 * node],
-            nodes[node][1] + k * m.shape[3 * node + 1],
+            f64::from(u.get(2 * node).copied().unwrap_or(0.0)) * scale,
+            f64::from(u.get(2 * node + 1).copied().unwrap_or(0.0)) * scale,
         ]
+    };
+    deformed_scene(result, &at, palette, scene);
+}
+
+/// The FE mesh with each node moved by `displacement(node)` (m) into
+/// `scene`, after the undeformed mesh as a ghost.
+fn deformed_scene(
+    result: &FeResult,
+    displacement: &dyn Fn(usize) -> [f64; 2],
+    palette: &Palette,
+    scene: &mut Scene,
+) {
+    let model = &result.modal.model;
+    let nodes = &model.frame.nodes;
+    let at = |node: usize, moved: bool| {
+        let d = if moved {
+            displacement(node)
+        } else {
+            [0.0, 0.0]
+        };
+        [nodes[node][0] + d[0], nodes[node][1] + d[1]]
     };
     for beam in &model.frame.beams {
         scene.segments.push(Segment {
-            a: at(beam.a, 0.0),
-            b: at(beam.b, 0.0),
+            a: at(beam.a, false),
+            b: at(beam.b, false),
             width: 1.0,
             color: palette.ghost,
         });
@@ -207,12 +390,12 @@ pub fn mode_scene(
             BeamRole::WingFlexure { .. } | BeamRole::StrutFlexure { .. } => {
                 (palette.handle_active, 2.0)
             }
-            BeamRole::Spar { .. } => (palette.wing, 2.5),
+            BeamRole::Spar { .. } | BeamRole::Bracket { .. } => (palette.wing, 2.5),
             BeamRole::StrutRod { .. } => (palette.strut, 2.0),
         };
         scene.segments.push(Segment {
-            a: at(beam.a, scale),
-            b: at(beam.b, scale),
+            a: at(beam.a, true),
+            b: at(beam.b, true),
             width,
             color,
         });

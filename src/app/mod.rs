@@ -219,6 +219,9 @@ pub struct RingwingApp {
     fe: fe_view::FeState,
     /// The design the FE state belongs to.
     fe_design: Option<Design>,
+    /// Whether the beam model's start-up shows its largest amplitude (the
+    /// paper's Fig. 8) rather than replaying.
+    fe_peak: bool,
     /// Where the named controls were drawn in the last frame
     /// (the browser test clicks them).
     controls: Vec<(&'static str, egui::Rect)>,
@@ -269,6 +272,7 @@ impl RingwingApp {
             model_view: ModelView::Prb,
             fe: fe_view::FeState::Idle,
             fe_design: None,
+            fe_peak: false,
             #[cfg(target_arch = "wasm32")]
             page: None,
         };
@@ -379,6 +383,13 @@ impl RingwingApp {
             return None;
         }
         self.fe.result()?.modal.flapping_frequency_hz()
+    }
+
+    /// The FE start-up's largest wing-root rotation, rad, once the FE model
+    /// of the current design is solved.
+    pub fn fe_largest_rotation(&self) -> Option<f64> {
+        self.fe_flapping_hz()?;
+        Some(self.fe.result()?.start_up.as_ref()?.largest_rotation())
     }
 
     /// How long the FE solve of the shown design took, s.

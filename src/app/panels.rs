@@ -662,32 +662,38 @@ fn modes_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         .modal
         .modes
         .iter()
-        .map(|m| (m.frequency_hz, m.kind, m.actuator_participation))
+        .map(|m| (m.frequency_hz, m.kind, m.actuator_participation, None))
         .collect();
     if let Some(i) = mode_table_ui(ui, "modes", &rows, app.motion) {
         app.motion = Motion::Mode(i);
     }
 }
 
-/// A mode table of (frequency Hz, kind, actuator share) rows; returns the
-/// mode clicked.
+/// A mode table of (frequency Hz, kind, actuator share, and for the beam
+/// model the wing-rotation share) rows; returns the mode clicked.
 fn mode_table_ui(
     ui: &mut egui::Ui,
     id: &str,
-    rows: &[(f64, ModeKind, f64)],
+    rows: &[(f64, ModeKind, f64, Option<f64>)],
     motion: Motion,
 ) -> Option<usize> {
     let mut chosen = None;
+    let wing = rows.iter().any(|r| r.3.is_some());
     egui::Grid::new(id)
         .striped(true)
-        .num_columns(4)
+        .num_columns(if wing { 5 } else { 4 })
         .show(ui, |ui| {
             ui.strong("#");
             ui.strong("frequency (Hz)");
             ui.strong("kind");
-            ui.strong("actuator share");
+            ui.strong("actuator share")
+                .on_hover_text("The actuator's participation in the mode: in the PRB model its share of (φᵀf)², in the beam model its share of the static stroke");
+            if wing {
+                ui.strong("wing share")
+                    .on_hover_text("The mode's share of wing 1's static root rotation under the actuator: the beam model's flapping mode has the largest");
+            }
             ui.end_row();
-            for (i, &(f, kind, share)) in rows.iter().enumerate() {
+            for (i, &(f, kind, share, wing_share)) in rows.iter().enumerate() {
                 if ui
                     .selectable_label(motion == Motion::Mode(i), format!("{}", i + 1))
                     .on_hover_text("Animate this mode shape")
@@ -697,7 +703,12 @@ fn mode_table_ui(
                 }
                 ui.label(format!("{f:.3}"));
                 ui.label(kind_name(kind));
-                ui.label(format!("{:.1} %", 100.0 * share));
+                // Round-off shares print as 0, not −0.0.
+                let percent = |x: f64| format!("{:.1} %", 100.0 * x + 0.0);
+                ui.label(percent(share));
+                if let Some(w) = wing_share {
+                    ui.label(percent(if w.abs() < 5e-4 { 0.0 } else { w }));
+                }
                 ui.end_row();
             }
         });
@@ -737,6 +748,7 @@ fn table_1_ui(app: &RingwingApp, ui: &mut egui::Ui) {
 /// frequency, response, and mode table (click a mode to animate the mesh).
 fn fe_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     let mut chosen = None;
+    let mut shape = None;
     match &app.fe {
         FeState::Idle => {
             ui.label("the beam model is solved when shown");
@@ -801,12 +813,22 @@ fn fe_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                         ));
                     });
             }
+            if let Some(record) = &result.start_up {
+                shape = fe_start_up_ui(app, record, ui);
+            }
             ui.label("FE modes (click to animate the mesh)");
             let rows: Vec<_> = modal
                 .modes
                 .iter()
                 .take(FE_MODES_SHOWN)
-                .map(|m| (m.frequency_hz, m.kind, m.actuator_participation))
+                .map(|m| {
+                    (
+                        m.frequency_hz,
+                        m.kind,
+                        m.actuator_participation,
+                        Some(m.wing_rotation_share),
+                    )
+                })
                 .collect();
             chosen = mode_table_ui(ui, "FE modes", &rows, app.motion);
         }
@@ -814,6 +836,80 @@ fn fe_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     if let Some(i) = chosen {
         app.motion = Motion::Mode(i);
     }
+    if let Some(peak) = shape {
+        app.motion = Motion::StartUp;
+        app.fe_peak = peak;
+    }
+}
+
+/// The beam model's start-up beside the PRB model's: wing-root rotation
+/// over time, the largest of each, and the choice of replaying it or showing
+/// its largest amplitude on the canvas (returns `Some(peak)` when one is
+/// chosen).
+fn fe_start_up_ui(
+    app: &RingwingApp,
+    record: &fe_view::FeStartUpRecord,
+    ui: &mut egui::Ui,
+) -> Option<bool> {
+    ui.label(format!(
+        "FE start-up at {:.2} Hz: wing-root rotation over the first {} s (the paper's Fig. 9)",
+        record.drive_hz,
+        fe_view::FE_START_UP_SECONDS
+    ));
+    if let Some(e) = &record.failure {
+        ui.colored_label(
+            Color32::from_rgb(220, 60, 60),
+            format!(
+                "stopped at {:.3} s: {e}",
+                record.samples.last().map_or(0.0, |s| s[0])
+            ),
+        );
+    }
+    let prb = app
+        .start_up
+        .as_ref()
+        .map(|j| (j.samples.clone(), j.drive_hz))
+        .unwrap_or_default();
+    let prb_largest = prb.0.iter().map(|s| s[1].abs()).fold(0.0, f64::max);
+    Plot::new("FE start-up")
+        .height(160.0)
+        .x_axis_label("time (s)")
+        .y_axis_label("rotation (rad)")
+        .legend(Legend::default())
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(Line::new("FE", PlotPoints::from(record.samples.clone())));
+            plot.line(Line::new(
+                format!("PRB at {:.2} Hz", prb.1),
+                PlotPoints::from(prb.0),
+            ));
+        });
+    ui.label(format!(
+        "largest wing-root rotation: FE {:.1}°, PRB {:.1}°",
+        record.largest_rotation().to_degrees(),
+        prb_largest.to_degrees()
+    ));
+    let showing = app.motion == Motion::StartUp;
+    let mut choice = None;
+    ui.horizontal(|ui| {
+        if ui
+            .selectable_label(showing && !app.fe_peak, "replay start-up")
+            .on_hover_text("Replay the beam model's start-up on the canvas")
+            .clicked()
+        {
+            choice = Some(false);
+        }
+        if ui
+            .selectable_label(showing && app.fe_peak, "largest amplitude")
+            .on_hover_text(
+                "The deformed shape at the largest wing-root rotation (the paper's Fig. 8)",
+            )
+            .clicked()
+        {
+            choice = Some(true);
+        }
+    });
+    choice
 }
 
 /// FE modes listed in the table (the rest are far above the flapping mode).
@@ -840,22 +936,58 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         .fe_flapping_hz()
         .and(app.fe.result())
         .filter(|_| app.model_view == ModelView::Fe);
+    let mut fe_label = None;
     if let Some(result) = fe {
-        // The beam model in a mode: the chosen one, else the flapping mode.
-        let mode = match app.motion {
-            Motion::Mode(i) => i,
-            _ => result.modal.flapping.unwrap_or(0),
-        };
-        let f = result
-            .modal
-            .modes
-            .get(mode)
-            .map_or(1.0, |m| m.frequency_hz.max(1.0));
-        // Cosine: paused at t = 0 the shape shows at full amplitude.
-        let phase = (2.0 * std::f64::consts::PI * f * app.sim_time).cos();
-        let scale =
-            fe_view::mode_scale(result, mode, design.ring.radius) * app.exaggeration * phase;
-        fe_view::mode_scene(result, mode, scale, &palette, &mut scene);
+        let record = result
+            .start_up
+            .as_ref()
+            .filter(|r| app.motion == Motion::StartUp && !r.frames.is_empty());
+        if let Some(record) = record {
+            let frame = if app.fe_peak {
+                record.peak
+            } else {
+                let duration = record.frames.len() as f64 * record.step;
+                let t = app.sim_time % duration.max(1e-9);
+                ((t / record.step.max(1e-12)) as usize).min(record.frames.len() - 1)
+            };
+            fe_view::start_up_scene(
+                result,
+                record,
+                frame,
+                app.exaggeration,
+                &palette,
+                &mut scene,
+            );
+            fe_label = Some(if app.fe_peak {
+                format!(
+                    "beam model, start-up at its largest wing-root rotation (t = {:.3} s; the paper's Fig. 8)",
+                    record.samples.get(record.peak).map_or(0.0, |s| s[0])
+                )
+            } else {
+                "beam model, start-up replayed".to_owned()
+            });
+        } else {
+            // The beam model in a mode: the chosen one, else the flapping
+            // mode.
+            let mode = match app.motion {
+                Motion::Mode(i) => i,
+                _ => result.modal.flapping.unwrap_or(0),
+            };
+            let f = result
+                .modal
+                .modes
+                .get(mode)
+                .map_or(1.0, |m| m.frequency_hz.max(1.0));
+            // Cosine: paused at t = 0 the shape shows at full amplitude.
+            let phase = (2.0 * std::f64::consts::PI * f * app.sim_time).cos();
+            let scale =
+                fe_view::mode_scale(result, mode, design.ring.radius) * app.exaggeration * phase;
+            fe_view::mode_scene(result, mode, scale, &palette, &mut scene);
+            fe_label = Some(match app.motion {
+                Motion::Mode(i) => format!("beam model, mode {} (amplitude arbitrary)", i + 1),
+                _ => "beam model, flapping mode (amplitude arbitrary)".to_owned(),
+            });
+        }
     } else if let Some(solved) = &app.solved {
         let mech = &solved.lin.mechanism;
         let rest = solved.lin.linear.system.rest().clone();
@@ -866,13 +998,11 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     }
     render::paint(&painter, &scene, &view, app.wgpu);
     canvas::scale_bar(&painter, &view, &palette);
-    let label = match (fe.is_some(), app.motion) {
-        (true, Motion::Mode(i)) => format!("beam model, mode {} (amplitude arbitrary)", i + 1),
-        (true, _) => "beam model, flapping mode (amplitude arbitrary)".to_owned(),
-        (false, Motion::Forced) => "forced response at the drive frequency".to_owned(),
-        (false, Motion::StartUp) => "start-up transient, replayed".to_owned(),
-        (false, Motion::Mode(i)) => format!("mode {} (amplitude arbitrary)", i + 1),
-    };
+    let label = fe_label.unwrap_or_else(|| match app.motion {
+        Motion::Forced => "forced response at the drive frequency".to_owned(),
+        Motion::StartUp => "start-up transient, replayed".to_owned(),
+        Motion::Mode(i) => format!("mode {} (amplitude arbitrary)", i + 1),
+    });
     let exaggeration = if (app.exaggeration - 1.0).abs() > 1e-9 {
         format!(", displacements ×{:.1}", app.exaggeration)
     } else {

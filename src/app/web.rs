@@ -17,8 +17,8 @@ thread_local! {
 }
 
 /// The shown state as JSON, for the page's test: `flapping_frequency_hz`,
-/// `fe_flapping_frequency_hz` and `fe_solve_seconds` (once the FE view has
-/// solved the design),
+/// `fe_flapping_frequency_hz`, `fe_largest_rotation_rad` (the FE start-up's)
+/// and `fe_solve_seconds` (once the FE view has solved the design),
 /// `message`, `fragment`, `frames`, `backend`, `handles` (each `{label, x, y}`) and
 /// `symmetric`, and `controls` (`symmetric`, `save`, `load`, `export csv`,
 /// `model prb`, `model fe`, each `{x, y}`); positions in CSS pixels from the canvas's top
@@ -185,6 +185,7 @@ pub fn each_frame(app: &mut RingwingApp) {
         .and_then(|(_, _, f)| f.clone());
     let fe_flapping = app.fe_flapping_hz();
     let fe_seconds = app.fe_solve_seconds();
+    let fe_rotation = app.fe_largest_rotation();
     let Some(page) = app.page.as_mut() else {
         return;
     };
@@ -218,6 +219,7 @@ pub fn each_frame(app: &mut RingwingApp) {
         "flapping_frequency_hz": app.shown_flapping_hz,
         "fe_flapping_frequency_hz": fe_flapping,
         "fe_solve_seconds": fe_seconds,
+        "fe_largest_rotation_rad": fe_rotation,
         "message": app.message,
         "fragment": fragment,
         "frames": page.frames,

@@ -58,7 +58,7 @@ fn rod_rectangle(diameter: f64) -> (f64, f64) {
     )
 }
 
-fn groups(design: &Design) -> [Group; 5] {
+fn groups(design: &Design) -> [Group; 6] {
     let plane_strain = design.options.plane_strain_hinges;
     let w = &design.wing;
     let spar_area = std::f64::consts::PI * w.spar.diameter.powi(2) / 4.0;
@@ -101,6 +101,13 @@ fn groups(design: &Design) -> [Group; 5] {
             width: strut.0,
             thickness: strut.1,
         },
+        Group {
+            name: "BRACKETS",
+            modulus: w.spar.material.youngs_modulus,
+            density: w.spar.material.density,
+            width: spar.0,
+            thickness: spar.1,
+        },
     ]
 }
 
@@ -111,6 +118,7 @@ fn group_of(role: BeamRole) -> usize {
         BeamRole::Spar { .. } => 2,
         BeamRole::StrutFlexure { .. } => 3,
         BeamRole::StrutRod { .. } => 4,
+        BeamRole::Bracket { .. } => 5,
     }
 }
 

@@ -5,15 +5,19 @@
 //!   attachment angle (each wing hinge, each strut end, the actuator's two
 //!   points at ±90°) and the gaps between them filled evenly, at least
 //!   [`MeshDensity::ring_elements`] beams in all.
-//! - A hinged wing starts with its flexure: a thin beam of the hinge's real
-//!   length, thickness and width from the ring point along the span, then
-//!   the spar (spar stiffness, spar plus membrane mass per length) to the tip
-//!   at `wing.span` from the ring point. A clamped wing (Design 1) is spar
-//!   from the ring point on.
+//! - A hinged wing's flexure is a thin beam of the hinge's real length,
+//!   thickness and width centred on the ring point, where the PRB model has
+//!   its pivot (a small-length flexural pivot turns about its middle): a
+//!   rigid mount (the spar's rod) runs from the ring node half the hinge
+//!   length back along the span to the flexure's start, and the spar (spar
+//!   stiffness, spar plus membrane mass per length) runs from the flexure's
+//!   end to the tip at `wing.span` from the ring point. A clamped wing
+//!   (Design 1) is spar from the ring point on.
 //! - A strut is a strut flexure at each end with the rod between them,
-//!   joined rigidly to the ring node and to the wing node at its attachment
-//!   (on the flexure where the attachment lies within it); an end offset
-//!   from the span is reached by a spar-section link.
+//!   joined rigidly to the ring node and to the wing at its attachment. An
+//!   attachment within the flexure's wing-side half is on a rigid lever from
+//!   the spar's start, as the PRB model has it on the rigid wing; an end
+//!   offset from the span is reached by a rigid arm.
 //! - The actuator's mass is lumped half at (0, R) and half at (0, −R), where
 //!   its force pair acts.
 //! - Drag: a hinged wing's is a rotational damper c r² on its spar's first
@@ -68,6 +72,14 @@ pub enum BeamRole {
     },
     /// Part of wing `wing`'s spar.
     Spar {
+        /// Index into the design's wings.
+        wing: usize,
+    },
+    /// A rigid part of wing `wing` off its spar, of the spar's rod without
+    /// the membrane: a hinged wing's mount from the ring node to its flexure,
+    /// a lever to a strut end within the flexure, or an arm to a strut end
+    /// offset from the span.
+    Bracket {
         /// Index into the design's wings.
         wing: usize,
     },
@@ -217,6 +229,9 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
     let w = &design.wing;
     let membrane = w.membrane.material.density * w.membrane.thickness * w.chord;
     let spar = rod(&w.spar, membrane);
+    // A hinged wing's rigid mount and levers: the spar's rod, without the
+    // membrane.
+    let bracket = rod(&w.spar, 0.0);
     let strut_rod = rod(&design.strut, 0.0);
 
     // Ring nodes at the attachment angles, the gaps filled evenly.
@@ -277,54 +292,78 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
         let root = ring_node(mount.ring_angle)?;
         let origin = design.ring_point(mount.ring_angle);
         let dir = mount.side.sign();
-        let flex = match mount.root {
-            WingRoot::Hinged => design.wing_hinge.length.min(w.span),
+        let point = |s: f64| [origin[0] + dir * s, origin[1]];
+        // Where the spar starts: past the flexure's wing-side half, the
+        // flexure centred on the ring point (the PRB model's pivot).
+        let half = match mount.root {
+            WingRoot::Hinged => 0.5 * design.wing_hinge.length.min(w.span),
             WingRoot::Clamped => 0.0,
         };
-        let cp = w.centre_of_pressure_fraction * w.span;
+        let cp = (w.centre_of_pressure_fraction * w.span).max(half);
         let mut at: Vec<f64> = vec![cp];
-        let nf = density.flexure_elements.max(1);
-        if flex > 0.0 {
-            at.extend((1..=nf).map(|k| flex * k as f64 / nf as f64));
-        }
         let ns = density.spar_elements.max(1);
-        at.extend((1..=ns).map(|k| flex + (w.span - flex) * k as f64 / ns as f64));
+        at.extend((1..=ns).map(|k| half + (w.span - half) * k as f64 / ns as f64));
+        // Strut ends on this wing: on the spar, or within the flexure's
+        // wing-side half on a lever from the spar's start.
+        let mut levers = Vec::new();
         for s in &design.struts {
             for end in [&s.from, &s.to] {
                 if let StrutEnd::Wing { wing, position, .. } = end
                     && *wing == i
                     && *position > 0.0
                 {
-                    at.push(position.min(w.span));
+                    let p = position.min(w.span);
+                    if p < half {
+                        levers.push(p);
+                    } else {
+                        at.push(p);
+                    }
                 }
             }
         }
         at.sort_by(f64::total_cmp);
         at.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * w.span);
-        at.retain(|&s| s > 1e-9 * w.span);
+        at.retain(|&s| s > half + 1e-9 * w.span);
         let mut last = root;
-        let mut previous = 0.0;
-        let mut list = vec![(0.0, root)];
-        let mut spar_root = root;
-        let mut cp_node = root;
+        if half > 0.0 {
+            let mount_end = b.line(
+                root,
+                point(-half),
+                1,
+                bracket,
+                BeamRole::Bracket { wing: i },
+            );
+            last = b.line(
+                mount_end,
+                point(half),
+                density.flexure_elements,
+                wing_flexure,
+                BeamRole::WingFlexure { wing: i },
+            );
+        }
+        let spar_root = last;
+        let mut list = vec![(half, spar_root)];
+        let mut cp_node = spar_root;
         for &s in &at {
-            let node = b.node([origin[0] + dir * s, origin[1]]);
-            let role = if 0.5 * (previous + s) < flex {
-                b.beam(last, node, wing_flexure, BeamRole::WingFlexure { wing: i });
-                BeamRole::WingFlexure { wing: i }
-            } else {
-                b.beam(last, node, spar, BeamRole::Spar { wing: i });
-                BeamRole::Spar { wing: i }
-            };
-            if matches!(role, BeamRole::WingFlexure { .. }) && (s - flex).abs() < 1e-9 * w.span {
-                spar_root = node;
-            }
+            let node = b.node(point(s));
+            b.beam(last, node, spar, BeamRole::Spar { wing: i });
             if (s - cp).abs() < 1e-9 * w.span {
                 cp_node = node;
             }
             list.push((s, node));
             last = node;
-            previous = s;
+        }
+        levers.sort_by(f64::total_cmp);
+        levers.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * w.span);
+        for p in levers {
+            let node = b.line(
+                spar_root,
+                point(p),
+                1,
+                bracket,
+                BeamRole::Bracket { wing: i },
+            );
+            list.push((p, node));
         }
         let c = design.aerodynamics.damping_coefficient;
         match mount.root {
@@ -375,8 +414,8 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
                             node,
                             [q[0], q[1] + offset],
                             1,
-                            rod(&w.spar, 0.0),
-                            BeamRole::Spar { wing },
+                            bracket,
+                            BeamRole::Bracket { wing },
                         )
                     }
                 }
@@ -417,7 +456,9 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
         if length.is_nan() || length <= shortest {
             let part = match *role {
                 BeamRole::Ring => "ring".to_owned(),
-                BeamRole::WingFlexure { wing } | BeamRole::Spar { wing } => format!("wings.{wing}"),
+                BeamRole::WingFlexure { wing }
+                | BeamRole::Spar { wing }
+                | BeamRole::Bracket { wing } => format!("wings.{wing}"),
                 BeamRole::StrutFlexure { strut } | BeamRole::StrutRod { strut } => {
                     format!("struts.{strut}")
                 }

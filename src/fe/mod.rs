@@ -6,16 +6,22 @@
 //! Each node has (u, v, θ): displacement from its initial position (m) and
 //! rotation (rad, not wrapped, so a beam may roll up past π).
 
+use std::sync::Arc;
+
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
 use crate::error::{Error, Result};
 
+mod eigen;
 mod inp;
 mod mesh;
+mod sparse;
 mod transient;
 
+pub use eigen::lowest_modes;
 pub use inp::{FREQUENCY_MODES, InpDeck, SUBDIVISION, to_inp};
 pub use mesh::{BeamRole, FeModel, MeshDensity, WingNodes, mesh};
+pub use sparse::{Factor, Sparsity, SymmetricMatrix};
 pub use transient::{FeDynamics, FeTransient};
 
 type Vec6 = SVector<f64, 6>;
@@ -207,10 +213,14 @@ impl Frame {
         [a, a + 1, a + 2, b, b + 1, b + 2]
     }
 
-    /// Internal forces and tangent stiffness at displacements `u`.
-    pub fn internal(&self, u: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>) {
-        let n = self.dof();
-        let mut k = DMatrix::zeros(n, n);
+    /// Internal forces and tangent stiffness at displacements `u`, the
+    /// tangent on `sparsity` (this frame's, from [`Sparsity::of`]).
+    pub fn internal(
+        &self,
+        u: &DVector<f64>,
+        sparsity: &Arc<Sparsity>,
+    ) -> (DVector<f64>, SymmetricMatrix) {
+        let mut k = SymmetricMatrix::zeros(sparsity);
         let f = self.assemble(u, Some(&mut k));
         (f, k)
     }
@@ -235,17 +245,19 @@ impl Frame {
 
     /// The internal forces at `u`, adding the tangent into `tangent` when
     /// given.
-    fn assemble(&self, u: &DVector<f64>, mut tangent: Option<&mut DMatrix<f64>>) -> DVector<f64> {
+    fn assemble(
+        &self,
+        u: &DVector<f64>,
+        mut tangent: Option<&mut SymmetricMatrix>,
+    ) -> DVector<f64> {
         let mut f = DVector::zeros(self.dof());
-        for (beam, dofs, ue, x0) in self.elements(u) {
+        for (index, (beam, dofs, ue, x0)) in self.elements(u).enumerate() {
             let (fe, ke) = corotational(&beam.section, x0, &ue);
             for i in 0..6 {
                 f[dofs[i]] += fe[i];
-                if let Some(k) = tangent.as_deref_mut() {
-                    for j in 0..6 {
-                        k[(dofs[i], dofs[j])] += ke[(i, j)];
-                    }
-                }
+            }
+            if let Some(k) = tangent.as_deref_mut() {
+                k.add_beam(index, &ke);
             }
         }
         f
@@ -277,49 +289,79 @@ impl Frame {
         m
     }
 
-    /// Consistent mass matrix in the rest configuration.
-    pub fn mass(&self) -> DMatrix<f64> {
-        let n = self.dof();
-        let mut m = DMatrix::zeros(n, n);
-        for beam in &self.beams {
-            let dofs = Self::element_dofs(beam);
+    /// Consistent mass matrix in the rest configuration, on `sparsity`
+    /// (this frame's, from [`Sparsity::of`]).
+    pub fn mass(&self, sparsity: &Arc<Sparsity>) -> SymmetricMatrix {
+        let mut m = SymmetricMatrix::zeros(sparsity);
+        for (index, beam) in self.beams.iter().enumerate() {
             let (pa, pb) = (self.nodes[beam.a], self.nodes[beam.b]);
             let (dx, dy) = (pb[0] - pa[0], pb[1] - pa[1]);
-            let me = consistent_mass(&beam.section, dx.hypot(dy), dy.atan2(dx));
-            for i in 0..6 {
-                for j in 0..6 {
-                    m[(dofs[i], dofs[j])] += me[(i, j)];
-                }
-            }
+            m.add_beam(
+                index,
+                &consistent_mass(&beam.section, dx.hypot(dy), dy.atan2(dx)),
+            );
         }
         m
     }
 
-    /// Natural frequencies (Hz, ascending) about the rest configuration with
-    /// the degrees of freedom in `fixed` held at zero.
-    pub fn frequencies(&self, fixed: &[usize]) -> Result<Vec<f64>> {
-        let free: Vec<usize> = (0..self.dof()).filter(|i| !fixed.contains(i)).collect();
-        let (_, k) = self.internal(&DVector::zeros(self.dof()));
-        let m = self.mass();
-        let kr = DMatrix::from_fn(free.len(), free.len(), |i, j| k[(free[i], free[j])]);
-        let mr = DMatrix::from_fn(free.len(), free.len(), |i, j| m[(free[i], free[j])]);
-        Ok(generalized_eigen(&kr, &mr)?.0)
+    /// The `count` lowest natural frequencies (Hz, ascending) about the rest
+    /// configuration with the degrees of freedom in `fixed` held at zero.
+    pub fn frequencies(&self, fixed: &[usize], count: usize) -> Result<Vec<f64>> {
+        let sparsity = Sparsity::of(self);
+        let held = self.held(fixed);
+        let (_, mut k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
+        let mut m = self.mass(&sparsity);
+        k.hold(&held, 1.0);
+        m.hold(&held, 0.0);
+        let (lambda, _) = lowest_modes(&k, &m, &held, count)?;
+        Ok(lambda.iter().map(|&l| hertz(l)).collect())
     }
 
-    /// Every mode about the rest configuration, free (no degree of freedom
-    /// held), with `point_masses` (node, kg) added on the nodes'
-    /// translations: frequencies (Hz, ascending) and shapes (columns, unit
-    /// modal mass).
-    pub fn modes(&self, point_masses: &[(usize, f64)]) -> Result<(Vec<f64>, DMatrix<f64>)> {
-        let (_, k) = self.internal(&DVector::zeros(self.dof()));
-        let mut m = self.mass();
+    /// The `count` lowest modes about the rest configuration, free (no
+    /// degree of freedom held), with `point_masses` (node, kg) added on the
+    /// nodes' translations: frequencies (Hz, ascending) and shapes
+    /// (columns, unit modal mass).
+    pub fn modes(
+        &self,
+        point_masses: &[(usize, f64)],
+        count: usize,
+    ) -> Result<(Vec<f64>, DMatrix<f64>)> {
+        let sparsity = Sparsity::of(self);
+        let (_, k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
+        let mut m = self.mass(&sparsity);
         for &(node, mass) in point_masses {
-            if 3 * node + 1 < self.dof() {
-                m[(3 * node, 3 * node)] += mass;
-                m[(3 * node + 1, 3 * node + 1)] += mass;
+            m.add_diagonal(3 * node, mass);
+            m.add_diagonal(3 * node + 1, mass);
+        }
+        let (lambda, shapes) = lowest_modes(&k, &m, &[], count)?;
+        Ok((lambda.iter().map(|&l| hertz(l)).collect(), shapes))
+    }
+
+    /// Which degrees of freedom `fixed` lists.
+    fn held(&self, fixed: &[usize]) -> Vec<bool> {
+        let mut held = vec![false; self.dof()];
+        for &d in fixed {
+            if let Some(h) = held.get_mut(d) {
+                *h = true;
             }
         }
-        generalized_eigen(&k, &m)
+        held
+    }
+
+    /// The small-deflection static displacements K u = f_ext about the rest
+    /// configuration, the `fixed` degrees of freedom held at zero.
+    pub fn solve_linear(&self, external: &DVector<f64>, fixed: &[usize]) -> Result<DVector<f64>> {
+        let sparsity = Sparsity::of(self);
+        let held = self.held(fixed);
+        let (_, mut k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
+        k.hold(&held, 1.0);
+        let mut load = external.clone();
+        for (d, &h) in held.iter().enumerate() {
+            if h {
+                load[d] = 0.0;
+            }
+        }
+        Ok(k.factor()?.solve_vector(&load))
     }
 
     /// Static equilibrium f_int(u) = λ f_ext for λ rising to 1 in `steps`
@@ -332,9 +374,9 @@ impl Frame {
         fixed: &[usize],
         steps: usize,
     ) -> Result<DVector<f64>> {
-        let n = self.dof();
-        let free: Vec<usize> = (0..n).filter(|i| !fixed.contains(i)).collect();
-        let mut u = DVector::zeros(n);
+        let sparsity = Sparsity::of(self);
+        let held = self.held(fixed);
+        let mut u = DVector::zeros(self.dof());
         let length_scale = self
             .nodes
             .iter()
@@ -345,17 +387,19 @@ impl Frame {
             let load = external * (step as f64 / steps.max(1) as f64);
             let mut converged = false;
             for _ in 0..50 {
-                let (f, k) = self.internal(&u);
-                let r = &load - f;
-                let rr = DVector::from_fn(free.len(), |i, _| r[free[i]]);
-                let kr = DMatrix::from_fn(free.len(), free.len(), |i, j| k[(free[i], free[j])]);
-                let du = kr
-                    .lu()
-                    .solve(&rr)
-                    .ok_or_else(|| Error::Solver("singular FE tangent".to_owned()))?;
-                for (i, &d) in free.iter().enumerate() {
-                    u[d] += du[i];
+                let (f, mut k) = self.internal(&u, &sparsity);
+                let mut r = &load - f;
+                for (d, &h) in held.iter().enumerate() {
+                    if h {
+                        r[d] = 0.0;
+                    }
                 }
+                k.hold(&held, 1.0);
+                let du = k
+                    .factor()
+                    .map_err(|e| e.in_context(format!("load step {step}")))?
+                    .solve_vector(&r);
+                u += &du;
                 // A displacement norm: axially stiff beams make force
                 // residuals meaningless near round-off.
                 if du.amax() < 1e-11 * length_scale {
@@ -373,34 +417,9 @@ impl Frame {
     }
 }
 
-/// K x = ω² M x for symmetric K and positive definite M, by the Cholesky
-/// reduction L⁻¹ K L⁻ᵀ: frequencies (Hz, ascending; negative eigenvalues of
-/// round-off read as 0) and the shapes as columns with unit modal mass.
-fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Result<(Vec<f64>, DMatrix<f64>)> {
-    if !(k.iter().all(|x| x.is_finite()) && m.iter().all(|x| x.is_finite())) {
-        return Err(Error::Solver(
-            "FE matrices are not finite (a beam of zero length?)".to_owned(),
-        ));
-    }
-    let l_inv = m
-        .clone()
-        .cholesky()
-        .ok_or_else(|| Error::Solver("FE mass matrix not positive definite".to_owned()))?
-        .l()
-        .try_inverse()
-        .ok_or_else(|| Error::Solver("singular FE mass factor".to_owned()))?;
-    let a = &l_inv * k * l_inv.transpose();
-    let a = (&a + a.transpose()) * 0.5;
-    let eigen = a.symmetric_eigen();
-    let mut order: Vec<usize> = (0..eigen.eigenvalues.len()).collect();
-    order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
-    let frequencies = order
-        .iter()
-        .map(|&i| eigen.eigenvalues[i].max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
-        .collect();
-    let back = l_inv.transpose() * &eigen.eigenvectors;
-    let shapes = DMatrix::from_fn(back.nrows(), order.len(), |r, c| back[(r, order[c])]);
-    Ok((frequencies, shapes))
+/// Frequency (Hz) of the eigenvalue ω² (rad²/s²).
+fn hertz(lambda: f64) -> f64 {
+    lambda.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)
 }
 
 /// A straight cantilever of `elements` beams along +x from the origin,

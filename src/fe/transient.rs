@@ -13,9 +13,11 @@
 //! axially stiff beams make force residuals meaningless near round-off) and
 //! reuses its factors across steps until convergence slows.
 
-use nalgebra::{DMatrix, DVector};
+use std::sync::Arc;
 
-use super::Frame;
+use nalgebra::DVector;
+
+use super::{Factor, Frame, Sparsity};
 use crate::error::{Error, Result};
 
 /// A frame's dynamics.
@@ -41,13 +43,18 @@ pub struct FeDynamics {
 /// frame's size (m) or this many radians.
 const INCREMENT_TOLERANCE: f64 = 1e-9;
 /// Newton iterations before a step gives up.
-const MAX_ITERATIONS: usize = 30;
+const MAX_ITERATIONS: usize = 40;
 /// A step that needed more iterations than this refreshes the factors.
 const REFACTOR_AFTER: usize = 4;
 /// Largest ratio of successive increments before the factors are refreshed.
-const SLOW_CONTRACTION: f64 = 0.5;
-/// Shorter steps a failed step is retried as.
-const SUBSTEPS: usize = 8;
+const SLOW_CONTRACTION: f64 = 0.25;
+/// Largest rotation of a node in one Newton iteration, rad: a longer
+/// increment is shortened to it (a thin flexure bent hard by a strut
+/// otherwise overshoots by whole radians and Newton wanders).
+const MAX_ROTATION_INCREMENT: f64 = 0.2;
+/// Times a failed step is halved, each half retried, before the step fails
+/// (down to 1/64 of the step).
+const MAX_HALVINGS: u32 = 6;
 
 /// A running transient.
 pub struct FeTransient {
@@ -65,8 +72,9 @@ pub struct FeTransient {
     damping: DVector<f64>,
     free: Vec<bool>,
     length_scale: f64,
+    sparsity: Arc<Sparsity>,
     /// The factored iteration matrix and the step it was built for, s.
-    lu: Option<(nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>, f64)>,
+    factors: Option<(Factor, f64)>,
     last_iterations: usize,
 }
 
@@ -129,6 +137,7 @@ impl FeTransient {
             .fold(0.0f64, |a, b| a.max(b.abs()))
             .max(1e-3);
         let f_int = dynamics.frame.internal_forces(&u);
+        let sparsity = Sparsity::of(&dynamics.frame);
         let mut t = FeTransient {
             alpha,
             gamma: 0.5 - alpha,
@@ -140,7 +149,8 @@ impl FeTransient {
             damping,
             free,
             length_scale,
-            lu: None,
+            sparsity,
+            factors: None,
             last_iterations: 0,
             dynamics,
             u,
@@ -165,40 +175,36 @@ impl FeTransient {
     }
 
     /// Factors J = M/(βh²) + (1+α) γ/(βh) C + (1+α) K_t(u) for the step
-    /// `h`, fixed degrees of freedom replaced by identity rows.
+    /// `h`, fixed degrees of freedom replaced by identity rows. J is
+    /// positive definite unless the tangent has lost more stiffness than the
+    /// inertia term supplies (a thin flexure buckling within the step); the
+    /// L D Lᵀ factors take it either way.
     fn factor(&mut self, u: &DVector<f64>, h: f64) -> Result<()> {
-        let n = self.u.len();
-        let (_, k) = self.dynamics.frame.internal(u);
+        let (_, k) = self.dynamics.frame.internal(u, &self.sparsity);
         let (b, g, al) = (self.beta, self.gamma, self.alpha);
-        let j = DMatrix::from_fn(n, n, |r, c| {
-            if !self.free[r] || !self.free[c] {
-                return if r == c { 1.0 } else { 0.0 };
-            }
-            let mut x = (1.0 + al) * k[(r, c)];
-            if r == c {
-                x += self.dynamics.mass[r] / (b * h * h)
-                    + (1.0 + al) * g / (b * h) * self.damping[r];
-            }
-            x
-        });
-        let lu = j.lu();
-        if !lu.is_invertible() {
-            return Err(Error::Solver(
-                "FE transient: singular iteration matrix".to_owned(),
-            ));
+        let mut j = k.scaled(1.0 + al);
+        for (d, (&m, &c)) in self
+            .dynamics
+            .mass
+            .iter()
+            .zip(self.damping.iter())
+            .enumerate()
+        {
+            j.add_diagonal(d, m / (b * h * h) + (1.0 + al) * g / (b * h) * c);
         }
-        self.lu = Some((lu, h));
+        let held: Vec<bool> = self.free.iter().map(|f| !f).collect();
+        j.hold(&held, 1.0);
+        let factor = j
+            .factor()
+            .map_err(|e| e.in_context(format!("FE transient at t = {:.6} s", self.time)))?;
+        self.factors = Some((factor, h));
         Ok(())
     }
 
-    /// Advances one time step. Where Newton fails (a flexure buckling under
-    /// a strut's load, say) the step is retried as [`SUBSTEPS`] shorter
-    /// ones; after an error the state is the last step's.
+    /// Advances one time step. Where Newton fails (a thin flexure bent hard
+    /// by a strut's load, say) the step is retried in halves; after an error
+    /// the state is the last step's.
     pub fn step(&mut self) -> Result<()> {
-        let h = self.h;
-        if self.advance(h).is_ok() {
-            return Ok(());
-        }
         let saved = (
             self.u.clone(),
             self.v.clone(),
@@ -206,24 +212,25 @@ impl FeTransient {
             self.f_int.clone(),
             self.time,
         );
-        let target = self.time + h;
-        let mut result = Ok(());
-        for k in 1..=SUBSTEPS {
-            let to = if k == SUBSTEPS {
-                target
-            } else {
-                saved.4 + h * k as f64 / SUBSTEPS as f64
-            };
-            result = self.advance(to - self.time);
-            if result.is_err() {
-                break;
-            }
-        }
+        let result = self.advance_halving(self.h, 0);
         if result.is_err() {
             (self.u, self.v, self.a, self.f_int, self.time) = saved;
         }
-        self.lu = None;
         result
+    }
+
+    /// Advances by `h` s, or where Newton fails by two halves of it, each
+    /// halved again where it fails, [`MAX_HALVINGS`] deep.
+    fn advance_halving(&mut self, h: f64, depth: u32) -> Result<()> {
+        let target = self.time + h;
+        match self.advance(h) {
+            Ok(()) => Ok(()),
+            Err(_) if depth < MAX_HALVINGS => {
+                self.advance_halving(0.5 * h, depth + 1)?;
+                self.advance_halving(target - self.time, depth + 1)
+            }
+            Err(e) => Err(e),
+        }
     }
 
     /// Newmark's acceleration and velocity at the end of a step of `h` s
@@ -251,7 +258,7 @@ impl FeTransient {
         let f_alpha = self.external(t1) * (1.0 + al) - self.external(self.time) * al;
         // Predictor: the step at constant acceleration.
         let mut u = &self.u + &self.v * h + &self.a * (0.5 * h * h);
-        let stale = !matches!(&self.lu, Some((_, step)) if *step == h);
+        let stale = !matches!(&self.factors, Some((_, step)) if *step == h);
         if stale || self.last_iterations > REFACTOR_AFTER {
             self.factor(&u, h)?;
         }
@@ -270,17 +277,21 @@ impl FeTransient {
                     - al * self.f_int[i]
                     - f_alpha[i]);
             }
-            let du = match &self.lu {
-                Some((lu, _)) => lu.solve(&r),
-                None => None,
-            }
-            .ok_or_else(|| Error::Solver("FE transient: Newton step failed".to_owned()))?;
+            let du = match &self.factors {
+                Some((factors, _)) => factors.solve_vector(&r),
+                None => return Err(Error::Solver("FE transient: no factors".to_owned())),
+            };
             if !du.iter().all(|x| x.is_finite()) {
                 return Err(Error::Solver(format!(
                     "FE transient: non-finite Newton step at t = {t1:.6} s"
                 )));
             }
-            u += &du;
+            let turn = (0..n / 3).map(|i| du[3 * i + 2].abs()).fold(0.0, f64::max);
+            if turn > MAX_ROTATION_INCREMENT {
+                u += &du * (MAX_ROTATION_INCREMENT / turn);
+            } else {
+                u += &du;
+            }
             let size = (0..n)
                 .map(|i| {
                     let scale = if i % 3 == 2 { 1.0 } else { self.length_scale };
