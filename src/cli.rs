@@ -135,6 +135,11 @@ pub enum Command {
         /// The pseudo-rigid-body model (default) or the beam finite elements.
         #[arg(long, value_enum, default_value = "prb")]
         model: Model,
+        /// With `--model fe`: write the deformed shape at the largest
+        /// wing-root rotation (the paper's Fig. 8) to this CSV file, one row
+        /// per beam, SI units.
+        #[arg(long, value_name = "FILE.csv")]
+        shape: Option<std::path::PathBuf>,
     },
     /// Energy balance of a steady cycle (the paper's Eq. 2).
     Energy {
@@ -414,11 +419,15 @@ pub fn run(command: &Command) -> Result<String> {
             frequency,
             format,
             model: Model::Fe,
+            shape,
         } => {
             let d = load_design(design)?;
             let fe = fe_modal_analysis(&d, MeshDensity::default())?;
             let start = fe_start_up(&fe, &d, *duration, *frequency)?;
             let samples = start.samples();
+            if let Some(path) = shape {
+                write_file(path, &deformed_shape_csv(&fe.model, start.peak()))?;
+            }
             if format.json {
                 return to_json(&json!({ "model": "fe", "samples": samples }));
             }
@@ -445,6 +454,14 @@ pub fn run(command: &Command) -> Result<String> {
                 peak.to_degrees(),
                 1e3 * stroke
             );
+            if let Some(path) = shape {
+                let _ = writeln!(
+                    out,
+                    "deformed shape at the largest wing-root rotation (t = {:.4} s) written to {}",
+                    start.peak().time,
+                    path.display()
+                );
+            }
             let rows: Vec<_> = samples
                 .iter()
                 .map(|s| (s.time, s.wing_root_rotation, s.stroke))
@@ -457,8 +474,16 @@ pub fn run(command: &Command) -> Result<String> {
             duration,
             frequency,
             format,
+            shape,
             ..
         } => {
+            if let Some(path) = shape {
+                return Err(Error::invalid(
+                    "shape",
+                    path.display(),
+                    "is the beam model's deformed shape: add --model fe",
+                ));
+            }
             let samples = start_up(&load_design(design)?, *duration, *frequency)?;
             if format.json {
                 return to_json(&json!({ "samples": samples }));
@@ -515,13 +540,7 @@ pub fn run(command: &Command) -> Result<String> {
             let d = load_design(design)?;
             let model = crate::fe::mesh(&d, MeshDensity::default())?;
             let deck = crate::fe::to_inp(&d, &model);
-            std::fs::write(output, &deck.text).map_err(|e| {
-                Error::invalid(
-                    "output",
-                    output.display(),
-                    format!("cannot be written: {e}"),
-                )
-            })?;
+            write_file(output, &deck.text)?;
             Ok(format!(
                 "wrote {} ({} nodes, {} B31 beams)\n",
                 output.display(),
@@ -644,6 +663,51 @@ fn mechanism_text(mech: &Mechanism) -> String {
             1e3 * a.point_b[0],
             1e3 * a.point_b[1],
             a.force_amplitude
+        );
+    }
+    out
+}
+
+/// Writes `text` to `path`, naming the file in the error.
+fn write_file(path: &std::path::Path, text: &str) -> Result<()> {
+    std::fs::write(path, text)
+        .map_err(|e| Error::invalid("output", path.display(), format!("cannot be written: {e}")))
+}
+
+/// The beam model deformed by `snapshot`, one CSV row per beam: its role,
+/// the index of its wing or strut, both ends at rest and deformed, m.
+fn deformed_shape_csv(
+    model: &crate::fe::FeModel,
+    snapshot: &crate::analysis::FeSnapshot,
+) -> String {
+    let mut out = String::from(
+        "time_s,role,part,rest_xa_m,rest_ya_m,rest_xb_m,rest_yb_m,xa_m,ya_m,xb_m,yb_m\n",
+    );
+    let u = &snapshot.displacements;
+    let nodes = &model.frame.nodes;
+    let at = |n: usize| {
+        let d = [
+            u.get(3 * n).copied().unwrap_or(0.0),
+            u.get(3 * n + 1).copied().unwrap_or(0.0),
+        ];
+        [nodes[n][0] + d[0], nodes[n][1] + d[1]]
+    };
+    for (beam, role) in model.frame.beams.iter().zip(&model.roles) {
+        let (ra, rb, a, b) = (nodes[beam.a], nodes[beam.b], at(beam.a), at(beam.b));
+        let part = role.part().map_or(String::new(), |p| p.to_string());
+        let _ = writeln!(
+            out,
+            "{},{},{part},{},{},{},{},{},{},{},{}",
+            snapshot.time,
+            role.name(),
+            ra[0],
+            ra[1],
+            rb[0],
+            rb[1],
+            a[0],
+            a[1],
+            b[0],
+            b[1]
         );
     }
     out

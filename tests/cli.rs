@@ -316,3 +316,40 @@ fn ring_angles_beyond_a_turn_are_refused() {
     let e = bad(&["modal", "design3", "--set", "struts.0.from.angle=-7"]);
     assert!(e.contains("struts.0.from.angle"), "{e}");
 }
+
+/// `transient --model fe --shape FILE.csv` writes the deformed shape at the
+/// largest wing-root rotation, one row per beam of the mesh; with the PRB
+/// model the option is refused, naming it.
+#[test]
+fn the_beam_models_deformed_shape_is_written() {
+    let dir = std::env::temp_dir().join(format!("ringwing-shape-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("shape.csv");
+    let p = path.to_str().unwrap();
+    let text = ok(&["transient", "design3", "--model", "fe", "--shape", p]);
+    assert!(
+        text.contains("deformed shape at the largest wing-root rotation"),
+        "{text}"
+    );
+    let csv = std::fs::read_to_string(&path).unwrap();
+    let beams = json(&["modal", "design3", "--json", "--model", "fe"])["beams"]
+        .as_u64()
+        .unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "time_s,role,part,rest_xa_m,rest_ya_m,rest_xb_m,rest_yb_m,xa_m,ya_m,xb_m,yb_m"
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len() as u64, beams);
+    assert!(rows.iter().all(|r| r.len() == 11));
+    assert!(rows.iter().any(|r| r[1] == "wing_flexure") && rows.iter().any(|r| r[1] == "ring"));
+    // Somewhere the shape differs from rest.
+    assert!(rows.iter().any(|r| {
+        let v: Vec<f64> = r[3..].iter().map(|x| x.parse().unwrap()).collect();
+        (v[4] - v[0]).abs() > 1e-4
+    }));
+    let e = bad(&["transient", "design3", "--shape", p]);
+    assert!(e.contains("shape") && e.contains("--model fe"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

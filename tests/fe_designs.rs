@@ -46,7 +46,7 @@ fn the_bare_ring_preset_rings_at_hoppes_frequencies() {
 
 /// Every preset's mesh: at least 48 ring beams; a ring node at every wing
 /// hinge, strut end and actuator point; each hinged wing's flexure of the
-/// hinge's real length and bending stiffness; each strut's flexures of the
+/// hinge's real length and bending stiffness, centred on its ring point; each strut's flexures of the
 /// strut hinge's length; the total mass equal to the sum of the parts
 /// computed from the design's dimensions.
 #[test]
@@ -101,6 +101,22 @@ fn every_preset_meshes_to_its_real_geometry_and_mass() {
                         let ei = b.section.bending_stiffness;
                         assert!((ei - hinge_ei).abs() < 1e-9 * hinge_ei);
                     }
+                    // Centred on the ring point, the PRB model's pivot.
+                    let p = d.ring_point(mount.ring_angle);
+                    let xs: Vec<f64> = flexure
+                        .iter()
+                        .flat_map(|b| [frame.nodes[b.a][0], frame.nodes[b.b][0]])
+                        .collect();
+                    let (lo, hi) = xs
+                        .iter()
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                            (a.min(x), b.max(x))
+                        });
+                    assert!(
+                        (lo + hi - 2.0 * p[0]).abs() < 1e-12 && (hi - lo - h.length).abs() < 1e-12,
+                        "{name} wing {i}: flexure from {lo} to {hi} m, ring point {}",
+                        p[0]
+                    );
                 }
                 WingRoot::Clamped => assert!(flexure.is_empty()),
             }

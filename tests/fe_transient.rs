@@ -2,14 +2,18 @@
 //! `fe::FeTransient`) against closed forms: a cantilever released from its
 //! static deflection swings at its first bending frequency, the undamped
 //! trapezoidal rule (α = 0) keeps its energy, and the start-up's α = −0.05
-//! dissipates a little and never gains at large deflection. Design 1's beam-model start-up runs from the command line.
+//! dissipates a little and never gains at large deflection. Every preset's
+//! 0.5 s beam-model start-up runs, never holds more energy than the
+//! actuator has put in, and (Designs 2 to 4, damped enough to settle in
+//! 0.5 s) ends at the amplitude of the steady frequency response by modal
+//! superposition; Design 1's runs from the command line.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::f64::consts::PI;
 
 use nalgebra::DVector;
 use ringwing::analysis::FE_START_UP_ALPHA;
-use ringwing::fe::{FeDynamics, FeTransient, Section, straight};
+use ringwing::fe::{FeDynamics, FeLoad, FeTransient, Section, straight};
 
 /// Strip 5 mm × 0.2 mm of spring steel, 50 mm long, 20 beams: analytic first
 /// bending frequency (1.875104)²/(2π) √(EI/(ρA L⁴)) = 66.84 Hz.
@@ -34,7 +38,7 @@ fn cantilever() -> (FeDynamics, f64) {
         FeDynamics {
             mass,
             dampers: Vec::new(),
-            force_pattern: DVector::zeros(n),
+            load: FeLoad::Dead(DVector::zeros(n)),
             force_amplitude: 0.0,
             drive_hz: 0.0,
             fixed: vec![0, 1, 2],
@@ -165,4 +169,71 @@ fn design1_starts_up_in_the_beam_model() {
         .cloned()
         .fold(0.0, f64::max);
     assert!(late > early, "the stroke grows: {early} -> {late} m");
+}
+
+/// Every preset's 0.5 s start-up of the beam model at its FE flapping
+/// frequency (the paper's Fig. 9): it runs to the end; its kinetic plus
+/// strain energy never exceeds the actuator's work ∫F d(stroke) so far (the
+/// actuator's force acts along the line between its ends, so that is all
+/// its work; 10⁻⁸ J of Newton's tolerance); the deformed shape kept is at
+/// the largest wing-root rotation. Designs 2 to 4 (Q about 3, settled
+/// within 0.2 s) end at the steady amplitude of `fe_frequency_response` at
+/// the drive frequency within 5 % (wing-root rotation and stroke; the
+/// beams' nonlinearity at 10° to 15° of rotation takes up to 2 %).
+#[test]
+fn every_preset_starts_up_in_the_beam_model() {
+    use ringwing::analysis::{fe_frequency_response, fe_modal_analysis, fe_start_up};
+    use ringwing::design::preset;
+    use ringwing::fe::MeshDensity;
+
+    for name in ["design1", "design2", "design3", "design4"] {
+        let d = preset(name).unwrap();
+        let fe = fe_modal_analysis(&d, MeshDensity::default()).unwrap();
+        let f = fe.flapping_frequency_hz().unwrap();
+        let run = fe_start_up(&fe, &d, 0.5, Some(f)).unwrap();
+        let s = run.samples();
+        assert!(s.last().unwrap().time > 0.5 - run.time_step(), "{name}");
+        let mut work = 0.0;
+        for (a, b) in s.iter().zip(&s[1..]) {
+            work += 0.5 * (a.force + b.force) * (b.stroke - a.stroke);
+            assert!(
+                b.energy <= work + 1e-8,
+                "{name} at {} s: energy {} J, work {work} J",
+                b.time,
+                b.energy
+            );
+        }
+        let peak = run.peak();
+        let largest = s
+            .iter()
+            .map(|x| x.wing_root_rotation.abs())
+            .fold(0.0, f64::max);
+        assert_eq!(s[run.peak_sample()].time, peak.time);
+        assert_eq!(
+            s[run.peak_sample()].wing_root_rotation.abs(),
+            largest,
+            "{name}"
+        );
+        if name == "design1" {
+            continue;
+        }
+        let steady = fe_frequency_response(&fe, f, f * (1.0 + 1e-6), 2)
+            .unwrap()
+            .points[0];
+        let late: Vec<_> = s.iter().filter(|x| x.time > 0.4).collect();
+        let rotation = late
+            .iter()
+            .map(|x| x.wing_root_rotation.abs())
+            .fold(0.0, f64::max);
+        let stroke = late.iter().map(|x| x.stroke.abs()).fold(0.0, f64::max);
+        let (r0, s0) = (steady.wing_root_rotation_amplitude, steady.stroke_amplitude);
+        assert!(
+            (rotation - r0).abs() < 0.05 * r0,
+            "{name}: {rotation} vs {r0} rad"
+        );
+        assert!(
+            (stroke - s0).abs() < 0.05 * s0,
+            "{name}: {stroke} vs {s0} m"
+        );
+    }
 }

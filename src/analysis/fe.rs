@@ -68,7 +68,8 @@ pub const FE_MODES: usize = 60;
 /// three rigid-body modes, its three lowest. The flapping mode is the
 /// elastic mode that carries the largest share of wing 0's static root
 /// rotation under the actuator, (φᵀf)(φ_θ)/ω² of θ = (K⁺f)_θ, or for a
-/// design without wings the largest share of the static stroke,
+/// design without wings (or whose wing the actuator does not turn
+/// statically) the largest share of the static stroke,
 /// (φᵀf)²/ω² of fᵀK⁺f; a static solve gives both wholes, so the shares are
 /// of every mode, found or not. The PRB model's rigid struts tie the
 /// ring's ovalisation to the wings in one symmetric mode, which the
@@ -126,8 +127,12 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
             }
         })
         .collect();
+    // The wing's rotation tells the flapping mode where the actuator turns
+    // it: a clamped wing at the ring's equator, whose root slope the
+    // symmetric ovalisation leaves at zero, is told by the stroke.
+    let turns = static_rotation.abs() * design.ring.radius > 1e-3 * static_stroke.abs();
     let score = |m: &FeMode| {
-        if root.is_some() && static_rotation != 0.0 {
+        if turns {
             m.wing_rotation_share
         } else {
             m.actuator_participation
@@ -338,14 +343,11 @@ impl FeStartUp {
         }
         let n = model.frame.dof();
         let [top, bottom] = model.actuator;
-        let mut pattern = DVector::zeros(n);
-        pattern[3 * top + 1] = 1.0;
-        pattern[3 * bottom + 1] = -1.0;
         let dynamics = crate::fe::FeDynamics {
             frame: model.frame.clone(),
             mass,
             dampers: model.dampers.clone(),
-            force_pattern: pattern,
+            load: crate::fe::FeLoad::Pair(model.actuator),
             force_amplitude: model.force_amplitude,
             drive_hz: drive,
             fixed: Vec::new(),

@@ -95,6 +95,32 @@ pub enum BeamRole {
     },
 }
 
+impl BeamRole {
+    /// The role's name: `ring`, `wing_flexure`, `spar`, `bracket`,
+    /// `strut_flexure` or `strut_rod`.
+    pub fn name(self) -> &'static str {
+        match self {
+            BeamRole::Ring => "ring",
+            BeamRole::WingFlexure { .. } => "wing_flexure",
+            BeamRole::Spar { .. } => "spar",
+            BeamRole::Bracket { .. } => "bracket",
+            BeamRole::StrutFlexure { .. } => "strut_flexure",
+            BeamRole::StrutRod { .. } => "strut_rod",
+        }
+    }
+
+    /// The wing's or strut's index, if the beam belongs to one.
+    pub fn part(self) -> Option<usize> {
+        match self {
+            BeamRole::Ring => None,
+            BeamRole::WingFlexure { wing }
+            | BeamRole::Spar { wing }
+            | BeamRole::Bracket { wing } => Some(wing),
+            BeamRole::StrutFlexure { strut } | BeamRole::StrutRod { strut } => Some(strut),
+        }
+    }
+}
+
 /// The nodes that tell a wing's motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct WingNodes {

@@ -22,7 +22,7 @@ pub use eigen::lowest_modes;
 pub use inp::{FREQUENCY_MODES, InpDeck, SUBDIVISION, to_inp};
 pub use mesh::{BeamRole, FeModel, MeshDensity, WingNodes, mesh};
 pub use sparse::{Factor, Sparsity, SymmetricMatrix};
-pub use transient::{FeDynamics, FeTransient};
+pub use transient::{FeDynamics, FeLoad, FeTransient};
 
 type Vec6 = SVector<f64, 6>;
 type Mat6 = SMatrix<f64, 6, 6>;
@@ -261,6 +261,21 @@ impl Frame {
             }
         }
         f
+    }
+
+    /// The largest change of any beam's local end rotation θ̄ (rad) from
+    /// displacements `from` to `to`. The local rotations are read modulo a
+    /// turn, so a step in which one wraps past ±π (a node whipped round
+    /// within the step, its strain through the half turn unseen) shows as
+    /// a change near 2π.
+    pub fn largest_local_turn(&self, from: &DVector<f64>, to: &DVector<f64>) -> f64 {
+        self.elements(from)
+            .zip(self.elements(to))
+            .map(|((beam, _, ua, x0), (_, _, ub, _))| {
+                let (a, b) = (local(&beam.section, x0, &ua), local(&beam.section, x0, &ub));
+                (b.t1 - a.t1).abs().max((b.t2 - a.t2).abs())
+            })
+            .fold(0.0, f64::max)
     }
 
     /// Strain energy at displacements `u`, J.

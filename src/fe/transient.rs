@@ -8,8 +8,8 @@
 //! v_{n+1} = v_n + h [(1 − γ) a_n + γ a_{n+1}], α ∈ [−⅓, 0], γ = ½ − α,
 //! β = (1 − α)²/4. The mass is lumped (frame-invariant: no gyroscopic
 //! terms at large rotation), the damping viscous on single degrees of
-//! freedom, the external force a fixed pattern times F₀ sin 2πft (dead: it
-//! keeps its direction). Newton converges on the displacement increment (the
+//! freedom, the external force F₀ sin 2πft either a dead pattern or an
+//! actuator's pair along the line between its two nodes ([`FeLoad`]). Newton converges on the displacement increment (the
 //! axially stiff beams make force residuals meaningless near round-off) and
 //! reuses its factors across steps until convergence slows.
 
@@ -29,8 +29,8 @@ pub struct FeDynamics {
     pub mass: DVector<f64>,
     /// Viscous dampers: (degree of freedom, N s/m or N m s/rad).
     pub dampers: Vec<(usize, f64)>,
-    /// The external force per newton of amplitude (N per N, N m per N).
-    pub force_pattern: DVector<f64>,
+    /// How the external force of amplitude F₀ acts.
+    pub load: FeLoad,
     /// Force amplitude F₀, N.
     pub force_amplitude: f64,
     /// Drive frequency, Hz.
@@ -52,9 +52,28 @@ const SLOW_CONTRACTION: f64 = 0.25;
 /// increment is shortened to it (a thin flexure bent hard by a strut
 /// otherwise overshoots by whole radians and Newton wanders).
 const MAX_ROTATION_INCREMENT: f64 = 0.2;
+/// Largest change of a beam's local end rotation in one step, rad: a
+/// larger one is a node whipped round within the step (or through ±π, where
+/// the co-rotational angle wraps and the strain energy in between goes
+/// unseen), so the step is refused and halved.
+const MAX_LOCAL_TURN: f64 = 0.5;
 /// Times a failed step is halved, each half retried, before the step fails
 /// (down to 1/64 of the step).
 const MAX_HALVINGS: u32 = 6;
+
+/// Where the external force F₀ sin 2πft acts.
+#[derive(Debug, Clone)]
+pub enum FeLoad {
+    /// On every degree of freedom by this pattern (N per N, N m per N),
+    /// keeping its direction (a dead load).
+    Dead(DVector<f64>),
+    /// On the two nodes, equal and opposite along the current line between
+    /// them, pushing them apart for a positive force: an actuator between
+    /// the nodes, whose force is internal, so that it neither turns nor
+    /// pushes the free structure as a whole. Its load stiffness is left out
+    /// of Newton's iteration matrix (the force is small beside the beams').
+    Pair([usize; 2]),
+}
 
 /// A running transient.
 pub struct FeTransient {
@@ -106,7 +125,8 @@ impl FeTransient {
         }
         let n = dynamics.frame.dof();
         if dynamics.mass.len() != n
-            || dynamics.force_pattern.len() != n
+            || matches!(&dynamics.load, FeLoad::Dead(p) if p.len() != n)
+            || matches!(dynamics.load, FeLoad::Pair([a, b]) if a == b || 3 * a.max(b) + 2 >= n)
             || u.len() != n
             || v.len() != n
         {
@@ -157,7 +177,7 @@ impl FeTransient {
             v,
         };
         // Consistent initial acceleration: M a = f_ext − C v − f_int.
-        let f = t.external(0.0);
+        let f = t.external(0.0, &t.u);
         for i in 0..n {
             t.a[i] = if t.free[i] {
                 (f[i] - t.damping[i] * t.v[i] - t.f_int[i]) / t.dynamics.mass[i]
@@ -168,10 +188,28 @@ impl FeTransient {
         Ok(t)
     }
 
-    fn external(&self, time: f64) -> DVector<f64> {
+    /// The external force at `time` (s) on the frame displaced by `u`.
+    fn external(&self, time: f64, u: &DVector<f64>) -> DVector<f64> {
         let d = &self.dynamics;
-        let phase = 2.0 * std::f64::consts::PI * d.drive_hz * time;
-        &d.force_pattern * (d.force_amplitude * phase.sin())
+        let force = d.force_amplitude * (2.0 * std::f64::consts::PI * d.drive_hz * time).sin();
+        match &d.load {
+            FeLoad::Dead(pattern) => pattern * force,
+            &FeLoad::Pair([a, b]) => {
+                let nodes = &d.frame.nodes;
+                let dx = nodes[a][0] + u[3 * a] - nodes[b][0] - u[3 * b];
+                let dy = nodes[a][1] + u[3 * a + 1] - nodes[b][1] - u[3 * b + 1];
+                let length = dx.hypot(dy);
+                let mut f = DVector::zeros(u.len());
+                if length > 0.0 {
+                    let (ex, ey) = (force * dx / length, force * dy / length);
+                    f[3 * a] = ex;
+                    f[3 * a + 1] = ey;
+                    f[3 * b] = -ex;
+                    f[3 * b + 1] = -ey;
+                }
+                f
+            }
+        }
     }
 
     /// Factors J = M/(βh²) + (1+α) γ/(βh) C + (1+α) K_t(u) for the step
@@ -255,7 +293,7 @@ impl FeTransient {
         let n = self.u.len();
         let al = self.alpha;
         let t1 = self.time + h;
-        let f_alpha = self.external(t1) * (1.0 + al) - self.external(self.time) * al;
+        let f_old = self.external(self.time, &self.u) * al;
         // Predictor: the step at constant acceleration.
         let mut u = &self.u + &self.v * h + &self.a * (0.5 * h * h);
         let stale = !matches!(&self.factors, Some((_, step)) if *step == h);
@@ -265,6 +303,7 @@ impl FeTransient {
         let mut previous = f64::INFINITY;
         for iteration in 1..=MAX_ITERATIONS {
             let f_int = self.dynamics.frame.internal_forces(&u);
+            let f_alpha = self.external(t1, &u) * (1.0 + al) - &f_old;
             let (a, v) = self.newmark(&u, h);
             let mut r = DVector::zeros(n);
             for i in 0..n {
@@ -299,6 +338,13 @@ impl FeTransient {
                 })
                 .fold(0.0, f64::max);
             if size < INCREMENT_TOLERANCE {
+                let turn = self.dynamics.frame.largest_local_turn(&self.u, &u);
+                if turn > MAX_LOCAL_TURN {
+                    return Err(Error::Solver(format!(
+                        "FE transient: a beam end turned {turn:.2} rad within the step to \
+                         t = {t1:.6} s (a thin flexure whipping round)"
+                    )));
+                }
                 let (a_new, v_new) = self.newmark(&u, h);
                 self.f_int = self.dynamics.frame.internal_forces(&u);
                 self.u = u;
