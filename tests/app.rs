@@ -310,12 +310,13 @@ fn wait_for_fe(harness: &mut Harness<'static, RingwingApp>) -> f64 {
 }
 
 /// The FE switch solves the beam model of the shown design in the
-/// background, shows its flapping frequency (the same as the library's),
-/// its modes and the comparison with the PRB model and Table 1, and solves
-/// again after an edit.
+/// background, shows its flapping frequency and its start-up's largest
+/// wing-root rotation (the same as the library's), its modes and the
+/// comparison with the PRB model and Table 1, and solves again after an
+/// edit.
 #[test]
 fn the_fe_switch_solves_the_beam_model_in_the_background() {
-    use ringwing::analysis::fe_modal_analysis;
+    use ringwing::analysis::{fe_modal_analysis, fe_start_up};
     use ringwing::fe::MeshDensity;
 
     let mut harness = harness("design3");
@@ -327,6 +328,16 @@ fn the_fe_switch_solves_the_beam_model_in_the_background() {
         .flapping_frequency_hz()
         .unwrap();
     assert!((f - expected).abs() < 1e-9, "{f} vs {expected}");
+    // The start-up ran with the modes, at the FE flapping frequency.
+    let fe = fe_modal_analysis(&preset("design3").unwrap(), MeshDensity::default()).unwrap();
+    let largest = fe_start_up(&fe, &preset("design3").unwrap(), 0.5, Some(f))
+        .unwrap()
+        .samples()
+        .iter()
+        .map(|s| s.wing_root_rotation.abs())
+        .fold(0.0, f64::max);
+    let shown = harness.state().fe_largest_rotation().unwrap();
+    assert!((shown - largest).abs() < 1e-12, "{shown} vs {largest}");
     harness.run_steps(2);
     assert!(
         harness
@@ -354,9 +365,11 @@ fn the_fe_switch_solves_the_beam_model_in_the_background() {
 }
 
 /// The FE view of Design 3, paused at t = 0: the beam mesh in its flapping
-/// mode (the ring's own mode stiffened by the struts) over the undeformed
-/// mesh, drawn by the project's renderer, beside the FE results; compared
-/// with `tests/snapshots/design3_fe.png`, timings masked.
+/// mode (the wings flapping on their flexures) over the undeformed mesh,
+/// drawn by the project's renderer, beside the FE results and start-up;
+/// then the start-up's deformed shape at its largest wing-root rotation
+/// (the paper's Fig. 8). Compared with `tests/snapshots/design3_fe.png` and
+/// `design3_fe_peak.png`, timings masked.
 #[test]
 fn design3_fe_snapshot() {
     let mut harness = harness_sized("design3", [1100.0, 700.0]);
@@ -366,8 +379,11 @@ fn design3_fe_snapshot() {
     harness.run_steps(3);
     let timings = harness.state().timings_rect();
     harness.mask(timings.expand(2.0));
-    harness.snapshot_options(
-        "design3_fe",
-        &egui_kittest::SnapshotOptions::new().threshold(2.0),
-    );
+    let options = egui_kittest::SnapshotOptions::new().threshold(2.0);
+    harness.snapshot_options("design3_fe", &options);
+    harness.get_by_label("largest amplitude").click();
+    harness.run_steps(3);
+    let timings = harness.state().timings_rect();
+    harness.mask(timings.expand(2.0));
+    harness.snapshot_options("design3_fe_peak", &options);
 }
