@@ -44,36 +44,48 @@ fn transient(c: &mut Criterion) {
     group.finish();
 }
 
-/// Meshing and every mode of the beam model (dense eigen-solution).
+/// Meshing, the lowest modes (sparse) and the flapping mode of the beam
+/// model: Design 3 at the default mesh, and at a finer one of about 400
+/// beams.
 fn fe_modal(c: &mut Criterion) {
     let Ok(design) = preset("design3") else {
         return;
     };
+    let fine = MeshDensity {
+        ring_elements: 192,
+        flexure_elements: 8,
+        spar_elements: 20,
+        strut_elements: 8,
+    };
     let mut group = c.benchmark_group("fe_modal");
     group.sample_size(10);
-    group.bench_function("design3", |b| {
-        b.iter(|| {
-            fe_modal_analysis(black_box(&design), MeshDensity::default())
-                .map(|m| m.flapping_frequency_hz())
-        })
-    });
+    for (name, density) in [("design3", MeshDensity::default()), ("design3_fine", fine)] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                fe_modal_analysis(black_box(&design), density).map(|m| m.flapping_frequency_hz())
+            })
+        });
+    }
     group.finish();
 }
 
-/// The beam model's 0.5 s nonlinear start-up of Design 1 (Designs 2 to 4
-/// stop where their strut flexures buckle; README says why).
+/// The beam model's 0.5 s nonlinear start-up as `transient --model fe`
+/// runs it: Design 1 (clamped beam wings) at its preset's 92.2 Hz drive, and
+/// Design 3 (four hinged wings) at its FE flapping frequency, 22.6 Hz.
 fn fe_transient(c: &mut Criterion) {
-    let Ok(design) = preset("design1") else {
-        return;
-    };
-    let Ok(fe) = fe_modal_analysis(&design, MeshDensity::default()) else {
-        return;
-    };
     let mut group = c.benchmark_group("fe_start_up");
     group.sample_size(10);
-    group.bench_function("design1_0.5s", |b| {
-        b.iter(|| fe_start_up(black_box(&fe), &design, 0.5, None).map(|s| s.samples().len()))
-    });
+    for name in ["design1", "design3"] {
+        let Ok(design) = preset(name) else {
+            continue;
+        };
+        let Ok(fe) = fe_modal_analysis(&design, MeshDensity::default()) else {
+            continue;
+        };
+        group.bench_function(format!("{name}_0.5s"), |b| {
+            b.iter(|| fe_start_up(black_box(&fe), &design, 0.5, None).map(|s| s.samples().len()))
+        });
+    }
     group.finish();
 }
 

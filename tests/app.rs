@@ -328,9 +328,10 @@ fn the_fe_switch_solves_the_beam_model_in_the_background() {
         .flapping_frequency_hz()
         .unwrap();
     assert!((f - expected).abs() < 1e-9, "{f} vs {expected}");
-    // The start-up ran with the modes, at the FE flapping frequency.
+    // The start-up ran with the modes, at the FE flapping frequency (the
+    // preset has no drive frequency of its own).
     let fe = fe_modal_analysis(&preset("design3").unwrap(), MeshDensity::default()).unwrap();
-    let largest = fe_start_up(&fe, &preset("design3").unwrap(), 0.5, Some(f))
+    let largest = fe_start_up(&fe, &preset("design3").unwrap(), 0.5, None)
         .unwrap()
         .samples()
         .iter()

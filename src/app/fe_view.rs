@@ -35,8 +35,8 @@ pub struct FeResult {
     /// Its response from half to one and a half times the FE flapping
     /// frequency.
     pub response: Option<FrequencyResponse>,
-    /// Its start-up from rest at the FE flapping frequency, as far as it
-    /// got.
+    /// Its start-up from rest at the design's drive frequency or else the
+    /// FE flapping frequency, as far as it got.
     pub start_up: Option<FeStartUpRecord>,
     /// Time the solve took.
     pub solve_time: Duration,
@@ -84,10 +84,10 @@ struct Recorder {
 
 impl Recorder {
     fn new(modal: &FeModalAnalysis, design: &Design) -> Result<Recorder, String> {
-        // At the FE flapping frequency whatever the design's own drive.
-        let f = modal.flapping_frequency_hz();
+        // At the design's drive frequency, or else the FE flapping
+        // frequency, as the command line's `transient --model fe`.
         let run =
-            FeStartUp::new(modal, design, FE_START_UP_SECONDS, f).map_err(|e| e.to_string())?;
+            FeStartUp::new(modal, design, FE_START_UP_SECONDS, None).map_err(|e| e.to_string())?;
         let mut r = Recorder {
             frames: Vec::new(),
             run,
