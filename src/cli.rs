@@ -744,8 +744,8 @@ fn modal_text(flapping: f64, modes: &[ModeRow]) -> String {
         "flapping frequency: {flapping:.3} Hz\n\n mode  frequency (Hz)  kind      actuator participation{}\n",
         if wing { "  wing rotation share" } else { "" }
     );
-    // Round-off shares of a millionth or less print as 0, not −0.00.
-    let tidy = |x: f64| if x.abs() < 5e-7 { 0.0 } else { x };
+    // Shares that round to 0.00 % print as 0.00, not −0.00.
+    let tidy = |x: f64| if x.abs() < 5e-5 { 0.0 } else { x };
     for (i, &(f, kind, p, w)) in modes.iter().enumerate() {
         let kind = match kind {
             ModeKind::Rigid => "rigid",

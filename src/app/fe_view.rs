@@ -74,7 +74,7 @@ pub const FE_START_UP_SECONDS: f64 = 0.5;
 
 /// Share of a browser frame the FE start-up may take.
 #[cfg(target_arch = "wasm32")]
-const START_UP_BUDGET: Duration = Duration::from_millis(20);
+const START_UP_BUDGET: Duration = Duration::from_millis(50);
 
 /// A start-up being stepped and recorded.
 struct Recorder {

@@ -205,7 +205,15 @@ const f3 = cliFlapping("design3");
     Math.abs(s.fe_flapping_frequency_hz - f3fe) < 0.01,
     `the FE switch shows the beam model's flapping frequency ${s.fe_flapping_frequency_hz.toFixed(3)} Hz (command line --model fe: ${f3fe.toFixed(3)} Hz)`,
   );
-  console.log(`FE solve in the browser: ${(1e3 * s.fe_solve_seconds).toFixed(0)} ms over its two frames`);
+  const fe3 = JSON.parse(
+    execFileSync(native, ["transient", "design3", "--model", "fe", "--json"], { encoding: "utf8" }),
+  );
+  const largest = Math.max(...fe3.samples.map((x) => Math.abs(x.wing_root_rotation)));
+  check(
+    Math.abs(s.fe_largest_rotation_rad - largest) < 5e-3 * largest,
+    `the FE start-up in the page reaches ${s.fe_largest_rotation_rad.toFixed(5)} rad (command line transient --model fe: ${largest.toFixed(5)} rad)`,
+  );
+  console.log(`FE solve in the browser: ${(1e3 * s.fe_solve_seconds).toFixed(0)} ms (modes, sweep, 0.5 s start-up)`);
   await page.screenshot({ path: path.join(docs, "web-fe.png") });
   await page.mouse.click(s.controls["model prb"].x, s.controls["model prb"].y);
   s = await frames(page);
