@@ -91,6 +91,11 @@ pub enum Command {
         /// The pseudo-rigid-body model (default) or the beam finite elements.
         #[arg(long, value_enum, default_value = "prb")]
         model: Model,
+        /// With `--model fe`: the beam mesh N (1 to 4) times finer than the
+        /// default (72 ring beams, 4 per flexure, 10 per spar, 4 per strut
+        /// rod).
+        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
+        refine: u8,
     },
     /// Steady-state frequency response of the wing-root rotation and stroke.
     Sweep {
@@ -112,6 +117,11 @@ pub enum Command {
         /// The pseudo-rigid-body model (default) or the beam finite elements.
         #[arg(long, value_enum, default_value = "prb")]
         model: Model,
+        /// With `--model fe`: the beam mesh N (1 to 4) times finer than the
+        /// default (72 ring beams, 4 per flexure, 10 per spar, 4 per strut
+        /// rod).
+        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
+        refine: u8,
     },
     /// Nonlinear start-up transient from rest (the paper's Fig. 9).
     Transient {
@@ -135,6 +145,11 @@ pub enum Command {
         /// The pseudo-rigid-body model (default) or the beam finite elements.
         #[arg(long, value_enum, default_value = "prb")]
         model: Model,
+        /// With `--model fe`: the beam mesh N (1 to 4) times finer than the
+        /// default (72 ring beams, 4 per flexure, 10 per spar, 4 per strut
+        /// rod).
+        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
+        refine: u8,
         /// With `--model fe`: write the deformed shape at the largest
         /// wing-root rotation (the paper's Fig. 8) to this CSV file, one row
         /// per beam, SI units.
@@ -159,6 +174,10 @@ pub enum Command {
         /// The deck to write.
         #[arg(short, long, value_name = "FILE.inp")]
         output: std::path::PathBuf,
+        /// The beam mesh N (1 to 4) times finer than the default (72 ring
+        /// beams, 4 per flexure, 10 per spar, 4 per strut rod).
+        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
+        refine: u8,
     },
 }
 
@@ -281,8 +300,9 @@ pub fn run(command: &Command) -> Result<String> {
             design,
             json,
             model: Model::Fe,
+            refine,
         } => {
-            let fe = fe_modal_analysis(&load_design(design)?, MeshDensity::default())?;
+            let fe = fe_modal_analysis(&load_design(design)?, mesh_density(*refine))?;
             let flapping = fe
                 .flapping_frequency_hz()
                 .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))?;
@@ -319,7 +339,13 @@ pub fn run(command: &Command) -> Result<String> {
                 ))
             }
         }
-        Command::Modal { design, json, .. } => {
+        Command::Modal {
+            design,
+            json,
+            refine,
+            ..
+        } => {
+            prb_mesh(*refine)?;
             let lin = Linearised::new(&load_design(design)?)?;
             let flapping = lin.flapping_hz()?;
             let modes: Vec<ModeRow> = lin
@@ -345,10 +371,12 @@ pub fn run(command: &Command) -> Result<String> {
             points,
             format,
             model,
+            refine,
         } => {
             let d = load_design(design)?;
             let fr = match model {
                 Model::Prb => {
+                    prb_mesh(*refine)?;
                     let lin = Linearised::new(&d)?;
                     frequency_response(
                         &lin.linear,
@@ -360,7 +388,7 @@ pub fn run(command: &Command) -> Result<String> {
                     )?
                 }
                 Model::Fe => {
-                    let fe = fe_modal_analysis(&d, MeshDensity::default())?;
+                    let fe = fe_modal_analysis(&d, mesh_density(*refine))?;
                     fe_frequency_response(&fe, *from, *to, *points)?
                 }
             };
@@ -420,9 +448,10 @@ pub fn run(command: &Command) -> Result<String> {
             format,
             model: Model::Fe,
             shape,
+            refine,
         } => {
             let d = load_design(design)?;
-            let fe = fe_modal_analysis(&d, MeshDensity::default())?;
+            let fe = fe_modal_analysis(&d, mesh_density(*refine))?;
             let start = fe_start_up(&fe, &d, *duration, *frequency)?;
             let samples = start.samples();
             if let Some(path) = shape {
@@ -475,8 +504,10 @@ pub fn run(command: &Command) -> Result<String> {
             frequency,
             format,
             shape,
+            refine,
             ..
         } => {
+            prb_mesh(*refine)?;
             if let Some(path) = shape {
                 return Err(Error::invalid(
                     "shape",
@@ -536,9 +567,13 @@ pub fn run(command: &Command) -> Result<String> {
             out.push_str(&transient_table(&rows));
             Ok(out)
         }
-        Command::ExportInp { design, output } => {
+        Command::ExportInp {
+            design,
+            output,
+            refine,
+        } => {
             let d = load_design(design)?;
-            let model = crate::fe::mesh(&d, MeshDensity::default())?;
+            let model = crate::fe::mesh(&d, mesh_density(*refine))?;
             let deck = crate::fe::to_inp(&d, &model);
             write_file(output, &deck.text)?;
             Ok(format!(
@@ -666,6 +701,24 @@ fn mechanism_text(mech: &Mechanism) -> String {
         );
     }
     out
+}
+
+/// The beam mesh `refine` times finer than the default.
+fn mesh_density(refine: u8) -> MeshDensity {
+    MeshDensity::refined(usize::from(refine))
+}
+
+/// Refuses `--refine` on the PRB model, which has no mesh.
+fn prb_mesh(refine: u8) -> Result<()> {
+    if refine == 1 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            "refine",
+            refine,
+            "refines the beam model's mesh: add --model fe",
+        ))
+    }
 }
 
 /// Writes `text` to `path`, naming the file in the error.

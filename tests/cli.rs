@@ -353,3 +353,24 @@ fn the_beam_models_deformed_shape_is_written() {
     assert!(e.contains("shape") && e.contains("--model fe"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `--refine N` meshes the beam model N times finer: more beams, the
+/// flapping frequency within 0.5 % (the mesh has converged); beyond 4, or
+/// on the PRB model, it is refused, naming the option.
+#[test]
+fn the_beam_mesh_can_be_refined() {
+    let coarse = json(&["modal", "design3", "--json", "--model", "fe"]);
+    let fine = json(&[
+        "modal", "design3", "--json", "--model", "fe", "--refine", "3",
+    ]);
+    assert!(fine["beams"].as_u64().unwrap() > 2 * coarse["beams"].as_u64().unwrap());
+    let (f0, f1) = (
+        coarse["flapping_frequency_hz"].as_f64().unwrap(),
+        fine["flapping_frequency_hz"].as_f64().unwrap(),
+    );
+    assert!((f1 - f0).abs() < 5e-3 * f0, "{f0} -> {f1} Hz");
+    let e = bad(&["modal", "design3", "--model", "fe", "--refine", "9"]);
+    assert!(e.contains("--refine"), "{e}");
+    let e = bad(&["modal", "design3", "--refine", "2"]);
+    assert!(e.contains("refine") && e.contains("--model fe"), "{e}");
+}

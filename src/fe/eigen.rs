@@ -6,8 +6,10 @@
 //! M-orthogonalisation, then Rayleigh–Ritz on the pencil (K, M) itself
 //! (Ericsson & Ruhe 1980; Grimes, Lewis & Simon 1994). The block of
 //! [`BLOCK`] vectors finds repeated eigenvalues, such as a free ring's pairs
-//! of in-plane modes, which a single Krylov vector cannot. A Ritz pair (λ, x)
-//! has converged when ‖T x − θ x‖_M ≤ [`TOLERANCE`] θ for θ = 1/(λ + σ).
+//! of in-plane modes, which a single Krylov vector cannot. The modes have
+//! converged when every Ritz pair (λ, x) has ‖T x − θ x‖_M ≤ [`TOLERANCE`] θ
+//! for θ = 1/(λ + σ), or when no Ritz value moves by more than
+//! [`VALUE_TOLERANCE`] as the subspace grows by a quarter.
 //! Where the subspace grows to the whole space the result is exact.
 
 use nalgebra::{DMatrix, DMatrixView, DVector};
@@ -19,6 +21,14 @@ use crate::error::{Error, Result};
 const BLOCK: usize = 4;
 /// Relative residual of a converged Ritz pair of the shifted inverse.
 const TOLERANCE: f64 = 1e-6;
+/// Largest relative change (of λ + σ) of every wanted Ritz value from one
+/// Rayleigh–Ritz to the next, a quarter larger, subspace at which the modes
+/// count as converged: on a fine mesh the factor's round-off (10⁻¹⁶ of the
+/// stiffest beam's eigenvalue, which grows as the fourth power of the
+/// refinement) keeps the shifted inverse's residuals above [`TOLERANCE`]
+/// while the Ritz values have settled, and a subspace grown further only
+/// gathers round-off.
+const VALUE_TOLERANCE: f64 = 1e-8;
 /// The shift σ as a share of the stiffness-to-mass ratio of the diagonals:
 /// small enough to separate the lowest modes, large enough to keep K + σM
 /// far from singular.
@@ -28,8 +38,8 @@ const SHIFT_SHARE: f64 = 1e-9;
 /// round-off negatives of rigid modes read as 0) and x as columns with unit
 /// modal mass xᵀ M x = 1. Degrees of freedom whose rows of K are the
 /// identity and of M zero ([`SymmetricMatrix::hold`] on both, then zero
-/// mass there) come out as zero in every x. Fails if K + σM is not positive
-/// definite or the subspace stops growing before the modes converge.
+/// mass there) come out as zero in every x. Fails if K + σM is singular or
+/// not finite, or the subspace stops growing before `count` vectors.
 pub fn lowest_modes(
     k: &SymmetricMatrix,
     m: &SymmetricMatrix,
@@ -62,6 +72,7 @@ pub fn lowest_modes(
     };
     let mut block = operator(&start_block(n, held, BLOCK.min(free)));
     let mut target = (2 * count + BLOCK).min(free);
+    let mut previous: Option<Vec<f64>> = None;
     loop {
         let added = basis.extend(&block, m);
         let size = basis.len();
@@ -80,16 +91,22 @@ pub fn lowest_modes(
                             1.0 / (values[i] + shift)
                         }))),
             );
-            let converged = (0..count).all(|i| {
+            let residuals = (0..count).all(|i| {
                 let theta = 1.0 / (values[i] + shift);
                 let r = t_x.column(i) - vectors.column(i) * theta;
                 r.dot(&m_r.column(i)).max(0.0).sqrt() <= TOLERANCE * theta
             });
-            if converged || added == 0 || size >= free {
+            let settled = previous.as_ref().is_some_and(|p| {
+                p.iter()
+                    .zip(&values)
+                    .all(|(a, b)| (a - b).abs() <= VALUE_TOLERANCE * (b.abs() + shift))
+            });
+            if residuals || settled || added == 0 || size >= free {
                 let lambda = values.iter().map(|&l| l.max(0.0)).collect();
                 return Ok((lambda, vectors));
             }
             target = (size + size / 4 + BLOCK).min(free);
+            previous = Some(values);
         }
         block = operator(&basis.last(added));
     }

@@ -60,6 +60,21 @@ impl Default for MeshDensity {
     }
 }
 
+impl MeshDensity {
+    /// The default mesh with `factor` times as many beams in every part
+    /// (at least 1 times).
+    pub fn refined(factor: usize) -> MeshDensity {
+        let d = MeshDensity::default();
+        let k = factor.max(1);
+        MeshDensity {
+            ring_elements: d.ring_elements * k,
+            flexure_elements: d.flexure_elements * k,
+            spar_elements: d.spar_elements * k,
+            strut_elements: d.strut_elements * k,
+        }
+    }
+}
+
 /// What each beam of the mesh stands for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BeamRole {
