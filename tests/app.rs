@@ -309,6 +309,19 @@ fn wait_for_fe(harness: &mut Harness<'static, RingwingApp>) -> f64 {
     panic!("the FE solve did not finish");
 }
 
+/// Runs `harness` until the FE start-up of the shown design has run;
+/// returns its largest wing-root rotation, rad.
+fn wait_for_fe_start_up(harness: &mut Harness<'static, RingwingApp>) -> f64 {
+    for _ in 0..2000 {
+        harness.run_steps(1);
+        if let Some(r) = harness.state().fe_largest_rotation() {
+            return r;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    panic!("the FE start-up did not finish");
+}
+
 /// The FE switch solves the beam model of the shown design in the
 /// background, shows its flapping frequency and its start-up's largest
 /// wing-root rotation (the same as the library's), its modes and the
@@ -337,7 +350,7 @@ fn the_fe_switch_solves_the_beam_model_in_the_background() {
         .iter()
         .map(|s| s.wing_root_rotation.abs())
         .fold(0.0, f64::max);
-    let shown = harness.state().fe_largest_rotation().unwrap();
+    let shown = wait_for_fe_start_up(&mut harness);
     assert!((shown - largest).abs() < 1e-12, "{shown} vs {largest}");
     harness.run_steps(2);
     assert!(
@@ -377,6 +390,7 @@ fn design3_fe_snapshot() {
     harness.get_by_label("FE beams").click();
     harness.run_steps(1);
     wait_for_fe(&mut harness);
+    wait_for_fe_start_up(&mut harness);
     harness.run_steps(3);
     let timings = harness.state().timings_rect();
     harness.mask(timings.expand(2.0));

@@ -36,27 +36,51 @@ pub struct FeResult {
     /// frequency.
     pub response: Option<FrequencyResponse>,
     /// Its start-up from rest at the design's drive frequency or else the
-    /// FE flapping frequency, as far as it got.
-    pub start_up: Option<FeStartUpRecord>,
-    /// Time the solve took.
+    /// FE flapping frequency: running, done (as far as it got) or refused.
+    pub start_up: StartUpState,
+    /// Time the modes and the sweep took.
     pub solve_time: Duration,
+}
+
+impl FeResult {
+    /// The start-up, once it has run.
+    pub fn start_up_record(&self) -> Option<&FeStartUpRecord> {
+        match &self.start_up {
+            StartUpState::Done(r) => Some(r),
+            _ => None,
+        }
+    }
+}
+
+/// Where the beam model's start-up stands.
+pub enum StartUpState {
+    /// Running.
+    Running(Box<StartUpJob>),
+    /// Run, to its end or to its failure.
+    Done(FeStartUpRecord),
+    /// Not started, with the reason.
+    Refused(String),
 }
 
 /// The beam model's start-up as the app shows it.
 pub struct FeStartUpRecord {
     /// (time s, wing-root rotation rad), one per step.
     pub samples: Vec<[f64; 2]>,
-    /// Each step's nodal displacements (u, v per node, m; f32 to keep the
-    /// record light).
+    /// Nodal displacements (u, v per node, m; f32 to keep the record light)
+    /// every `frame_interval` from t = 0, at most [`MAX_FRAMES`] of them.
     pub frames: Vec<Vec<f32>>,
-    /// Index into `frames` of the largest amplitude.
-    pub peak: usize,
+    /// Time between frames, s.
+    pub frame_interval: f64,
+    /// The displacements at the largest amplitude (as `frames`).
+    pub peak: Vec<f32>,
+    /// When the largest amplitude was reached, s.
+    pub peak_time: f64,
     /// Drive frequency, Hz.
     pub drive_hz: f64,
-    /// Time step, s.
-    pub step: f64,
     /// Why it stopped short of its duration, if it did.
     pub failure: Option<String>,
+    /// Time it took to compute (in the browser, across its frames).
+    pub compute_time: Duration,
 }
 
 impl FeStartUpRecord {
@@ -72,14 +96,28 @@ const FE_SWEEP_POINTS: usize = 200;
 /// Duration of the app's FE start-up, s (the paper's Fig. 9).
 pub const FE_START_UP_SECONDS: f64 = 0.5;
 
+/// Most frames of the start-up the app keeps for its replay (a fast drive
+/// has many more steps: every so many is kept).
+pub const MAX_FRAMES: usize = 2000;
+
 /// Share of a browser frame the FE start-up may take.
 #[cfg(target_arch = "wasm32")]
 const START_UP_BUDGET: Duration = Duration::from_millis(50);
+
+/// u, v of every node, as f32.
+fn translations(u: &nalgebra::DVector<f64>) -> Vec<f32> {
+    (0..u.len() / 3)
+        .flat_map(|n| [u[3 * n] as f32, u[3 * n + 1] as f32])
+        .collect()
+}
 
 /// A start-up being stepped and recorded.
 struct Recorder {
     run: FeStartUp,
     frames: Vec<Vec<f32>>,
+    /// Steps per kept frame.
+    stride: usize,
+    started: Instant,
 }
 
 impl Recorder {
@@ -88,33 +126,34 @@ impl Recorder {
         // frequency, as the command line's `transient --model fe`.
         let run =
             FeStartUp::new(modal, design, FE_START_UP_SECONDS, None).map_err(|e| e.to_string())?;
-        let mut r = Recorder {
-            frames: Vec::new(),
+        let steps = (FE_START_UP_SECONDS / run.time_step()).ceil() as usize;
+        Ok(Recorder {
+            frames: vec![translations(run.displacements())],
+            stride: steps.div_ceil(MAX_FRAMES).max(1),
+            started: Instant::now(),
             run,
-        };
-        r.record();
-        Ok(r)
+        })
     }
 
-    fn record(&mut self) {
-        let u = self.run.displacements();
-        self.frames.push(
-            (0..u.len() / 3)
-                .flat_map(|n| [u[3 * n] as f32, u[3 * n + 1] as f32])
-                .collect(),
-        );
-    }
-
-    /// Steps until finished, failed, or `budget` is spent; true when done
-    /// either way.
-    fn advance(&mut self, budget: Option<Duration>) -> Result<bool, String> {
+    /// Steps until finished, failed, `cancelled()`, or `budget` is spent;
+    /// true when done either way.
+    fn advance(
+        &mut self,
+        budget: Option<Duration>,
+        cancelled: &dyn Fn() -> bool,
+    ) -> Result<bool, String> {
         let t0 = Instant::now();
         while !self.run.is_finished() {
             if budget.is_some_and(|b| t0.elapsed() >= b) {
                 return Ok(false);
             }
+            if cancelled() {
+                return Err("cancelled".to_owned());
+            }
             self.run.advance(1).map_err(|e| e.to_string())?;
-            self.record();
+            if (self.run.samples().len() - 1).is_multiple_of(self.stride) {
+                self.frames.push(translations(self.run.displacements()));
+            }
         }
         Ok(true)
     }
@@ -128,39 +167,118 @@ impl Recorder {
                 .map(|s| [s.time, s.wing_root_rotation])
                 .collect(),
             frames: self.frames,
-            peak: self.run.peak_sample(),
+            frame_interval: self.stride as f64 * self.run.time_step(),
+            peak: translations(&self.run.peak().displacements),
+            peak_time: self.run.peak().time,
             drive_hz: self.run.drive_hz(),
-            step: self.run.time_step(),
             failure,
+            compute_time: self.started.elapsed(),
         }
     }
 }
 
-/// The start-up of `modal`'s model, run to its end or its failure.
+/// Sets its flag when dropped: a solve whose result nobody waits for any
+/// more (the design changed) stops at its next step.
 #[cfg(not(target_arch = "wasm32"))]
-fn start_up(modal: &FeModalAnalysis, design: &Design) -> Option<FeStartUpRecord> {
-    let mut r = Recorder::new(modal, design).ok()?;
-    let failure = r.advance(None).err();
-    Some(r.finish(failure))
+struct CancelOnDrop(std::sync::Arc<std::sync::atomic::AtomicBool>);
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Drop for CancelOnDrop {
+    fn drop(&mut self) {
+        self.0.store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+/// What the background solve sends.
+#[cfg(not(target_arch = "wasm32"))]
+enum Message {
+    /// The modes and the sweep, and whether the start-up runs (or why not).
+    Solved {
+        modal: Box<FeModalAnalysis>,
+        response: Option<FrequencyResponse>,
+        solve_time: Duration,
+        start_up: Result<(), String>,
+    },
+    /// The start-up.
+    StartUp(Box<FeStartUpRecord>),
+    /// The modes failed.
+    Failed(String),
+}
+
+/// A running FE start-up.
+pub struct StartUpJob {
+    #[cfg(not(target_arch = "wasm32"))]
+    receiver: std::sync::mpsc::Receiver<Message>,
+    #[cfg(not(target_arch = "wasm32"))]
+    progress: std::sync::Arc<std::sync::atomic::AtomicU32>,
+    #[cfg(not(target_arch = "wasm32"))]
+    _cancel: CancelOnDrop,
+    #[cfg(target_arch = "wasm32")]
+    recorder: Recorder,
+}
+
+impl StartUpJob {
+    /// Share of the start-up done, 0 to 1.
+    pub fn progress(&self) -> f64 {
+        #[cfg(not(target_arch = "wasm32"))]
+        return f64::from(self.progress.load(std::sync::atomic::Ordering::Relaxed)) / 1e3;
+        #[cfg(target_arch = "wasm32")]
+        self.recorder.run.progress()
+    }
+}
+
+impl StartUpState {
+    /// Moves a running start-up on: natively, collects the thread's result
+    /// if it is there; in the browser, steps it for a frame's budget.
+    fn poll(&mut self) {
+        let StartUpState::Running(job) = self else {
+            return;
+        };
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            use std::sync::mpsc::TryRecvError;
+            match job.receiver.try_recv() {
+                Ok(Message::StartUp(record)) => *self = StartUpState::Done(*record),
+                Ok(_) | Err(TryRecvError::Disconnected) => {
+                    *self = StartUpState::Refused("the FE start-up stopped".to_owned());
+                }
+                Err(TryRecvError::Empty) => {}
+            }
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            let done = job.recorder.advance(Some(START_UP_BUDGET), &|| false);
+            if done != Ok(false) {
+                let state = std::mem::replace(self, StartUpState::Refused(String::new()));
+                if let StartUpState::Running(job) = state {
+                    *self = StartUpState::Done(job.recorder.finish(done.err()));
+                }
+            }
+        }
+    }
 }
 
 /// Where the FE solve of the current design stands.
 pub enum FeState {
     /// Not asked for since the design last changed.
     Idle,
-    /// Solving; `stage` says what.
+    /// Solving the modes and the sweep.
     Running(Box<Job>),
-    /// Solved.
+    /// Solved (the start-up may still be running).
     Done(Box<FeResult>),
     /// Refused or failed, with the reason.
     Failed(String),
 }
 
-/// A running FE solve.
+/// A running FE solve of the modes and the sweep.
 pub struct Job {
     started: Instant,
     #[cfg(not(target_arch = "wasm32"))]
-    receiver: std::sync::mpsc::Receiver<Result<FeResult, String>>,
+    receiver: Option<std::sync::mpsc::Receiver<Message>>,
+    #[cfg(not(target_arch = "wasm32"))]
+    progress: std::sync::Arc<std::sync::atomic::AtomicU32>,
+    #[cfg(not(target_arch = "wasm32"))]
+    cancel: Option<CancelOnDrop>,
     #[cfg(target_arch = "wasm32")]
     design: Design,
     #[cfg(target_arch = "wasm32")]
@@ -172,30 +290,89 @@ pub struct Job {
 enum Stage {
     Modes,
     Sweep(FeModalAnalysis),
-    StartUp(Box<(FeModalAnalysis, Option<FrequencyResponse>, Recorder)>),
-    Between,
 }
 
 impl Job {
     /// What the job is doing, for the progress line.
-    pub fn stage(&self) -> String {
+    pub fn stage(&self) -> &'static str {
         #[cfg(target_arch = "wasm32")]
-        match &self.stage {
-            Stage::Sweep(_) => return "frequency response".to_owned(),
-            Stage::StartUp(s) => {
-                return format!("start-up, {:.0} %", 100.0 * s.2.run.progress());
-            }
-            Stage::Modes | Stage::Between => {}
+        if matches!(self.stage, Stage::Sweep(_)) {
+            return "frequency response";
         }
         #[cfg(not(target_arch = "wasm32"))]
-        return "modes, frequency response, start-up".to_owned();
+        return "modes and frequency response";
         #[cfg(target_arch = "wasm32")]
-        "modes".to_owned()
+        "modes"
     }
 
     /// Seconds since the job started.
     pub fn elapsed(&self) -> f64 {
         self.started.elapsed().as_secs_f64()
+    }
+
+    /// Moves the solve on; the state it leads to, once it leads anywhere.
+    fn poll(&mut self) -> Option<FeState> {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            use std::sync::mpsc::TryRecvError;
+            let receiver = self.receiver.as_ref()?;
+            match receiver.try_recv() {
+                Ok(Message::Solved {
+                    modal,
+                    response,
+                    solve_time,
+                    start_up,
+                }) => {
+                    let start_up = match (start_up, self.receiver.take(), self.cancel.take()) {
+                        (Ok(()), Some(receiver), Some(cancel)) => {
+                            StartUpState::Running(Box::new(StartUpJob {
+                                receiver,
+                                progress: std::sync::Arc::clone(&self.progress),
+                                _cancel: cancel,
+                            }))
+                        }
+                        (Err(e), ..) => StartUpState::Refused(e),
+                        (Ok(()), ..) => StartUpState::Refused("the FE start-up stopped".to_owned()),
+                    };
+                    Some(FeState::Done(Box::new(FeResult {
+                        modal: *modal,
+                        response,
+                        start_up,
+                        solve_time,
+                    })))
+                }
+                Ok(Message::Failed(e)) => Some(FeState::Failed(e)),
+                Ok(Message::StartUp(_)) | Err(TryRecvError::Disconnected) => {
+                    Some(FeState::Failed("the FE solve stopped".to_owned()))
+                }
+                Err(TryRecvError::Empty) => None,
+            }
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            match std::mem::replace(&mut self.stage, Stage::Modes) {
+                Stage::Modes => match fe_modal_analysis(&self.design, MeshDensity::default()) {
+                    Ok(m) => {
+                        self.stage = Stage::Sweep(m);
+                        None
+                    }
+                    Err(e) => Some(FeState::Failed(e.to_string())),
+                },
+                Stage::Sweep(modal) => {
+                    let response = response(&modal);
+                    let start_up = match Recorder::new(&modal, &self.design) {
+                        Ok(recorder) => StartUpState::Running(Box::new(StartUpJob { recorder })),
+                        Err(e) => StartUpState::Refused(e),
+                    };
+                    Some(FeState::Done(Box::new(FeResult {
+                        modal,
+                        response,
+                        start_up,
+                        solve_time: self.started.elapsed(),
+                    })))
+                }
+            }
+        }
     }
 }
 
@@ -204,18 +381,57 @@ fn response(modal: &FeModalAnalysis) -> Option<FrequencyResponse> {
     fe_frequency_response(modal, 0.5 * f, 1.5 * f, FE_SWEEP_POINTS).ok()
 }
 
+/// The background solve: the modes and the sweep, sent as soon as they are
+/// there, then the start-up, stepped until it ends or `cancel` is set.
 #[cfg(not(target_arch = "wasm32"))]
-fn solve(design: &Design) -> Result<FeResult, String> {
+fn solve(
+    design: &Design,
+    sender: &std::sync::mpsc::Sender<Message>,
+    progress: &std::sync::atomic::AtomicU32,
+    cancel: &std::sync::atomic::AtomicBool,
+) {
+    use std::sync::atomic::Ordering;
     let t0 = Instant::now();
-    let modal = fe_modal_analysis(design, MeshDensity::default()).map_err(|e| e.to_string())?;
+    let modal = match fe_modal_analysis(design, MeshDensity::default()) {
+        Ok(m) => m,
+        Err(e) => {
+            let _ = sender.send(Message::Failed(e.to_string()));
+            return;
+        }
+    };
     let response = response(&modal);
-    let start_up = start_up(&modal, design);
-    Ok(FeResult {
-        modal,
+    let recorder = Recorder::new(&modal, design);
+    let solved = Message::Solved {
+        modal: Box::new(modal),
         response,
-        start_up,
         solve_time: t0.elapsed(),
-    })
+        start_up: recorder.as_ref().map(|_| ()).map_err(String::clone),
+    };
+    if sender.send(solved).is_err() {
+        return;
+    }
+    let Ok(mut recorder) = recorder else {
+        return;
+    };
+    let mut failure = None;
+    loop {
+        match recorder.advance(Some(Duration::from_millis(20)), &|| {
+            cancel.load(Ordering::Relaxed)
+        }) {
+            Ok(true) => break,
+            Ok(false) => {
+                progress.store((1e3 * recorder.run.progress()) as u32, Ordering::Relaxed);
+            }
+            Err(e) => {
+                if cancel.load(Ordering::Relaxed) {
+                    return;
+                }
+                failure = Some(e);
+                break;
+            }
+        }
+    }
+    let _ = sender.send(Message::StartUp(Box::new(recorder.finish(failure))));
 }
 
 impl FeState {
@@ -223,17 +439,22 @@ impl FeState {
     pub fn start(design: &Design) -> FeState {
         #[cfg(not(target_arch = "wasm32"))]
         {
+            use std::sync::Arc;
+            use std::sync::atomic::{AtomicBool, AtomicU32};
             let (sender, receiver) = std::sync::mpsc::channel();
             let design = design.clone();
+            let progress = Arc::new(AtomicU32::new(0));
+            let cancel = Arc::new(AtomicBool::new(false));
+            let (p, c) = (Arc::clone(&progress), Arc::clone(&cancel));
             let spawned = std::thread::Builder::new()
                 .name("ringwing FE solve".to_owned())
-                .spawn(move || {
-                    let _ = sender.send(solve(&design));
-                });
+                .spawn(move || solve(&design, &sender, &p, &c));
             match spawned {
                 Ok(_) => FeState::Running(Box::new(Job {
                     started: Instant::now(),
-                    receiver,
+                    receiver: Some(receiver),
+                    progress,
+                    cancel: Some(CancelOnDrop(cancel)),
                 })),
                 Err(e) => FeState::Failed(format!("cannot start the FE solve: {e}")),
             }
@@ -248,62 +469,25 @@ impl FeState {
         }
     }
 
-    /// Moves a running solve on: natively, collects the thread's result if
-    /// it is there; in the browser, runs the next stage.
+    /// Moves a running solve, or a solved model's running start-up, on.
     pub fn poll(&mut self) {
-        let FeState::Running(job) = self else {
-            return;
-        };
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            use std::sync::mpsc::TryRecvError;
-            match job.receiver.try_recv() {
-                Ok(Ok(result)) => *self = FeState::Done(Box::new(result)),
-                Ok(Err(e)) => *self = FeState::Failed(e),
-                Err(TryRecvError::Empty) => {}
-                Err(TryRecvError::Disconnected) => {
-                    *self = FeState::Failed("the FE solve stopped".to_owned());
+        match self {
+            FeState::Running(job) => {
+                if let Some(next) = job.poll() {
+                    *self = next;
                 }
             }
+            FeState::Done(result) => result.start_up.poll(),
+            FeState::Idle | FeState::Failed(_) => {}
         }
-        #[cfg(target_arch = "wasm32")]
-        {
-            match std::mem::replace(&mut job.stage, Stage::Between) {
-                Stage::Modes | Stage::Between => {
-                    match fe_modal_analysis(&job.design, MeshDensity::default()) {
-                        Ok(m) => job.stage = Stage::Sweep(m),
-                        Err(e) => *self = FeState::Failed(e.to_string()),
-                    }
-                }
-                Stage::Sweep(modal) => {
-                    let response = response(&modal);
-                    match Recorder::new(&modal, &job.design) {
-                        Ok(r) => job.stage = Stage::StartUp(Box::new((modal, response, r))),
-                        Err(_) => {
-                            let solve_time = job.started.elapsed();
-                            *self = FeState::Done(Box::new(FeResult {
-                                modal,
-                                response,
-                                start_up: None,
-                                solve_time,
-                            }));
-                        }
-                    }
-                }
-                Stage::StartUp(mut s) => match s.2.advance(Some(START_UP_BUDGET)) {
-                    Ok(false) => job.stage = Stage::StartUp(s),
-                    done => {
-                        let (modal, response, recorder) = *s;
-                        let solve_time = job.started.elapsed();
-                        *self = FeState::Done(Box::new(FeResult {
-                            modal,
-                            response,
-                            start_up: Some(recorder.finish(done.err())),
-                            solve_time,
-                        }));
-                    }
-                },
-            }
+    }
+
+    /// Whether anything is being solved (the modes, or the start-up).
+    pub fn busy(&self) -> bool {
+        match self {
+            FeState::Running(_) => true,
+            FeState::Done(r) => matches!(r.start_up, StartUpState::Running(_)),
+            FeState::Idle | FeState::Failed(_) => false,
         }
     }
 
@@ -336,19 +520,16 @@ pub fn mode_scene(
     );
 }
 
-/// The FE mesh in start-up frame `frame`, displacements times `scale`,
-/// into `scene`; the undeformed mesh as a ghost first.
+/// The FE mesh displaced by `scale` × `u` (u, v per node, m, as in
+/// [`FeStartUpRecord::frames`]) into `scene`; the undeformed mesh as a ghost
+/// first.
 pub fn start_up_scene(
     result: &FeResult,
-    record: &FeStartUpRecord,
-    frame: usize,
+    u: &[f32],
     scale: f64,
     palette: &Palette,
     scene: &mut Scene,
 ) {
-    let Some(u) = record.frames.get(frame) else {
-        return;
-    };
     let at = |node: usize| {
         [
             f64::from(u.get(2 * node).copied().unwrap_or(0.0)) * scale,

@@ -389,7 +389,7 @@ impl RingwingApp {
     /// of the current design is solved.
     pub fn fe_largest_rotation(&self) -> Option<f64> {
         self.fe_flapping_hz()?;
-        Some(self.fe.result()?.start_up.as_ref()?.largest_rotation())
+        Some(self.fe.result()?.start_up_record()?.largest_rotation())
     }
 
     /// How long the FE solve of the shown design took, s.
@@ -398,9 +398,22 @@ impl RingwingApp {
         Some(self.fe.result()?.solve_time.as_secs_f64())
     }
 
-    /// Whether the FE model is being solved.
+    /// Whether the FE model is being solved (its modes, or its start-up).
     pub fn fe_running(&self) -> bool {
-        matches!(self.fe, fe_view::FeState::Running(_))
+        self.fe.busy()
+    }
+
+    /// How long the FE start-up of the shown design took, s (in the
+    /// browser, across its frames).
+    pub fn fe_start_up_seconds(&self) -> Option<f64> {
+        self.fe_flapping_hz()?;
+        Some(
+            self.fe
+                .result()?
+                .start_up_record()?
+                .compute_time
+                .as_secs_f64(),
+        )
     }
 
     /// Keeps the FE solve in step with the design while the FE model is

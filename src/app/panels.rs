@@ -6,7 +6,7 @@ use eframe::egui::{self, Align2, Color32, FontId, RichText};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
 use super::canvas::{self, Handle};
-use super::fe_view::{self, FeState, ModelView};
+use super::fe_view::{self, FeState, ModelView, StartUpState};
 use super::theme::{self, Palette};
 use super::{Drag, Motion, RingwingApp, START_UP_SECONDS};
 use crate::design::{Design, PRESET_NAMES, preset};
@@ -813,8 +813,23 @@ fn fe_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                         ));
                     });
             }
-            if let Some(record) = &result.start_up {
-                shape = fe_start_up_ui(app, record, ui);
+            match &result.start_up {
+                StartUpState::Running(job) => {
+                    ui.horizontal(|ui| {
+                        ui.spinner();
+                        ui.label(format!(
+                            "the beam model's start-up: {:.0} %",
+                            100.0 * job.progress()
+                        ));
+                    });
+                }
+                StartUpState::Done(record) => shape = fe_start_up_ui(app, record, ui),
+                StartUpState::Refused(e) => {
+                    ui.colored_label(
+                        Color32::from_rgb(220, 60, 60),
+                        format!("no start-up of the beam model: {e}"),
+                    );
+                }
             }
             ui.label("FE modes (click to animate the mesh)");
             let rows: Vec<_> = modal
@@ -939,29 +954,23 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     let mut fe_label = None;
     if let Some(result) = fe {
         let record = result
-            .start_up
-            .as_ref()
+            .start_up_record()
             .filter(|r| app.motion == Motion::StartUp && !r.frames.is_empty());
         if let Some(record) = record {
-            let frame = if app.fe_peak {
-                record.peak
+            let shape = if app.fe_peak {
+                &record.peak
             } else {
-                let duration = record.frames.len() as f64 * record.step;
+                let duration = record.frames.len() as f64 * record.frame_interval;
                 let t = app.sim_time % duration.max(1e-9);
-                ((t / record.step.max(1e-12)) as usize).min(record.frames.len() - 1)
+                let i =
+                    ((t / record.frame_interval.max(1e-12)) as usize).min(record.frames.len() - 1);
+                &record.frames[i]
             };
-            fe_view::start_up_scene(
-                result,
-                record,
-                frame,
-                app.exaggeration,
-                &palette,
-                &mut scene,
-            );
+            fe_view::start_up_scene(result, shape, app.exaggeration, &palette, &mut scene);
             fe_label = Some(if app.fe_peak {
                 format!(
                     "beam model, start-up at its largest wing-root rotation (t = {:.3} s; the paper's Fig. 8)",
-                    record.samples.get(record.peak).map_or(0.0, |s| s[0])
+                    record.peak_time
                 )
             } else {
                 "beam model, start-up replayed".to_owned()

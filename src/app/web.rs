@@ -17,8 +17,9 @@ thread_local! {
 }
 
 /// The shown state as JSON, for the page's test: `flapping_frequency_hz`,
-/// `fe_flapping_frequency_hz`, `fe_largest_rotation_rad` (the FE start-up's)
-/// and `fe_solve_seconds` (once the FE view has solved the design),
+/// `fe_flapping_frequency_hz` and `fe_solve_seconds` (once the FE view has
+/// solved the design's modes), `fe_largest_rotation_rad` and
+/// `fe_start_up_seconds` (once its start-up has run),
 /// `message`, `fragment`, `frames`, `backend`, `handles` (each `{label, x, y}`) and
 /// `symmetric`, and `controls` (`symmetric`, `save`, `load`, `export csv`,
 /// `model prb`, `model fe`, each `{x, y}`); positions in CSS pixels from the canvas's top
@@ -186,6 +187,7 @@ pub fn each_frame(app: &mut RingwingApp) {
     let fe_flapping = app.fe_flapping_hz();
     let fe_seconds = app.fe_solve_seconds();
     let fe_rotation = app.fe_largest_rotation();
+    let fe_start_up_seconds = app.fe_start_up_seconds();
     let Some(page) = app.page.as_mut() else {
         return;
     };
@@ -220,6 +222,7 @@ pub fn each_frame(app: &mut RingwingApp) {
         "fe_flapping_frequency_hz": fe_flapping,
         "fe_solve_seconds": fe_seconds,
         "fe_largest_rotation_rad": fe_rotation,
+        "fe_start_up_seconds": fe_start_up_seconds,
         "message": app.message,
         "fragment": fragment,
         "frames": page.frames,

@@ -196,7 +196,7 @@ const f3 = cliFlapping("design3");
   const f3fe = cliFlapping("design3", [], "fe");
   await page.mouse.click(s.controls["model fe"].x, s.controls["model fe"].y);
   await page.waitForFunction(
-    () => JSON.parse(window.wasmBindings.ringwing_state()).fe_flapping_frequency_hz !== null,
+    () => JSON.parse(window.wasmBindings.ringwing_state()).fe_largest_rotation_rad !== null,
     null,
     { timeout: 60000 },
   );
@@ -213,7 +213,9 @@ const f3 = cliFlapping("design3");
     Math.abs(s.fe_largest_rotation_rad - largest) < 5e-3 * largest,
     `the FE start-up in the page reaches ${s.fe_largest_rotation_rad.toFixed(5)} rad (command line transient --model fe: ${largest.toFixed(5)} rad)`,
   );
-  console.log(`FE solve in the browser: ${(1e3 * s.fe_solve_seconds).toFixed(0)} ms (modes, sweep, 0.5 s start-up)`);
+  console.log(
+    `FE solve in the browser: ${(1e3 * s.fe_solve_seconds).toFixed(0)} ms for the modes and the sweep, then ${(1e3 * s.fe_start_up_seconds).toFixed(0)} ms for the 0.5 s start-up`,
+  );
   await page.screenshot({ path: path.join(docs, "web-fe.png") });
   await page.mouse.click(s.controls["model prb"].x, s.controls["model prb"].y);
   s = await frames(page);
