@@ -49,6 +49,35 @@ pub struct DesignArgs {
     pub set: Vec<String>,
 }
 
+/// The beam model's mesh.
+#[derive(Debug, Args)]
+pub struct MeshArgs {
+    /// With the beam model: its mesh N (1 to 4) times finer than the default
+    /// (72 ring beams, 4 per flexure, 10 per spar, 4 per strut rod).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
+    pub refine: u8,
+}
+
+impl MeshArgs {
+    /// The mesh density asked for.
+    fn density(&self) -> MeshDensity {
+        MeshDensity::refined(usize::from(self.refine))
+    }
+
+    /// Refuses `--refine` on the PRB model, which has no mesh.
+    fn prb(&self) -> Result<()> {
+        if self.refine == 1 {
+            Ok(())
+        } else {
+            Err(Error::invalid(
+                "refine",
+                self.refine,
+                "refines the beam model's mesh: add --model fe",
+            ))
+        }
+    }
+}
+
 /// Output format of tabular results.
 #[derive(Debug, Args)]
 #[group(multiple = false)]
@@ -91,11 +120,9 @@ pub enum Command {
         /// The pseudo-rigid-body model (default) or the beam finite elements.
         #[arg(long, value_enum, default_value = "prb")]
         model: Model,
-        /// With `--model fe`: the beam mesh N (1 to 4) times finer than the
-        /// default (72 ring beams, 4 per flexure, 10 per spar, 4 per strut
-        /// rod).
-        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
-        refine: u8,
+        /// The beam mesh.
+        #[command(flatten)]
+        mesh: MeshArgs,
     },
     /// Steady-state frequency response of the wing-root rotation and stroke.
     Sweep {
@@ -117,11 +144,9 @@ pub enum Command {
         /// The pseudo-rigid-body model (default) or the beam finite elements.
         #[arg(long, value_enum, default_value = "prb")]
         model: Model,
-        /// With `--model fe`: the beam mesh N (1 to 4) times finer than the
-        /// default (72 ring beams, 4 per flexure, 10 per spar, 4 per strut
-        /// rod).
-        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
-        refine: u8,
+        /// The beam mesh.
+        #[command(flatten)]
+        mesh: MeshArgs,
     },
     /// Nonlinear start-up transient from rest (the paper's Fig. 9).
     Transient {
@@ -145,14 +170,13 @@ pub enum Command {
         /// The pseudo-rigid-body model (default) or the beam finite elements.
         #[arg(long, value_enum, default_value = "prb")]
         model: Model,
-        /// With `--model fe`: the beam mesh N (1 to 4) times finer than the
-        /// default (72 ring beams, 4 per flexure, 10 per spar, 4 per strut
-        /// rod).
-        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
-        refine: u8,
+        /// The beam mesh.
+        #[command(flatten)]
+        mesh: MeshArgs,
         /// With `--model fe`: write the deformed shape at the largest
-        /// wing-root rotation (the paper's Fig. 8) to this CSV file, one row
-        /// per beam, SI units.
+        /// wing-root rotation (the largest stroke for a design without
+        /// wings; the paper's Fig. 8) to this CSV file, one row per beam, SI
+        /// units.
         #[arg(long, value_name = "FILE.csv")]
         shape: Option<std::path::PathBuf>,
     },
@@ -174,10 +198,9 @@ pub enum Command {
         /// The deck to write.
         #[arg(short, long, value_name = "FILE.inp")]
         output: std::path::PathBuf,
-        /// The beam mesh N (1 to 4) times finer than the default (72 ring
-        /// beams, 4 per flexure, 10 per spar, 4 per strut rod).
-        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u8).range(1..=4))]
-        refine: u8,
+        /// The beam mesh.
+        #[command(flatten)]
+        mesh: MeshArgs,
     },
 }
 
@@ -300,9 +323,9 @@ pub fn run(command: &Command) -> Result<String> {
             design,
             json,
             model: Model::Fe,
-            refine,
+            mesh,
         } => {
-            let fe = fe_modal_analysis(&load_design(design)?, mesh_density(*refine))?;
+            let fe = fe_modal_analysis(&load_design(design)?, mesh.density())?;
             let flapping = fe
                 .flapping_frequency_hz()
                 .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))?;
@@ -340,12 +363,9 @@ pub fn run(command: &Command) -> Result<String> {
             }
         }
         Command::Modal {
-            design,
-            json,
-            refine,
-            ..
+            design, json, mesh, ..
         } => {
-            prb_mesh(*refine)?;
+            mesh.prb()?;
             let lin = Linearised::new(&load_design(design)?)?;
             let flapping = lin.flapping_hz()?;
             let modes: Vec<ModeRow> = lin
@@ -371,12 +391,12 @@ pub fn run(command: &Command) -> Result<String> {
             points,
             format,
             model,
-            refine,
+            mesh,
         } => {
             let d = load_design(design)?;
             let fr = match model {
                 Model::Prb => {
-                    prb_mesh(*refine)?;
+                    mesh.prb()?;
                     let lin = Linearised::new(&d)?;
                     frequency_response(
                         &lin.linear,
@@ -388,7 +408,7 @@ pub fn run(command: &Command) -> Result<String> {
                     )?
                 }
                 Model::Fe => {
-                    let fe = fe_modal_analysis(&d, mesh_density(*refine))?;
+                    let fe = fe_modal_analysis(&d, mesh.density())?;
                     fe_frequency_response(&fe, *from, *to, *points)?
                 }
             };
@@ -448,10 +468,10 @@ pub fn run(command: &Command) -> Result<String> {
             format,
             model: Model::Fe,
             shape,
-            refine,
+            mesh,
         } => {
             let d = load_design(design)?;
-            let fe = fe_modal_analysis(&d, mesh_density(*refine))?;
+            let fe = fe_modal_analysis(&d, mesh.density())?;
             let start = fe_start_up(&fe, &d, *duration, *frequency)?;
             let samples = start.samples();
             if let Some(path) = shape {
@@ -504,10 +524,10 @@ pub fn run(command: &Command) -> Result<String> {
             frequency,
             format,
             shape,
-            refine,
+            mesh,
             ..
         } => {
-            prb_mesh(*refine)?;
+            mesh.prb()?;
             if let Some(path) = shape {
                 return Err(Error::invalid(
                     "shape",
@@ -570,10 +590,10 @@ pub fn run(command: &Command) -> Result<String> {
         Command::ExportInp {
             design,
             output,
-            refine,
+            mesh,
         } => {
             let d = load_design(design)?;
-            let model = crate::fe::mesh(&d, mesh_density(*refine))?;
+            let model = crate::fe::mesh(&d, mesh.density())?;
             let deck = crate::fe::to_inp(&d, &model);
             write_file(output, &deck.text)?;
             Ok(format!(
@@ -703,24 +723,6 @@ fn mechanism_text(mech: &Mechanism) -> String {
     out
 }
 
-/// The beam mesh `refine` times finer than the default.
-fn mesh_density(refine: u8) -> MeshDensity {
-    MeshDensity::refined(usize::from(refine))
-}
-
-/// Refuses `--refine` on the PRB model, which has no mesh.
-fn prb_mesh(refine: u8) -> Result<()> {
-    if refine == 1 {
-        Ok(())
-    } else {
-        Err(Error::invalid(
-            "refine",
-            refine,
-            "refines the beam model's mesh: add --model fe",
-        ))
-    }
-}
-
 /// Writes `text` to `path`, naming the file in the error.
 fn write_file(path: &std::path::Path, text: &str) -> Result<()> {
     std::fs::write(path, text)
@@ -766,8 +768,9 @@ fn deformed_shape_csv(
     out
 }
 
-/// A mode as (frequency Hz, kind, actuator participation, and for the beam
-/// model the share of the wing's static root rotation), shares 0 to 1.
+/// A mode as (frequency Hz, kind, actuator participation 0 to 1, and for the
+/// beam model its share of the wing's static root rotation, negative for a
+/// mode that turns the wing the other way).
 type ModeRow = (f64, ModeKind, f64, Option<f64>);
 
 /// `modal --json`: the flapping frequency, the modes, and the model's own

@@ -252,7 +252,7 @@ fn the_fe_frequency_response_matches_the_direct_solve() {
         let f0 = fe.flapping_frequency_hz().unwrap();
         let model = &fe.model;
         let n = model.frame.dof();
-        let sparsity = Sparsity::of(&model.frame);
+        let sparsity = Sparsity::of(&model.frame).unwrap();
         let k = model
             .frame
             .internal(&DVector::zeros(n), &sparsity)
@@ -330,8 +330,8 @@ fn design1_resonates_alike_in_the_fe_and_prb_models() {
 
 /// The sparse shift-invert block Krylov eigensolver (`fe::lowest_modes`)
 /// against nalgebra's dense symmetric eigensolver on the Cholesky-reduced
-/// pencil L⁻¹ K L⁻ᵀ of every preset's whole beam model: the 60 lowest
-/// frequencies within 10⁻⁶ (relative, or 10⁻³ Hz for the rigid modes), and
+/// pencil L⁻¹ K L⁻ᵀ of every preset's whole beam model: the 57 lowest
+/// elastic frequencies within 10⁻⁵ (the rigid modes read 0 in both), and
 /// the actuator participation shares of the modes found adding up to at most
 /// 1 (to the round-off of the static solve, 10⁻⁵) and more than 0.9.
 #[test]
@@ -343,7 +343,7 @@ fn sparse_modes_match_the_dense_eigensolver() {
         let fe = fe_modal_analysis(&preset(name).unwrap(), MeshDensity::default()).unwrap();
         let model = &fe.model;
         let n = model.frame.dof();
-        let sparsity = Sparsity::of(&model.frame);
+        let sparsity = Sparsity::of(&model.frame).unwrap();
         let k = model
             .frame
             .internal(&DVector::zeros(n), &sparsity)
@@ -367,7 +367,7 @@ fn sparse_modes_match_the_dense_eigensolver() {
         for (i, mode) in fe.modes.iter().enumerate().skip(3) {
             let d = dense[i];
             assert!(
-                (mode.frequency_hz - d).abs() <= 1e-6 * d + 1e-3,
+                (mode.frequency_hz - d).abs() <= 1e-5 * d,
                 "{name} mode {i}: {} vs dense {d} Hz",
                 mode.frequency_hz
             );

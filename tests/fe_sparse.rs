@@ -13,7 +13,7 @@ use ringwing::fe::{MeshDensity, Sparsity, SymmetricMatrix, mesh};
 /// Design 3's tangent stiffness K and consistent mass M at rest.
 fn design3() -> (SymmetricMatrix, SymmetricMatrix) {
     let model = mesh(&preset("design3").unwrap(), MeshDensity::default()).unwrap();
-    let sparsity = Sparsity::of(&model.frame);
+    let sparsity = Sparsity::of(&model.frame).unwrap();
     let n = model.frame.dof();
     let (_, k) = model.frame.internal(&DVector::zeros(n), &sparsity);
     (k, model.frame.mass(&sparsity))
@@ -60,16 +60,17 @@ fn ldlt_solves_definite_and_indefinite_matrices() {
     }
 }
 
-/// The elimination order keeps the factor within a few times the matrix's
-/// own entries (a dense factor of Design 3 would have n²/2 ≈ 156 000).
+/// The elimination order keeps the factor within one and a half times the
+/// matrix's own entries (a dense factor of Design 3 would have n²/2 ≈
+/// 162 000).
 #[test]
 fn the_factor_stays_sparse() {
     let model = mesh(&preset("design3").unwrap(), MeshDensity::default()).unwrap();
-    let s = Sparsity::of(&model.frame);
+    let s = Sparsity::of(&model.frame).unwrap();
     let n = model.frame.dof();
     assert!(s.entries() < 20 * n, "{} entries", s.entries());
     assert!(
-        s.factor_entries() < 8 * s.entries(),
+        2 * s.factor_entries() < 3 * s.entries(),
         "{} factor entries for {} matrix entries",
         s.factor_entries(),
         s.entries()

@@ -314,7 +314,8 @@ impl FeStartUp {
     /// Sets up the start-up of `fe`'s beam model over `duration` s, at
     /// `frequency_hz` or else the design's drive frequency or else the FE
     /// flapping frequency. Refuses a duration that is not positive and
-    /// finite, and one that needs more than 2 000 000 steps.
+    /// finite or is over 100 s, and one that needs more than 2 000 000
+    /// steps.
     pub fn new(
         fe: &FeModalAnalysis,
         design: &Design,

@@ -690,7 +690,7 @@ fn mode_table_ui(
                 .on_hover_text("The actuator's participation in the mode: in the PRB model its share of (φᵀf)², in the beam model its share of the static stroke");
             if wing {
                 ui.strong("wing share")
-                    .on_hover_text("The mode's share of wing 1's static root rotation under the actuator: the beam model's flapping mode has the largest");
+                    .on_hover_text("The mode's share of the first wing's static root rotation under the actuator: where the actuator turns that wing, the beam model's flapping mode has the largest");
             }
             ui.end_row();
             for (i, &(f, kind, share, wing_share)) in rows.iter().enumerate() {

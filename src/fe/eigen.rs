@@ -9,7 +9,8 @@
 //! of in-plane modes, which a single Krylov vector cannot. The modes have
 //! converged when every Ritz pair (λ, x) has ‖T x − θ x‖_M ≤ [`TOLERANCE`] θ
 //! for θ = 1/(λ + σ), or when no Ritz value moves by more than
-//! [`VALUE_TOLERANCE`] as the subspace grows by a quarter.
+//! [`VALUE_TOLERANCE`] as the subspace grows by a quarter while every
+//! residual is within [`SETTLED_RESIDUAL`].
 //! Where the subspace grows to the whole space the result is exact.
 
 use nalgebra::{DMatrix, DMatrixView, DVector};
@@ -29,6 +30,10 @@ const TOLERANCE: f64 = 1e-6;
 /// while the Ritz values have settled, and a subspace grown further only
 /// gathers round-off.
 const VALUE_TOLERANCE: f64 = 1e-8;
+/// The residual (as [`TOLERANCE`]) that settled Ritz values must still be
+/// within: their vectors, which converge only as the square root of the
+/// values, to about 10⁻³.
+const SETTLED_RESIDUAL: f64 = 1e-3;
 /// The shift σ as a share of the stiffness-to-mass ratio of the diagonals:
 /// small enough to separate the lowest modes, large enough to keep K + σM
 /// far from singular.
@@ -70,7 +75,7 @@ pub fn lowest_modes(
         rows: n,
         columns: Vec::new(),
     };
-    let mut block = operator(&start_block(n, held, BLOCK.min(free)));
+    let mut block = operator(&start_block(n, held, BLOCK.min(free), 0));
     let mut target = (2 * count + BLOCK).min(free);
     let mut previous: Option<Vec<f64>> = None;
     loop {
@@ -96,11 +101,17 @@ pub fn lowest_modes(
                 let r = t_x.column(i) - vectors.column(i) * theta;
                 r.dot(&m_r.column(i)).max(0.0).sqrt() <= TOLERANCE * theta
             });
-            let settled = previous.as_ref().is_some_and(|p| {
-                p.iter()
-                    .zip(&values)
-                    .all(|(a, b)| (a - b).abs() <= VALUE_TOLERANCE * (b.abs() + shift))
+            let near = (0..count).all(|i| {
+                let theta = 1.0 / (values[i] + shift);
+                let r = t_x.column(i) - vectors.column(i) * theta;
+                r.dot(&m_r.column(i)).max(0.0).sqrt() <= SETTLED_RESIDUAL * theta
             });
+            let settled = near
+                && previous.as_ref().is_some_and(|p| {
+                    p.iter()
+                        .zip(&values)
+                        .all(|(a, b)| (a - b).abs() <= VALUE_TOLERANCE * (b.abs() + shift))
+                });
             if residuals || settled || added == 0 || size >= free {
                 let lambda = values.iter().map(|&l| l.max(0.0)).collect();
                 return Ok((lambda, vectors));
@@ -108,7 +119,20 @@ pub fn lowest_modes(
             target = (size + size / 4 + BLOCK).min(free);
             previous = Some(values);
         }
-        block = operator(&basis.last(added));
+        // A block that lost vectors to Gram–Schmidt is topped up with fresh
+        // ones, so that it keeps finding repeated eigenvalues.
+        let mut next = basis.last(added);
+        if added < BLOCK {
+            let fresh = start_block(n, held, BLOCK - added, basis.len() as u64);
+            next = DMatrix::from_fn(n, BLOCK, |r, c| {
+                if c < added {
+                    next[(r, c)]
+                } else {
+                    fresh[(r, c - added)]
+                }
+            });
+        }
+        block = operator(&next);
     }
 }
 
@@ -164,9 +188,9 @@ impl Basis {
 }
 
 /// A reproducible spread of start vectors (a linear congruential sequence
-/// in [−1, 1]), zero on held degrees of freedom.
-fn start_block(n: usize, held: &[bool], columns: usize) -> DMatrix<f64> {
-    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+/// in [−1, 1] from `seed`), zero on held degrees of freedom.
+fn start_block(n: usize, held: &[bool], columns: usize, seed: u64) -> DMatrix<f64> {
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15 ^ seed.wrapping_mul(0xD1B5_4A32_D192_ED03);
     DMatrix::from_fn(n, columns, |r, _| {
         state = state
             .wrapping_mul(6_364_136_223_846_793_005)

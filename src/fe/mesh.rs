@@ -8,23 +8,23 @@
 //! - A hinged wing's flexure is a thin beam of the hinge's real length,
 //!   thickness and width centred on the ring point, where the PRB model has
 //!   its pivot (a small-length flexural pivot turns about its middle): a
-//!   rigid mount (the spar's rod) runs from the ring node half the hinge
+//!   stiff mount (the spar's rod) runs from the ring node half the hinge
 //!   length back along the span to the flexure's start, and the spar (spar
 //!   stiffness, spar plus membrane mass per length) runs from the flexure's
 //!   end to the tip at `wing.span` from the ring point. A clamped wing
 //!   (Design 1) is spar from the ring point on.
 //! - A strut is a strut flexure at each end with the rod between them,
 //!   joined rigidly to the ring node and to the wing at its attachment. An
-//!   attachment within the flexure's wing-side half is on a rigid lever from
+//!   attachment within the flexure's wing-side half is on a stiff lever from
 //!   the spar's start, as the PRB model has it on the rigid wing; an end
-//!   offset from the span is reached by a rigid arm.
+//!   offset from the span is reached by a stiff arm.
 //! - The actuator's mass is lumped half at (0, R) and half at (0, −R), where
 //!   its force pair acts.
 //! - Drag: a hinged wing's is a rotational damper c r² on its spar's first
 //!   node (r: the centre of pressure's distance from the ring point, the PRB
-//!   model's hinge pivot); a clamped
-//!   wing's, a damper c on both translations of the node at its centre of
-//!   pressure.
+//!   model's hinge pivot, or half the hinge length where that is more); a
+//!   clamped wing's, a damper c on both translations of the node at its
+//!   centre of pressure.
 //!
 //! Free flight: no node is held.
 
@@ -90,7 +90,7 @@ pub enum BeamRole {
         /// Index into the design's wings.
         wing: usize,
     },
-    /// A rigid part of wing `wing` off its spar, of the spar's rod without
+    /// A stiff part of wing `wing` off its spar, of the spar's rod without
     /// the membrane: a hinged wing's mount from the ring node to its flexure,
     /// a lever to a strut end within the flexure, or an arm to a strut end
     /// offset from the span.
@@ -270,7 +270,7 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
     let w = &design.wing;
     let membrane = w.membrane.material.density * w.membrane.thickness * w.chord;
     let spar = rod(&w.spar, membrane);
-    // A hinged wing's rigid mount and levers: the spar's rod, without the
+    // A hinged wing's stiff mount and levers: the spar's rod, without the
     // membrane.
     let bracket = rod(&w.spar, 0.0);
     let strut_rod = rod(&design.strut, 0.0);
@@ -449,7 +449,7 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
                         node
                     } else {
                         let q = b.frame.nodes[node];
-                        // A rigid arm of the spar's section, without the
+                        // A stiff arm of the spar's section, without the
                         // membrane's mass.
                         b.line(
                             node,

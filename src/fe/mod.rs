@@ -322,7 +322,7 @@ impl Frame {
     /// The `count` lowest natural frequencies (Hz, ascending) about the rest
     /// configuration with the degrees of freedom in `fixed` held at zero.
     pub fn frequencies(&self, fixed: &[usize], count: usize) -> Result<Vec<f64>> {
-        let sparsity = Sparsity::of(self);
+        let sparsity = Sparsity::of(self)?;
         let held = self.held(fixed);
         let (_, mut k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
         let mut m = self.mass(&sparsity);
@@ -341,7 +341,7 @@ impl Frame {
         point_masses: &[(usize, f64)],
         count: usize,
     ) -> Result<(Vec<f64>, DMatrix<f64>)> {
-        let sparsity = Sparsity::of(self);
+        let sparsity = Sparsity::of(self)?;
         let (_, k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
         let mut m = self.mass(&sparsity);
         for &(node, mass) in point_masses {
@@ -366,17 +366,10 @@ impl Frame {
     /// The small-deflection static displacements K u = f_ext about the rest
     /// configuration, the `fixed` degrees of freedom held at zero.
     pub fn solve_linear(&self, external: &DVector<f64>, fixed: &[usize]) -> Result<DVector<f64>> {
-        let sparsity = Sparsity::of(self);
+        let sparsity = Sparsity::of(self)?;
         let held = self.held(fixed);
-        let (_, mut k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
-        k.hold(&held, 1.0);
-        let mut load = external.clone();
-        for (d, &h) in held.iter().enumerate() {
-            if h {
-                load[d] = 0.0;
-            }
-        }
-        Ok(k.factor()?.solve_vector(&load))
+        let (_, k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
+        solve_held(k, external.clone(), &held)
     }
 
     /// Static equilibrium f_int(u) = λ f_ext for λ rising to 1 in `steps`
@@ -389,7 +382,7 @@ impl Frame {
         fixed: &[usize],
         steps: usize,
     ) -> Result<DVector<f64>> {
-        let sparsity = Sparsity::of(self);
+        let sparsity = Sparsity::of(self)?;
         let held = self.held(fixed);
         let mut u = DVector::zeros(self.dof());
         let length_scale = self
@@ -402,18 +395,9 @@ impl Frame {
             let load = external * (step as f64 / steps.max(1) as f64);
             let mut converged = false;
             for _ in 0..50 {
-                let (f, mut k) = self.internal(&u, &sparsity);
-                let mut r = &load - f;
-                for (d, &h) in held.iter().enumerate() {
-                    if h {
-                        r[d] = 0.0;
-                    }
-                }
-                k.hold(&held, 1.0);
-                let du = k
-                    .factor()
-                    .map_err(|e| e.in_context(format!("load step {step}")))?
-                    .solve_vector(&r);
+                let (f, k) = self.internal(&u, &sparsity);
+                let du = solve_held(k, &load - f, &held)
+                    .map_err(|e| e.in_context(format!("load step {step}")))?;
                 u += &du;
                 // A displacement norm: axially stiff beams make force
                 // residuals meaningless near round-off.
@@ -430,6 +414,16 @@ impl Frame {
         }
         Ok(u)
     }
+}
+
+/// The solution of K x = b with the `held` degrees of freedom at zero (their
+/// rows and columns of K made the identity's, their entries of b zero).
+fn solve_held(mut k: SymmetricMatrix, mut b: DVector<f64>, held: &[bool]) -> Result<DVector<f64>> {
+    k.hold(held, 1.0);
+    for (x, _) in b.iter_mut().zip(held).filter(|(_, h)| **h) {
+        *x = 0.0;
+    }
+    Ok(k.factor()?.solve_vector(&b))
 }
 
 /// Frequency (Hz) of the eigenvalue ω² (rad²/s²).

@@ -4,8 +4,8 @@
 //! matrices are sparse: 3 × 3 blocks at the node pairs of each beam. The
 //! nodes are numbered for elimination by reverse Cuthill–McKee (George & Liu
 //! 1981, §4.3), which keeps the fill of the factor near the matrix's band:
-//! along a ring and its branches the factor of Design 3 (558 unknowns) has a
-//! few dozen entries a column. The factorisation is the up-looking sparse
+//! along a ring and its branches the factor of Design 3 (570 unknowns) has
+//! about eight entries a column. The factorisation is the up-looking sparse
 //! L D Lᵀ of Davis (2005, "Algorithm 849: a concise sparse Cholesky
 //! factorization package", ACM TOMS 31(4)) on that order, without pivoting:
 //! it takes the indefinite iteration matrices of a transient in which a
@@ -47,15 +47,23 @@ pub struct Sparsity {
 }
 
 impl Sparsity {
-    /// The pattern of `frame`'s matrices.
-    pub fn of(frame: &Frame) -> Arc<Sparsity> {
+    /// The pattern of `frame`'s matrices. Refuses a frame without nodes
+    /// and a beam that does not join two of its nodes.
+    pub fn of(frame: &Frame) -> Result<Arc<Sparsity>> {
         let nodes = frame.nodes.len();
+        if nodes == 0 {
+            return Err(Error::Solver("FE frame has no nodes".to_owned()));
+        }
         let mut neighbours = vec![Vec::new(); nodes];
-        for beam in &frame.beams {
-            if beam.a < nodes && beam.b < nodes && beam.a != beam.b {
-                neighbours[beam.a].push(beam.b);
-                neighbours[beam.b].push(beam.a);
+        for (i, beam) in frame.beams.iter().enumerate() {
+            if beam.a >= nodes || beam.b >= nodes || beam.a == beam.b {
+                return Err(Error::Solver(format!(
+                    "FE beam {i} joins nodes {} and {} of a frame of {nodes}",
+                    beam.a, beam.b
+                )));
             }
+            neighbours[beam.a].push(beam.b);
+            neighbours[beam.b].push(beam.a);
         }
         for list in &mut neighbours {
             list.sort_unstable();
@@ -88,24 +96,18 @@ impl Sparsity {
             }
         }
         let n = 3 * nodes;
+        // Every entry asked for is in the pattern: a beam's nodes are each
+        // other's neighbours, and a node is its own.
         let slot = |row: usize, column: usize| -> usize {
             let (start, end) = (offsets[column], offsets[column + 1]);
-            start
-                + indices[start..end]
-                    .binary_search(&row)
-                    .unwrap_or_else(|i| i.min(end - start - 1))
+            start + indices[start..end].binary_search(&row).unwrap_or(0)
         };
         let beam_slots = frame
             .beams
             .iter()
             .map(|beam| {
                 let dofs = Frame::element_dofs(beam);
-                std::array::from_fn(|k| {
-                    slot(
-                        position[dofs[k / 6].min(n.saturating_sub(1))],
-                        position[dofs[k % 6].min(n.saturating_sub(1))],
-                    )
-                })
+                std::array::from_fn(|k| slot(position[dofs[k / 6]], position[dofs[k % 6]]))
             })
             .collect();
         let mut dof_at = vec![0; n];
@@ -114,7 +116,7 @@ impl Sparsity {
         }
         let diagonal_slots = (0..n).map(|d| slot(position[d], position[d])).collect();
         let (parent, factor_offsets) = elimination_tree(&offsets, &indices);
-        Arc::new(Sparsity {
+        Ok(Arc::new(Sparsity {
             position,
             dof_at,
             offsets,
@@ -123,7 +125,7 @@ impl Sparsity {
             diagonal_slots,
             parent,
             factor_offsets,
-        })
+        }))
     }
 
     /// Entries stored, both triangles.
@@ -327,8 +329,9 @@ impl SymmetricMatrix {
     /// The factors L D Lᵀ of this matrix in the elimination order (Davis
     /// 2005, `ldl_numeric`: row k of L by a sparse triangular solve along
     /// the elimination tree). Fails on a non-finite entry or a pivot below
-    /// 10⁻¹³ of its column's largest entry (a singular matrix: a mechanism
-    /// free to move, or a member exactly at its buckling load).
+    /// 10⁻¹³ of the largest entry of its column on and above the diagonal
+    /// (a singular matrix: a mechanism free to move, or a member exactly at
+    /// its buckling load).
     pub fn factor(&self) -> Result<Factor> {
         if !self.values.iter().all(|x| x.is_finite()) {
             return Err(Error::Solver(

@@ -9,9 +9,10 @@
 //! β = (1 − α)²/4. The mass is lumped (frame-invariant: no gyroscopic
 //! terms at large rotation), the damping viscous on single degrees of
 //! freedom, the external force F₀ sin 2πft either a dead pattern or an
-//! actuator's pair along the line between its two nodes ([`FeLoad`]). Newton converges on the displacement increment (the
-//! axially stiff beams make force residuals meaningless near round-off) and
-//! reuses its factors across steps until convergence slows.
+//! actuator's pair along the line between its two nodes ([`FeLoad`]).
+//! Newton converges on the displacement increment (the axially stiff beams
+//! make force residuals meaningless near round-off) and reuses its factors
+//! across steps until convergence slows.
 
 use std::sync::Arc;
 
@@ -157,7 +158,7 @@ impl FeTransient {
             .fold(0.0f64, |a, b| a.max(b.abs()))
             .max(1e-3);
         let f_int = dynamics.frame.internal_forces(&u);
-        let sparsity = Sparsity::of(&dynamics.frame);
+        let sparsity = Sparsity::of(&dynamics.frame)?;
         let mut t = FeTransient {
             alpha,
             gamma: 0.5 - alpha,
@@ -232,9 +233,13 @@ impl FeTransient {
         }
         let held: Vec<bool> = self.free.iter().map(|f| !f).collect();
         j.hold(&held, 1.0);
-        let factor = j
-            .factor()
-            .map_err(|e| e.in_context(format!("FE transient at t = {:.6} s", self.time)))?;
+        let factor = j.factor().map_err(|e| {
+            e.in_context(format!(
+                "FE transient, step from t = {:.6} s to {:.6} s",
+                self.time,
+                self.time + h
+            ))
+        })?;
         self.factors = Some((factor, h));
         Ok(())
     }
@@ -296,7 +301,9 @@ impl FeTransient {
         let f_old = self.external(self.time, &self.u) * al;
         // Predictor: the step at constant acceleration.
         let mut u = &self.u + &self.v * h + &self.a * (0.5 * h * h);
-        let stale = !matches!(&self.factors, Some((_, step)) if *step == h);
+        // Factors for a step within a millionth of this one will do: the
+        // second half of a halved step differs from the first by round-off.
+        let stale = !matches!(&self.factors, Some((_, step)) if (step - h).abs() <= 1e-6 * h);
         if stale || self.last_iterations > REFACTOR_AFTER {
             self.factor(&u, h)?;
         }
