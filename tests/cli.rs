@@ -245,6 +245,13 @@ fn bad_input_names_the_parameter_and_the_rule() {
     assert!(e.contains("wings.9"), "{e}");
     let e = bad(&["modal", "design3", "--set", "ring.radius"]);
     assert!(e.contains("key=value"), "{e}");
+    let e = bad(&["modal", "design3", "--set", "wing_hinge.length=0.04"]);
+    assert!(
+        e.contains("wing_hinge.length") && e.contains("shorter than wing.span"),
+        "{e}"
+    );
+    // Design 1's wings are clamped: its hinge dimensions are not used.
+    ok(&["modal", "design1", "--set", "wing_hinge.length=0.04"]);
     // A strut whose line passes through its wing's hinge cannot close its loop.
     let e = bad(&[
         "modal",

@@ -123,6 +123,18 @@ pub fn validate(design: &Design) -> Result<()> {
 
     let wing = &design.wing;
     positive("wing.span", wing.span)?;
+    if design.wings.iter().any(|w| w.root == WingRoot::Hinged)
+        && design.wing_hinge.length >= wing.span
+    {
+        return Err(Error::invalid(
+            "wing_hinge.length",
+            design.wing_hinge.length,
+            format!(
+                "must be shorter than wing.span ({} m): the flexure is part of a hinged wing",
+                wing.span
+            ),
+        ));
+    }
     positive("wing.chord", wing.chord)?;
     rod("wing.spar", &wing.spar)?;
     non_negative("wing.membrane.thickness", wing.membrane.thickness)?;
