@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use ringwing::analysis::fe_modal_analysis;
 use ringwing::design::{PRESET_NAMES, StrutEnd, WingRoot, preset};
-use ringwing::fe::{BeamRole, MeshDensity, Sparsity, mesh};
+use ringwing::fe::{BeamRole, MeshDensity, mesh};
 use ringwing::prb::ModeKind;
 
 fn length(frame: &ringwing::fe::Frame, beam: &ringwing::fe::Beam) -> f64 {
@@ -252,17 +252,8 @@ fn the_fe_frequency_response_matches_the_direct_solve() {
         let f0 = fe.flapping_frequency_hz().unwrap();
         let model = &fe.model;
         let n = model.frame.dof();
-        let sparsity = Sparsity::of(&model.frame).unwrap();
-        let k = model
-            .frame
-            .internal(&DVector::zeros(n), &sparsity)
-            .1
-            .to_dense();
-        let mut m = model.frame.mass(&sparsity).to_dense();
-        for &(node, mass) in &model.point_masses {
-            m[(3 * node, 3 * node)] += mass;
-            m[(3 * node + 1, 3 * node + 1)] += mass;
-        }
+        let rest = model.frame.rest_matrices(&model.point_masses).unwrap();
+        let (k, m) = (rest.stiffness.to_dense(), rest.mass.to_dense());
         let mut c = DMatrix::<f64>::zeros(n, n);
         for &(dof, coefficient) in &model.dampers {
             c[(dof, dof)] += coefficient;
@@ -336,24 +327,14 @@ fn design1_resonates_alike_in_the_fe_and_prb_models() {
 /// 1 (to the round-off of the static solve, 10⁻⁵) and more than 0.9.
 #[test]
 fn sparse_modes_match_the_dense_eigensolver() {
-    use nalgebra::DVector;
     use ringwing::analysis::FE_MODES;
 
     for name in PRESET_NAMES {
         let fe = fe_modal_analysis(&preset(name).unwrap(), MeshDensity::default()).unwrap();
         let model = &fe.model;
         let n = model.frame.dof();
-        let sparsity = Sparsity::of(&model.frame).unwrap();
-        let k = model
-            .frame
-            .internal(&DVector::zeros(n), &sparsity)
-            .1
-            .to_dense();
-        let mut m = model.frame.mass(&sparsity).to_dense();
-        for &(node, mass) in &model.point_masses {
-            m[(3 * node, 3 * node)] += mass;
-            m[(3 * node + 1, 3 * node + 1)] += mass;
-        }
+        let rest = model.frame.rest_matrices(&model.point_masses).unwrap();
+        let (k, m) = (rest.stiffness.to_dense(), rest.mass.to_dense());
         let l_inv = m.cholesky().unwrap().l().try_inverse().unwrap();
         let a = &l_inv * &k * l_inv.transpose();
         let mut dense: Vec<f64> = (&a + a.transpose())

@@ -13,10 +13,8 @@ use ringwing::fe::{MeshDensity, Sparsity, SymmetricMatrix, mesh};
 /// Design 3's tangent stiffness K and consistent mass M at rest.
 fn design3() -> (SymmetricMatrix, SymmetricMatrix) {
     let model = mesh(&preset("design3").unwrap(), MeshDensity::default()).unwrap();
-    let sparsity = Sparsity::of(&model.frame).unwrap();
-    let n = model.frame.dof();
-    let (_, k) = model.frame.internal(&DVector::zeros(n), &sparsity);
-    (k, model.frame.mass(&sparsity))
+    let rest = model.frame.rest_matrices(&[]).unwrap();
+    (rest.stiffness, rest.mass)
 }
 
 /// The dense generalized eigenvalues ω² of (K, M), ascending.

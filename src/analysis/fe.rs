@@ -80,14 +80,15 @@ pub const FE_MODES: usize = 60;
 /// with the mode number, from winning.
 pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModalAnalysis> {
     let model = mesh(design, density)?;
-    let (frequencies, shapes) = model.frame.modes(&model.point_masses, FE_MODES)?;
+    let rest = model.frame.rest_matrices(&model.point_masses)?;
+    let (frequencies, shapes) = rest.modes(FE_MODES)?;
     let mut actuator = DVector::zeros(model.frame.dof());
     let [top, bottom] = model.actuator;
     actuator[3 * top + 1] += 1.0;
     actuator[3 * bottom + 1] -= 1.0;
     // K⁺f from a static solve with one node held: the pair is in
     // equilibrium, so the held node takes no reaction.
-    let deflection = model.frame.solve_linear(&actuator, &[0, 1, 2])?;
+    let deflection = rest.deflection(&actuator, &[0, 1, 2])?;
     let static_stroke = actuator.dot(&deflection);
     let root = wing_root(&model).map(|(spar, ring, _)| (3 * spar + 2, 3 * ring + 2));
     let static_rotation = root.map_or(0.0, |(s, r)| deflection[s] - deflection[r]);

@@ -319,57 +319,32 @@ impl Frame {
         m
     }
 
+    /// The stiffness and consistent mass about the rest configuration, on
+    /// this frame's sparsity, with `point_masses` (node, kg) added on the
+    /// nodes' translations.
+    pub fn rest_matrices(&self, point_masses: &[(usize, f64)]) -> Result<RestMatrices> {
+        let sparsity = Sparsity::of(self)?;
+        let (_, stiffness) = self.internal(&DVector::zeros(self.dof()), &sparsity);
+        let mut mass = self.mass(&sparsity);
+        for &(node, m) in point_masses {
+            mass.add_diagonal(3 * node, m);
+            mass.add_diagonal(3 * node + 1, m);
+        }
+        Ok(RestMatrices { stiffness, mass })
+    }
+
     /// The `count` lowest natural frequencies (Hz, ascending) about the rest
     /// configuration with the degrees of freedom in `fixed` held at zero.
     pub fn frequencies(&self, fixed: &[usize], count: usize) -> Result<Vec<f64>> {
-        let sparsity = Sparsity::of(self)?;
-        let held = self.held(fixed);
-        let (_, mut k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
-        let mut m = self.mass(&sparsity);
+        let RestMatrices {
+            stiffness: mut k,
+            mass: mut m,
+        } = self.rest_matrices(&[])?;
+        let held = held(self.dof(), fixed);
         k.hold(&held, 1.0);
         m.hold(&held, 0.0);
         let (lambda, _) = lowest_modes(&k, &m, &held, count)?;
         Ok(lambda.iter().map(|&l| hertz(l)).collect())
-    }
-
-    /// The `count` lowest modes about the rest configuration, free (no
-    /// degree of freedom held), with `point_masses` (node, kg) added on the
-    /// nodes' translations: frequencies (Hz, ascending) and shapes
-    /// (columns, unit modal mass).
-    pub fn modes(
-        &self,
-        point_masses: &[(usize, f64)],
-        count: usize,
-    ) -> Result<(Vec<f64>, DMatrix<f64>)> {
-        let sparsity = Sparsity::of(self)?;
-        let (_, k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
-        let mut m = self.mass(&sparsity);
-        for &(node, mass) in point_masses {
-            m.add_diagonal(3 * node, mass);
-            m.add_diagonal(3 * node + 1, mass);
-        }
-        let (lambda, shapes) = lowest_modes(&k, &m, &[], count)?;
-        Ok((lambda.iter().map(|&l| hertz(l)).collect(), shapes))
-    }
-
-    /// Which degrees of freedom `fixed` lists.
-    fn held(&self, fixed: &[usize]) -> Vec<bool> {
-        let mut held = vec![false; self.dof()];
-        for &d in fixed {
-            if let Some(h) = held.get_mut(d) {
-                *h = true;
-            }
-        }
-        held
-    }
-
-    /// The small-deflection static displacements K u = f_ext about the rest
-    /// configuration, the `fixed` degrees of freedom held at zero.
-    pub fn solve_linear(&self, external: &DVector<f64>, fixed: &[usize]) -> Result<DVector<f64>> {
-        let sparsity = Sparsity::of(self)?;
-        let held = self.held(fixed);
-        let (_, k) = self.internal(&DVector::zeros(self.dof()), &sparsity);
-        solve_held(k, external.clone(), &held)
     }
 
     /// Static equilibrium f_int(u) = λ f_ext for λ rising to 1 in `steps`
@@ -383,7 +358,7 @@ impl Frame {
         steps: usize,
     ) -> Result<DVector<f64>> {
         let sparsity = Sparsity::of(self)?;
-        let held = self.held(fixed);
+        let held = held(self.dof(), fixed);
         let mut u = DVector::zeros(self.dof());
         let length_scale = self
             .nodes
@@ -414,6 +389,46 @@ impl Frame {
         }
         Ok(u)
     }
+}
+
+/// A frame's stiffness K and mass M about its rest configuration
+/// ([`Frame::rest_matrices`]).
+#[derive(Debug, Clone)]
+pub struct RestMatrices {
+    /// Tangent stiffness at rest.
+    pub stiffness: SymmetricMatrix,
+    /// Consistent mass, point masses included.
+    pub mass: SymmetricMatrix,
+}
+
+impl RestMatrices {
+    /// The `count` lowest modes, free (no degree of freedom held):
+    /// frequencies (Hz, ascending) and shapes (columns, unit modal mass).
+    pub fn modes(&self, count: usize) -> Result<(Vec<f64>, DMatrix<f64>)> {
+        let (lambda, shapes) = lowest_modes(&self.stiffness, &self.mass, &[], count)?;
+        Ok((lambda.iter().map(|&l| hertz(l)).collect(), shapes))
+    }
+
+    /// The small-deflection static displacements K u = f, the `fixed`
+    /// degrees of freedom held at zero.
+    pub fn deflection(&self, load: &DVector<f64>, fixed: &[usize]) -> Result<DVector<f64>> {
+        solve_held(
+            self.stiffness.clone(),
+            load.clone(),
+            &held(load.len(), fixed),
+        )
+    }
+}
+
+/// Which of `n` degrees of freedom `fixed` lists.
+fn held(n: usize, fixed: &[usize]) -> Vec<bool> {
+    let mut held = vec![false; n];
+    for &d in fixed {
+        if let Some(h) = held.get_mut(d) {
+            *h = true;
+        }
+    }
+    held
 }
 
 /// The solution of K x = b with the `held` degrees of freedom at zero (their
