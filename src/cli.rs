@@ -11,13 +11,14 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde_json::json;
 
 use crate::analysis::{
-    Linearised, energy_balance, fe_frequency_response, fe_modal_analysis, fe_start_up, start_up,
+    Linearised, ModeSummary, energy_balance, fe_frequency_response, fe_modal_analysis, fe_start_up,
+    start_up,
 };
 use crate::design::{Design, PRESET_NAMES, preset};
 use crate::error::{Error, Result};
 use crate::fe::MeshDensity;
 use crate::mechanism::Mechanism;
-use crate::prb::{ModeKind, frequency_response};
+use crate::prb::frequency_response;
 
 /// Which model of a design to analyse.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -329,18 +330,7 @@ pub fn run(command: &Command) -> Result<String> {
             let flapping = fe
                 .flapping_frequency_hz()
                 .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))?;
-            let modes: Vec<ModeRow> = fe
-                .modes
-                .iter()
-                .map(|m| {
-                    (
-                        m.frequency_hz,
-                        m.kind,
-                        m.actuator_participation,
-                        Some(m.wing_rotation_share),
-                    )
-                })
-                .collect();
+            let modes: Vec<ModeSummary> = fe.modes.iter().map(ModeSummary::from).collect();
             let frame = &fe.model.frame;
             if *json {
                 modal_json(
@@ -368,12 +358,7 @@ pub fn run(command: &Command) -> Result<String> {
             mesh.prb()?;
             let lin = Linearised::new(&load_design(design)?)?;
             let flapping = lin.flapping_hz()?;
-            let modes: Vec<ModeRow> = lin
-                .modal
-                .modes
-                .iter()
-                .map(|m| (m.frequency_hz, m.kind, m.actuator_participation, None))
-                .collect();
+            let modes: Vec<ModeSummary> = lin.modal.modes.iter().map(ModeSummary::from).collect();
             if *json {
                 modal_json(
                     flapping,
@@ -768,19 +753,18 @@ fn deformed_shape_csv(
     out
 }
 
-/// A mode as (frequency Hz, kind, actuator participation 0 to 1, and for the
-/// beam model its share of the wing's static root rotation, negative for a
-/// mode that turns the wing the other way).
-type ModeRow = (f64, ModeKind, f64, Option<f64>);
-
 /// `modal --json`: the flapping frequency, the modes, and the model's own
 /// fields in `extra`.
-fn modal_json(flapping: f64, modes: &[ModeRow], extra: serde_json::Value) -> Result<String> {
+fn modal_json(flapping: f64, modes: &[ModeSummary], extra: serde_json::Value) -> Result<String> {
     let modes: Vec<_> = modes
         .iter()
-        .map(|&(f, kind, p, wing)| {
-            let mut mode = json!({ "frequency_hz": f, "kind": kind, "actuator_participation": p });
-            if let (Some(w), Some(o)) = (wing, mode.as_object_mut()) {
+        .map(|m| {
+            let mut mode = json!({
+                "frequency_hz": m.frequency_hz,
+                "kind": m.kind,
+                "actuator_participation": m.actuator_participation,
+            });
+            if let (Some(w), Some(o)) = (m.wing_rotation_share, mode.as_object_mut()) {
                 o.insert("wing_rotation_share".to_owned(), json!(w));
             }
             mode
@@ -794,27 +778,24 @@ fn modal_json(flapping: f64, modes: &[ModeRow], extra: serde_json::Value) -> Res
 }
 
 /// `modal` as a table.
-fn modal_text(flapping: f64, modes: &[ModeRow]) -> String {
-    let wing = modes.iter().any(|m| m.3.is_some());
+fn modal_text(flapping: f64, modes: &[ModeSummary]) -> String {
+    let wing = modes.iter().any(|m| m.wing_rotation_share.is_some());
     let mut out = format!(
         "flapping frequency: {flapping:.3} Hz\n\n mode  frequency (Hz)  kind      actuator participation{}\n",
         if wing { "  wing rotation share" } else { "" }
     );
     // Shares that round to 0.00 % print as 0.00, not −0.00.
     let tidy = |x: f64| if x.abs() < 5e-5 { 0.0 } else { x };
-    for (i, &(f, kind, p, w)) in modes.iter().enumerate() {
-        let kind = match kind {
-            ModeKind::Rigid => "rigid",
-            ModeKind::Flapping => "flapping",
-            ModeKind::Other => "other",
-        };
+    for (i, m) in modes.iter().enumerate() {
         let _ = write!(
             out,
-            "{:>5}  {f:>14.3}  {kind:<8}  {:>20.2} %",
+            "{:>5}  {:>14.3}  {:<8}  {:>20.2} %",
             i + 1,
-            100.0 * tidy(p)
+            m.frequency_hz,
+            m.kind.name(),
+            100.0 * tidy(m.actuator_participation)
         );
-        if let Some(w) = w {
+        if let Some(w) = m.wing_rotation_share {
             let _ = write!(out, "  {:>18.2} %", 100.0 * tidy(w));
         }
         out.push('\n');

@@ -19,8 +19,8 @@ use crate::design::Design;
 use crate::error::{Error, Result};
 use crate::mechanism::Mechanism;
 use crate::prb::{
-    FrequencyResponse, LinearModel, ModalAnalysis, Transient, TransientSample, TransientSettings,
-    frequency_response, harmonic_solution, modal_analysis,
+    FrequencyResponse, LinearModel, ModalAnalysis, ModeKind, Transient, TransientSample,
+    TransientSettings, frequency_response, harmonic_solution, modal_analysis,
 };
 
 /// Steps per drive period of the start-up transient.
@@ -216,3 +216,41 @@ pub fn start_up(
 
 /// Longest start-up run, in drive periods (48 steps each).
 pub const MAX_START_UP_PERIODS: f64 = 20_000.0;
+
+/// A mode as the mode tables (command line and app) show it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeSummary {
+    /// Eigenfrequency, Hz.
+    pub frequency_hz: f64,
+    /// Rigid, flapping or other.
+    pub kind: ModeKind,
+    /// The actuator's participation share, 0 to 1 (the PRB model's share of
+    /// (φᵀf)², the beam model's share of the static stroke).
+    pub actuator_participation: f64,
+    /// The beam model's share of the wing's static root rotation (negative
+    /// for a mode that turns the wing the other way); none for the PRB
+    /// model.
+    pub wing_rotation_share: Option<f64>,
+}
+
+impl From<&crate::prb::Mode> for ModeSummary {
+    fn from(m: &crate::prb::Mode) -> Self {
+        ModeSummary {
+            frequency_hz: m.frequency_hz,
+            kind: m.kind,
+            actuator_participation: m.actuator_participation,
+            wing_rotation_share: None,
+        }
+    }
+}
+
+impl From<&FeMode> for ModeSummary {
+    fn from(m: &FeMode) -> Self {
+        ModeSummary {
+            frequency_hz: m.frequency_hz,
+            kind: m.kind,
+            actuator_participation: m.actuator_participation,
+            wing_rotation_share: Some(m.wing_rotation_share),
+        }
+    }
+}

@@ -9,8 +9,8 @@ use super::canvas::{self, Handle};
 use super::fe_view::{self, FeState, ModelView, StartUpState};
 use super::theme::{self, Palette};
 use super::{Drag, Motion, RingwingApp, START_UP_SECONDS};
+use crate::analysis::ModeSummary;
 use crate::design::{Design, PRESET_NAMES, preset};
-use crate::prb::ModeKind;
 use crate::render::{self, Scene};
 
 /// The paper's Table 1: (preset, FE frequency Hz, test frequency Hz).
@@ -657,28 +657,28 @@ fn plots_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
 fn modes_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     let Some(solved) = &app.solved else { return };
     ui.label("modes (click to animate)");
-    let rows: Vec<_> = solved
+    let rows: Vec<ModeSummary> = solved
         .analysis
         .modal
         .modes
         .iter()
-        .map(|m| (m.frequency_hz, m.kind, m.actuator_participation, None))
+        .map(ModeSummary::from)
         .collect();
     if let Some(i) = mode_table_ui(ui, "modes", &rows, app.motion) {
         app.motion = Motion::Mode(i);
     }
 }
 
-/// A mode table of (frequency Hz, kind, actuator share, and for the beam
-/// model the wing-rotation share) rows; returns the mode clicked.
+/// A mode table (with the wing-rotation share where the rows have it);
+/// returns the mode clicked.
 fn mode_table_ui(
     ui: &mut egui::Ui,
     id: &str,
-    rows: &[(f64, ModeKind, f64, Option<f64>)],
+    rows: &[ModeSummary],
     motion: Motion,
 ) -> Option<usize> {
     let mut chosen = None;
-    let wing = rows.iter().any(|r| r.3.is_some());
+    let wing = rows.iter().any(|r| r.wing_rotation_share.is_some());
     egui::Grid::new(id)
         .striped(true)
         .num_columns(if wing { 5 } else { 4 })
@@ -693,7 +693,7 @@ fn mode_table_ui(
                     .on_hover_text("The mode's share of the first wing's static root rotation under the actuator: where the actuator turns that wing, the beam model's flapping mode has the largest");
             }
             ui.end_row();
-            for (i, &(f, kind, share, wing_share)) in rows.iter().enumerate() {
+            for (i, row) in rows.iter().enumerate() {
                 if ui
                     .selectable_label(motion == Motion::Mode(i), format!("{}", i + 1))
                     .on_hover_text("Animate this mode shape")
@@ -701,12 +701,12 @@ fn mode_table_ui(
                 {
                     chosen = Some(i);
                 }
-                ui.label(format!("{f:.3}"));
-                ui.label(kind_name(kind));
+                ui.label(format!("{:.3}", row.frequency_hz));
+                ui.label(row.kind.name());
                 // Round-off shares print as 0, not −0.0.
                 let percent = |x: f64| format!("{:.1} %", 100.0 * x + 0.0);
-                ui.label(percent(share));
-                if let Some(w) = wing_share {
+                ui.label(percent(row.actuator_participation));
+                if let Some(w) = row.wing_rotation_share {
                     ui.label(percent(if w.abs() < 5e-4 { 0.0 } else { w }));
                 }
                 ui.end_row();
@@ -836,14 +836,7 @@ fn fe_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                 .modes
                 .iter()
                 .take(FE_MODES_SHOWN)
-                .map(|m| {
-                    (
-                        m.frequency_hz,
-                        m.kind,
-                        m.actuator_participation,
-                        Some(m.wing_rotation_share),
-                    )
-                })
+                .map(ModeSummary::from)
                 .collect();
             chosen = mode_table_ui(ui, "FE modes", &rows, app.motion);
         }
@@ -929,14 +922,6 @@ fn fe_start_up_ui(
 
 /// FE modes listed in the table (the rest are far above the flapping mode).
 const FE_MODES_SHOWN: usize = 16;
-
-fn kind_name(kind: ModeKind) -> &'static str {
-    match kind {
-        ModeKind::Rigid => "rigid",
-        ModeKind::Flapping => "flapping",
-        ModeKind::Other => "other",
-    }
-}
 
 /// The canvas: the structure to scale, its animation and the handles.
 pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {

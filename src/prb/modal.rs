@@ -19,6 +19,17 @@ pub enum ModeKind {
     Other,
 }
 
+impl ModeKind {
+    /// `rigid`, `flapping` or `other`, as the JSON has it.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModeKind::Rigid => "rigid",
+            ModeKind::Flapping => "flapping",
+            ModeKind::Other => "other",
+        }
+    }
+}
+
 /// One eigenmode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
