@@ -6,6 +6,8 @@
 //! command (scripts/test.sh) installs it.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 
@@ -32,15 +34,7 @@ fn ccx_frequencies(dat: &str) -> Vec<f64> {
 
 fn run_ccx(dir: &Path, design: &str) -> Vec<f64> {
     let deck = dir.join(format!("{design}.inp"));
-    let out = Command::new(env!("CARGO_BIN_EXE_ringwing"))
-        .args(["export-inp", design, "-o", deck.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::ringwing_ok(&["export-inp", design, "-o", deck.to_str().unwrap()]);
     let run = Command::new("ccx")
         .arg("-i")
         .arg(design)

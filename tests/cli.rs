@@ -2,24 +2,9 @@
 //! with exit status 2 for bad input.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::process::{Command, Output};
+mod common;
 
-fn ringwing(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ringwing"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = ringwing(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
+use common::{ringwing, ringwing_ok as ok};
 
 /// Runs a command that must fail with status 2 and one line on stderr.
 fn bad(args: &[&str]) -> String {

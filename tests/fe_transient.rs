@@ -9,6 +9,8 @@
 //! superposition; Design 1's runs from the command line.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use std::f64::consts::PI;
 
 use nalgebra::DVector;
@@ -134,24 +136,16 @@ fn hht_dissipates_a_little_at_large_deflection() {
 /// rest, finite, the stroke growing under the actuator.
 #[test]
 fn design1_starts_up_in_the_beam_model() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_ringwing"))
-        .args([
-            "transient",
-            "design1",
-            "--model",
-            "fe",
-            "--duration",
-            "0.02",
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let out = common::ringwing_ok(&[
+        "transient",
+        "design1",
+        "--model",
+        "fe",
+        "--duration",
+        "0.02",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["model"], "fe");
     let samples = v["samples"].as_array().unwrap();
     assert_eq!(samples[0]["time"].as_f64().unwrap(), 0.0);

@@ -1,5 +1,8 @@
-//! Hand-built mechanisms for the verification cases.
+//! Hand-built mechanisms for the verification cases, and the `ringwing`
+//! command run from a test.
 #![allow(dead_code)]
+
+use std::process::{Command, Output};
 
 use ringwing::mechanism::{Body, BodyRole, Bushing, Damper, ForcePair, Joint, Mechanism};
 
@@ -64,4 +67,23 @@ pub fn hinged_body(m: f64, j_cm: f64, d: f64, k: f64) -> Mechanism {
         flexure: None,
     });
     mech
+}
+
+/// The `ringwing` binary run with `args`.
+pub fn ringwing(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ringwing"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// The standard output of `ringwing` run with `args`, which must succeed.
+pub fn ringwing_ok(args: &[&str]) -> String {
+    let out = ringwing(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
 }
