@@ -296,30 +296,39 @@ fn a_garbage_link_opens_design3_and_says_why() {
     }
 }
 
-/// Runs frames until the FE solve of the shown design is done (it runs on a
-/// background thread).
-fn wait_for_fe(harness: &mut Harness<'static, RingwingApp>) -> f64 {
-    for _ in 0..1000 {
+/// Runs frames, at most `frames` of them 5 ms apart, until `read` gives a
+/// value (the FE solve runs on a background thread); `what` names it.
+fn wait_until(
+    harness: &mut Harness<'static, RingwingApp>,
+    frames: usize,
+    what: &str,
+    read: impl Fn(&RingwingApp) -> Option<f64>,
+) -> f64 {
+    for _ in 0..frames {
         harness.run_steps(1);
-        if let Some(f) = harness.state().fe_flapping_hz() {
-            return f;
+        if let Some(x) = read(harness.state()) {
+            return x;
         }
         std::thread::sleep(std::time::Duration::from_millis(5));
     }
-    panic!("the FE solve did not finish");
+    panic!("{what} did not finish");
 }
 
-/// Runs `harness` until the FE start-up of the shown design has run;
-/// returns its largest wing-root rotation, rad.
+/// Runs frames until the FE solve of the shown design is done; returns its
+/// flapping frequency, Hz.
+fn wait_for_fe(harness: &mut Harness<'static, RingwingApp>) -> f64 {
+    wait_until(harness, 1000, "the FE solve", RingwingApp::fe_flapping_hz)
+}
+
+/// Runs frames until the FE start-up of the shown design has run; returns
+/// its largest wing-root rotation, rad.
 fn wait_for_fe_start_up(harness: &mut Harness<'static, RingwingApp>) -> f64 {
-    for _ in 0..2000 {
-        harness.run_steps(1);
-        if let Some(r) = harness.state().fe_largest_rotation() {
-            return r;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
-    panic!("the FE start-up did not finish");
+    wait_until(
+        harness,
+        2000,
+        "the FE start-up",
+        RingwingApp::fe_largest_rotation,
+    )
 }
 
 /// The FE switch solves the beam model of the shown design in the
