@@ -58,16 +58,25 @@ fn deflected(d: &FeDynamics, p: f64) -> DVector<f64> {
     d.frame.solve_static(&load, &[0, 1, 2], 10).unwrap()
 }
 
+/// The cantilever released from rest at its static deflection under a
+/// 1 mN tip load, stepped by the undamped trapezoidal rule (α = 0) at 200
+/// steps per period: the run, f₁ (Hz), the step (s) and the degrees of
+/// freedom.
+fn released_from_a_small_deflection() -> (FeTransient, f64, f64, usize) {
+    let (d, f1) = cantilever();
+    let u0 = deflected(&d, 1e-3);
+    let n = d.frame.dof();
+    let h = 1.0 / (200.0 * f1);
+    let run = FeTransient::new(d, 0.0, h, u0, DVector::zeros(n)).unwrap();
+    (run, f1, h, n)
+}
+
 /// Released from a small static deflection, the tip swings at the first
 /// bending frequency: the period from its zero crossings over five cycles
 /// within 1 % of the analytic one.
 #[test]
 fn a_released_cantilever_swings_at_its_first_frequency() {
-    let (d, f1) = cantilever();
-    let u0 = deflected(&d, 1e-3);
-    let n = d.frame.dof();
-    let h = 1.0 / (200.0 * f1);
-    let mut run = FeTransient::new(d, 0.0, h, u0, DVector::zeros(n)).unwrap();
+    let (mut run, f1, h, n) = released_from_a_small_deflection();
     let mut crossings = Vec::new();
     let mut last = run.displacements()[n - 2];
     while crossings.len() < 11 && run.time() < 10.0 / f1 {
@@ -89,11 +98,7 @@ fn a_released_cantilever_swings_at_its_first_frequency() {
 /// keeps the energy within 10⁻⁶ over three periods.
 #[test]
 fn the_trapezoidal_rule_keeps_the_energy() {
-    let (d, f1) = cantilever();
-    let u0 = deflected(&d, 1e-3);
-    let n = d.frame.dof();
-    let h = 1.0 / (200.0 * f1);
-    let mut run = FeTransient::new(d, 0.0, h, u0, DVector::zeros(n)).unwrap();
+    let (mut run, f1, ..) = released_from_a_small_deflection();
     let e0 = run.energy();
     while run.time() < 3.0 / f1 {
         run.step().unwrap();
