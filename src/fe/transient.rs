@@ -248,6 +248,11 @@ impl FeTransient {
     /// by a strut's load, say) the step is retried in halves; after an error
     /// the state is the last step's.
     pub fn step(&mut self) -> Result<()> {
+        // A failed attempt leaves the state as it was: only the halves,
+        // which may fail after one of them succeeded, need it kept.
+        if self.advance(self.h).is_ok() {
+            return Ok(());
+        }
         let saved = (
             self.u.clone(),
             self.v.clone(),
@@ -255,7 +260,7 @@ impl FeTransient {
             self.f_int.clone(),
             self.time,
         );
-        let result = self.advance_halving(self.h, 0);
+        let result = self.advance_in_halves(self.h, 1);
         if result.is_err() {
             (self.u, self.v, self.a, self.f_int, self.time) = saved;
         }
@@ -265,15 +270,18 @@ impl FeTransient {
     /// Advances by `h` s, or where Newton fails by two halves of it, each
     /// halved again where it fails, [`MAX_HALVINGS`] deep.
     fn advance_halving(&mut self, h: f64, depth: u32) -> Result<()> {
-        let target = self.time + h;
         match self.advance(h) {
             Ok(()) => Ok(()),
-            Err(_) if depth < MAX_HALVINGS => {
-                self.advance_halving(0.5 * h, depth + 1)?;
-                self.advance_halving(target - self.time, depth + 1)
-            }
+            Err(_) if depth < MAX_HALVINGS => self.advance_in_halves(h, depth + 1),
             Err(e) => Err(e),
         }
+    }
+
+    /// Advances by `h` s as two halves, at halving depth `depth`.
+    fn advance_in_halves(&mut self, h: f64, depth: u32) -> Result<()> {
+        let target = self.time + h;
+        self.advance_halving(0.5 * h, depth)?;
+        self.advance_halving(target - self.time, depth)
     }
 
     /// Newmark's acceleration and velocity at the end of a step of `h` s
