@@ -4,7 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use nalgebra::{DMatrix, DVector};
-use ringwing::design::preset;
+use ringwing::design::{Design, FlexureModel, preset};
 use ringwing::mechanism::Mechanism;
 use ringwing::prb::System;
 
@@ -41,39 +41,56 @@ fn forces_are_minus_the_potential_gradient() {
     }
 }
 
-/// At rest (where the ring bushing is undeformed) the tangent is exact:
-/// K_t = −∂Q/∂q + ∂(Φ_qᵀλ)/∂q for any λ.
+/// The tangent is exact, at rest and deformed, in both PRB models:
+/// K_t = −∂Q/∂q + ∂(Φ_qᵀλ)/∂q for any λ, the bushings' geometric stiffness
+/// and the beam connectors' included.
 #[test]
-fn tangent_stiffness_matches_finite_differences_at_rest() {
-    let sys = system("design3");
-    let n = sys.coordinates();
-    let m = sys.constraints();
-    let q = sys.rest().clone();
-    let lambda = DVector::from_fn(m, |i, _| 0.01 * ((i as f64) * 0.9).cos());
-    let mut k = DMatrix::zeros(n, n);
-    let mut c = DMatrix::zeros(n, n);
-    sys.tangent(&q, &lambda, &mut k, &mut c);
-    let residual = |q: &DVector<f64>| {
-        let mut f = DVector::zeros(n);
-        sys.forces(q, &DVector::zeros(n), 0.0, 0.0, &mut f);
-        let mut jac = DMatrix::zeros(m, n);
-        sys.constraint_jacobian(q, &mut jac);
-        jac.tr_mul(&lambda) - f
-    };
-    let scale = k.amax();
-    for j in 0..n {
-        let h = if j % 3 == 2 { 1e-6 } else { 1e-8 };
-        let (mut qp, mut qm) = (q.clone(), q.clone());
-        qp[j] += h;
-        qm[j] -= h;
-        let col = (residual(&qp) - residual(&qm)) / (2.0 * h);
-        for i in 0..n {
-            assert!(
-                (k[(i, j)] - col[i]).abs() < 1e-6 * scale,
-                "K[{i},{j}] = {} vs {}",
-                k[(i, j)],
-                col[i]
-            );
+fn tangent_stiffness_matches_finite_differences() {
+    let paper = Design::from_json(
+        include_str!("fixtures/paper/design3.json"),
+        "tests/fixtures/paper/design3.json",
+    )
+    .unwrap();
+    let mut pins = preset("design3").unwrap();
+    pins.options.flexures = FlexureModel::Pin;
+    for (name, design) in [
+        ("attached", preset("design3").unwrap()),
+        ("attached with pins", pins),
+        ("two halves", paper),
+    ] {
+        let sys = System::new(&Mechanism::from_design(&design).unwrap());
+        let n = sys.coordinates();
+        let m = sys.constraints();
+        for (state, q) in [("rest", sys.rest().clone()), ("deformed", perturbed(&sys))] {
+            let lambda = DVector::from_fn(m, |i, _| 0.01 * ((i as f64) * 0.9).cos());
+            let mut k = DMatrix::zeros(n, n);
+            let mut c = DMatrix::zeros(n, n);
+            sys.tangent(&q, &lambda, &mut k, &mut c);
+            let residual = |q: &DVector<f64>| {
+                let mut f = DVector::zeros(n);
+                sys.forces(q, &DVector::zeros(n), 0.0, 0.0, &mut f);
+                let mut jac = DMatrix::zeros(m, n);
+                sys.constraint_jacobian(q, &mut jac);
+                jac.tr_mul(&lambda) - f
+            };
+            for j in 0..n {
+                let h = if j % 3 == 2 { 1e-6 } else { 1e-8 };
+                let (mut qp, mut qm) = (q.clone(), q.clone());
+                qp[j] += h;
+                qm[j] -= h;
+                let col = (residual(&qp) - residual(&qm)) / (2.0 * h);
+                // Each column against its own scale: the soft rotations of
+                // the ring's nodes sit beside stiff connector stretches.
+                let scale = col.amax().max(k.column(j).amax()).max(1e-30);
+                for i in 0..n {
+                    assert!(
+                        (k[(i, j)] - col[i]).abs() < 1e-5 * scale,
+                        "{name} {state}: K[{i},{j}] = {} vs {}",
+                        k[(i, j)],
+                        col[i]
+                    );
+                }
+            }
         }
     }
 }

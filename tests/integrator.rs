@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use nalgebra::DVector;
 use ringwing::analysis::{Linearised, TRANSIENT_STEPS_PER_PERIOD};
-use ringwing::design::preset;
+use ringwing::design::{PrbModel, preset};
 use ringwing::mechanism::{Damper, Mechanism};
 use ringwing::prb::{LinearModel, Transient, TransientSettings};
 
@@ -256,7 +256,8 @@ fn damper_on_a_hinged_body_is_a_rotational_damper_c_r_squared() {
 /// rotational damping c r_cp² = 1.500625·10⁻⁶ N m s.
 #[test]
 fn design3_wing_damper_reduces_to_c_r_cp_squared_at_the_hinge() {
-    let design = preset("design3").unwrap();
+    let mut design = preset("design3").unwrap();
+    design.options.prb_model = PrbModel::TwoHalves;
     let mech = Mechanism::from_design(&design).unwrap();
     let c = design.aerodynamics.damping_coefficient;
     let r_cp = design.wing.centre_of_pressure_fraction * design.wing.span;
@@ -264,7 +265,11 @@ fn design3_wing_damper_reduces_to_c_r_cp_squared_at_the_hinge() {
     assert!((c * r_cp * r_cp - 1.500625e-6).abs() < 1e-12 * 1.500625e-6);
     assert_eq!(mech.wings.len(), 4);
     for (i, probe) in mech.wings.iter().enumerate() {
-        let hinge = &mech.joints[probe.root_joint];
+        let hinge = mech
+            .joints
+            .iter()
+            .find(|j| j.name == format!("{} hinge", probe.name))
+            .unwrap();
         let body = hinge.body_a;
         let dampers: Vec<&Damper> = mech.dampers.iter().filter(|d| d.body == body).collect();
         assert_eq!(dampers.len(), 1, "wing {i}");

@@ -293,7 +293,15 @@ pub fn structure(
     }
     // Flexure hinges, coloured by surface stress over the allowed stress.
     for flexure in &pose.flexures {
-        let ratio = flexure.rating.stress(flexure.rotation) / flexure.rating.allowed_stress;
+        let ratio = flexure.stress / flexure.rating.allowed_stress;
+        if flexure.ends[0] != flexure.ends[1] {
+            scene.segments.push(Segment {
+                a: flexure.ends[0],
+                b: flexure.ends[1],
+                width: theme::STRUT_WIDTH,
+                color: tint(stress_color(ratio)),
+            });
+        }
         scene.discs.push(Disc {
             centre: flexure.point,
             radius: theme::HINGE_RADIUS,

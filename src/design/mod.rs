@@ -239,6 +239,39 @@ pub struct ModelOptions {
     /// Use the plane-strain modulus E/(1 − ν²) for flexure hinges (more
     /// accurate for wide strips, w ≳ 10 t).
     pub plane_strain_hinges: bool,
+    /// Which pseudo-rigid-body model the design is analysed with.
+    #[serde(default)]
+    pub prb_model: PrbModel,
+    /// How the attached-ring PRB model represents a flexure hinge.
+    #[serde(default)]
+    pub flexures: FlexureModel,
+}
+
+/// The pseudo-rigid-body model of a design (docs/model.md §4 and §12).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PrbModel {
+    /// The ring as a linear super-element with a node at every point where
+    /// something attaches to it, riding in a floating frame; wings and
+    /// struts start at the ends of their flexures.
+    #[default]
+    Attached,
+    /// The paper's model (§4.5): two rigid ring halves joined by the ring's
+    /// stiffness, flexures as pins at the ring points.
+    TwoHalves,
+}
+
+/// How the attached-ring PRB model represents a flexure hinge.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FlexureModel {
+    /// A massless co-rotational beam between the two bodies it joins: the
+    /// pivot floats under end loads.
+    #[default]
+    Beam,
+    /// Howell's small-length flexural pivot: a pin with K = EI/l at the
+    /// flexure's middle.
+    Pin,
 }
 
 /// A complete ring-resonator design.

@@ -8,7 +8,7 @@
 
 use std::sync::Arc;
 
-use nalgebra::{DMatrix, DVector, SMatrix, SVector};
+use nalgebra::{DMatrix, DVector, Matrix3, SMatrix, SVector, Vector3};
 
 use crate::error::{Error, Result};
 
@@ -71,17 +71,37 @@ fn wrap(a: f64) -> f64 {
 /// r = [−c, −s, 0, c, s, 0], z = [s, −c, 0, −s, c, 0]; B rows r,
 /// −z/l + e₃, −z/l + e₆.
 pub fn corotational(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Mat6) {
-    let Local {
-        l0,
-        l,
-        c,
-        s,
-        n,
-        m1,
-        m2,
-        ..
-    } = local(section, x0, u);
+    corotational_with(&local_stiffness(section, x0), x0, u)
+}
+
+/// The Euler–Bernoulli beam's stiffness on its deformations (ū, θ̄₁, θ̄₂):
+/// diag(EA/L₀) and (2EI/L₀) [2 1; 1 2] (N/m, N m/rad).
+pub fn local_stiffness(section: &Section, x0: [[f64; 2]; 2]) -> Matrix3<f64> {
+    let l0 = (x0[1][0] - x0[0][0]).hypot(x0[1][1] - x0[0][1]);
     let (ea, ei) = (section.axial_stiffness, section.bending_stiffness);
+    Matrix3::new(
+        ea / l0,
+        0.0,
+        0.0,
+        0.0,
+        4.0 * ei / l0,
+        2.0 * ei / l0,
+        0.0,
+        2.0 * ei / l0,
+        4.0 * ei / l0,
+    )
+}
+
+/// [`corotational`] for any linear part between two nodes whose strain
+/// energy is ½ εᵀ K_l ε in its deformations ε = (ū, θ̄₁, θ̄₂) relative to its
+/// chord (a beam, or a curved arc condensed onto its two ends): with
+/// [N, M̄₁, M̄₂] = K_l ε, f_int = Bᵀ [N, M̄₁, M̄₂] and
+/// K_t = Bᵀ K_l B + z zᵀ N/l + (r zᵀ + z rᵀ)(M̄₁ + M̄₂)/l².
+pub fn corotational_with(kl: &Matrix3<f64>, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Mat6) {
+    let d = deformation(x0, u);
+    let (l, c, s) = (d.l, d.c, d.s);
+    let forces = kl * Vector3::new(d.ubar, d.t1, d.t2);
+    let (n, m1, m2) = (forces[0], forces[1], forces[2]);
     let r = Vec6::from([-c, -s, 0.0, c, s, 0.0]);
     let z = Vec6::from([s, -c, 0.0, -s, c, 0.0]);
     let mut b = SMatrix::<f64, 3, 6>::zeros();
@@ -92,32 +112,52 @@ pub fn corotational(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Ma
     row2[5] += 1.0;
     b.set_row(1, &row1.transpose());
     b.set_row(2, &row2.transpose());
-    let kl = SMatrix::<f64, 3, 3>::new(
-        ea / l0,
-        0.0,
-        0.0,
-        0.0,
-        4.0 * ei / l0,
-        2.0 * ei / l0,
-        0.0,
-        2.0 * ei / l0,
-        4.0 * ei / l0,
-    );
-    let f = b.transpose() * SVector::<f64, 3>::new(n, m1, m2);
+    let f = b.transpose() * forces;
     let k = b.transpose() * kl * b
         + z * z.transpose() * (n / l)
         + (r * z.transpose() + z * r.transpose()) * ((m1 + m2) / (l * l));
     (f, k)
 }
 
-/// An element's deformation in its co-rotated frame.
-struct Local {
-    /// Initial and current chord length, m.
-    l0: f64,
+/// The strain energy ½ εᵀ K_l ε of [`corotational_with`]'s part, J.
+pub fn corotational_energy(kl: &Matrix3<f64>, x0: [[f64; 2]; 2], u: &Vec6) -> f64 {
+    let d = deformation(x0, u);
+    let e = Vector3::new(d.ubar, d.t1, d.t2);
+    0.5 * e.dot(&(kl * e))
+}
+
+/// An element's chord and deformations in its co-rotated frame.
+struct Deformation {
+    /// Current chord length, m.
     l: f64,
     /// Cosine and sine of the current chord's angle.
     c: f64,
     s: f64,
+    /// Stretch ū (m) and local end rotations θ̄₁, θ̄₂ (rad).
+    ubar: f64,
+    t1: f64,
+    t2: f64,
+}
+
+fn deformation(x0: [[f64; 2]; 2], u: &Vec6) -> Deformation {
+    let d0 = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
+    let l0 = d0[0].hypot(d0[1]);
+    let beta0 = d0[1].atan2(d0[0]);
+    let d = [d0[0] + u[3] - u[0], d0[1] + u[4] - u[1]];
+    let l = d[0].hypot(d[1]);
+    let rigid = wrap(d[1].atan2(d[0]) - beta0);
+    Deformation {
+        l,
+        c: d[0] / l,
+        s: d[1] / l,
+        ubar: (l * l - l0 * l0) / (l + l0),
+        t1: wrap(u[2] - rigid),
+        t2: wrap(u[5] - rigid),
+    }
+}
+
+/// An element's deformation in its co-rotated frame, with its forces.
+struct Local {
     /// Stretch ū (m) and local end rotations θ̄₁, θ̄₂ (rad).
     ubar: f64,
     t1: f64,
@@ -129,27 +169,15 @@ struct Local {
 }
 
 fn local(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> Local {
-    let d0 = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
-    let l0 = d0[0].hypot(d0[1]);
-    let beta0 = d0[1].atan2(d0[0]);
-    let d = [d0[0] + u[3] - u[0], d0[1] + u[4] - u[1]];
-    let l = d[0].hypot(d[1]);
-    let rigid = wrap(d[1].atan2(d[0]) - beta0);
-    let ubar = (l * l - l0 * l0) / (l + l0);
-    let t1 = wrap(u[2] - rigid);
-    let t2 = wrap(u[5] - rigid);
-    let (ea, ei) = (section.axial_stiffness, section.bending_stiffness);
+    let d = deformation(x0, u);
+    let f = local_stiffness(section, x0) * Vector3::new(d.ubar, d.t1, d.t2);
     Local {
-        l0,
-        l,
-        c: d[0] / l,
-        s: d[1] / l,
-        ubar,
-        t1,
-        t2,
-        n: ea * ubar / l0,
-        m1: 2.0 * ei / l0 * (2.0 * t1 + t2),
-        m2: 2.0 * ei / l0 * (t1 + 2.0 * t2),
+        ubar: d.ubar,
+        t1: d.t1,
+        t2: d.t2,
+        n: f[0],
+        m1: f[1],
+        m2: f[2],
     }
 }
 

@@ -4,12 +4,17 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix3;
 
+use super::ring::{arc_local_stiffness, arc_mass, ring_node_angles};
 use super::{
-    Body, BodyRole, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism, RingRating,
-    WingProbe,
+    BeamConnector, Body, BodyRole, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism,
+    RingArc, RingElement, RingNode, RingRating, WingProbe,
 };
-use crate::design::{Design, FlexureHinge, StrutEnd, WingRoot};
+use crate::design::{Design, FlexureHinge, FlexureModel, PrbModel, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
+use crate::fe::Section;
+
+/// Ring angles closer than this (rad) are one ring node.
+const SAME_ANGLE: f64 = 1e-9;
 
 /// Share of the ring's mass lumped on each of R1 and R2: 0.29715.
 ///
@@ -66,32 +71,40 @@ fn flexure(h: &FlexureHinge, plane_strain: bool) -> (f64, FlexureRating) {
         FlexureRating {
             length: h.length,
             thickness: h.thickness,
+            width: h.width,
             modulus,
             allowed_stress: h.material.yield_strength,
         },
     )
 }
 
-fn add(p: [f64; 2], d: [f64; 2]) -> [f64; 2] {
-    [p[0] + d[0], p[1] + d[1]]
-}
-
-/// Index of the ring body carrying the ring point at `angle`: R1 (0) on the
-/// upper half, R2 (1) on the lower half.
-fn ring_body(angle: f64) -> usize {
-    if angle.sin() > 0.0 { 0 } else { 1 }
-}
-
-/// How a wing's first segment is held.
+/// How a wing's first segment is held by a joint.
 struct RootJoint {
     /// Parent body, `None` for the ground.
     parent: Option<usize>,
+    /// Joint position at rest, m.
+    point: [f64; 2],
     /// Torsional stiffness, N m/rad.
     stiffness: f64,
     /// The flexure it stands for, if any.
     rating: Option<FlexureRating>,
     /// Joint name after "wing i ".
     name: &'static str,
+}
+
+/// Where a wing is mounted and how its first segment is held.
+struct WingMount {
+    /// The ring point the wing's span is measured from, m.
+    root: [f64; 2],
+    /// Direction along x, ±1.
+    dir: f64,
+    /// Where the rigid wing starts along the span, m (past its flexure in
+    /// the attached-ring model).
+    start: f64,
+    /// The body it is mounted on, for its root rotation.
+    parent: Option<usize>,
+    /// The joint holding its first segment, if a joint does.
+    joint: Option<RootJoint>,
 }
 
 /// Mass per unit span of a wing (spar plus membrane), kg/m.
@@ -116,29 +129,67 @@ fn clamp_stiffness(design: &Design) -> f64 {
 struct WingBodies {
     /// Body index of each segment, root first.
     segments: Vec<usize>,
+    /// Where the first segment starts along the span, m.
+    start: f64,
     /// Segment length, m.
     segment_length: f64,
 }
 
+impl WingBodies {
+    /// The segment carrying the point `position` (m) along the span; the
+    /// first for a point before it (a rigid lever over the flexure).
+    fn segment_at(&self, position: f64) -> usize {
+        let k = ((position - self.start) / self.segment_length).max(0.0) as usize;
+        self.segments[k.min(self.segments.len() - 1)]
+    }
+}
+
+fn add(p: [f64; 2], d: [f64; 2]) -> [f64; 2] {
+    [p[0] + d[0], p[1] + d[1]]
+}
+
+/// The point a fraction `f` of the way from `a` to `b`.
+fn lerp(a: [f64; 2], b: [f64; 2], f: f64) -> [f64; 2] {
+    [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]
+}
+
+/// A flexure's beam section: EA and EI with the bending modulus, as the beam
+/// model's flexures (N, N m²).
+fn flexure_section(h: &FlexureHinge, plane_strain: bool) -> Section {
+    let e = h.bending_modulus(plane_strain);
+    Section {
+        axial_stiffness: e * h.width * h.thickness,
+        bending_stiffness: e * h.width * h.thickness.powi(3) / 12.0,
+        line_density: h.material.density * h.width * h.thickness,
+    }
+}
+
+fn ring_rating(design: &Design) -> RingRating {
+    let ring = &design.ring;
+    let ei = ring.material.youngs_modulus * ring.width * ring.thickness.powi(3) / 12.0;
+    RingRating {
+        diametral_stiffness: ei / ring.radius.powi(3) / (PI / 4.0 - 2.0 / PI),
+        radius: ring.radius,
+        section_modulus: ring.width * ring.thickness.powi(2) / 6.0,
+        allowed_stress: ring.material.yield_strength,
+    }
+}
+
 impl Mechanism {
     /// Adds wing `i` of `design` as a chain of `wing.segments` rigid segments
-    /// from `root` (m) along x with direction `dir` (±1), its drag damper and
-    /// its probe.
-    fn add_wing(
-        &mut self,
-        design: &Design,
-        i: usize,
-        root: [f64; 2],
-        dir: f64,
-        root_joint: RootJoint,
-    ) -> WingBodies {
+    /// from `mount.start` along the span to the tip at `wing.span` from the
+    /// ring point, its drag damper and its probe.
+    fn add_wing(&mut self, design: &Design, i: usize, mount: WingMount) -> WingBodies {
         let w = &design.wing;
         let n = w.segments as usize;
-        let h = w.span / n as f64;
+        let start = mount.start.min(w.span);
+        let h = (w.span - start) / n as f64;
         let line_density = wing_line_density(design);
         let spar_ei = spar_bending_stiffness(design);
+        let along = |s: f64| add(mount.root, [mount.dir * s, 0.0]);
         let mut segments = Vec::with_capacity(n);
         for k in 0..n {
+            let (s0, s1) = (start + k as f64 * h, start + (k + 1) as f64 * h);
             self.bodies.push(Body {
                 name: if n == 1 {
                     format!("wing {i}")
@@ -147,52 +198,54 @@ impl Mechanism {
                 },
                 mass: line_density * h,
                 moment_of_inertia: line_density * h.powi(3) / 12.0,
-                centre: add(root, [dir * (k as f64 + 0.5) * h, 0.0]),
+                centre: along(0.5 * (s0 + s1)),
                 role: BodyRole::WingSegment {
                     wing: i,
                     segment: k,
                 },
+                ends: Some([along(s0), along(s1)]),
             });
             let body = self.bodies.len() - 1;
-            let joint = if k == 0 {
-                Joint {
-                    name: format!("wing {i} {}", root_joint.name),
-                    body_a: body,
-                    body_b: root_joint.parent,
-                    point: root,
-                    stiffness: root_joint.stiffness,
-                    flexure: root_joint.rating.clone(),
-                }
-            } else {
-                Joint {
+            if k > 0 {
+                self.joints.push(Joint {
                     name: format!("wing {i} spar joint {k}"),
                     body_a: body,
                     body_b: Some(body - 1),
-                    point: add(root, [dir * k as f64 * h, 0.0]),
+                    point: along(s0),
                     stiffness: spar_ei / h,
                     flexure: None,
-                }
-            };
-            self.joints.push(joint);
+                });
+            }
             segments.push(body);
         }
-        let root_index = self.joints.len() - n;
-        let cp = w.centre_of_pressure_fraction * w.span;
-        let cp_segment = ((cp / h) as usize).min(n - 1);
+        if let Some(j) = mount.joint {
+            self.joints.push(Joint {
+                name: format!("wing {i} {}", j.name),
+                body_a: segments[0],
+                body_b: j.parent,
+                point: j.point,
+                stiffness: j.stiffness,
+                flexure: j.rating,
+            });
+        }
+        let cp = (w.centre_of_pressure_fraction * w.span).max(start);
+        let cp_segment = (((cp - start) / h) as usize).min(n - 1);
         self.dampers.push(Damper {
             name: format!("wing {i} aerodynamic drag"),
             body: segments[cp_segment],
-            point: add(root, [dir * cp, 0.0]),
+            point: along(cp),
             coefficient: design.aerodynamics.damping_coefficient,
         });
         self.wings.push(WingProbe {
             name: format!("wing {i}"),
-            root_joint: root_index,
+            root_body: segments[0],
+            parent: mount.parent,
             tip_body: segments[n - 1],
-            tip_point: add(root, [dir * w.span, 0.0]),
+            tip_point: along(w.span),
         });
         WingBodies {
             segments,
+            start,
             segment_length: h,
         }
     }
@@ -205,158 +258,404 @@ impl Mechanism {
     pub fn clamped_wing(design: &Design) -> Result<Mechanism> {
         design.validate()?;
         let mut m = Mechanism::empty();
-        let root = RootJoint {
+        let mount = WingMount {
+            root: [0.0, 0.0],
+            dir: 1.0,
+            start: 0.0,
             parent: None,
-            stiffness: clamp_stiffness(design),
-            rating: None,
-            name: "root clamp",
+            joint: Some(RootJoint {
+                parent: None,
+                point: [0.0, 0.0],
+                stiffness: clamp_stiffness(design),
+                rating: None,
+                name: "root clamp",
+            }),
         };
-        m.add_wing(design, 0, [0.0, 0.0], 1.0, root);
+        m.add_wing(design, 0, mount);
         Ok(m)
     }
 
-    /// Builds the pseudo-rigid-body mechanism of `design` after validating it.
-    ///
-    /// - R1 (upper half) and R2 (lower half) are point-like lumps at the
-    ///   half-ring centroids (0, ±2R/π), each carrying
-    ///   [`RING_MODAL_MASS_FRACTION`] of the ring's mass, half the actuator
-    ///   mass, and a moment of inertia m_lump R² (1 − 4/π²): that of a half
-    ///   ring of mass m_lump about its centroid (the actuator halves are point
-    ///   masses at the centroid).
-    /// - The ring is a [`Bushing`] at (0, R) with [`ring_bushing_stiffness`].
-    /// - Each wing is `wing.segments` rigid segments along the span; the root
-    ///   joint is the wing flexure (hinged) or a clamp of stiffness 2EI/h
-    ///   (clamped; the first half-segment of beam), the joints between
-    ///   segments have EI/h (h = span/segments): the PRB chain whose
-    ///   frequencies converge to the cantilever's as h → 0.
-    /// - Each strut is a rigid rod with a strut flexure at each end.
-    /// - Drag is a viscous damper at each wing's centre of pressure.
-    /// - The actuator pushes (0, R) on R1 and (0, −R) on R2 apart.
+    /// Builds the pseudo-rigid-body mechanism of `design` after validating
+    /// it, in the model its options name: the attached ring
+    /// ([`PrbModel::Attached`], the default) or the paper's two halves
+    /// ([`PrbModel::TwoHalves`]).
     pub fn from_design(design: &Design) -> Result<Mechanism> {
         design.validate()?;
-        let ring = &design.ring;
-        let r = ring.radius;
-        let e_ring = ring.material.youngs_modulus;
-        let ei_ring = e_ring * ring.width * ring.thickness.powi(3) / 12.0;
-        let ring_mass = ring.material.density * 2.0 * PI * r * ring.width * ring.thickness;
-        let lumped = RING_MODAL_MASS_FRACTION * ring_mass;
-        let ring_j = lumped * r * r * (1.0 - 4.0 / (PI * PI));
-        let half_actuator = 0.5 * design.actuator.mass;
-        let centroid = 2.0 * r / PI;
+        match design.options.prb_model {
+            PrbModel::Attached => attached(design),
+            PrbModel::TwoHalves => two_halves(design),
+        }
+    }
+}
 
-        let mut m = Mechanism {
-            bodies: vec![
-                Body {
-                    name: "R1 (upper ring half)".to_owned(),
-                    mass: lumped + half_actuator,
-                    moment_of_inertia: ring_j,
-                    centre: [0.0, centroid],
-                    role: BodyRole::RingHalf,
-                },
-                Body {
-                    name: "R2 (lower ring half)".to_owned(),
-                    mass: lumped + half_actuator,
-                    moment_of_inertia: ring_j,
-                    centre: [0.0, -centroid],
-                    role: BodyRole::RingHalf,
-                },
-            ],
-            joints: Vec::new(),
-            bushings: Vec::new(),
-            dampers: Vec::new(),
-            actuator: Some(ForcePair {
-                body_a: 0,
-                point_a: [0.0, r],
-                body_b: Some(1),
-                point_b: [0.0, -r],
-                force_amplitude: design.actuator.force_amplitude,
-            }),
-            gravity: [0.0, 0.0],
-            wings: Vec::new(),
-            drive_frequency_hz: design.actuator.drive_frequency_hz,
-            ring: Some(RingRating {
-                diametral_stiffness: ei_ring / r.powi(3) / (PI / 4.0 - 2.0 / PI),
-                radius: r,
-                section_modulus: ring.width * ring.thickness.powi(2) / 6.0,
-                allowed_stress: ring.material.yield_strength,
-            }),
-        };
-        let stiffness = ring_bushing_stiffness(ei_ring, r).ok_or_else(|| {
-            Error::invalid("ring", "stiffness", "the ring's compliance is singular")
-        })?;
-        m.bushings.push(Bushing {
-            name: "ring".to_owned(),
+/// The paper's model (§4.5).
+///
+/// - R1 (upper half) and R2 (lower half) are point-like lumps at the
+///   half-ring centroids (0, ±2R/π), each carrying
+///   [`RING_MODAL_MASS_FRACTION`] of the ring's mass, half the actuator
+///   mass, and a moment of inertia m_lump R² (1 − 4/π²): that of a half
+///   ring of mass m_lump about its centroid (the actuator halves are point
+///   masses at the centroid).
+/// - The ring is a [`Bushing`] at (0, R) with [`ring_bushing_stiffness`].
+/// - Each wing is `wing.segments` rigid segments along the span from its
+///   ring point; the root joint there is the wing flexure (hinged) or a
+///   clamp of stiffness 2EI/h (clamped; the first half-segment of beam), the
+///   joints between segments have EI/h (h = span/segments): the PRB chain
+///   whose frequencies converge to the cantilever's as h → 0.
+/// - Each strut is a rigid rod with a strut flexure (a pin) at each end.
+/// - Drag is a viscous damper at each wing's centre of pressure.
+/// - The actuator pushes (0, R) on R1 and (0, −R) on R2 apart.
+fn two_halves(design: &Design) -> Result<Mechanism> {
+    let ring = &design.ring;
+    let r = ring.radius;
+    let e_ring = ring.material.youngs_modulus;
+    let ei_ring = e_ring * ring.width * ring.thickness.powi(3) / 12.0;
+    let ring_mass = ring.material.density * 2.0 * PI * r * ring.width * ring.thickness;
+    let lumped = RING_MODAL_MASS_FRACTION * ring_mass;
+    let ring_j = lumped * r * r * (1.0 - 4.0 / (PI * PI));
+    let half_actuator = 0.5 * design.actuator.mass;
+    let centroid = 2.0 * r / PI;
+    let half = |name: &str, y: f64| Body {
+        name: name.to_owned(),
+        mass: lumped + half_actuator,
+        moment_of_inertia: ring_j,
+        centre: [0.0, y],
+        role: BodyRole::RingHalf,
+        ends: None,
+    };
+    let mut m = Mechanism {
+        bodies: vec![
+            half("R1 (upper ring half)", centroid),
+            half("R2 (lower ring half)", -centroid),
+        ],
+        actuator: Some(ForcePair {
             body_a: 0,
+            point_a: [0.0, r],
             body_b: Some(1),
-            point: [0.0, r],
-            stiffness,
-        });
+            point_b: [0.0, -r],
+            force_amplitude: design.actuator.force_amplitude,
+        }),
+        drive_frequency_hz: design.actuator.drive_frequency_hz,
+        ring: Some(ring_rating(design)),
+        ..Mechanism::empty()
+    };
+    let stiffness = ring_bushing_stiffness(ei_ring, r)
+        .ok_or_else(|| Error::invalid("ring", "stiffness", "the ring's compliance is singular"))?;
+    m.bushings.push(Bushing {
+        name: "ring".to_owned(),
+        body_a: 0,
+        body_b: Some(1),
+        point: [0.0, r],
+        stiffness,
+    });
 
-        let plane_strain = design.options.plane_strain_hinges;
-        let (wing_k, wing_rating) = flexure(&design.wing_hinge, plane_strain);
-        let (strut_k, strut_rating) = flexure(&design.strut_hinge, plane_strain);
+    let plane_strain = design.options.plane_strain_hinges;
+    let (wing_k, wing_rating) = flexure(&design.wing_hinge, plane_strain);
+    let (strut_k, strut_rating) = flexure(&design.strut_hinge, plane_strain);
+    // R1 (0) carries the upper half's points, R2 (1) the lower's.
+    let ring_body = |angle: f64| if angle.sin() > 0.0 { 0 } else { 1 };
 
-        let mut wing_bodies = Vec::new();
-        for (i, mount) in design.wings.iter().enumerate() {
-            let (stiffness, rating, joint_name) = match mount.root {
-                WingRoot::Hinged => (wing_k, Some(wing_rating.clone()), "hinge"),
-                WingRoot::Clamped => (clamp_stiffness(design), None, "root clamp"),
-            };
-            let root = RootJoint {
-                parent: Some(ring_body(mount.ring_angle)),
+    let mut wing_bodies = Vec::new();
+    for (i, mount) in design.wings.iter().enumerate() {
+        let (stiffness, rating, name) = match mount.root {
+            WingRoot::Hinged => (wing_k, Some(wing_rating.clone()), "hinge"),
+            WingRoot::Clamped => (clamp_stiffness(design), None, "root clamp"),
+        };
+        let parent = Some(ring_body(mount.ring_angle));
+        let root = design.ring_point(mount.ring_angle);
+        let mount = WingMount {
+            root,
+            dir: mount.side.sign(),
+            start: 0.0,
+            parent,
+            joint: Some(RootJoint {
+                parent,
+                point: root,
                 stiffness,
                 rating,
-                name: joint_name,
-            };
-            let point = design.ring_point(mount.ring_angle);
-            wing_bodies.push(m.add_wing(design, i, point, mount.side.sign(), root));
-        }
+                name,
+            }),
+        };
+        wing_bodies.push(m.add_wing(design, i, mount));
+    }
 
-        let strut_area = PI * design.strut.diameter.powi(2) / 4.0;
-        for (i, strut) in design.struts.iter().enumerate() {
-            let ends = [&strut.from, &strut.to];
-            let mut points = [[0.0; 2]; 2];
-            let mut bodies = [0usize; 2];
-            for (j, end) in ends.iter().enumerate() {
-                points[j] = design
-                    .strut_end_point(end)
-                    .ok_or_else(|| Error::invalid(format!("struts.{i}"), "end", "names no wing"))?;
-                bodies[j] = match **end {
-                    StrutEnd::Ring { angle } => ring_body(angle),
-                    StrutEnd::Wing { wing, position, .. } => {
-                        let wb = wing_bodies.get(wing).ok_or_else(|| {
-                            Error::invalid(format!("struts.{i}.wing"), wing, "names no wing")
-                        })?;
-                        let k =
-                            ((position / wb.segment_length) as usize).min(wb.segments.len() - 1);
-                        wb.segments[k]
-                    }
-                };
-            }
-            let length = (points[1][0] - points[0][0]).hypot(points[1][1] - points[0][1]);
-            let mass = design.strut.material.density * strut_area * length;
-            m.bodies.push(Body {
-                name: format!("strut {i}"),
-                mass,
-                moment_of_inertia: mass * length * length / 12.0,
-                centre: [
-                    0.5 * (points[0][0] + points[1][0]),
-                    0.5 * (points[0][1] + points[1][1]),
-                ],
-                role: BodyRole::Strut { strut: i },
+    let strut_area = PI * design.strut.diameter.powi(2) / 4.0;
+    for i in 0..design.struts.len() {
+        let ends = strut_ends(design, i, &wing_bodies, ring_body)?;
+        let [(_, pa), (_, pb)] = ends;
+        let length = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        let mass = design.strut.material.density * strut_area * length;
+        m.bodies.push(Body {
+            name: format!("strut {i}"),
+            mass,
+            moment_of_inertia: mass * length * length / 12.0,
+            centre: lerp(pa, pb, 0.5),
+            role: BodyRole::Strut { strut: i },
+            ends: Some([pa, pb]),
+        });
+        let body = m.bodies.len() - 1;
+        for (j, end_name) in ["from", "to"].iter().enumerate() {
+            m.joints.push(Joint {
+                name: format!("strut {i} {end_name} flexure"),
+                body_a: body,
+                body_b: Some(ends[j].0),
+                point: ends[j].1,
+                stiffness: strut_k,
+                flexure: Some(strut_rating.clone()),
             });
-            let body = m.bodies.len() - 1;
-            for (j, end_name) in ["from", "to"].iter().enumerate() {
+        }
+    }
+    Ok(m)
+}
+
+/// The bodies and rest points (m) of strut `i`'s two ends: on the ring, the
+/// body `ring_body` names for its angle; on a wing, the wing's segment
+/// there.
+fn strut_ends(
+    design: &Design,
+    i: usize,
+    wing_bodies: &[WingBodies],
+    ring_body: impl Fn(f64) -> usize,
+) -> Result<[(usize, [f64; 2]); 2]> {
+    let strut = &design.struts[i];
+    let mut out = [(0usize, [0.0; 2]); 2];
+    for (j, end) in [&strut.from, &strut.to].iter().enumerate() {
+        let point = design
+            .strut_end_point(end)
+            .ok_or_else(|| Error::invalid(format!("struts.{i}"), "end", "names no wing"))?;
+        let body = match **end {
+            StrutEnd::Ring { angle } => ring_body(angle),
+            StrutEnd::Wing { wing, position, .. } => wing_bodies
+                .get(wing)
+                .ok_or_else(|| Error::invalid(format!("struts.{i}.wing"), wing, "names no wing"))?
+                .segment_at(position),
+        };
+        out[j] = (body, point);
+    }
+    Ok(out)
+}
+
+/// The attached-ring model (docs/model.md §12): the ring as a super-element
+/// with a node at every point where something attaches to it, flexures that
+/// float.
+///
+/// - The ring's nodes are at the actuator's two points, each wing's ring
+///   point and each strut's ring end, with extra nodes where these leave
+///   gaps wider than [`super::MAX_ARC`]. Each node is a body (the ring's
+///   section there: its translation and rotation); the actuator's mass is
+///   lumped half on each of its two nodes. Between consecutive nodes the
+///   ring is an arc with its closed-form stiffness in its chord's
+///   co-rotated frame, and its consistent mass on its two nodes
+///   ([`RingElement`]).
+/// - A hinged wing's flexure runs from its ring point along the wing for
+///   its length; the rigid wing (spar and membrane) starts at its end and
+///   reaches to `wing.span` from the ring point. The flexure is a
+///   [`BeamConnector`] from the ring node to the wing ([`FlexureModel::Beam`])
+///   or Howell's pin K = EI/l at its middle ([`FlexureModel::Pin`]). A
+///   clamped wing starts at its ring point, held by the clamp 2EI/h.
+/// - A strut's flexures run from each end along the strut for their length,
+///   the rigid rod between them; an end on a wing sits on the wing's
+///   segment there (before the rigid wing starts: on a rigid lever from
+///   it, as in the beam model).
+/// - Drag is a viscous damper at each wing's centre of pressure (not inside
+///   its flexure); the actuator pushes its two ring nodes apart.
+fn attached(design: &Design) -> Result<Mechanism> {
+    let ring = &design.ring;
+    let r = ring.radius;
+    let e_ring = ring.material.youngs_modulus;
+    let ei_ring = e_ring * ring.width * ring.thickness.powi(3) / 12.0;
+    let ea_ring = e_ring * ring.width * ring.thickness;
+    let ring_section = Section {
+        axial_stiffness: ea_ring,
+        bending_stiffness: ei_ring,
+        line_density: ring.material.density * ring.width * ring.thickness,
+    };
+    let mut attachments = vec![PI / 2.0, -PI / 2.0];
+    attachments.extend(design.wings.iter().map(|w| w.ring_angle));
+    for s in &design.struts {
+        for end in [&s.from, &s.to] {
+            if let StrutEnd::Ring { angle } = end {
+                attachments.push(*angle);
+            }
+        }
+    }
+    let angles = ring_node_angles(&attachments, SAME_ANGLE);
+    let node_at = |angle: f64| -> Result<usize> {
+        angles
+            .iter()
+            .position(|&a| {
+                let d = (a - angle).rem_euclid(2.0 * PI);
+                d < 2.0 * SAME_ANGLE || 2.0 * PI - d < 2.0 * SAME_ANGLE
+            })
+            .ok_or_else(|| Error::invalid("ring", angle, "no ring node at this angle"))
+    };
+    let top = node_at(PI / 2.0)?;
+    let bottom = node_at(-PI / 2.0)?;
+    let half_actuator = 0.5 * design.actuator.mass;
+    let mut m = Mechanism {
+        actuator: Some(ForcePair {
+            body_a: top,
+            point_a: [0.0, r],
+            body_b: Some(bottom),
+            point_b: [0.0, -r],
+            force_amplitude: design.actuator.force_amplitude,
+        }),
+        drive_frequency_hz: design.actuator.drive_frequency_hz,
+        ring: Some(ring_rating(design)),
+        ..Mechanism::empty()
+    };
+    for (k, &a) in angles.iter().enumerate() {
+        let carries = if k == top || k == bottom {
+            half_actuator
+        } else {
+            0.0
+        };
+        m.bodies.push(Body {
+            name: format!("ring node {k} ({:.1} deg)", a.to_degrees()),
+            mass: carries,
+            moment_of_inertia: 0.0,
+            centre: design.ring_point(a),
+            role: BodyRole::RingNode { node: k },
+            ends: None,
+        });
+    }
+    let count = angles.len();
+    let mut arcs = Vec::with_capacity(count);
+    for i in 0..count {
+        let j = (i + 1) % count;
+        let (a, b) = (
+            angles[i],
+            if j == 0 {
+                angles[0] + 2.0 * PI
+            } else {
+                angles[j]
+            },
+        );
+        let k = arc_local_stiffness(ei_ring, ea_ring, r, a, b).ok_or_else(|| {
+            Error::invalid("ring", "stiffness", "an arc's compliance is singular")
+        })?;
+        arcs.push(RingArc {
+            stiffness: std::array::from_fn(|p| std::array::from_fn(|q| k[(p, q)])),
+            mass: arc_mass(&ring_section, r, a, b)?,
+        });
+    }
+    m.ring_element = Some(RingElement {
+        name: "ring".to_owned(),
+        nodes: angles
+            .iter()
+            .enumerate()
+            .map(|(body, &angle)| RingNode { body, angle })
+            .collect(),
+        arcs,
+    });
+
+    let plane_strain = design.options.plane_strain_hinges;
+    let pins = design.options.flexures == FlexureModel::Pin;
+    let (wing_k, wing_rating) = flexure(&design.wing_hinge, plane_strain);
+    let (strut_k, strut_rating) = flexure(&design.strut_hinge, plane_strain);
+    let wing_section = flexure_section(&design.wing_hinge, plane_strain);
+    let strut_section = flexure_section(&design.strut_hinge, plane_strain);
+
+    let mut wing_bodies = Vec::new();
+    let mut wing_connectors = Vec::new();
+    for (i, mount) in design.wings.iter().enumerate() {
+        let node = node_at(mount.ring_angle)?;
+        let root = design.ring_point(mount.ring_angle);
+        let dir = mount.side.sign();
+        let l = design.wing_hinge.length;
+        let (start, joint) = match (mount.root, pins) {
+            (WingRoot::Clamped, _) => (
+                0.0,
+                Some(RootJoint {
+                    parent: Some(node),
+                    point: root,
+                    stiffness: clamp_stiffness(design),
+                    rating: None,
+                    name: "root clamp",
+                }),
+            ),
+            (WingRoot::Hinged, true) => (
+                l,
+                Some(RootJoint {
+                    parent: Some(node),
+                    point: add(root, [0.5 * dir * l, 0.0]),
+                    stiffness: wing_k,
+                    rating: Some(wing_rating.clone()),
+                    name: "hinge",
+                }),
+            ),
+            (WingRoot::Hinged, false) => (l, None),
+        };
+        let bodies = m.add_wing(
+            design,
+            i,
+            WingMount {
+                root,
+                dir,
+                start,
+                parent: Some(node),
+                joint,
+            },
+        );
+        if mount.root == WingRoot::Hinged && !pins {
+            wing_connectors.push(BeamConnector {
+                name: format!("wing {i} hinge"),
+                body_a: node,
+                point_a: root,
+                body_b: Some(bodies.segments[0]),
+                point_b: add(root, [dir * bodies.start, 0.0]),
+                axial_stiffness: wing_section.axial_stiffness,
+                bending_stiffness: wing_section.bending_stiffness,
+                flexure: Some(wing_rating.clone()),
+            });
+        }
+        wing_bodies.push(bodies);
+    }
+    m.connectors.extend(wing_connectors);
+
+    let strut_area = PI * design.strut.diameter.powi(2) / 4.0;
+    for i in 0..design.struts.len() {
+        let ring_node = |angle: f64| node_at(angle).unwrap_or(top);
+        let ends = strut_ends(design, i, &wing_bodies, ring_node)?;
+        let [(_, pa), (_, pb)] = ends;
+        let length = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        let f = design.strut_hinge.length / length;
+        let rod = [lerp(pa, pb, f), lerp(pa, pb, 1.0 - f)];
+        let rod_length = length * (1.0 - 2.0 * f);
+        let mass = design.strut.material.density * strut_area * rod_length;
+        m.bodies.push(Body {
+            name: format!("strut {i}"),
+            mass,
+            moment_of_inertia: mass * rod_length * rod_length / 12.0,
+            centre: lerp(pa, pb, 0.5),
+            role: BodyRole::Strut { strut: i },
+            ends: Some(rod),
+        });
+        let body = m.bodies.len() - 1;
+        for (j, end_name) in ["from", "to"].iter().enumerate() {
+            let name = format!("strut {i} {end_name} flexure");
+            if pins {
                 m.joints.push(Joint {
-                    name: format!("strut {i} {end_name} flexure"),
+                    name,
                     body_a: body,
-                    body_b: Some(bodies[j]),
-                    point: points[j],
+                    body_b: Some(ends[j].0),
+                    point: lerp(ends[j].1, rod[j], 0.5),
                     stiffness: strut_k,
+                    flexure: Some(strut_rating.clone()),
+                });
+            } else {
+                m.connectors.push(BeamConnector {
+                    name,
+                    body_a: ends[j].0,
+                    point_a: ends[j].1,
+                    body_b: Some(body),
+                    point_b: rod[j],
+                    axial_stiffness: strut_section.axial_stiffness,
+                    bending_stiffness: strut_section.bending_stiffness,
                     flexure: Some(strut_rating.clone()),
                 });
             }
         }
-        Ok(m)
     }
+    Ok(m)
 }

@@ -1,6 +1,6 @@
 //! The general planar mechanism: rigid bodies, revolute joints with torsional
-//! springs, linear elastic bushings, viscous dampers and an actuator force
-//! pair. Every design becomes one of these ([`Mechanism::from_design`]); the
+//! springs, linear elastic bushings, a ring super-element, beam connectors,
+//! viscous dampers and an actuator force pair. Every design becomes one of these ([`Mechanism::from_design`]); the
 //! solver in [`crate::prb`] knows nothing of rings or wings.
 //!
 //! All positions are world coordinates (m) in the rest configuration; every
@@ -10,6 +10,7 @@
 //! (they fly free) but the verification cases do.
 
 mod build;
+mod ring;
 
 use serde::Serialize;
 
@@ -26,6 +27,9 @@ pub struct Body {
     pub centre: [f64; 2],
     /// What the body is in the design.
     pub role: BodyRole,
+    /// The two points a member is drawn between at rest (a wing segment, a
+    /// strut's rod), m; `None` for bodies drawn otherwise.
+    pub ends: Option<[[f64; 2]; 2]>,
 }
 
 /// What a body stands for.
@@ -34,6 +38,11 @@ pub struct Body {
 pub enum BodyRole {
     /// A ring half (R1 upper, R2 lower) with its share of the actuator.
     RingHalf,
+    /// Node `node` of the ring super-element.
+    RingNode {
+        /// Node index in the super-element.
+        node: usize,
+    },
     /// Segment `segment` of wing `wing` (root first).
     WingSegment {
         /// Wing index.
@@ -82,6 +91,8 @@ pub struct FlexureRating {
     pub length: f64,
     /// Flexure thickness t, m.
     pub thickness: f64,
+    /// Flexure width w, m.
+    pub width: f64,
     /// Modulus used for bending (E or E/(1 − ν²)), Pa.
     pub modulus: f64,
     /// Allowed surface stress, Pa.
@@ -93,6 +104,12 @@ impl FlexureRating {
     /// of a small-length flexural pivot (Howell 2001, §5.2).
     pub fn stress(&self, rotation: f64) -> f64 {
         self.modulus * self.thickness * rotation.abs() / (2.0 * self.length)
+    }
+
+    /// Surface bending stress σ = 6 M / (w t²) (Pa) under a bending moment
+    /// `moment` (N m): for a pure moment, E t θ / (2 l).
+    pub fn stress_from_moment(&self, moment: f64) -> f64 {
+        6.0 * moment.abs() / (self.width * self.thickness * self.thickness)
     }
 
     /// Largest rotation before the allowed stress, θ_max = 2 σ l / (E t), rad.
@@ -165,14 +182,76 @@ pub struct ForcePair {
     pub force_amplitude: f64,
 }
 
+/// A node of the ring super-element.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RingNode {
+    /// The body standing for the ring's section there.
+    pub body: usize,
+    /// Its angle on the ring, rad from +x.
+    pub angle: f64,
+}
+
+/// The ring as a linear super-element on the points where things attach to
+/// it ([`ring_node_angles`]): a cycle of arcs between consecutive nodes,
+/// each with its closed-form stiffness ([`arc_local_stiffness`]) riding in
+/// its chord's co-rotated frame (a floating frame per arc), and its
+/// consistent mass on its two nodes ([`arc_mass`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RingElement {
+    /// Name ("ring").
+    pub name: String,
+    /// Its nodes, ascending in angle from the actuator's upper point.
+    pub nodes: Vec<RingNode>,
+    /// Its arcs: arc i runs from node i to node i + 1 (the last back to
+    /// node 0).
+    pub arcs: Vec<RingArc>,
+}
+
+/// One arc of the ring super-element.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RingArc {
+    /// Its stiffness on its deformations relative to its chord (ū, θ̄ at its
+    /// first node, θ̄ at its second): N/m, N/rad, N m/rad blocks.
+    pub stiffness: [[f64; 3]; 3],
+    /// Its consistent mass on (x, y, φ) of its first node, then of its
+    /// second (kg, kg m, kg m²), constant in the world's axes.
+    pub mass: [[f64; 6]; 6],
+}
+
+/// A flexure as a massless co-rotational Euler–Bernoulli beam between a
+/// point of one body and a point of another (the beam model's element,
+/// [`crate::fe::corotational`]); no coordinates of its own.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BeamConnector {
+    /// Name ("wing 0 hinge").
+    pub name: String,
+    /// The body at the beam's first end.
+    pub body_a: usize,
+    /// First end at rest, m.
+    pub point_a: [f64; 2],
+    /// The body at the second end, `None` for the ground.
+    pub body_b: Option<usize>,
+    /// Second end at rest, m.
+    pub point_b: [f64; 2],
+    /// Axial stiffness EA, N.
+    pub axial_stiffness: f64,
+    /// Bending stiffness EI, N m².
+    pub bending_stiffness: f64,
+    /// The flexure it stands for.
+    pub flexure: Option<FlexureRating>,
+}
+
 /// What the analyses report for one wing.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WingProbe {
     /// Name ("wing 0").
     pub name: String,
-    /// The joint at the wing root; its relative rotation is the wing-root
-    /// rotation.
-    pub root_joint: usize,
+    /// The wing's root body; its rotation relative to `parent` is the
+    /// wing-root rotation.
+    pub root_body: usize,
+    /// The body the wing is mounted on (its ring half or ring node), `None`
+    /// for the ground.
+    pub parent: Option<usize>,
     /// The body carrying the tip.
     pub tip_body: usize,
     /// Tip position at rest, m.
@@ -186,8 +265,12 @@ pub struct Mechanism {
     pub bodies: Vec<Body>,
     /// Revolute joints.
     pub joints: Vec<Joint>,
-    /// Linear elastic bushings (the ring).
+    /// Linear elastic bushings (the two-halves ring).
     pub bushings: Vec<Bushing>,
+    /// The ring super-element (the attached-ring model).
+    pub ring_element: Option<RingElement>,
+    /// Flexures as beam connectors.
+    pub connectors: Vec<BeamConnector>,
     /// Viscous dampers to still air.
     pub dampers: Vec<Damper>,
     /// The actuator, if any.
@@ -209,6 +292,8 @@ impl Mechanism {
             bodies: Vec::new(),
             joints: Vec::new(),
             bushings: Vec::new(),
+            ring_element: None,
+            connectors: Vec::new(),
             dampers: Vec::new(),
             actuator: None,
             gravity: [0.0, 0.0],
@@ -228,9 +313,13 @@ impl Mechanism {
         2 * self.joints.len()
     }
 
-    /// Total mass, kg.
+    /// Total mass, kg: the bodies' and the ring arcs'.
     pub fn total_mass(&self) -> f64 {
-        self.bodies.iter().map(|b| b.mass).sum()
+        let arcs: f64 = self.ring_element.iter().flat_map(|r| &r.arcs).map(|a| {
+            // A rigid translation along x: 1ᵀ M_xx 1.
+            a.mass[0][0] + a.mass[0][3] + a.mass[3][0] + a.mass[3][3]
+        }).sum();
+        self.bodies.iter().map(|b| b.mass).sum::<f64>() + arcs
     }
 
     /// A copy with no dampers and no actuator force: the conservative system.
@@ -245,3 +334,7 @@ impl Mechanism {
 }
 
 pub use build::{RING_MODAL_MASS_FRACTION, ring_bushing_stiffness, spar_bending_stiffness};
+pub use ring::{
+    MAX_ARC, arc_compliance, arc_local_stiffness, arc_mass, arc_stiffness, ring_condensed_stiffness,
+    ring_node_angles,
+};

@@ -3,9 +3,10 @@
 //! their joints, the flexures' rotations and the actuator's ends, for
 //! whoever draws or inspects the mechanism. SI units: m, rad.
 
-use nalgebra::DVector;
+use nalgebra::{DVector, SVector};
 
-use crate::mechanism::{BodyRole, FlexureRating, Mechanism};
+use crate::fe::{Section, corotational};
+use crate::mechanism::{BeamConnector, BodyRole, FlexureRating, Mechanism};
 
 /// World position (m) of the point `p` (m, at rest) carried by body `b` in
 /// configuration `q`; `p` itself where `b` or `q` does not have that body.
@@ -57,6 +58,11 @@ pub struct Flexure<'a> {
     pub point: [f64; 2],
     /// Its rotation (the relative rotation of its two bodies), rad.
     pub rotation: f64,
+    /// Its peak surface bending stress, Pa: E t θ / (2 l) for a pin,
+    /// 6 M / (w t²) from the larger end moment for a beam connector.
+    pub stress: f64,
+    /// Its two ends in the world, m (both at the pivot for a pin).
+    pub ends: [[f64; 2]; 2],
     /// Its bending limits.
     pub rating: &'a FlexureRating,
 }
@@ -112,24 +118,30 @@ pub fn pose<'a>(mech: &'a Mechanism, q: &DVector<f64>) -> Pose<'a> {
         .iter()
         .enumerate()
         .filter_map(|(b, body)| {
-            let [p0, p1] = member_ends(mech, b, body.role)?;
+            let [p0, p1] = body.ends?;
             Some(Member {
                 role: body.role,
                 ends: [world_point(mech, q, b, p0), world_point(mech, q, b, p1)],
             })
         })
         .collect();
-    let flexures = mech
-        .joints
-        .iter()
-        .filter_map(|j| {
-            Some(Flexure {
-                point: world_point(mech, q, j.body_a, j.point),
-                rotation: body_rotation(q, Some(j.body_a)) - body_rotation(q, j.body_b),
-                rating: j.flexure.as_ref()?,
-            })
+    let pins = mech.joints.iter().filter_map(|j| {
+        let rating = j.flexure.as_ref()?;
+        let point = world_point(mech, q, j.body_a, j.point);
+        let rotation = body_rotation(q, Some(j.body_a)) - body_rotation(q, j.body_b);
+        Some(Flexure {
+            point,
+            rotation,
+            stress: rating.stress(rotation),
+            ends: [point, point],
+            rating,
         })
-        .collect();
+    });
+    let beams = mech
+        .connectors
+        .iter()
+        .filter_map(|c| connector_flexure(mech, q, c));
+    let flexures = pins.chain(beams).collect();
     Pose {
         actuator,
         stroke,
@@ -140,36 +152,39 @@ pub fn pose<'a>(mech: &'a Mechanism, q: &DVector<f64>) -> Pose<'a> {
     }
 }
 
-/// The rest points a member is drawn between: a wing segment from its
-/// proximal joint to the next segment's joint or the tip; a strut between
-/// its two end joints; none for the ring halves.
-fn member_ends(mech: &Mechanism, b: usize, role: BodyRole) -> Option<[[f64; 2]; 2]> {
-    match role {
-        BodyRole::WingSegment { wing, segment } => {
-            let start = mech.joints.iter().find(|j| j.body_a == b)?.point;
-            let next = mech.joints.iter().find(|j| {
-                j.body_b == Some(b)
-                    && mech.bodies.get(j.body_a).is_some_and(|n| {
-                        n.role
-                            == BodyRole::WingSegment {
-                                wing,
-                                segment: segment + 1,
-                            }
-                    })
-            });
-            let end = next
-                .map(|j| j.point)
-                .or_else(|| mech.wings.get(wing).map(|w| w.tip_point))?;
-            Some([start, end])
-        }
-        BodyRole::Strut { .. } => {
-            let mut ends = mech
-                .joints
-                .iter()
-                .filter(|j| j.body_a == b)
-                .map(|j| j.point);
-            Some([ends.next()?, ends.next()?])
-        }
-        BodyRole::RingHalf | BodyRole::Other => None,
-    }
+/// A beam connector standing for a flexure, in configuration `q`.
+fn connector_flexure<'a>(
+    mech: &Mechanism,
+    q: &DVector<f64>,
+    c: &'a BeamConnector,
+) -> Option<Flexure<'a>> {
+    let rating = c.flexure.as_ref()?;
+    let pa = world_point(mech, q, c.body_a, c.point_a);
+    let pb = c
+        .body_b
+        .map_or(c.point_b, |b| world_point(mech, q, b, c.point_b));
+    let (ra, rb) = (body_rotation(q, Some(c.body_a)), body_rotation(q, c.body_b));
+    let u = SVector::<f64, 6>::from([
+        pa[0] - c.point_a[0],
+        pa[1] - c.point_a[1],
+        ra,
+        pb[0] - c.point_b[0],
+        pb[1] - c.point_b[1],
+        rb,
+    ]);
+    let section = Section {
+        axial_stiffness: c.axial_stiffness,
+        bending_stiffness: c.bending_stiffness,
+        line_density: 0.0,
+    };
+    let (f, _) = corotational(&section, [c.point_a, c.point_b], &u);
+    Some(Flexure {
+        point: [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])],
+        rotation: rb - ra,
+        stress: rating.stress_from_moment(f[2].abs().max(f[5].abs())),
+        ends: [pa, pb],
+        rating,
+    })
 }
+
+

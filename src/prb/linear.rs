@@ -37,6 +37,9 @@ pub struct LinearModel {
     /// The rigid-body motions of free flight in x (k × 3: translation along
     /// x, along y, rotation about the origin); k × 0 when grounded.
     pub rigid: DMatrix<f64>,
+    /// A length of the mechanism, m: the ring's radius, or its largest
+    /// distance of a body from the origin.
+    pub length_scale: f64,
 }
 
 impl LinearModel {
@@ -84,10 +87,7 @@ impl LinearModel {
         let mut k_full = DMatrix::zeros(n, n);
         let mut c_full = DMatrix::zeros(n, n);
         system.tangent(&q0, &lambda0, &mut k_full, &mut c_full);
-        let mut m_n = basis.clone();
-        for (r, mass) in system.mass_diagonal().iter().enumerate() {
-            m_n.row_mut(r).scale_mut(*mass);
-        }
+        let m_n = system.mass_matrix() * &basis;
         let bt = basis.transpose();
         let mass = &bt * m_n;
         let stiffness = &bt * (&k_full * &basis);
@@ -108,7 +108,17 @@ impl LinearModel {
         } else {
             rigid_motions(&system, &basis, &free)?
         };
+        let length_scale = mech.ring.as_ref().map_or_else(
+            || {
+                mech.bodies
+                    .iter()
+                    .map(|b| b.centre[0].hypot(b.centre[1]))
+                    .fold(0.0, f64::max)
+            },
+            |r| r.radius,
+        );
         Ok(LinearModel {
+            length_scale,
             rigid,
             system,
             basis,

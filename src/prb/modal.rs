@@ -15,9 +15,14 @@ pub struct Mode {
     pub frequency_hz: f64,
     /// Rigid, flapping or other.
     pub kind: ModeKind,
-    /// Share of the actuator's participation |φᵀ f_act|² / (φᵀ M φ) that this
-    /// mode takes among the elastic modes (0 to 1).
+    /// Share of the static stroke under the actuator that this mode carries,
+    /// (φᵀf)²/ω² of fᵀK⁺f at unit modal mass (0 to 1 over the elastic
+    /// modes).
     pub actuator_participation: f64,
+    /// Share of wing 0's static root rotation under the actuator that this
+    /// mode carries, (φᵀf)(φ_θ)/ω² of θ = (K⁺f)_θ (0 for a design without
+    /// wings; may be negative where a mode turns the wing the other way).
+    pub wing_rotation_share: f64,
     /// Mode shape in independent coordinates x, unit modal mass.
     #[serde(skip)]
     pub reduced_shape: DVector<f64>,
@@ -75,9 +80,15 @@ fn inverse_cholesky_factor(mass: DMatrix<f64>, why: &str) -> Result<DMatrix<f64>
 /// eigenvalues' round-off from ever being mistaken for elastic modes, however
 /// wide the spread of frequencies.
 ///
-/// The flapping mode is the elastic mode with the largest actuator
-/// participation (x·f_r)² / (xᵀ M_r x) (the paper, §5: "not necessarily the
-/// first eigenfrequency").
+/// The flapping mode (the paper, §5: "not necessarily the first
+/// eigenfrequency") is told by the wing's motion, as in the beam model
+/// ([`crate::analysis::fe_modal_analysis`]): the elastic mode that carries
+/// the largest share of wing 0's static root rotation under the actuator,
+/// (φᵀf)(φ_θ)/ω²; where the actuator does not turn the wing statically (no
+/// wings, or clamped wings at the ring's equator) the largest share of the
+/// static stroke, (φᵀf)²/ω². The attached-ring model has the ring's own
+/// ovalisation as a mode, which takes most of the stroke but turns the
+/// wings little.
 ///
 /// Fails when M_r is not positive definite, or when an elastic mode has no
 /// stiffness (a degree of freedom that nothing holds).
@@ -96,6 +107,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
                 frequency_hz: 0.0,
                 kind: ModeKind::Rigid,
                 actuator_participation: 0.0,
+                wing_rotation_share: 0.0,
                 shape: &lin.basis * &x,
                 reduced_shape: x,
             });
@@ -124,7 +136,8 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
     let largest = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
     let to_reduced = elastic_basis * l_inv.transpose();
-    let mut total = 0.0;
+    let wing_row = lin.wing_root_rows.first();
+    let (mut stroke_total, mut rotation_total) = (0.0, 0.0);
     for &i in &order {
         let lambda = eig.eigenvalues[i];
         if lambda <= ZERO_EIGENVALUE * largest {
@@ -135,32 +148,41 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
             ));
         }
         let x: DVector<f64> = &to_reduced * eig.eigenvectors.column(i);
-        let participation = x.dot(&lin.actuator).powi(2);
-        total += participation;
+        let drive = x.dot(&lin.actuator);
+        let stroke = drive * drive / lambda;
+        let rotation = wing_row.map_or(0.0, |row| drive * x.dot(row) / lambda);
+        stroke_total += stroke;
+        rotation_total += rotation;
         modes.push(Mode {
             frequency_hz: lambda.sqrt() / (2.0 * std::f64::consts::PI),
             kind: ModeKind::Other,
-            actuator_participation: participation,
+            actuator_participation: stroke,
+            wing_rotation_share: rotation,
             shape: &lin.basis * &x,
             reduced_shape: x,
         });
     }
-    let mut flapping = None;
-    let mut best = 0.0;
-    for (i, m) in modes.iter_mut().enumerate() {
-        if m.kind == ModeKind::Rigid {
-            continue;
-        }
-        m.actuator_participation = if total > 0.0 {
-            m.actuator_participation / total
-        } else {
-            0.0
-        };
-        if m.actuator_participation > best {
-            best = m.actuator_participation;
-            flapping = Some(i);
-        }
+    let share = |whole: f64, part: f64| if whole != 0.0 { part / whole } else { 0.0 };
+    for m in modes.iter_mut().filter(|m| m.kind != ModeKind::Rigid) {
+        m.actuator_participation = share(stroke_total, m.actuator_participation);
+        m.wing_rotation_share = share(rotation_total, m.wing_rotation_share);
     }
+    // As in the beam model: the wing's rotation tells the flapping mode
+    // where the actuator turns it (|θ| R above 10⁻³ of the stroke).
+    let turns = rotation_total.abs() * lin.length_scale > 1e-3 * stroke_total.abs();
+    let score = |m: &Mode| {
+        if turns {
+            m.wing_rotation_share
+        } else {
+            m.actuator_participation
+        }
+    };
+    let flapping = modes
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.kind != ModeKind::Rigid && score(m) > 0.0)
+        .max_by(|(_, a), (_, b)| score(a).total_cmp(&score(b)))
+        .map(|(i, _)| i);
     if let Some(i) = flapping {
         modes[i].kind = ModeKind::Flapping;
     }

@@ -8,8 +8,9 @@
 //! Φ the revolute joints' position constraints r_a + A(φ_a) s_a − r_b − A(φ_b) s_b
 //! (m), and Q the forces of springs, bushings, dampers, actuator and gravity.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Matrix3, SVector};
 
+use crate::fe::{Section, corotational_energy, corotational_with, local_stiffness};
 use crate::mechanism::Mechanism;
 
 /// A body-fixed point: body index (or ground) and offset from the centre in
@@ -114,6 +115,15 @@ fn add_point_force(out: &mut DVector<f64>, att: &Attach, a_s: [f64; 2], f: [f64;
     }
 }
 
+/// Adds the generalised force of a force and moment `f` = (fx, fy, m) at a
+/// body point to `out`.
+fn add_end_force(out: &mut DVector<f64>, att: &Attach, a_s: [f64; 2], f: [f64; 3]) {
+    if let Some(b) = att.body {
+        add_point_force(out, att, a_s, [f[0], f[1]]);
+        out[3 * b + 2] += f[2];
+    }
+}
+
 /// The point Jacobian ∂x_p/∂(x, y, φ) of one body: [[1, 0, −(As)_y], [0, 1, (As)_x]].
 fn point_jacobian(a_s: [f64; 2]) -> [[f64; 3]; 2] {
     [[1.0, 0.0, -a_s[1]], [0.0, 1.0, a_s[0]]]
@@ -146,6 +156,24 @@ struct BushingEq {
     rest: [f64; 3],
 }
 
+/// A co-rotational element between two body points: a beam connector (a
+/// flexure) or a ring arc.
+struct ConnectorEq {
+    a: Attach,
+    b: Attach,
+    /// The element's ends at rest, m.
+    x0: [[f64; 2]; 2],
+    /// Its stiffness on (ū, θ̄_a, θ̄_b), N/m, N/rad, N m/rad.
+    kl: Matrix3<f64>,
+}
+
+/// A constant block of the mass matrix over six coordinates (a ring arc's
+/// consistent mass on its two nodes).
+struct MassBlock {
+    coords: [usize; 6],
+    m: [[f64; 6]; 6],
+}
+
 struct DamperEq {
     at: Attach,
     c: f64,
@@ -161,12 +189,15 @@ struct ActuatorEq {
 /// Assembled equations of one mechanism, evaluated at any state.
 pub struct System {
     mass: Vec<f64>,
+    mass_blocks: Vec<MassBlock>,
     gravity: [f64; 2],
     joints: Vec<JointEq>,
     bushings: Vec<BushingEq>,
+    connectors: Vec<ConnectorEq>,
     dampers: Vec<DamperEq>,
     actuator: Option<ActuatorEq>,
-    probes: Vec<(usize, Attach)>,
+    /// Per wing: its root body, the body it is mounted on, its tip.
+    probes: Vec<(usize, Option<usize>, Attach)>,
     rest: DVector<f64>,
 }
 
@@ -198,6 +229,48 @@ impl System {
                 rest: [0.0; 3],
             })
             .collect::<Vec<_>>();
+        let beams = mech.connectors.iter().map(|c| {
+            let section = Section {
+                axial_stiffness: c.axial_stiffness,
+                bending_stiffness: c.bending_stiffness,
+                line_density: 0.0,
+            };
+            ConnectorEq {
+                a: Attach::new(mech, Some(c.body_a), c.point_a),
+                b: Attach::new(mech, c.body_b, c.point_b),
+                x0: [c.point_a, c.point_b],
+                kl: local_stiffness(&section, [c.point_a, c.point_b]),
+            }
+        });
+        let arcs = mech.ring_element.iter().flat_map(|ring| {
+            let n = ring.nodes.len();
+            ring.arcs.iter().enumerate().map(move |(i, arc)| {
+                let (a, b) = (ring.nodes[i].body, ring.nodes[(i + 1) % n].body);
+                let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
+                ConnectorEq {
+                    a: Attach::new(mech, Some(a), pa),
+                    b: Attach::new(mech, Some(b), pb),
+                    x0: [pa, pb],
+                    kl: Matrix3::from_fn(|r, c| arc.stiffness[r][c]),
+                }
+            })
+        });
+        let connectors = beams.chain(arcs).collect();
+        let mass_blocks = mech
+            .ring_element
+            .iter()
+            .flat_map(|ring| {
+                let n = ring.nodes.len();
+                ring.arcs.iter().enumerate().map(move |(i, arc)| {
+                    let a = ring.nodes[i].body;
+                    let b = ring.nodes[(i + 1) % n].body;
+                    MassBlock {
+                        coords: [3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2],
+                        m: arc.mass,
+                    }
+                })
+            })
+            .collect();
         let dampers = mech
             .dampers
             .iter()
@@ -217,7 +290,8 @@ impl System {
             .iter()
             .map(|w| {
                 (
-                    w.root_joint,
+                    w.root_body,
+                    w.parent,
                     Attach::new(mech, Some(w.tip_body), w.tip_point),
                 )
             })
@@ -228,9 +302,11 @@ impl System {
         }
         System {
             mass,
+            mass_blocks,
             gravity: mech.gravity,
             joints,
             bushings,
+            connectors,
             dampers,
             actuator,
             probes,
@@ -250,6 +326,7 @@ impl System {
             .bushings
             .iter()
             .filter_map(|b| b.a.body.zip(b.b.body))
+            .chain(self.connectors.iter().filter_map(|c| c.a.body.zip(c.b.body)))
             .collect();
         super::sparse_lu::block_order(self.mass.len() / 3, &joints, &couplings)
     }
@@ -269,15 +346,49 @@ impl System {
         &self.rest
     }
 
-    /// The diagonal of M (kg, kg m²).
-    pub fn mass_diagonal(&self) -> &[f64] {
-        &self.mass
+    /// M v: the mass matrix (kg, kg m, kg m²) times `v`, into `out`.
+    pub fn mass_times(&self, v: &DVector<f64>, out: &mut DVector<f64>) {
+        for (i, (o, m)) in out.iter_mut().zip(&self.mass).enumerate() {
+            *o = m * v[i];
+        }
+        for block in &self.mass_blocks {
+            for (r, &cr) in block.coords.iter().enumerate() {
+                out[cr] += (0..6).map(|c| block.m[r][c] * v[block.coords[c]]).sum::<f64>();
+            }
+        }
+    }
+
+    /// Adds `scale` M to the square `out` (n × n or larger, M in its top
+    /// left).
+    pub fn add_mass<S>(&self, out: &mut nalgebra::Matrix<f64, nalgebra::Dyn, nalgebra::Dyn, S>, scale: f64)
+    where
+        S: nalgebra::StorageMut<f64, nalgebra::Dyn, nalgebra::Dyn>,
+    {
+        for (i, m) in self.mass.iter().enumerate() {
+            out[(i, i)] += scale * m;
+        }
+        for block in &self.mass_blocks {
+            for (r, &cr) in block.coords.iter().enumerate() {
+                for (c, &cc) in block.coords.iter().enumerate() {
+                    out[(cr, cc)] += scale * block.m[r][c];
+                }
+            }
+        }
+    }
+
+    /// The mass matrix M (n × n; kg, kg m, kg m²).
+    pub fn mass_matrix(&self) -> DMatrix<f64> {
+        let n = self.coordinates();
+        let mut m = DMatrix::zeros(n, n);
+        self.add_mass(&mut m, 1.0);
+        m
     }
 
     /// Whether anything is attached to the ground (no free-flight rigid modes).
     pub fn is_grounded(&self) -> bool {
         self.joints.iter().any(|j| j.b.body.is_none())
             || self.bushings.iter().any(|b| b.b.body.is_none())
+            || self.connectors.iter().any(|c| c.b.body.is_none())
             || self.actuator.as_ref().is_some_and(|a| a.b.body.is_none())
     }
 
@@ -433,6 +544,48 @@ impl System {
         (d, jac)
     }
 
+    /// The bushing's geometric stiffness Σ_r (K d)_r ∇²d_r. With
+    /// w = r_a + A_a s_a − r_b and the world force F = A_b (K d)_xy, the
+    /// energy's force part is F·w, whose second derivatives are
+    /// F·(−A_a s_a) on φ_a φ_a, −F·w on φ_b φ_b, F·(A_a s_a) on φ_a φ_b and
+    /// ±(E F) on φ_b r_a, φ_b r_b (E the quarter turn).
+    fn add_bushing_geometric_stiffness(
+        bu: &BushingEq,
+        pose: &Pose,
+        d: [f64; 3],
+        stiffness: &mut DMatrix<f64>,
+    ) {
+        let Some(b) = bu.b.body else {
+            // Body b is the ground: A_b = I and only φ_a φ_a remains.
+            if let Some(a) = bu.a.body {
+                let (_, a_s) = bu.a.place(pose);
+                let g: [f64; 2] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
+                stiffness[(3 * a + 2, 3 * a + 2)] -= g[0] * a_s[0] + g[1] * a_s[1];
+            }
+            return;
+        };
+        let Some(a) = bu.a.body else { return };
+        let g: [f64; 2] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
+        let (sin, cos) = pose.rotation(b);
+        let f = [cos * g[0] - sin * g[1], sin * g[0] + cos * g[1]];
+        let ef = [-f[1], f[0]];
+        let (pa, a_s) = bu.a.place(pose);
+        let q = pose.q;
+        let w = [pa[0] - q[3 * b], pa[1] - q[3 * b + 1]];
+        let (fa, fb) = (3 * a + 2, 3 * b + 2);
+        let fas = f[0] * a_s[0] + f[1] * a_s[1];
+        stiffness[(fa, fa)] -= fas;
+        stiffness[(fb, fb)] -= f[0] * w[0] + f[1] * w[1];
+        stiffness[(fa, fb)] += fas;
+        stiffness[(fb, fa)] += fas;
+        for k in 0..2 {
+            stiffness[(fb, 3 * a + k)] += ef[k];
+            stiffness[(3 * a + k, fb)] += ef[k];
+            stiffness[(fb, 3 * b + k)] -= ef[k];
+            stiffness[(3 * b + k, fb)] -= ef[k];
+        }
+    }
+
     fn bushing_columns(bu: &BushingEq) -> [Option<usize>; 6] {
         let mut cols = [None; 6];
         for (k, att) in [&bu.a, &bu.b].iter().enumerate() {
@@ -497,27 +650,27 @@ impl System {
             .collect()
     }
 
-    /// Wing-root rotation of wing `wing` (rad); 0 where there is no such wing.
+    /// Wing-root rotation of wing `wing` (rad): its root body's rotation
+    /// relative to the body it is mounted on; 0 where there is no such wing.
     pub fn wing_root_rotation(&self, q: &DVector<f64>, wing: usize) -> f64 {
+        let angle = |b: Option<usize>| b.map_or(0.0, |b| q[3 * b + 2]);
         self.probes
             .get(wing)
-            .map_or(0.0, |&(joint, _)| self.joint_rotation(q, joint))
+            .map_or(0.0, |&(root, parent, _)| angle(Some(root)) - angle(parent))
     }
 
     /// Tip position of wing `wing` (m).
     pub fn wing_tip(&self, q: &DVector<f64>, wing: usize) -> Option<[f64; 2]> {
         let pose = Pose::new(q);
-        self.probes.get(wing).map(|(_, tip)| tip.place(&pose).0)
+        self.probes.get(wing).map(|(_, _, tip)| tip.place(&pose).0)
     }
 
     /// Row selecting the wing-root rotation (φ_a − φ_b) from q.
     pub fn wing_root_row(&self, wing: usize) -> DVector<f64> {
         let mut row = DVector::zeros(self.coordinates());
-        if let Some(j) = self.probes.get(wing).and_then(|&(j, _)| self.joints.get(j)) {
-            if let Some(b) = j.a.body {
-                row[3 * b + 2] += 1.0;
-            }
-            if let Some(b) = j.b.body {
+        if let Some(&(root, parent, _)) = self.probes.get(wing) {
+            row[3 * root + 2] += 1.0;
+            if let Some(b) = parent {
                 row[3 * b + 2] -= 1.0;
             }
         }
@@ -531,7 +684,7 @@ impl System {
             DVector::zeros(self.coordinates()),
             DVector::zeros(self.coordinates()),
         ];
-        if let Some((_, tip)) = self.probes.get(wing)
+        if let Some((_, _, tip)) = self.probes.get(wing)
             && let Some(b) = tip.body
         {
             let (_, a_s) = tip.place(&pose);
@@ -561,20 +714,52 @@ impl System {
                 }
             }
         }
-        for (i, chunk) in self.mass.chunks_exact(3).enumerate() {
-            e -= chunk[0] * (self.gravity[0] * q[3 * i] + self.gravity[1] * q[3 * i + 1]);
+        for c in &self.connectors {
+            let (_, u) = Self::connector_ends(c, &pose);
+            e += corotational_energy(&c.kl, c.x0, &u);
         }
-        e
+        let g = self.gravity_forces();
+        e - g.dot(&(q - &self.rest))
+    }
+
+    /// The generalised forces of gravity, M times the gravity field on every
+    /// translation (N); constant.
+    fn gravity_forces(&self) -> DVector<f64> {
+        let n = self.coordinates();
+        let field = DVector::from_fn(n, |i, _| match i % 3 {
+            0 => self.gravity[0],
+            1 => self.gravity[1],
+            _ => 0.0,
+        });
+        let mut out = DVector::zeros(n);
+        if self.gravity != [0.0, 0.0] {
+            self.mass_times(&field, &mut out);
+        }
+        out
+    }
+
+    /// A connector's end displacements (u, v, θ at each end; m, rad) from
+    /// rest, and the rotated end offsets A s (m) of its two bodies.
+    fn connector_ends(c: &ConnectorEq, pose: &Pose) -> ([[f64; 2]; 2], SVector<f64, 6>) {
+        let q = pose.q;
+        let (pa, a_s) = c.a.place(pose);
+        let (pb, b_s) = c.b.place(pose);
+        let u = SVector::<f64, 6>::from([
+            pa[0] - c.x0[0][0],
+            pa[1] - c.x0[0][1],
+            c.a.angle(q),
+            pb[0] - c.x0[1][0],
+            pb[1] - c.x0[1][1],
+            c.b.angle(q),
+        ]);
+        ([a_s, b_s], u)
     }
 
     /// Kinetic energy ½ q̇ᵀ M q̇, J.
     pub fn kinetic_energy(&self, v: &DVector<f64>) -> f64 {
-        0.5 * self
-            .mass
-            .iter()
-            .zip(v.iter())
-            .map(|(m, v)| m * v * v)
-            .sum::<f64>()
+        let mut mv = DVector::zeros(v.len());
+        self.mass_times(v, &mut mv);
+        0.5 * mv.dot(v)
     }
 
     /// Power dissipated by the dampers, q̇ᵀ C q̇ = Σ c |v_p|², W.
@@ -630,6 +815,12 @@ impl System {
                 }
             }
         }
+        for c in &self.connectors {
+            let ([a_s, b_s], u) = Self::connector_ends(c, pose);
+            let (f, _) = corotational_with(&c.kl, c.x0, &u);
+            add_end_force(out, &c.a, a_s, [-f[0], -f[1], -f[2]]);
+            add_end_force(out, &c.b, b_s, [-f[3], -f[4], -f[5]]);
+        }
         for d in &self.dampers {
             let vp = d.at.velocity(pose, v);
             let (_, a_s) = d.at.place(pose);
@@ -649,17 +840,16 @@ impl System {
                 }
             }
         }
-        for (i, chunk) in self.mass.chunks_exact(3).enumerate() {
-            out[3 * i] += chunk[0] * self.gravity[0];
-            out[3 * i + 1] += chunk[0] * self.gravity[1];
+        if self.gravity != [0.0, 0.0] {
+            *out += self.gravity_forces();
         }
     }
 
     /// Tangent stiffness K_t = −∂Q/∂q + ∂(Φ_qᵀ λ)/∂q and damping C = −∂Q/∂q̇.
     ///
-    /// Springs are exact; a bushing contributes Jᵀ K J (exact at rest, where
-    /// its deformation is zero; its geometric term, of the order of the
-    /// ring's small deformation, is left out). The constraint term of a joint
+    /// Springs, bushings and beam connectors are exact: a bushing contributes
+    /// Jᵀ K J and its geometric stiffness (the ring's internal forces on the
+    /// turning offsets of its arcs). The constraint term of a joint
     /// adds −λ·(A_a s_a) on φ_a φ_a and +λ·(A_b s_b) on φ_b φ_b. Dampers give
     /// c Jᵀ J; the actuator's follower dependence on q is left out.
     pub fn tangent(
@@ -691,7 +881,8 @@ impl System {
             }
         }
         for bu in &self.bushings {
-            let (_, jac) = Self::bushing_deformation(bu, &pose);
+            let (d, jac) = Self::bushing_deformation(bu, &pose);
+            Self::add_bushing_geometric_stiffness(bu, &pose, d, stiffness);
             let cols = Self::bushing_columns(bu);
             for (a, ca) in cols.iter().enumerate() {
                 let Some(ca) = ca else { continue };
@@ -705,6 +896,37 @@ impl System {
                     }
                     stiffness[(*ca, *cb)] += s;
                 }
+            }
+        }
+        for c in &self.connectors {
+            let ([a_s, b_s], u) = Self::connector_ends(c, &pose);
+            let (f, k) = corotational_with(&c.kl, c.x0, &u);
+            // q-columns of the element's six end coordinates: each end's
+            // (u, v, θ) = J (x, y, φ) of its body, J = [[1, 0, −(As)_y],
+            // [0, 1, (As)_x], [0, 0, 1]].
+            let ends = [(c.a.body, a_s), (c.b.body, b_s)];
+            let jac = |a_s: [f64; 2]| [[1.0, 0.0, -a_s[1]], [0.0, 1.0, a_s[0]], [0.0, 0.0, 1.0]];
+            for (ea, &(ba, sa)) in ends.iter().enumerate() {
+                let Some(ba) = ba else { continue };
+                let ja = jac(sa);
+                for (eb, &(bb, sb)) in ends.iter().enumerate() {
+                    let Some(bb) = bb else { continue };
+                    let jb = jac(sb);
+                    for r in 0..3 {
+                        for s in 0..3 {
+                            let mut v = 0.0;
+                            for i in 0..3 {
+                                for j in 0..3 {
+                                    v += ja[i][r] * k[(3 * ea + i, 3 * eb + j)] * jb[j][s];
+                                }
+                            }
+                            stiffness[(3 * ba + r, 3 * bb + s)] += v;
+                        }
+                    }
+                }
+                // The offset's turn: ∂²(A s)/∂φ² = −A s.
+                let fa = [f[3 * ea], f[3 * ea + 1]];
+                stiffness[(3 * ba + 2, 3 * ba + 2)] -= fa[0] * sa[0] + fa[1] * sa[1];
             }
         }
         for d in &self.dampers {

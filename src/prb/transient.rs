@@ -115,6 +115,8 @@ pub struct Transient {
     phi: DVector<f64>,
     jac: DMatrix<f64>,
     forces: DVector<f64>,
+    /// Work space: M q̈ (N, N m).
+    mass_acc: DVector<f64>,
     k_t: DMatrix<f64>,
     newton: DMatrix<f64>,
     c_t: DMatrix<f64>,
@@ -129,6 +131,8 @@ pub struct Transient {
     act_vec: DVector<f64>,
 }
 
+/// How many times a step that Newton cannot converge is halved.
+const MAX_HALVINGS: u32 = 4;
 /// Newton tolerance on position increments (m, rad).
 const INCREMENT_TOLERANCE: f64 = 1e-7;
 /// Newton tolerance on the constraints, m (ten times below the 1e-9 m the
@@ -218,6 +222,7 @@ impl Transient {
             phi: DVector::zeros(m),
             jac: DMatrix::zeros(m, n),
             forces: DVector::zeros(n),
+            mass_acc: DVector::zeros(n),
             k_t: DMatrix::zeros(n, n),
             newton: DMatrix::zeros(n + m, n + m),
             c_t: DMatrix::zeros(n, n),
@@ -262,9 +267,7 @@ impl Transient {
         }
         self.system.constraint_jacobian(&self.q, &mut self.jac);
         let mut a = DMatrix::zeros(n + m, n + m);
-        for (i, mass) in self.system.mass_diagonal().iter().enumerate() {
-            a[(i, i)] = *mass;
-        }
+        self.system.add_mass(&mut a, 1.0);
         a.view_mut((0, n), (n, m)).copy_from(&self.jac.transpose());
         a.view_mut((n, 0), (m, n)).copy_from(&self.jac);
         let mut b = DVector::zeros(n + m);
@@ -341,19 +344,29 @@ impl Transient {
             top.copy_from(&self.k_t);
             top /= beta_p;
             top.zip_apply(&self.c_t, |a, c| *a += c * (gamma_p / beta_p));
-            for (i, mass) in self.system.mass_diagonal().iter().enumerate() {
-                top[(i, i)] += *mass;
-            }
         }
+        self.system.add_mass(s, 1.0);
         s.view_mut((0, n), (n, m)).tr_copy_from(&self.jac);
         s.view_mut((n, 0), (m, n)).copy_from(&self.jac);
     }
 
-    /// Advances one time step; after an error the state is the last step's.
+    /// Advances one time step; after an error the state is the last
+    /// converged (part of a) step's.
     pub fn step(&mut self) -> Result<()> {
+        self.advance(self.settings.time_step, 0)
+    }
+
+    /// Advances by `h` (s). Modified Newton first; a step it cannot converge
+    /// is solved again from the same state with the matrix refreshed every
+    /// iteration (the stiff connectors' geometric stiffness changes fast),
+    /// and failing that as two half steps, down to [`MAX_HALVINGS`] times.
+    fn advance(&mut self, h: f64, halvings: u32) -> Result<()> {
         let n = self.system.coordinates();
         let mut next = std::mem::replace(&mut self.next, NextState::zeros(0, 0));
-        let solved = self.solve_step(&mut next);
+        let solved = match self.solve_step(&mut next, h, false) {
+            Ok(()) => Ok(()),
+            Err(_) => self.solve_step(&mut next, h, true),
+        };
         if solved.is_ok() {
             // Accept: the new state moves in, the old one becomes work space.
             std::mem::swap(&mut self.q, &mut next.q);
@@ -365,7 +378,6 @@ impl Transient {
             for i in 0..n {
                 self.a[i] = next.a_known[i] + c * self.acc[i];
             }
-            let h = self.settings.time_step;
             self.time += h;
             let (pa0, pd0) = (self.last_actuator_power, self.last_dissipated_power);
             self.record_powers();
@@ -373,13 +385,19 @@ impl Transient {
             self.dissipated += 0.5 * h * (pd0 + self.last_dissipated_power);
         }
         self.next = next;
-        solved
+        match solved {
+            Err(_) if halvings < MAX_HALVINGS => {
+                self.lu = None;
+                self.advance(0.5 * h, halvings + 1)?;
+                self.advance(0.5 * h, halvings + 1)
+            }
+            other => other,
+        }
     }
 
     /// Solves the step from the current state into `next` (q, v, q̈, λ at
     /// t + h, and the known part of a_{n+1}), leaving `self`'s state as it is.
-    fn solve_step(&mut self, next: &mut NextState) -> Result<()> {
-        let h = self.settings.time_step;
+    fn solve_step(&mut self, next: &mut NextState, h: f64, full: bool) -> Result<()> {
         let (am, af, g, b) = (self.alpha_m, self.alpha_f, self.gamma, self.beta);
         let n = self.system.coordinates();
         let m = self.system.constraints();
@@ -401,7 +419,7 @@ impl Transient {
         let beta_p = (1.0 - am) / (h * h * b * (1.0 - af));
         let gamma_p = g / (h * b);
         let t_next = self.time + h;
-        if self.lu.is_none() || self.last_iterations > REFACTOR_AFTER {
+        if full || self.lu.is_none() || self.last_iterations > REFACTOR_AFTER {
             self.factor(q, lambda, beta_p, gamma_p)?;
         }
         let mut previous_size = f64::INFINITY;
@@ -416,8 +434,9 @@ impl Transient {
                 &mut self.forces,
                 &mut self.phi,
             );
+            self.system.mass_times(acc, &mut self.mass_acc);
             for i in 0..n {
-                let r: f64 = self.system.mass_diagonal()[i] * acc[i] - self.forces[i];
+                let r: f64 = self.mass_acc[i] - self.forces[i];
                 self.rhs[i] = -r / beta_p;
             }
             for i in 0..m {
@@ -449,7 +468,7 @@ impl Transient {
                 self.last_iterations = iterations;
                 return Ok(());
             }
-            if size > SLOW_CONTRACTION * previous_size {
+            if full || size > SLOW_CONTRACTION * previous_size {
                 // Slow convergence with an old matrix: refresh it.
                 self.factor(q, lambda, beta_p, gamma_p)?;
             }
@@ -558,9 +577,13 @@ fn newton_pattern(system: &System) -> Result<Symbolic> {
     system.constraint_jacobian(&q, &mut jac);
     system.tangent(&q, &lambda, &mut k, &mut c);
     let mut s = DMatrix::zeros(n + m, n + m);
+    let mass = system.mass_matrix();
     for i in 0..n {
         for j in 0..n {
-            s[(i, j)] = k[(i, j)].abs() + c[(i, j)].abs() + if i == j { 1.0 } else { 0.0 };
+            s[(i, j)] = k[(i, j)].abs()
+                + c[(i, j)].abs()
+                + mass[(i, j)].abs()
+                + if i == j { 1.0 } else { 0.0 };
         }
     }
     s.view_mut((0, n), (n, m)).copy_from(&jac.transpose());

@@ -22,6 +22,7 @@ pub fn mass_spring_damper(m: f64, k: f64, c: f64, f0: f64) -> Mechanism {
         moment_of_inertia: m * 1e-4,
         centre: [0.0, 0.0],
         role: BodyRole::Other,
+        ends: None,
     });
     mech.bushings.push(Bushing {
         name: "spring".into(),
@@ -57,6 +58,7 @@ pub fn hinged_body(m: f64, j_cm: f64, d: f64, k: f64) -> Mechanism {
         moment_of_inertia: j_cm,
         centre: [d, 0.0],
         role: BodyRole::Other,
+        ends: None,
     });
     mech.joints.push(Joint {
         name: "pivot".into(),

@@ -1,0 +1,267 @@
+//! The thin ring condensed onto the points where things attach to it
+//! (docs/model.md §12): a cycle of arcs between consecutive ring nodes,
+//! each arc a linear super-element riding in the frame of its first node.
+//!
+//! - **Stiffness, in closed form.** An arc from angle a to angle b, held at
+//!   a and loaded at b by (Fx, Fy, M), bends with the moment
+//!   M(ψ) = M + (x_b − x(ψ)) Fy − (y_b − y(ψ)) Fx and stretches with the
+//!   axial force N(ψ) = F · t(ψ), t = (−sin ψ, cos ψ); Castigliano gives its
+//!   tip compliance C = ∫ₐᵇ (B Bᵀ/EI + A Aᵀ/EA) R dψ, and its stiffness is
+//!   C⁻¹. With every attachment point a node, the arcs between nodes are
+//!   independent, so their assembly is the ring's exact static condensation
+//!   onto its nodes (thin ring, bending and stretching, no shear).
+//! - **Mass, consistent.** Each arc's mass is condensed onto its two nodes
+//!   (Guyan): a mesh of straight beams along the arc, its interior following
+//!   statically ([`crate::fe::condense`]). The arcs' fixed-interface modes
+//!   lie far above the flapping mode (docs/model.md §12), so no
+//!   Craig–Bampton modes are needed; extra nodes where the attachments
+//!   leave wide gaps ([`MAX_ARC`]) carry the ring's own ovalisation.
+
+use std::f64::consts::PI;
+
+use nalgebra::{DMatrix, Matrix3, SVector};
+
+use crate::error::{Error, Result};
+use crate::fe::{Section, condense, consistent_mass, corotational};
+
+/// The widest arc between two ring nodes, rad (45°): the ring gets extra
+/// nodes where its attachments leave wider gaps. With the bare ring's two
+/// actuator points this gives eight nodes and its n = 2 pair within 0.1 %
+/// of Hoppe's.
+pub const MAX_ARC: f64 = PI / 4.0;
+
+/// The straight beams per radian of arc in the mesh whose static shapes
+/// give an arc's consistent mass (one per 5°).
+const MASS_MESH_PER_RADIAN: f64 = 36.0 / PI;
+
+/// An expression c₀ + c_c cos ψ + c_s sin ψ.
+#[derive(Clone, Copy)]
+struct Trig {
+    c0: f64,
+    cc: f64,
+    cs: f64,
+}
+
+/// ∫ over [a, b] of 1, cos, sin, cos², sin², sin cos.
+struct Moments {
+    one: f64,
+    cos: f64,
+    sin: f64,
+    cos2: f64,
+    sin2: f64,
+    sincos: f64,
+}
+
+impl Moments {
+    fn over(a: f64, b: f64) -> Moments {
+        let (sa, ca) = a.sin_cos();
+        let (sb, cb) = b.sin_cos();
+        let half = 0.5 * (b - a);
+        let quarter = 0.25 * ((2.0 * b).sin() - (2.0 * a).sin());
+        Moments {
+            one: b - a,
+            cos: sb - sa,
+            sin: ca - cb,
+            cos2: half + quarter,
+            sin2: half - quarter,
+            sincos: 0.5 * (sb * sb - sa * sa),
+        }
+    }
+
+    /// ∫ f g over the interval.
+    fn product(&self, f: Trig, g: Trig) -> f64 {
+        f.c0 * g.c0 * self.one
+            + (f.c0 * g.cc + f.cc * g.c0) * self.cos
+            + (f.c0 * g.cs + f.cs * g.c0) * self.sin
+            + f.cc * g.cc * self.cos2
+            + f.cs * g.cs * self.sin2
+            + (f.cc * g.cs + f.cs * g.cc) * self.sincos
+    }
+}
+
+/// The tip compliance (on Fx, Fy, M at angle `b`; m/N, m/(N m), rad/(N m)
+/// blocks) of the arc from angle `a` to `b` (rad, b > a) of a ring of
+/// `radius` R (m), held at `a`: bending stiffness EI (N m²), axial EA (N).
+pub fn arc_compliance(
+    bending_stiffness: f64,
+    axial_stiffness: f64,
+    radius: f64,
+    a: f64,
+    b: f64,
+) -> Matrix3<f64> {
+    let tip = [radius * b.cos(), radius * b.sin()];
+    let bending = [
+        Trig {
+            c0: -tip[1],
+            cc: 0.0,
+            cs: radius,
+        },
+        Trig {
+            c0: tip[0],
+            cc: -radius,
+            cs: 0.0,
+        },
+        Trig {
+            c0: 1.0,
+            cc: 0.0,
+            cs: 0.0,
+        },
+    ];
+    let axial = [
+        Trig {
+            c0: 0.0,
+            cc: 0.0,
+            cs: -1.0,
+        },
+        Trig {
+            c0: 0.0,
+            cc: 1.0,
+            cs: 0.0,
+        },
+        Trig {
+            c0: 0.0,
+            cc: 0.0,
+            cs: 0.0,
+        },
+    ];
+    let moments = Moments::over(a, b);
+    Matrix3::from_fn(|p, q| {
+        radius
+            * (moments.product(bending[p], bending[q]) / bending_stiffness
+                + moments.product(axial[p], axial[q]) / axial_stiffness)
+    })
+}
+
+/// The arc's stiffness C⁻¹ ([`arc_compliance`]); `None` where it is
+/// singular.
+pub fn arc_stiffness(
+    bending_stiffness: f64,
+    axial_stiffness: f64,
+    radius: f64,
+    a: f64,
+    b: f64,
+) -> Option<Matrix3<f64>> {
+    let c = arc_compliance(bending_stiffness, axial_stiffness, radius, a, b);
+    let k = c.try_inverse()?;
+    k.iter()
+        .all(|v| v.is_finite())
+        .then(|| (k + k.transpose()) * 0.5)
+}
+
+/// The arc's stiffness on its deformations relative to its chord,
+/// (ū, θ̄_a, θ̄_b): the chord's stretch (m) and each end's rotation from the
+/// chord's (rad), as a co-rotational element has them
+/// ([`crate::fe::corotational_with`]); N/m, N/rad, N m/rad blocks. From the
+/// held-root tip stiffness K ([`arc_stiffness`]), K_l = Sᵀ K S, where S
+/// gives the tip's displacement relative to the held root for each unit
+/// deformation: (c, s, 0) for ū, (r_y, −r_x, −1) for θ̄_a (the root turning
+/// under a still chord), (0, 0, 1) for θ̄_b; r = (L c, L s) the chord.
+pub fn arc_local_stiffness(
+    bending_stiffness: f64,
+    axial_stiffness: f64,
+    radius: f64,
+    a: f64,
+    b: f64,
+) -> Option<Matrix3<f64>> {
+    let k = arc_stiffness(bending_stiffness, axial_stiffness, radius, a, b)?;
+    let r = [
+        radius * (b.cos() - a.cos()),
+        radius * (b.sin() - a.sin()),
+    ];
+    let l = r[0].hypot(r[1]);
+    let s = Matrix3::new(r[0] / l, r[1], 0.0, r[1] / l, -r[0], 0.0, 0.0, -1.0, 1.0);
+    let kl = s.transpose() * k * s;
+    Some((kl + kl.transpose()) * 0.5)
+}
+
+/// The arc's consistent mass on its two end nodes (x, y, φ of the node at
+/// `a`, then of the node at `b`; kg, kg m, kg m²), from the static shapes of
+/// a mesh of straight beams of `section` along it.
+pub fn arc_mass(section: &Section, radius: f64, a: f64, b: f64) -> Result<[[f64; 6]; 6]> {
+    let elements = ((b - a) * MASS_MESH_PER_RADIAN).ceil().max(1.0) as usize;
+    let dof = 3 * (elements + 1);
+    let node = |k: usize| {
+        let psi = a + (b - a) * k as f64 / elements as f64;
+        [radius * psi.cos(), radius * psi.sin()]
+    };
+    let mut k = DMatrix::zeros(dof, dof);
+    let mut m = DMatrix::zeros(dof, dof);
+    for e in 0..elements {
+        let x0 = [node(e), node(e + 1)];
+        let d = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
+        let (_, ke) = corotational(section, x0, &SVector::zeros());
+        let me = consistent_mass(section, d[0].hypot(d[1]), d[1].atan2(d[0]));
+        for r in 0..6 {
+            for c in 0..6 {
+                k[(3 * e + r, 3 * e + c)] += ke[(r, c)];
+                m[(3 * e + r, 3 * e + c)] += me[(r, c)];
+            }
+        }
+    }
+    let last = 3 * elements;
+    let boundary = [0, 1, 2, last, last + 1, last + 2];
+    let condensed = condense(&k, &m, &boundary)?;
+    let mass = condensed.mass;
+    if !mass.iter().all(|v| v.is_finite()) {
+        return Err(Error::Solver("the ring arc's mass is not finite".to_owned()));
+    }
+    Ok(std::array::from_fn(|r| std::array::from_fn(|c| mass[(r, c)])))
+}
+
+/// The ring nodes' angles (rad, ascending from the actuator's upper point
+/// at π/2, within [π/2, π/2 + 2π)): the `attachments` (any angles; those
+/// within `same` rad of another merge) and extra nodes splitting every gap
+/// wider than [`MAX_ARC`] evenly.
+pub fn ring_node_angles(attachments: &[f64], same: f64) -> Vec<f64> {
+    let start = PI / 2.0;
+    let mut fixed: Vec<f64> = attachments
+        .iter()
+        .map(|&a| start + (a - start).rem_euclid(2.0 * PI))
+        .map(|a| if a - start > 2.0 * PI - same { start } else { a })
+        .collect();
+    fixed.push(start);
+    fixed.sort_by(f64::total_cmp);
+    fixed.dedup_by(|a, b| (*a - *b).abs() < same);
+    let mut angles = Vec::new();
+    for (i, &a) in fixed.iter().enumerate() {
+        let b = fixed.get(i + 1).copied().unwrap_or(start + 2.0 * PI);
+        let pieces = ((b - a) / MAX_ARC - 1e-9).ceil().max(1.0) as usize;
+        angles.extend((0..pieces).map(|k| a + (b - a) * k as f64 / pieces as f64));
+    }
+    angles
+}
+
+/// The stiffness of the ring on all its nodes at `angles` (ascending, one
+/// turn), assembled from its arcs linearised at rest: 3N square on
+/// (dx, dy, dφ) of every node (N/m, N/rad, N m/rad). Singular, with the
+/// three rigid motions of the plane as its null space. `None` where an arc's
+/// compliance is singular.
+pub fn ring_condensed_stiffness(
+    bending_stiffness: f64,
+    axial_stiffness: f64,
+    radius: f64,
+    angles: &[f64],
+) -> Option<DMatrix<f64>> {
+    let n = angles.len();
+    let mut out = DMatrix::zeros(3 * n, 3 * n);
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let (a, b) = (angles[i], if j == 0 { angles[0] + 2.0 * PI } else { angles[j] });
+        let k = arc_stiffness(bending_stiffness, axial_stiffness, radius, a, b)?;
+        // d = u_j − u_i − θ_i × (p_j − p_i), θ_j − θ_i.
+        let r = [
+            radius * (b.cos() - a.cos()),
+            radius * (b.sin() - a.sin()),
+        ];
+        let mut t = DMatrix::<f64>::zeros(3, 3 * n);
+        for c in 0..3 {
+            t[(c, 3 * j + c)] += 1.0;
+            t[(c, 3 * i + c)] -= 1.0;
+        }
+        t[(0, 3 * i + 2)] += r[1];
+        t[(1, 3 * i + 2)] -= r[0];
+        let kd = DMatrix::from_fn(3, 3, |r, c| k[(r, c)]);
+        out += t.transpose() * kd * t;
+    }
+    Some(out)
+}
