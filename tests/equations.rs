@@ -4,7 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use nalgebra::{DMatrix, DVector};
-use ringwing::design::{Design, FlexureModel, preset};
+use ringwing::design::{FlexureModel, PrbModel, preset};
 use ringwing::mechanism::Mechanism;
 use ringwing::prb::System;
 
@@ -46,17 +46,14 @@ fn forces_are_minus_the_potential_gradient() {
 /// and the beam connectors' included.
 #[test]
 fn tangent_stiffness_matches_finite_differences() {
-    let paper = Design::from_json(
-        include_str!("fixtures/paper/design3.json"),
-        "tests/fixtures/paper/design3.json",
-    )
-    .unwrap();
-    let mut pins = preset("design3").unwrap();
+    let mut attached = preset("design3").unwrap();
+    attached.options.prb_model = PrbModel::Attached;
+    let mut pins = attached.clone();
     pins.options.flexures = FlexureModel::Pin;
     for (name, design) in [
-        ("attached", preset("design3").unwrap()),
+        ("attached", attached),
         ("attached with pins", pins),
-        ("two halves", paper),
+        ("two halves", preset("design3").unwrap()),
     ] {
         let sys = System::new(&Mechanism::from_design(&design).unwrap());
         let n = sys.coordinates();

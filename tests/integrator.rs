@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use nalgebra::DVector;
 use ringwing::analysis::{Linearised, TRANSIENT_STEPS_PER_PERIOD};
-use ringwing::design::{PrbModel, preset};
+use ringwing::design::preset;
 use ringwing::mechanism::{Damper, Mechanism};
 use ringwing::prb::{LinearModel, Transient, TransientSettings};
 
@@ -256,8 +256,7 @@ fn damper_on_a_hinged_body_is_a_rotational_damper_c_r_squared() {
 /// rotational damping c r_cp² = 1.500625·10⁻⁶ N m s.
 #[test]
 fn design3_wing_damper_reduces_to_c_r_cp_squared_at_the_hinge() {
-    let mut design = preset("design3").unwrap();
-    design.options.prb_model = PrbModel::TwoHalves;
+    let design = preset("design3").unwrap();
     let mech = Mechanism::from_design(&design).unwrap();
     let c = design.aerodynamics.damping_coefficient;
     let r_cp = design.wing.centre_of_pressure_fraction * design.wing.span;

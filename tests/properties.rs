@@ -262,7 +262,8 @@ proptest! {
     /// free planar mechanism: exactly three rigid modes, first and at 0 Hz,
     /// then positive elastic frequencies in ascending order; exactly one
     /// flapping mode, the one `flapping` names, which takes the largest
-    /// share of the actuator's participation (the shares sum to 1).
+    /// share of the wing's static rotation or of the static stroke (the
+    /// stroke shares sum to 1).
     #[test]
     fn every_valid_design_has_three_rigid_modes_and_one_flapping_mode(d in design()) {
         let Ok(lin) = Linearised::new(&d) else { return Ok(()) };
@@ -277,8 +278,14 @@ proptest! {
         prop_assert_eq!(modes[flapping].kind, ModeKind::Flapping);
         let total: f64 = modes.iter().map(|m| m.actuator_participation).sum();
         prop_assert!((total - 1.0).abs() < 1e-9, "participation shares sum to {}", total);
-        let best = modes.iter().map(|m| m.actuator_participation).fold(0.0, f64::max);
-        prop_assert_eq!(modes[flapping].actuator_participation, best);
+        // The flapping mode carries the largest share of the wing's static
+        // rotation, or of the static stroke where the wing does not turn.
+        let best_turn = modes.iter().map(|m| m.wing_rotation_share).fold(0.0, f64::max);
+        let best_stroke = modes.iter().map(|m| m.actuator_participation).fold(0.0, f64::max);
+        prop_assert!(
+            modes[flapping].wing_rotation_share == best_turn
+                || modes[flapping].actuator_participation == best_stroke
+        );
     }
 }
 

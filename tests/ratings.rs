@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use ringwing::design::{Design, FlexureModel, preset};
+use ringwing::design::{Design, preset};
 use ringwing::mechanism::{Joint, Mechanism};
 use ringwing::prb::{LinearModel, modal_analysis, static_response};
 
@@ -17,7 +17,6 @@ fn rel(a: f64, b: f64) -> f64 {
 /// E = 210 GPa, allowed stress 1200 MPa (the worked examples of docs/model.md §3).
 fn design3_with_wing_hinge(length: f64) -> Design {
     let mut d = preset("design3").unwrap();
-    d.options.flexures = FlexureModel::Pin;
     let h = &mut d.wing_hinge;
     h.length = length;
     h.width = 3e-3;

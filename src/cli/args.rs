@@ -10,8 +10,12 @@ use crate::report::{self, Format};
 /// Which model of a design to analyse.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Model {
-    /// The pseudo-rigid-body multibody model.
+    /// The pseudo-rigid-body multibody model the design names (by default
+    /// the paper's two-halves model).
     Prb,
+    /// The attached-ring PRB model: the ring condensed onto its attachment
+    /// points, flexures as beam connectors.
+    Attached,
     /// The beam finite-element model.
     Fe,
 }
@@ -56,7 +60,7 @@ impl MeshArgs {
     /// or the PRB model, which refuses `--refine`.
     pub fn model(&self, model: Model) -> Result<report::Model> {
         match model {
-            Model::Prb => self.prb().map(|()| report::Model::Prb),
+            Model::Prb | Model::Attached => self.prb().map(|()| report::Model::Prb),
             Model::Fe => Ok(report::Model::Fe(self.density())),
         }
     }

@@ -15,7 +15,7 @@ use clap::Parser;
 
 pub use args::{Cli, Command, DesignArgs, MeshArgs, Model, TableFormat};
 
-use crate::design::{Design, PRESET_NAMES, preset};
+use crate::design::{Design, PRESET_NAMES, PrbModel, preset};
 use crate::error::{Error, Result};
 use crate::report::{self, Format, Report, StartUpRequest, SweepRange, TransientModel};
 use args::json_or_text;
@@ -109,6 +109,15 @@ fn open_app() -> ExitCode {
     }
 }
 
+/// `design` in the PRB model `model` asks for: the attached-ring model for
+/// `--model attached`, else as the design names it.
+fn with_model(mut design: Design, model: Model) -> Design {
+    if model == Model::Attached {
+        design.options.prb_model = PrbModel::Attached;
+    }
+    design
+}
+
 /// Runs one command and returns what it prints: parses its arguments,
 /// builds its report and writes it in the format asked for.
 pub fn run(command: &Command) -> Result<String> {
@@ -124,8 +133,8 @@ pub fn run(command: &Command) -> Result<String> {
             model,
             mesh,
         } => {
-            let model = mesh.model(*model)?;
-            report::modal(&load_design(design)?, model)?.write(json_or_text(*json))
+            let chosen = with_model(load_design(design)?, *model);
+            report::modal(&chosen, mesh.model(*model)?)?.write(json_or_text(*json))
         }
         Command::Sweep {
             design,
@@ -136,7 +145,7 @@ pub fn run(command: &Command) -> Result<String> {
             model,
             mesh,
         } => {
-            let design = load_design(design)?;
+            let design = with_model(load_design(design)?, *model);
             let range = SweepRange {
                 from_hz: *from,
                 to_hz: *to,
@@ -157,8 +166,16 @@ pub fn run(command: &Command) -> Result<String> {
                 duration: *duration,
                 frequency_hz: *frequency,
             };
+            let attached = *model == Model::Attached;
             let model = mesh.model(*model)?;
-            transient(design, model, request, shape.as_deref(), format.format())
+            transient(
+                design,
+                model,
+                attached,
+                request,
+                shape.as_deref(),
+                format.format(),
+            )
         }
         Command::Energy { design, json } => {
             report::energy(&load_design(design)?)?.write(json_or_text(*json))
@@ -183,6 +200,7 @@ fn export_inp(design: &DesignArgs, mesh: &MeshArgs, output: &Path) -> Result<Str
 fn transient(
     design: &DesignArgs,
     model: report::Model,
+    attached: bool,
     request: StartUpRequest,
     shape: Option<&Path>,
     format: Format,
@@ -194,7 +212,11 @@ fn transient(
             "is the beam model's deformed shape: add --model fe",
         ));
     }
-    let mut report = report::transient(&load_design(design)?, model, request)?;
+    let mut loaded = load_design(design)?;
+    if attached {
+        loaded.options.prb_model = PrbModel::Attached;
+    }
+    let mut report = report::transient(&loaded, model, request)?;
     if let (
         Some(path),
         TransientModel::Fe {

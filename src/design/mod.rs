@@ -252,12 +252,13 @@ pub struct ModelOptions {
 #[serde(rename_all = "snake_case")]
 pub enum PrbModel {
     /// The ring as a linear super-element with a node at every point where
-    /// something attaches to it, riding in a floating frame; wings and
-    /// struts start at the ends of their flexures.
-    #[default]
+    /// something attaches to it, riding in floating frames; flexures as
+    /// beam connectors or pins at their middles.
     Attached,
     /// The paper's model (§4.5): two rigid ring halves joined by the ring's
-    /// stiffness, flexures as pins at the ring points.
+    /// stiffness, flexures as pins at the ring points (the default, on
+    /// which the presets are calibrated).
+    #[default]
     TwoHalves,
 }
 

@@ -6,20 +6,25 @@
 //!   points at ±90°) and the gaps between them filled evenly, at least
 //!   [`MeshDensity::ring_elements`] beams in all.
 //! - A hinged wing's flexure is a thin beam of the hinge's real length,
-//!   thickness and width from the ring node along the wing; the spar (spar
+//!   thickness and width centred on the ring point, where the PRB model has
+//!   its pivot (a small-length flexural pivot turns about its middle): a
+//!   stiff mount (the spar's rod) runs from the ring node half the hinge
+//!   length back along the span to the flexure's start, and the spar (spar
 //!   stiffness, spar plus membrane mass per length) runs from the flexure's
-//!   end to the tip at `wing.span` from the ring point, as in the
-//!   attached-ring PRB model. A clamped wing (Design 1) is spar from the
-//!   ring point on.
+//!   end to the tip at `wing.span` from the ring point. A clamped wing
+//!   (Design 1) is spar from the ring point on.
 //! - A strut is a strut flexure at each end with the rod between them,
 //!   joined rigidly to the ring node and to the wing at its attachment. An
-//!   attachment within the wing's flexure is on a stiff lever from the
-//!   spar's start, as the PRB model has it on the rigid wing; an end offset
-//!   from the span is reached by a stiff arm.
+//!   attachment within the flexure's wing-side half is on a stiff lever from
+//!   the spar's start, as the PRB model has it on the rigid wing; an end
+//!   offset from the span is reached by a stiff arm.
 //! - The actuator's mass is lumped half at (0, R) and half at (0, −R), where
 //!   its force pair acts.
-//! - Drag: a damper c on both translations of the node at each wing's
-//!   centre of pressure (not inside its flexure), as the PRB model's.
+//! - Drag: a hinged wing's is a rotational damper c r² on its spar's first
+//!   node (r: the centre of pressure's distance from the ring point, the PRB
+//!   model's hinge pivot, or half the hinge length where that is more); a
+//!   clamped wing's, a damper c on both translations of the node at its
+//!   centre of pressure.
 //!
 //! Free flight: no node is held.
 
@@ -86,8 +91,9 @@ pub enum BeamRole {
         wing: usize,
     },
     /// A stiff part of wing `wing` off its spar, of the spar's rod without
-    /// the membrane: a lever to a strut end within the wing's flexure, or an
-    /// arm to a strut end offset from the span.
+    /// the membrane: a hinged wing's mount from the ring node to its flexure,
+    /// a lever to a strut end within the flexure, or an arm to a strut end
+    /// offset from the span.
     Bracket {
         /// Index into the design's wings.
         wing: usize,
@@ -318,8 +324,14 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
     for i in 0..design.wings.len() {
         let (nodes, list) = mesh_wing(&mut b, design, density, &sections, &angles, i)?;
         let c = design.aerodynamics.damping_coefficient;
-        dampers.push((3 * nodes.centre_of_pressure, c));
-        dampers.push((3 * nodes.centre_of_pressure + 1, c));
+        let cp = wing_centre_of_pressure(design, i);
+        match design.wings[i].root {
+            WingRoot::Hinged => dampers.push((3 * nodes.spar_root + 2, c * cp * cp)),
+            WingRoot::Clamped => {
+                dampers.push((3 * nodes.centre_of_pressure, c));
+                dampers.push((3 * nodes.centre_of_pressure + 1, c));
+            }
+        }
         wings.push(nodes);
         stations.push(list);
     }
@@ -421,26 +433,28 @@ fn ring_node(angles: &[f64], angle: f64) -> Result<usize> {
         .ok_or_else(|| Error::invalid("ring", angle, "no ring node at this angle"))
 }
 
-/// Where the spar of wing `i` starts along its span, m: past its flexure,
-/// or at the ring point for a clamped wing.
+/// Where the spar of wing `i` starts along its span, m: past the flexure's
+/// wing-side half (the flexure centred on the ring point, the PRB model's
+/// pivot), or at the ring point for a clamped wing.
 fn spar_start(design: &Design, i: usize) -> f64 {
     match design.wings.get(i).map(|m| m.root) {
-        Some(WingRoot::Hinged) => design.wing_hinge.length.min(design.wing.span),
+        Some(WingRoot::Hinged) => 0.5 * design.wing_hinge.length.min(design.wing.span),
         _ => 0.0,
     }
 }
 
-/// Where the drag of wing `i` acts along its span, m (not inside its
-/// flexure).
+/// Where the drag of wing `i` acts along its span, m (not inside the
+/// flexure's wing-side half).
 fn wing_centre_of_pressure(design: &Design, i: usize) -> f64 {
     let w = &design.wing;
     (w.centre_of_pressure_fraction * w.span).max(spar_start(design, i))
 }
 
-/// Wing `i` as beams from its ring node: a hinged wing's flexure, then the
-/// spar through its stations (the centre of pressure, the strut
-/// attachments, evenly spaced nodes) to the tip; strut ends within the
-/// flexure on stiff levers from the spar's start. Returns its nodes and its stations (position
+/// Wing `i` as beams from its ring node: a hinged wing's stiff mount back
+/// to the flexure's start, the flexure, then the spar through its stations
+/// (the centre of pressure, the strut attachments, evenly spaced nodes) to
+/// the tip; strut ends within the flexure's wing-side half on stiff levers
+/// from the spar's start. Returns its nodes and its stations (position
 /// along the span m, node).
 fn mesh_wing(
     b: &mut Builder,
@@ -461,8 +475,8 @@ fn mesh_wing(
     let mut at: Vec<f64> = vec![cp];
     let ns = density.spar_elements.max(1);
     at.extend((1..=ns).map(|k| half + (w.span - half) * k as f64 / ns as f64));
-    // Strut ends on this wing: on the spar, or within the flexure on a
-    // lever from the spar's start.
+    // Strut ends on this wing: on the spar, or within the flexure's
+    // wing-side half on a lever from the spar's start.
     let mut levers = Vec::new();
     for s in &design.struts {
         for end in [&s.from, &s.to] {
@@ -484,8 +498,15 @@ fn mesh_wing(
     at.retain(|&s| s > half + 1e-9 * w.span);
     let mut last = root;
     if half > 0.0 {
-        last = b.line(
+        let mount_end = b.line(
             root,
+            point(-half),
+            1,
+            sections.bracket,
+            BeamRole::Bracket { wing: i },
+        );
+        last = b.line(
+            mount_end,
             point(half),
             density.flexure_elements,
             sections.wing_flexure,

@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix3;
 
-use super::ring::{arc_local_stiffness, arc_mass, ring_node_angles};
+use super::ring::{arc_local_stiffness, arc_mass, ring_arcs, ring_node_angles};
 use super::{
     BeamConnector, Body, BodyRole, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism,
     RingArc, RingElement, RingNode, RingRating, WingProbe,
@@ -447,16 +447,19 @@ fn strut_ends(
 ///   ring is an arc with its closed-form stiffness in its chord's
 ///   co-rotated frame, and its consistent mass on its two nodes
 ///   ([`RingElement`]).
-/// - A hinged wing's flexure runs from its ring point along the wing for
-///   its length; the rigid wing (spar and membrane) starts at its end and
-///   reaches to `wing.span` from the ring point. The flexure is a
-///   [`BeamConnector`] from the ring node to the wing ([`FlexureModel::Beam`])
-///   or Howell's pin K = EI/l at its middle ([`FlexureModel::Pin`]). A
-///   clamped wing starts at its ring point, held by the clamp 2EI/h.
+/// - A hinged wing's flexure is centred on its ring point, as in the beam
+///   model ([`crate::fe::mesh`]): from half its length back along the span
+///   (a stiff mount of the ring node) to half its length along the wing,
+///   where the rigid wing (spar and membrane) starts and reaches to
+///   `wing.span` from the ring point. The flexure is a [`BeamConnector`]
+///   between the ring node and the wing ([`FlexureModel::Beam`]) or
+///   Howell's pin K = EI/l at its middle, the ring point
+///   ([`FlexureModel::Pin`]). A clamped wing starts at its ring point, held
+///   by the clamp 2EI/h.
 /// - A strut's flexures run from each end along the strut for their length,
 ///   the rigid rod between them; an end on a wing sits on the wing's
-///   segment there (before the rigid wing starts: on a rigid lever from
-///   it, as in the beam model).
+///   segment there (within the flexure's wing-side half: on a rigid lever
+///   from the wing's start, as in the beam model).
 /// - Drag is a viscous damper at each wing's centre of pressure (not inside
 ///   its flexure); the actuator pushes its two ring nodes apart.
 fn attached(design: &Design) -> Result<Mechanism> {
@@ -511,7 +514,10 @@ fn attached(design: &Design) -> Result<Mechanism> {
             0.0
         };
         m.bodies.push(Body {
-            name: format!("ring node {k} ({:.1} deg)", a.to_degrees()),
+            name: format!(
+                "ring node {k} ({:.1} deg)",
+                a.to_degrees().rem_euclid(360.0)
+            ),
             mass: carries,
             moment_of_inertia: 0.0,
             centre: design.ring_point(a),
@@ -519,18 +525,8 @@ fn attached(design: &Design) -> Result<Mechanism> {
             ends: None,
         });
     }
-    let count = angles.len();
-    let mut arcs = Vec::with_capacity(count);
-    for i in 0..count {
-        let j = (i + 1) % count;
-        let (a, b) = (
-            angles[i],
-            if j == 0 {
-                angles[0] + 2.0 * PI
-            } else {
-                angles[j]
-            },
-        );
+    let mut arcs = Vec::with_capacity(angles.len());
+    for (_, _, a, b) in ring_arcs(&angles) {
         let k = arc_local_stiffness(ei_ring, ea_ring, r, a, b).ok_or_else(|| {
             Error::invalid("ring", "stiffness", "an arc's compliance is singular")
         })?;
@@ -562,7 +558,7 @@ fn attached(design: &Design) -> Result<Mechanism> {
         let node = node_at(mount.ring_angle)?;
         let root = design.ring_point(mount.ring_angle);
         let dir = mount.side.sign();
-        let l = design.wing_hinge.length;
+        let half = 0.5 * design.wing_hinge.length;
         let (start, joint) = match (mount.root, pins) {
             (WingRoot::Clamped, _) => (
                 0.0,
@@ -575,16 +571,16 @@ fn attached(design: &Design) -> Result<Mechanism> {
                 }),
             ),
             (WingRoot::Hinged, true) => (
-                l,
+                half,
                 Some(RootJoint {
                     parent: Some(node),
-                    point: add(root, [0.5 * dir * l, 0.0]),
+                    point: root,
                     stiffness: wing_k,
                     rating: Some(wing_rating.clone()),
                     name: "hinge",
                 }),
             ),
-            (WingRoot::Hinged, false) => (l, None),
+            (WingRoot::Hinged, false) => (half, None),
         };
         let bodies = m.add_wing(
             design,
@@ -601,7 +597,7 @@ fn attached(design: &Design) -> Result<Mechanism> {
             wing_connectors.push(BeamConnector {
                 name: format!("wing {i} hinge"),
                 body_a: node,
-                point_a: root,
+                point_a: add(root, [-dir * half, 0.0]),
                 body_b: Some(bodies.segments[0]),
                 point_b: add(root, [dir * bodies.start, 0.0]),
                 axial_stiffness: wing_section.axial_stiffness,

@@ -315,10 +315,15 @@ impl Mechanism {
 
     /// Total mass, kg: the bodies' and the ring arcs'.
     pub fn total_mass(&self) -> f64 {
-        let arcs: f64 = self.ring_element.iter().flat_map(|r| &r.arcs).map(|a| {
-            // A rigid translation along x: 1ᵀ M_xx 1.
-            a.mass[0][0] + a.mass[0][3] + a.mass[3][0] + a.mass[3][3]
-        }).sum();
+        let arcs: f64 = self
+            .ring_element
+            .iter()
+            .flat_map(|r| &r.arcs)
+            .map(|a| {
+                // A rigid translation along x: 1ᵀ M_xx 1.
+                a.mass[0][0] + a.mass[0][3] + a.mass[3][0] + a.mass[3][3]
+            })
+            .sum();
         self.bodies.iter().map(|b| b.mass).sum::<f64>() + arcs
     }
 
@@ -335,6 +340,6 @@ impl Mechanism {
 
 pub use build::{RING_MODAL_MASS_FRACTION, ring_bushing_stiffness, spar_bending_stiffness};
 pub use ring::{
-    MAX_ARC, arc_compliance, arc_local_stiffness, arc_mass, arc_stiffness, ring_condensed_stiffness,
-    ring_node_angles,
+    MAX_ARC, arc_compliance, arc_local_stiffness, arc_mass, arc_stiffness,
+    ring_condensed_stiffness, ring_node_angles,
 };

@@ -164,10 +164,7 @@ pub fn arc_local_stiffness(
     b: f64,
 ) -> Option<Matrix3<f64>> {
     let k = arc_stiffness(bending_stiffness, axial_stiffness, radius, a, b)?;
-    let r = [
-        radius * (b.cos() - a.cos()),
-        radius * (b.sin() - a.sin()),
-    ];
+    let r = [radius * (b.cos() - a.cos()), radius * (b.sin() - a.sin())];
     let l = r[0].hypot(r[1]);
     let s = Matrix3::new(r[0] / l, r[1], 0.0, r[1] / l, -r[0], 0.0, 0.0, -1.0, 1.0);
     let kl = s.transpose() * k * s;
@@ -201,11 +198,23 @@ pub fn arc_mass(section: &Section, radius: f64, a: f64, b: f64) -> Result<[[f64;
     let last = 3 * elements;
     let boundary = [0, 1, 2, last, last + 1, last + 2];
     let condensed = condense(&k, &m, &boundary)?;
-    let mass = condensed.mass;
+    // The straight beams' chords fall short of the arc by under 10⁻⁴: scale
+    // so that the arc carries its whole mass ρA R (b − a).
+    let chords: f64 = (0..elements)
+        .map(|e| {
+            let (p, q) = (node(e), node(e + 1));
+            (q[0] - p[0]).hypot(q[1] - p[1])
+        })
+        .sum();
+    let mass = condensed.mass * (radius * (b - a) / chords);
     if !mass.iter().all(|v| v.is_finite()) {
-        return Err(Error::Solver("the ring arc's mass is not finite".to_owned()));
+        return Err(Error::Solver(
+            "the ring arc's mass is not finite".to_owned(),
+        ));
     }
-    Ok(std::array::from_fn(|r| std::array::from_fn(|c| mass[(r, c)])))
+    Ok(std::array::from_fn(|r| {
+        std::array::from_fn(|c| mass[(r, c)])
+    }))
 }
 
 /// The ring nodes' angles (rad, ascending from the actuator's upper point
@@ -217,7 +226,13 @@ pub fn ring_node_angles(attachments: &[f64], same: f64) -> Vec<f64> {
     let mut fixed: Vec<f64> = attachments
         .iter()
         .map(|&a| start + (a - start).rem_euclid(2.0 * PI))
-        .map(|a| if a - start > 2.0 * PI - same { start } else { a })
+        .map(|a| {
+            if a - start > 2.0 * PI - same {
+                start
+            } else {
+                a
+            }
+        })
         .collect();
     fixed.push(start);
     fixed.sort_by(f64::total_cmp);
@@ -229,6 +244,22 @@ pub fn ring_node_angles(attachments: &[f64], same: f64) -> Vec<f64> {
         angles.extend((0..pieces).map(|k| a + (b - a) * k as f64 / pieces as f64));
     }
     angles
+}
+
+/// The ring's arcs between its nodes at `angles` (ascending, one turn):
+/// (first node, second node, start angle, end angle), rad; the last arc
+/// closes the turn back to node 0.
+pub fn ring_arcs(angles: &[f64]) -> impl Iterator<Item = (usize, usize, f64, f64)> + '_ {
+    let n = angles.len();
+    (0..n).map(move |i| {
+        let j = (i + 1) % n;
+        let b = if j == 0 {
+            angles[0] + 2.0 * PI
+        } else {
+            angles[j]
+        };
+        (i, j, angles[i], b)
+    })
 }
 
 /// The stiffness of the ring on all its nodes at `angles` (ascending, one
@@ -244,15 +275,10 @@ pub fn ring_condensed_stiffness(
 ) -> Option<DMatrix<f64>> {
     let n = angles.len();
     let mut out = DMatrix::zeros(3 * n, 3 * n);
-    for i in 0..n {
-        let j = (i + 1) % n;
-        let (a, b) = (angles[i], if j == 0 { angles[0] + 2.0 * PI } else { angles[j] });
+    for (i, j, a, b) in ring_arcs(angles) {
         let k = arc_stiffness(bending_stiffness, axial_stiffness, radius, a, b)?;
         // d = u_j − u_i − θ_i × (p_j − p_i), θ_j − θ_i.
-        let r = [
-            radius * (b.cos() - a.cos()),
-            radius * (b.sin() - a.sin()),
-        ];
+        let r = [radius * (b.cos() - a.cos()), radius * (b.sin() - a.sin())];
         let mut t = DMatrix::<f64>::zeros(3, 3 * n);
         for c in 0..3 {
             t[(c, 3 * j + c)] += 1.0;

@@ -186,5 +186,3 @@ fn connector_flexure<'a>(
         rating,
     })
 }
-
-

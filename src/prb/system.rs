@@ -326,7 +326,11 @@ impl System {
             .bushings
             .iter()
             .filter_map(|b| b.a.body.zip(b.b.body))
-            .chain(self.connectors.iter().filter_map(|c| c.a.body.zip(c.b.body)))
+            .chain(
+                self.connectors
+                    .iter()
+                    .filter_map(|c| c.a.body.zip(c.b.body)),
+            )
             .collect();
         super::sparse_lu::block_order(self.mass.len() / 3, &joints, &couplings)
     }
@@ -353,15 +357,20 @@ impl System {
         }
         for block in &self.mass_blocks {
             for (r, &cr) in block.coords.iter().enumerate() {
-                out[cr] += (0..6).map(|c| block.m[r][c] * v[block.coords[c]]).sum::<f64>();
+                out[cr] += (0..6)
+                    .map(|c| block.m[r][c] * v[block.coords[c]])
+                    .sum::<f64>();
             }
         }
     }
 
     /// Adds `scale` M to the square `out` (n × n or larger, M in its top
     /// left).
-    pub fn add_mass<S>(&self, out: &mut nalgebra::Matrix<f64, nalgebra::Dyn, nalgebra::Dyn, S>, scale: f64)
-    where
+    pub fn add_mass<S>(
+        &self,
+        out: &mut nalgebra::Matrix<f64, nalgebra::Dyn, nalgebra::Dyn, S>,
+        scale: f64,
+    ) where
         S: nalgebra::StorageMut<f64, nalgebra::Dyn, nalgebra::Dyn>,
     {
         for (i, m) in self.mass.iter().enumerate() {

@@ -174,6 +174,25 @@ impl Transient {
         Transient::from_state(system, settings, q, v)
     }
 
+    /// Starts from the rest configuration with the velocity `v` (m/s, rad/s
+    /// per coordinate), for release tests: a mode given as a velocity
+    /// starts without the stretch a linear mode shape puts into axially
+    /// stiff connectors at a finite amplitude.
+    pub fn from_velocity(
+        mech: &Mechanism,
+        settings: TransientSettings,
+        v: DVector<f64>,
+    ) -> Result<Transient> {
+        let system = System::new(mech);
+        if v.len() != system.coordinates() {
+            return Err(Error::Solver(
+                "initial velocity has the wrong size".to_owned(),
+            ));
+        }
+        let q = system.rest().clone();
+        Transient::from_state(system, settings, q, v)
+    }
+
     fn from_state(
         system: System,
         settings: TransientSettings,

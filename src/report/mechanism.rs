@@ -46,6 +46,9 @@ impl Report for MechanismReport {
                 json!({
                     "length": "m", "mass": "kg", "moment_of_inertia": "kg m^2",
                     "torsional_stiffness": "N m/rad", "bushing_stiffness": "N/m, N/rad, N m/rad on (dx, dy, dphi)",
+                    "ring arc stiffness": "N/m, N/rad, N m/rad on the chord's stretch and the two ends' rotations from the chord",
+                    "ring arc mass": "kg, kg m, kg m^2 on (x, y, phi) of its two nodes",
+                    "axial_stiffness": "N", "bending_stiffness": "N m^2",
                     "damping_coefficient": "N s/m", "force": "N", "angle": "rad", "frequency": "Hz",
                     "body index": "position in bodies; body_b null is the ground"
                 }),
@@ -114,6 +117,30 @@ fn force_elements(out: &mut String, mech: &Mechanism) {
             1e3 * b.point[0],
             1e3 * b.point[1],
             b.stiffness[1][1]
+        );
+    }
+    if let Some(ring) = &mech.ring_element {
+        let _ = writeln!(
+            out,
+            "ring super-element {}: {} nodes, {} arcs",
+            ring.name,
+            ring.nodes.len(),
+            ring.arcs.len()
+        );
+    }
+    for c in &mech.connectors {
+        let _ = writeln!(
+            out,
+            "beam connector {}: {} ({:.3}, {:.3}) mm / {} ({:.3}, {:.3}) mm, EA {:.4e} N, EI {:.4e} N mm^2",
+            c.name,
+            name(Some(c.body_a)),
+            1e3 * c.point_a[0],
+            1e3 * c.point_a[1],
+            name(c.body_b),
+            1e3 * c.point_b[0],
+            1e3 * c.point_b[1],
+            c.axial_stiffness,
+            1e6 * c.bending_stiffness
         );
     }
     for d in &mech.dampers {

@@ -1,0 +1,258 @@
+//! The attached-ring model's ring super-element (docs/model.md §12) against
+//! independent numbers: the static condensation of a fine beam mesh of the
+//! ring onto the same nodes, Roark's diametral change, Hoppe's n = 2 pair,
+//! and the ring's mass.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::f64::consts::PI;
+
+use nalgebra::{DMatrix, DVector, SVector};
+use ringwing::design::{Design, PrbModel, preset};
+use ringwing::fe::{Section, condense, consistent_mass, corotational};
+use ringwing::mechanism::{Mechanism, ring_condensed_stiffness, ring_node_angles};
+use ringwing::modes::ModeKind;
+use ringwing::prb::{LinearModel, System, modal_analysis, static_response};
+
+/// The bare ring preset in the attached-ring model.
+fn attached_ring() -> Design {
+    let mut d = preset("ring").unwrap();
+    d.options.prb_model = PrbModel::Attached;
+    d
+}
+
+/// The bare ring preset: R = 15 mm, 5 mm × 0.2 mm spring steel.
+fn ring_section() -> (f64, Section) {
+    let d = attached_ring();
+    let r = &d.ring;
+    let e = r.material.youngs_modulus;
+    (
+        r.radius,
+        Section {
+            axial_stiffness: e * r.width * r.thickness,
+            bending_stiffness: e * r.width * r.thickness.powi(3) / 12.0,
+            line_density: r.material.density * r.width * r.thickness,
+        },
+    )
+}
+
+/// Node angles of a ring with Design 3-like attachments.
+fn attachment_angles() -> Vec<f64> {
+    ring_node_angles(
+        &[
+            PI / 2.0,
+            -PI / 2.0,
+            PI / 3.0,
+            2.0 * PI / 3.0,
+            -0.697,
+            -2.444,
+        ],
+        1e-9,
+    )
+}
+
+/// The ring meshed with `per_arc` straight beams between consecutive nodes,
+/// condensed (Guyan) onto the nodes: its stiffness, 3N square.
+fn mesh_condensed(radius: f64, section: &Section, angles: &[f64], per_arc: usize) -> DMatrix<f64> {
+    let n = angles.len();
+    let mut psi = Vec::new();
+    for i in 0..n {
+        let a = angles[i];
+        let b = if i + 1 < n {
+            angles[i + 1]
+        } else {
+            angles[0] + 2.0 * PI
+        };
+        psi.extend((0..per_arc).map(|k| a + (b - a) * k as f64 / per_arc as f64));
+    }
+    let count = psi.len();
+    let point = |k: usize| [radius * psi[k].cos(), radius * psi[k].sin()];
+    let mut k = DMatrix::zeros(3 * count, 3 * count);
+    let mut m = DMatrix::zeros(3 * count, 3 * count);
+    for e in 0..count {
+        let (a, b) = (e, (e + 1) % count);
+        let x0 = [point(a), point(b)];
+        let d = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
+        let (_, ke) = corotational(section, x0, &SVector::zeros());
+        let me = consistent_mass(section, d[0].hypot(d[1]), d[1].atan2(d[0]));
+        let dofs = [3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2];
+        for r in 0..6 {
+            for c in 0..6 {
+                k[(dofs[r], dofs[c])] += ke[(r, c)];
+                m[(dofs[r], dofs[c])] += me[(r, c)];
+            }
+        }
+    }
+    let boundary: Vec<usize> = (0..n)
+        .flat_map(|i| {
+            let node = i * per_arc;
+            [3 * node, 3 * node + 1, 3 * node + 2]
+        })
+        .collect();
+    condense(&k, &m, &boundary).unwrap().stiffness
+}
+
+/// The closed-form arcs assembled onto the nodes equal the static
+/// condensation of a fine beam mesh (60 straight beams per arc, each under
+/// 1°) onto the same nodes, entry by entry within 0.1 % of the largest
+/// entry of its row and column block; and the assembly is singular with the
+/// three rigid motions of the plane as its null space.
+#[test]
+fn the_arcs_equal_the_condensed_beam_mesh() {
+    let (radius, s) = ring_section();
+    let angles = attachment_angles();
+    let closed =
+        ring_condensed_stiffness(s.bending_stiffness, s.axial_stiffness, radius, &angles).unwrap();
+    let mesh = mesh_condensed(radius, &s, &angles, 60);
+    let n = angles.len();
+    for bi in 0..n {
+        for bj in 0..n {
+            for r in 0..3 {
+                for c in 0..3 {
+                    let (i, j) = (3 * bi + r, 3 * bj + c);
+                    let scale = (closed[(3 * bi + r, 3 * bi + r)]
+                        * closed[(3 * bj + c, 3 * bj + c)])
+                        .sqrt();
+                    assert!(
+                        (closed[(i, j)] - mesh[(i, j)]).abs() < 1e-3 * scale,
+                        "K[{i},{j}]: closed form {} vs mesh {}",
+                        closed[(i, j)],
+                        mesh[(i, j)]
+                    );
+                }
+            }
+        }
+    }
+    for motion in 0..3 {
+        let t = DVector::from_fn(3 * n, |i, _| {
+            let a = angles[i / 3];
+            let p = [radius * a.cos(), radius * a.sin()];
+            match (motion, i % 3) {
+                (0, 0) | (1, 1) | (2, 2) => 1.0,
+                (2, 0) => -p[1],
+                (2, 1) => p[0],
+                _ => 0.0,
+            }
+        });
+        let force = &closed * &t;
+        assert!(
+            force.amax() < 1e-9 * closed.amax() * t.amax(),
+            "rigid motion {motion} loads the ring"
+        );
+    }
+}
+
+/// The solver's ring, linearised at rest (co-rotated arcs on their chords'
+/// stretch and end rotations), is the same assembly: an identity of the
+/// co-rotational map (10⁻⁹).
+#[test]
+fn the_solvers_ring_at_rest_is_the_closed_form_assembly() {
+    let design = attached_ring();
+    let mech = Mechanism::from_design(&design).unwrap();
+    let ring = mech.ring_element.as_ref().unwrap();
+    let angles: Vec<f64> = ring.nodes.iter().map(|n| n.angle).collect();
+    let (radius, s) = ring_section();
+    let closed =
+        ring_condensed_stiffness(s.bending_stiffness, s.axial_stiffness, radius, &angles).unwrap();
+    let sys = System::new(&mech);
+    let n = sys.coordinates();
+    let mut k = DMatrix::zeros(n, n);
+    let mut c = DMatrix::zeros(n, n);
+    sys.tangent(
+        sys.rest(),
+        &DVector::zeros(sys.constraints()),
+        &mut k,
+        &mut c,
+    );
+    let nodes: Vec<usize> = ring
+        .nodes
+        .iter()
+        .flat_map(|node| [3 * node.body, 3 * node.body + 1, 3 * node.body + 2])
+        .collect();
+    for (a, &i) in nodes.iter().enumerate() {
+        for (b, &j) in nodes.iter().enumerate() {
+            assert!(
+                (k[(i, j)] - closed[(a, b)]).abs() < 1e-9 * closed.amax(),
+                "K[{i},{j}] = {} vs {}",
+                k[(i, j)],
+                closed[(a, b)]
+            );
+        }
+    }
+}
+
+/// Diametral point loads on the free ring: the loaded diameter changes by
+/// (π/4 − 2/π) F R³/EI (Roark, Table 9.2 case 1; bending only), from a
+/// static solve of the free-flying attached-ring mechanism; within 0.1 %
+/// (the closed form adds the ring's stretching, 10⁻⁴ here).
+#[test]
+fn diametral_change_follows_roark() {
+    let design = attached_ring();
+    let lin = LinearModel::new(&Mechanism::from_design(&design).unwrap()).unwrap();
+    let modal = modal_analysis(&lin).unwrap();
+    let x = static_response(&lin, &modal);
+    let stroke = lin.stroke_row().dot(&x);
+    let (r, s) = ring_section();
+    let roark = (PI / 4.0 - 2.0 / PI) * r.powi(3) / s.bending_stiffness;
+    assert!((stroke - roark).abs() < 1e-3 * roark, "{stroke} vs {roark}");
+}
+
+/// Hoppe: ω₂ = (6/√5) √(EI/(ρA R⁴)), 566.8 Hz for the worked example; the
+/// attached-ring model's first elastic pair (its eight nodes, 45° apart,
+/// with the arcs' consistent mass) within 0.5 %, both modes of the pair;
+/// three rigid modes; and the ring's whole mass on its nodes (10⁻⁹).
+#[test]
+fn hoppe_n2_pair_and_the_rings_mass() {
+    let design = attached_ring();
+    let mech = Mechanism::from_design(&design).unwrap();
+    let lin = LinearModel::new(&mech).unwrap();
+    let modal = modal_analysis(&lin).unwrap();
+    let rigid = modal
+        .modes
+        .iter()
+        .filter(|m| m.kind == ModeKind::Rigid)
+        .count();
+    assert_eq!(rigid, 3);
+    let ring = &design.ring;
+    let ei = ring.material.youngs_modulus * ring.width * ring.thickness.powi(3) / 12.0;
+    let rho_a = ring.material.density * ring.width * ring.thickness;
+    let hoppe = 6.0 / 5f64.sqrt() * (ei / (rho_a * ring.radius.powi(4))).sqrt() / (2.0 * PI);
+    assert!((hoppe - 566.8).abs() < 0.1, "{hoppe}");
+    let pair: Vec<f64> = modal.elastic().take(2).map(|m| m.frequency_hz).collect();
+    for f in &pair {
+        assert!((f - hoppe).abs() < 5e-3 * hoppe, "{f} vs {hoppe}");
+    }
+    assert!(
+        matches!(modal.flapping, Some(3 | 4)),
+        "the actuator drives one of the pair"
+    );
+    let ring_mass = rho_a * 2.0 * PI * ring.radius;
+    let mass = mech.total_mass();
+    assert!(
+        (mass - ring_mass - design.actuator.mass).abs() < 1e-9 * ring_mass,
+        "{mass} vs {ring_mass}"
+    );
+}
+
+/// The attached-ring model against the beam model (its default mesh) on
+/// every preset: the flapping frequency within 1 % (measured: ring −0.25 %,
+/// Design 1 −0.10 %, Designs 2 to 4 +0.13, +0.11 and +0.17 %), where the
+/// paper's two-halves model parts from it by up to 23 %.
+#[test]
+fn the_attached_model_predicts_the_beam_models_flapping_frequency() {
+    use ringwing::analysis::{Linearised, fe_modal_analysis};
+    use ringwing::design::PRESET_NAMES;
+    use ringwing::fe::MeshDensity;
+    for name in PRESET_NAMES {
+        let mut design = preset(name).unwrap();
+        design.options.prb_model = PrbModel::Attached;
+        let prb = Linearised::new(&design).unwrap().flapping_hz().unwrap();
+        let fe = fe_modal_analysis(&design, MeshDensity::default())
+            .unwrap()
+            .flapping_frequency_hz()
+            .unwrap();
+        assert!(
+            (prb - fe).abs() < 1e-2 * fe,
+            "{name}: attached PRB {prb} Hz vs FE {fe} Hz"
+        );
+    }
+}
