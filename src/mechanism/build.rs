@@ -379,20 +379,10 @@ fn two_halves(design: &Design) -> Result<Mechanism> {
         wing_bodies.push(m.add_wing(design, i, mount));
     }
 
-    let strut_area = PI * design.strut.diameter.powi(2) / 4.0;
     for i in 0..design.struts.len() {
         let ends = strut_ends(design, i, &wing_bodies, ring_body)?;
         let [(_, pa), (_, pb)] = ends;
-        let length = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
-        let mass = design.strut.material.density * strut_area * length;
-        m.bodies.push(Body {
-            name: format!("strut {i}"),
-            mass,
-            moment_of_inertia: mass * length * length / 12.0,
-            centre: lerp(pa, pb, 0.5),
-            role: BodyRole::Strut { strut: i },
-            ends: Some([pa, pb]),
-        });
+        m.bodies.push(strut_rod(design, i, [pa, pb]));
         let body = m.bodies.len() - 1;
         for (j, end_name) in ["from", "to"].iter().enumerate() {
             m.joints.push(Joint {
@@ -406,6 +396,23 @@ fn two_halves(design: &Design) -> Result<Mechanism> {
         }
     }
     Ok(m)
+}
+
+/// Strut `i`'s rigid rod between the rest points `ends` (m): a uniform rod
+/// of the strut's section.
+fn strut_rod(design: &Design, i: usize, ends: [[f64; 2]; 2]) -> Body {
+    let [pa, pb] = ends;
+    let length = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+    let area = PI * design.strut.diameter.powi(2) / 4.0;
+    let mass = design.strut.material.density * area * length;
+    Body {
+        name: format!("strut {i}"),
+        mass,
+        moment_of_inertia: mass * length * length / 12.0,
+        centre: lerp(pa, pb, 0.5),
+        role: BodyRole::Strut { strut: i },
+        ends: Some(ends),
+    }
 }
 
 /// The bodies and rest points (m) of strut `i`'s two ends: on the ring, the
@@ -609,7 +616,6 @@ fn attached(design: &Design) -> Result<Mechanism> {
     }
     m.connectors.extend(wing_connectors);
 
-    let strut_area = PI * design.strut.diameter.powi(2) / 4.0;
     for i in 0..design.struts.len() {
         let ring_node = |angle: f64| node_at(angle).unwrap_or(top);
         let ends = strut_ends(design, i, &wing_bodies, ring_node)?;
@@ -617,16 +623,7 @@ fn attached(design: &Design) -> Result<Mechanism> {
         let length = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
         let f = design.strut_hinge.length / length;
         let rod = [lerp(pa, pb, f), lerp(pa, pb, 1.0 - f)];
-        let rod_length = length * (1.0 - 2.0 * f);
-        let mass = design.strut.material.density * strut_area * rod_length;
-        m.bodies.push(Body {
-            name: format!("strut {i}"),
-            mass,
-            moment_of_inertia: mass * rod_length * rod_length / 12.0,
-            centre: lerp(pa, pb, 0.5),
-            role: BodyRole::Strut { strut: i },
-            ends: Some(rod),
-        });
+        m.bodies.push(strut_rod(design, i, rod));
         let body = m.bodies.len() - 1;
         for (j, end_name) in ["from", "to"].iter().enumerate() {
             let name = format!("strut {i} {end_name} flexure");

@@ -241,6 +241,17 @@ pub struct BeamConnector {
     pub flexure: Option<FlexureRating>,
 }
 
+impl BeamConnector {
+    /// Its beam section (massless: no line density).
+    pub fn section(&self) -> crate::fe::Section {
+        crate::fe::Section {
+            axial_stiffness: self.axial_stiffness,
+            bending_stiffness: self.bending_stiffness,
+            line_density: 0.0,
+        }
+    }
+}
+
 /// What the analyses report for one wing.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WingProbe {

@@ -5,7 +5,7 @@
 
 use nalgebra::{DVector, SVector};
 
-use crate::fe::{Section, corotational};
+use crate::fe::corotational;
 use crate::mechanism::{BeamConnector, BodyRole, FlexureRating, Mechanism};
 
 /// World position (m) of the point `p` (m, at rest) carried by body `b` in
@@ -172,12 +172,7 @@ fn connector_flexure<'a>(
         pb[1] - c.point_b[1],
         rb,
     ]);
-    let section = Section {
-        axial_stiffness: c.axial_stiffness,
-        bending_stiffness: c.bending_stiffness,
-        line_density: 0.0,
-    };
-    let (f, _) = corotational(&section, [c.point_a, c.point_b], &u);
+    let (f, _) = corotational(&c.section(), [c.point_a, c.point_b], &u);
     Some(Flexure {
         point: [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])],
         rotation: rb - ra,

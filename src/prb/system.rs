@@ -10,7 +10,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, SVector};
 
-use crate::fe::{Section, corotational_energy, corotational_with, local_stiffness};
+use crate::fe::{corotational_energy, corotational_with, local_stiffness};
 use crate::mechanism::Mechanism;
 
 /// A body-fixed point: body index (or ground) and offset from the centre in
@@ -229,18 +229,11 @@ impl System {
                 rest: [0.0; 3],
             })
             .collect::<Vec<_>>();
-        let beams = mech.connectors.iter().map(|c| {
-            let section = Section {
-                axial_stiffness: c.axial_stiffness,
-                bending_stiffness: c.bending_stiffness,
-                line_density: 0.0,
-            };
-            ConnectorEq {
-                a: Attach::new(mech, Some(c.body_a), c.point_a),
-                b: Attach::new(mech, c.body_b, c.point_b),
-                x0: [c.point_a, c.point_b],
-                kl: local_stiffness(&section, [c.point_a, c.point_b]),
-            }
+        let beams = mech.connectors.iter().map(|c| ConnectorEq {
+            a: Attach::new(mech, Some(c.body_a), c.point_a),
+            b: Attach::new(mech, c.body_b, c.point_b),
+            x0: [c.point_a, c.point_b],
+            kl: local_stiffness(&c.section(), [c.point_a, c.point_b]),
         });
         let arcs = mech.ring_element.iter().flat_map(|ring| {
             let n = ring.nodes.len();
