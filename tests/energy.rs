@@ -8,29 +8,29 @@ mod common;
 use std::f64::consts::PI;
 
 use ringwing::analysis::{Linearised, TRANSIENT_STEPS_PER_PERIOD, energy_balance, start_up};
-use ringwing::design::preset;
+use ringwing::design::{Design, PrbModel, preset};
 use ringwing::prb::{Transient, TransientSettings};
 
-/// Design 3 released from its flapping mode shape at 10° of wing-root
-/// rotation, with no damping and no force: the total energy stays within
-/// 10⁻⁴ of its start over 100 periods (generalised-α with the start-up
-/// transient's ρ∞ = 0.95 at 96 steps per period; its numerical damping
-/// falls with the step), and the joints stay closed to 10⁻⁹ m.
-#[test]
-fn energy_is_conserved_over_a_hundred_periods() {
-    let lin = Linearised::new(&preset("design3").unwrap()).unwrap();
+/// `design` released at rest with its flapping mode's velocity for a 10°
+/// wing-root amplitude (a velocity rather than a displaced shape: a linear
+/// shape at a finite amplitude stretches the attached model's axially stiff
+/// connectors), with no damping and no force, integrated for 100 periods at
+/// `steps` steps per period with ρ∞ = `rho_infinity`: the largest relative
+/// change of the total energy and the largest constraint violation (m).
+fn released_flapping(design: &Design, steps: u32, rho_infinity: f64) -> (f64, f64) {
+    let lin = Linearised::new(design).unwrap();
     let flapping = lin.modal.flapping_mode().unwrap();
     let root = lin.linear.wing_root_rows[0].dot(&flapping.reduced_shape);
     let scale = 10f64.to_radians() / root.abs();
-    let q = lin.linear.system.rest() + &flapping.shape * scale;
     let f = flapping.frequency_hz;
+    let v = &flapping.shape * (scale * 2.0 * PI * f);
     let conservative = lin.mechanism.conservative();
-    // The start-up's integrator (ρ∞ = 0.95) at twice its step density.
-    let settings = TransientSettings::new(f, 2 * TRANSIENT_STEPS_PER_PERIOD);
-    let mut run = Transient::from_configuration(&conservative, settings, q).unwrap();
-    let start = run.sample();
-    assert!(start.wing_root_rotation.abs() > 9.5f64.to_radians());
-    let e0 = start.energy;
+    let settings = TransientSettings {
+        rho_infinity,
+        ..TransientSettings::new(f, steps)
+    };
+    let mut run = Transient::from_velocity(&conservative, settings, v).unwrap();
+    let e0 = run.sample().energy;
     let mut worst: f64 = 0.0;
     let mut drift: f64 = 0.0;
     let mut largest: f64 = 0.0;
@@ -41,10 +41,45 @@ fn energy_is_conserved_over_a_hundred_periods() {
         drift = drift.max(s.constraint_violation);
         largest = largest.max(s.wing_root_rotation.abs());
     }
+    assert!(largest > 9.5f64.to_radians(), "the wing kept swinging");
+    (worst, drift)
+}
+
+/// Design 3 in the paper's model released in its flapping mode:
+/// the total energy stays within 10⁻⁴ of its start over 100 periods
+/// (generalised-α with the start-up transient's ρ∞ = 0.95 at 96 steps per
+/// period; its numerical damping falls with the step), and the joints stay
+/// closed to 10⁻⁹ m.
+#[test]
+fn energy_is_conserved_over_a_hundred_periods() {
+    let (worst, drift) = released_flapping(
+        &preset("design3").unwrap(),
+        2 * TRANSIENT_STEPS_PER_PERIOD,
+        0.95,
+    );
     eprintln!("relative energy drift {worst:.3e}, constraint drift {drift:.3e} m");
     assert!(worst < 1e-4, "relative energy drift {worst}");
     assert!(drift < 1e-9, "constraint drift {drift} m");
-    assert!(largest > 9.5f64.to_radians(), "the wing kept swinging");
+}
+
+/// The same in the attached-ring model. It has no joints (constraint drift
+/// 0), but it does not yet hold 10⁻⁴: at 96 steps per period the energy
+/// swings by about ±10⁻⁴ within a period and falls steadily by about
+/// 1.6·10⁻⁵ a period (1.6·10⁻³ over 100; 2.3·10⁻⁴ at 192 steps, 1.1·10⁻⁴ at
+/// 384). The large motion pumps energy into the ring nodes' and the
+/// connectors' own stiff modes (kHz, far above what a step resolves),
+/// where ρ∞ = 0.95 damps it; with ρ∞ ≥ 0.99 those modes grow until Newton
+/// fails within 1.5 s. Checked here: below 2·10⁻³ at 96 steps and falling
+/// with the step (below 3·10⁻⁴ at 192).
+#[test]
+fn the_attached_model_loses_little_energy_over_a_hundred_periods() {
+    let mut d = preset("design3").unwrap();
+    d.options.prb_model = PrbModel::Attached;
+    let (coarse, drift) = released_flapping(&d, 2 * TRANSIENT_STEPS_PER_PERIOD, 0.95);
+    assert!(coarse < 2e-3, "relative energy loss {coarse} at 96 steps");
+    assert!(drift < 1e-9, "constraint drift {drift} m");
+    let (fine, _) = released_flapping(&d, 4 * TRANSIENT_STEPS_PER_PERIOD, 0.95);
+    assert!(fine < 3e-4, "relative energy loss {fine} at 192 steps");
 }
 
 /// The start-up transient of every preset keeps the joints closed.

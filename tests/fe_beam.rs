@@ -4,6 +4,8 @@
 //! Bisshopp & Drucker's large tip deflections.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use std::f64::consts::PI;
 
 use nalgebra::{DVector, SVector};
@@ -26,23 +28,7 @@ fn tangent_matches_finite_differences() {
     let s = strip();
     let x0 = [[0.01, 0.02], [0.014, 0.023]];
     let u = SVector::<f64, 6>::from([1e-4, -2e-4, 0.7, 3e-4, 1e-3, 1.9]);
-    let (_, k) = corotational(&s, x0, &u);
-    let scale = k.amax();
-    for j in 0..6 {
-        let h = if j % 3 == 2 { 1e-7 } else { 1e-10 };
-        let (mut up, mut um) = (u, u);
-        up[j] += h;
-        um[j] -= h;
-        let col = (corotational(&s, x0, &up).0 - corotational(&s, x0, &um).0) / (2.0 * h);
-        for i in 0..6 {
-            assert!(
-                (k[(i, j)] - col[i]).abs() < 1e-6 * scale,
-                "K[{i},{j}] {} vs {}",
-                k[(i, j)],
-                col[i]
-            );
-        }
-    }
+    common::assert_tangent_matches_finite_differences(|u| corotational(&s, x0, u), u);
 }
 
 /// Cantilever L = 50 mm of the strip, 10 consistent-mass elements: (βL)² /(2π)

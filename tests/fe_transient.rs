@@ -178,12 +178,12 @@ fn design1_starts_up_in_the_beam_model() {
 /// strain energy plus the drag's dissipation never exceeds that work, and
 /// falls short of it only by HHT's own numerical damping at α = −0.05: at
 /// most 2 % of the work for Designs 2 to 4 (measured 0.3 % to 1.0 %) and
-/// 75 % for Design 1 (measured 68 %: its drive excites a resonance that
+/// 75 % for Design 1 (measured 67 %: its drive excites a resonance that
 /// almost nothing else damps, Q about 9000); the deformed shape kept is at
 /// the largest wing-root rotation. Designs 2 to 4 (Q about 3, settled
 /// within 0.2 s) end at the steady amplitude of `fe_frequency_response` at
 /// the drive frequency within 2.5 % (wing-root rotation and stroke;
-/// measured up to 2.05 %, the beams' nonlinearity at 10° to 15°).
+/// measured up to 2.41 %, the beams' nonlinearity at 10° to 18°).
 #[test]
 fn every_preset_starts_up_in_the_beam_model() {
     use ringwing::analysis::{fe_frequency_response, fe_modal_analysis, fe_start_up};
@@ -199,12 +199,14 @@ fn every_preset_starts_up_in_the_beam_model() {
         assert!(s.last().unwrap().time > 0.5 - run.time_step(), "{name}");
         let numerical_loss = if name == "design1" { 0.75 } else { 0.02 };
         let mut work = 0.0;
+        let mut shortfall: f64 = 0.0;
         for (a, b) in s.iter().zip(&s[1..]) {
             work += 0.5 * (a.force + b.force) * (b.stroke - a.stroke);
             if b.time <= 0.05 {
                 continue;
             }
             let held = b.energy + b.dissipated;
+            shortfall = shortfall.max(1.0 - held / b.actuator_work);
             assert!(
                 (b.actuator_work - work).abs() < 1e-3 * work,
                 "{name} at {} s: work {} J, ∫F ds {work} J",
@@ -218,6 +220,10 @@ fn every_preset_starts_up_in_the_beam_model() {
                 b.actuator_work
             );
         }
+        eprintln!(
+            "{name}: numerical loss up to {:.2} % of the work",
+            100.0 * shortfall
+        );
         let peak = run.peak();
         let largest = s
             .iter()

@@ -256,3 +256,50 @@ fn the_attached_model_predicts_the_beam_models_flapping_frequency() {
         );
     }
 }
+
+/// The attached-ring model's 0.5 s start-up against the beam model's on
+/// Designs 2 to 4, each at its own model's drive (the flapping frequency):
+/// the largest wing-root rotation within 5 % (measured: +0.9, +0.5 and
+/// +1.0 %; both models put the paper's drag, −c v, on each wing's centre of
+/// pressure).
+#[test]
+fn the_attached_start_up_follows_the_beam_model() {
+    use ringwing::analysis::{StartUp, fe_modal_analysis, fe_start_up, start_up};
+    use ringwing::fe::MeshDensity;
+    for name in ["design2", "design3", "design4"] {
+        let mut design = preset(name).unwrap();
+        design.options.prb_model = PrbModel::Attached;
+        let prb = start_up(&design, 0.5, None)
+            .unwrap()
+            .iter()
+            .map(|s| s.wing_root_rotation.abs())
+            .fold(0.0, f64::max);
+        let fe_modes = fe_modal_analysis(&design, MeshDensity::default()).unwrap();
+        let fe = fe_start_up(&fe_modes, &design, 0.5, None)
+            .unwrap()
+            .largest_rotation();
+        assert!(
+            (prb - fe).abs() < 0.05 * fe,
+            "{name}: attached PRB {}° vs FE {}°",
+            prb.to_degrees(),
+            fe.to_degrees()
+        );
+    }
+}
+
+/// The attached-ring model starts up off resonance too: 0.3 s on Designs 2
+/// to 4 at 0.8 to 1.25 times the flapping frequency, each step converged.
+#[test]
+fn the_attached_start_up_solves_off_resonance() {
+    use ringwing::analysis::{Linearised, start_up};
+    for name in ["design2", "design3", "design4"] {
+        let mut design = preset(name).unwrap();
+        design.options.prb_model = PrbModel::Attached;
+        let f = Linearised::new(&design).unwrap().flapping_hz().unwrap();
+        for ratio in [0.8, 0.9, 1.1, 1.25] {
+            if let Err(e) = start_up(&design, 0.3, Some(ratio * f)) {
+                panic!("{name} at {ratio} × {f} Hz: {e}");
+            }
+        }
+    }
+}

@@ -20,11 +20,9 @@
 //!   offset from the span is reached by a stiff arm.
 //! - The actuator's mass is lumped half at (0, R) and half at (0, −R), where
 //!   its force pair acts.
-//! - Drag: a hinged wing's is a rotational damper c r² on its spar's first
-//!   node (r: the centre of pressure's distance from the ring point, the PRB
-//!   model's hinge pivot, or half the hinge length where that is more); a
-//!   clamped wing's, a damper c on both translations of the node at its
-//!   centre of pressure.
+//! - Drag: the paper's viscous damper −c v at each wing's centre of
+//!   pressure, c on both translations of the node there, as in the PRB
+//!   models.
 //!
 //! Free flight: no node is held.
 
@@ -324,14 +322,8 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
     for i in 0..design.wings.len() {
         let (nodes, list) = mesh_wing(&mut b, design, density, &sections, &angles, i)?;
         let c = design.aerodynamics.damping_coefficient;
-        let cp = wing_centre_of_pressure(design, i);
-        match design.wings[i].root {
-            WingRoot::Hinged => dampers.push((3 * nodes.spar_root + 2, c * cp * cp)),
-            WingRoot::Clamped => {
-                dampers.push((3 * nodes.centre_of_pressure, c));
-                dampers.push((3 * nodes.centre_of_pressure + 1, c));
-            }
-        }
+        dampers.push((3 * nodes.centre_of_pressure, c));
+        dampers.push((3 * nodes.centre_of_pressure + 1, c));
         wings.push(nodes);
         stations.push(list);
     }

@@ -71,7 +71,7 @@ fn wrap(a: f64) -> f64 {
 /// r = [−c, −s, 0, c, s, 0], z = [s, −c, 0, −s, c, 0]; B rows r,
 /// −z/l + e₃, −z/l + e₆.
 pub fn corotational(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Mat6) {
-    corotational_with(&local_stiffness(section, x0), x0, u)
+    corotational_with(&LocalLaw::Linear(local_stiffness(section, x0)), x0, u)
 }
 
 /// The Euler–Bernoulli beam's stiffness on its deformations (ū, θ̄₁, θ̄₂):
@@ -92,15 +92,100 @@ pub fn local_stiffness(section: &Section, x0: [[f64; 2]; 2]) -> Matrix3<f64> {
     )
 }
 
-/// [`corotational`] for any linear part between two nodes whose strain
-/// energy is ½ εᵀ K_l ε in its deformations ε = (ū, θ̄₁, θ̄₂) relative to its
-/// chord (a beam, or a curved arc condensed onto its two ends): with
-/// [N, M̄₁, M̄₂] = K_l ε, f_int = Bᵀ [N, M̄₁, M̄₂] and
-/// K_t = Bᵀ K_l B + z zᵀ N/l + (r zᵀ + z rᵀ)(M̄₁ + M̄₂)/l².
-pub fn corotational_with(kl: &Matrix3<f64>, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Mat6) {
+/// How a two-node part's forces in its co-rotated frame, [N, M̄₁, M̄₂]
+/// (N, N m), follow from its deformations ε = (ū, θ̄₁, θ̄₂) (m, rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LocalLaw {
+    /// Linear: [N, M̄₁, M̄₂] = K_l ε, strain energy ½ εᵀ K_l ε (a beam, or a
+    /// curved arc condensed onto its two ends). N/m, N/rad, N m/rad.
+    Linear(Matrix3<f64>),
+    /// Crisfield's shallow-arch beam (Crisfield 1991, §7.3): the axial
+    /// strain of the chord plus the bow of the cubic deflection,
+    /// ε = ū/L₀ + (2θ̄₁² − θ̄₁θ̄₂ + 2θ̄₂²)/30, and strain energy
+    /// ½ EA L₀ ε² + (EI/L₀)(2θ̄₁² + 2θ̄₁θ̄₂ + 2θ̄₂²). The same stiffness as the
+    /// linear beam at rest; under large end rotations the bow shortens the
+    /// chord as the elastica does, and an axial force stiffens or softens
+    /// bending by the beam-column's geometric stiffness (N L₀/30 [4 −1; −1 4]).
+    /// One element of it follows the elastica within 0.5 % up to a 30° tip
+    /// rotation, where the linear law is 4 % off (docs/model.md §12).
+    ShallowArch {
+        /// EA, N.
+        axial_stiffness: f64,
+        /// EI, N m².
+        bending_stiffness: f64,
+        /// L₀, m.
+        length: f64,
+    },
+}
+
+impl LocalLaw {
+    /// The forces [N, M̄₁, M̄₂] and their derivatives by ε.
+    fn forces(&self, e: &Vector3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
+        match *self {
+            LocalLaw::Linear(kl) => (kl * e, kl),
+            LocalLaw::ShallowArch {
+                axial_stiffness: ea,
+                bending_stiffness: ei,
+                length: l0,
+            } => {
+                let (t1, t2) = (e[1], e[2]);
+                let (g1, g2) = ((4.0 * t1 - t2) / 30.0, (4.0 * t2 - t1) / 30.0);
+                let n = ea * arch_strain(e, l0);
+                let kb = 2.0 * ei / l0;
+                let forces = Vector3::new(
+                    n,
+                    kb * (2.0 * t1 + t2) + n * l0 * g1,
+                    kb * (t1 + 2.0 * t2) + n * l0 * g2,
+                );
+                let nl = n * l0 / 30.0;
+                let eal = ea * l0;
+                let tangent = Matrix3::new(
+                    ea / l0,
+                    ea * g1,
+                    ea * g2,
+                    ea * g1,
+                    2.0 * kb + eal * g1 * g1 + 4.0 * nl,
+                    kb + eal * g1 * g2 - nl,
+                    ea * g2,
+                    kb + eal * g1 * g2 - nl,
+                    2.0 * kb + eal * g2 * g2 + 4.0 * nl,
+                );
+                (forces, tangent)
+            }
+        }
+    }
+
+    /// The strain energy at ε, J.
+    fn energy(&self, e: &Vector3<f64>) -> f64 {
+        match *self {
+            LocalLaw::Linear(kl) => 0.5 * e.dot(&(kl * e)),
+            LocalLaw::ShallowArch {
+                axial_stiffness: ea,
+                bending_stiffness: ei,
+                length: l0,
+            } => {
+                let (strain, t1, t2) = (arch_strain(e, l0), e[1], e[2]);
+                0.5 * ea * l0 * strain * strain + ei / l0 * 2.0 * (t1 * t1 + t1 * t2 + t2 * t2)
+            }
+        }
+    }
+}
+
+/// The shallow-arch axial strain ū/L₀ + (2θ̄₁² − θ̄₁θ̄₂ + 2θ̄₂²)/30 at
+/// ε = (ū, θ̄₁, θ̄₂) for the rest length `l0` (m).
+fn arch_strain(e: &Vector3<f64>, l0: f64) -> f64 {
+    let (ubar, t1, t2) = (e[0], e[1], e[2]);
+    ubar / l0 + (2.0 * t1 * t1 - t1 * t2 + 2.0 * t2 * t2) / 30.0
+}
+
+/// [`corotational`] for any part between two nodes whose forces in its
+/// chord's frame follow `law`: with [N, M̄₁, M̄₂] and their derivatives D
+/// by ε from the law, f_int = Bᵀ [N, M̄₁, M̄₂] and
+/// K_t = Bᵀ D B + z zᵀ N/l + (r zᵀ + z rᵀ)(M̄₁ + M̄₂)/l².
+pub fn corotational_with(law: &LocalLaw, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Mat6) {
     let d = deformation(x0, u);
     let (l, c, s) = (d.l, d.c, d.s);
-    let forces = kl * Vector3::new(d.ubar, d.t1, d.t2);
+    let (forces, dl) = law.forces(&Vector3::new(d.ubar, d.t1, d.t2));
     let (n, m1, m2) = (forces[0], forces[1], forces[2]);
     let r = Vec6::from([-c, -s, 0.0, c, s, 0.0]);
     let z = Vec6::from([s, -c, 0.0, -s, c, 0.0]);
@@ -113,17 +198,16 @@ pub fn corotational_with(kl: &Matrix3<f64>, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec
     b.set_row(1, &row1.transpose());
     b.set_row(2, &row2.transpose());
     let f = b.transpose() * forces;
-    let k = b.transpose() * kl * b
+    let k = b.transpose() * dl * b
         + z * z.transpose() * (n / l)
         + (r * z.transpose() + z * r.transpose()) * ((m1 + m2) / (l * l));
     (f, k)
 }
 
-/// The strain energy ½ εᵀ K_l ε of [`corotational_with`]'s part, J.
-pub fn corotational_energy(kl: &Matrix3<f64>, x0: [[f64; 2]; 2], u: &Vec6) -> f64 {
+/// The strain energy of [`corotational_with`]'s part, J.
+pub fn corotational_energy(law: &LocalLaw, x0: [[f64; 2]; 2], u: &Vec6) -> f64 {
     let d = deformation(x0, u);
-    let e = Vector3::new(d.ubar, d.t1, d.t2);
-    0.5 * e.dot(&(kl * e))
+    law.energy(&Vector3::new(d.ubar, d.t1, d.t2))
 }
 
 /// An element's chord and deformations in its co-rotated frame.

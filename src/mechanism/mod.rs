@@ -242,12 +242,14 @@ pub struct BeamConnector {
 }
 
 impl BeamConnector {
-    /// Its beam section (massless: no line density).
-    pub fn section(&self) -> crate::fe::Section {
-        crate::fe::Section {
+    /// Its law in its co-rotated frame: Crisfield's shallow-arch beam, so
+    /// that one element follows the elastica at a flexure's large rotations
+    /// ([`crate::fe::LocalLaw::ShallowArch`]).
+    pub fn law(&self) -> crate::fe::LocalLaw {
+        crate::fe::LocalLaw::ShallowArch {
             axial_stiffness: self.axial_stiffness,
             bending_stiffness: self.bending_stiffness,
-            line_density: 0.0,
+            length: (self.point_b[0] - self.point_a[0]).hypot(self.point_b[1] - self.point_a[1]),
         }
     }
 }

@@ -5,7 +5,7 @@
 
 use nalgebra::{DVector, SVector};
 
-use crate::fe::corotational;
+use crate::fe::corotational_with;
 use crate::mechanism::{BeamConnector, BodyRole, FlexureRating, Mechanism};
 
 /// World position (m) of the point `p` (m, at rest) carried by body `b` in
@@ -172,7 +172,7 @@ fn connector_flexure<'a>(
         pb[1] - c.point_b[1],
         rb,
     ]);
-    let (f, _) = corotational(&c.section(), [c.point_a, c.point_b], &u);
+    let (f, _) = corotational_with(&c.law(), [c.point_a, c.point_b], &u);
     Some(Flexure {
         point: [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])],
         rotation: rb - ra,

@@ -10,7 +10,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, SVector};
 
-use crate::fe::{corotational_energy, corotational_with, local_stiffness};
+use crate::fe::{LocalLaw, corotational_energy, corotational_with};
 use crate::mechanism::Mechanism;
 
 /// A body-fixed point: body index (or ground) and offset from the centre in
@@ -163,8 +163,8 @@ struct ConnectorEq {
     b: Attach,
     /// The element's ends at rest, m.
     x0: [[f64; 2]; 2],
-    /// Its stiffness on (ū, θ̄_a, θ̄_b), N/m, N/rad, N m/rad.
-    kl: Matrix3<f64>,
+    /// Its forces on (ū, θ̄_a, θ̄_b) in its chord's frame.
+    law: LocalLaw,
 }
 
 /// A constant block of the mass matrix over six coordinates (a ring arc's
@@ -233,7 +233,7 @@ impl System {
             a: Attach::new(mech, Some(c.body_a), c.point_a),
             b: Attach::new(mech, c.body_b, c.point_b),
             x0: [c.point_a, c.point_b],
-            kl: local_stiffness(&c.section(), [c.point_a, c.point_b]),
+            law: c.law(),
         });
         let arcs = mech.ring_element.iter().flat_map(|ring| {
             let n = ring.nodes.len();
@@ -244,7 +244,7 @@ impl System {
                     a: Attach::new(mech, Some(a), pa),
                     b: Attach::new(mech, Some(b), pb),
                     x0: [pa, pb],
-                    kl: Matrix3::from_fn(|r, c| arc.stiffness[r][c]),
+                    law: LocalLaw::Linear(Matrix3::from_fn(|r, c| arc.stiffness[r][c])),
                 }
             })
         });
@@ -718,7 +718,7 @@ impl System {
         }
         for c in &self.connectors {
             let (_, u) = Self::connector_ends(c, &pose);
-            e += corotational_energy(&c.kl, c.x0, &u);
+            e += corotational_energy(&c.law, c.x0, &u);
         }
         let g = self.gravity_forces();
         e - g.dot(&(q - &self.rest))
@@ -819,7 +819,7 @@ impl System {
         }
         for c in &self.connectors {
             let ([a_s, b_s], u) = Self::connector_ends(c, pose);
-            let (f, _) = corotational_with(&c.kl, c.x0, &u);
+            let (f, _) = corotational_with(&c.law, c.x0, &u);
             add_end_force(out, &c.a, a_s, [-f[0], -f[1], -f[2]]);
             add_end_force(out, &c.b, b_s, [-f[3], -f[4], -f[5]]);
         }
@@ -902,7 +902,7 @@ impl System {
         }
         for c in &self.connectors {
             let ([a_s, b_s], u) = Self::connector_ends(c, &pose);
-            let (f, k) = corotational_with(&c.kl, c.x0, &u);
+            let (f, k) = corotational_with(&c.law, c.x0, &u);
             // q-columns of the element's six end coordinates: each end's
             // (u, v, θ) = J (x, y, φ) of its body, J = [[1, 0, −(As)_y],
             // [0, 1, (As)_x], [0, 0, 1]].

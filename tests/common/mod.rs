@@ -1,8 +1,10 @@
-//! Hand-built mechanisms for the verification cases, and the `ringwing`
-//! command run from a test.
+//! Hand-built mechanisms for the verification cases, the `ringwing`
+//! command run from a test, and a two-node element's tangent check.
 #![allow(dead_code)]
 
 use std::process::{Command, Output};
+
+use nalgebra::{SMatrix, SVector};
 
 use ringwing::mechanism::{Body, BodyRole, Bushing, Damper, ForcePair, Joint, Mechanism};
 
@@ -88,4 +90,30 @@ pub fn ringwing_ok(args: &[&str]) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8(out.stdout).unwrap()
+}
+
+/// A two-node element's tangent K_t at end displacements `u` against central
+/// differences of its internal force, relative 10⁻⁶ of K_t's largest entry
+/// (steps 10⁻¹⁰ m on translations, 10⁻⁷ rad on rotations).
+pub fn assert_tangent_matches_finite_differences(
+    element: impl Fn(&SVector<f64, 6>) -> (SVector<f64, 6>, SMatrix<f64, 6, 6>),
+    u: SVector<f64, 6>,
+) {
+    let (_, k) = element(&u);
+    let scale = k.amax();
+    for j in 0..6 {
+        let h = if j % 3 == 2 { 1e-7 } else { 1e-10 };
+        let (mut up, mut um) = (u, u);
+        up[j] += h;
+        um[j] -= h;
+        let col = (element(&up).0 - element(&um).0) / (2.0 * h);
+        for i in 0..6 {
+            assert!(
+                (k[(i, j)] - col[i]).abs() < 1e-6 * scale,
+                "K[{i},{j}] {} vs {}",
+                k[(i, j)],
+                col[i]
+            );
+        }
+    }
 }
