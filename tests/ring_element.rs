@@ -303,3 +303,111 @@ fn the_attached_start_up_solves_off_resonance() {
         }
     }
 }
+
+/// `design` with every wing's ring point at `elevation` (rad) above or
+/// below the horizontal, each in its own quadrant.
+fn with_hinge_elevation(design: &Design, elevation: f64) -> Design {
+    let mut d = design.clone();
+    for mount in &mut d.wings {
+        let (s, c) = mount.ring_angle.sin_cos();
+        mount.ring_angle = (s.signum() * elevation.sin()).atan2(c.signum() * elevation.cos());
+    }
+    d
+}
+
+/// The attached model's and the beam model's flapping frequencies (Hz).
+fn attached_and_fe(design: &Design) -> (f64, f64) {
+    use ringwing::analysis::{Linearised, fe_modal_analysis};
+    use ringwing::fe::MeshDensity;
+    let mut d = design.clone();
+    d.options.prb_model = PrbModel::Attached;
+    let prb = Linearised::new(&d).unwrap().flapping_hz().unwrap();
+    let fe = fe_modal_analysis(&d, MeshDensity::default())
+        .unwrap()
+        .flapping_frequency_hz()
+        .unwrap();
+    (prb, fe)
+}
+
+/// A sample across the design space, drawn from a fixed seed: Designs 2 to
+/// 4 with every hinge at one elevation from 45° to 85°, every strut lever
+/// 1 to 10 mm, ring thickness and radius ±40 % and both flexures' thickness
+/// ±50 % about the preset. Where a draw is a valid design (all 24 are), the
+/// attached model's flapping frequency is within 2 % of the beam model's
+/// (measured: at most +0.62 %).
+#[test]
+fn the_attached_model_follows_the_beam_model_across_the_design_space() {
+    use ringwing::design::StrutEnd;
+    let mut seed: u64 = 0x5249_4e47;
+    // A 64-bit linear congruential generator (Knuth's MMIX constants).
+    let mut uniform = |lo: f64, hi: f64| {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+    };
+    let mut checked = 0;
+    let mut worst: (f64, String) = (0.0, String::new());
+    for i in 0..24 {
+        let name = ["design2", "design3", "design4"][i % 3];
+        let base = preset(name).unwrap();
+        let mut d = with_hinge_elevation(&base, uniform(45.0, 85.0).to_radians());
+        let lever = uniform(1e-3, 10e-3);
+        for strut in &mut d.struts {
+            for end in [&mut strut.from, &mut strut.to] {
+                if let StrutEnd::Wing { position, .. } = end {
+                    *position = lever;
+                }
+            }
+        }
+        d.ring.thickness *= uniform(0.6, 1.4);
+        d.ring.radius *= uniform(0.6, 1.4);
+        let flexure = uniform(0.5, 1.5);
+        d.wing_hinge.thickness *= flexure;
+        d.strut_hinge.thickness *= flexure;
+        if d.validate().is_err() {
+            continue;
+        }
+        let (prb, fe) = attached_and_fe(&d);
+        let error = prb / fe - 1.0;
+        if error.abs() > worst.0.abs() {
+            worst = (error, d.to_json());
+        }
+        checked += 1;
+    }
+    assert!(
+        checked >= 18,
+        "only {checked} of 24 draws are valid designs"
+    );
+    assert!(
+        worst.0.abs() < 0.02,
+        "attached PRB − FE = {:+.2} % on\n{}",
+        100.0 * worst.0,
+        worst.1
+    );
+}
+
+/// Moving every hinge of Designs 2 to 4 together retunes the design in
+/// both models alike: the derivative of the flapping frequency by the
+/// hinges' elevation (central differences, ±2° about 60°) in the attached
+/// model within 10 % of the beam model's (measured: −0.64, −0.36 and
+/// −1.41 %; −1.23, −2.26 and −1.45 Hz/rad in the beam model, where the
+/// paper's model does not move at all).
+#[test]
+fn the_hinge_angle_derivative_follows_the_beam_model() {
+    for name in ["design2", "design3", "design4"] {
+        let base = preset(name).unwrap();
+        let h = 2f64.to_radians();
+        let at = |a: f64| attached_and_fe(&with_hinge_elevation(&base, a));
+        let ((p1, f1), (p2, f2)) = (at(60f64.to_radians() - h), at(60f64.to_radians() + h));
+        let (dp, df) = ((p2 - p1) / (2.0 * h), (f2 - f1) / (2.0 * h));
+        assert!(
+            df.abs() > 1e-3 * f1,
+            "{name}: the beam model's frequency hardly moves ({df} Hz/rad)"
+        );
+        assert!(
+            (dp - df).abs() < 0.1 * df.abs(),
+            "{name}: attached ∂f/∂θ = {dp} Hz/rad vs FE {df} Hz/rad"
+        );
+    }
+}
