@@ -239,17 +239,9 @@ fn hoppe_n2_pair_and_the_rings_mass() {
 /// paper's two-halves model parts from it by up to 23 %.
 #[test]
 fn the_attached_model_predicts_the_beam_models_flapping_frequency() {
-    use ringwing::analysis::{Linearised, fe_modal_analysis};
     use ringwing::design::PRESET_NAMES;
-    use ringwing::fe::MeshDensity;
     for name in PRESET_NAMES {
-        let mut design = preset(name).unwrap();
-        design.options.prb_model = PrbModel::Attached;
-        let prb = Linearised::new(&design).unwrap().flapping_hz().unwrap();
-        let fe = fe_modal_analysis(&design, MeshDensity::default())
-            .unwrap()
-            .flapping_frequency_hz()
-            .unwrap();
+        let (prb, fe) = attached_and_fe(&preset(name).unwrap());
         assert!(
             (prb - fe).abs() < 1e-2 * fe,
             "{name}: attached PRB {prb} Hz vs FE {fe} Hz"
