@@ -1,6 +1,8 @@
 //! Solver benchmarks: assembly, modal analysis and a 300-point frequency
 //! response of every preset; the app's whole per-change re-solve; and the
-//! 0.5 s start-up transient of Design 3; the beam finite-element modal
+//! 0.5 s start-up transient of Design 3, each of the last two in the
+//! paper's two-halves PRB model and in the attached-ring one; the beam
+//! finite-element modal
 //! analysis of Design 3 at the default mesh and the beam model's 0.5 s
 //! start-up of Design 1. Run with `cargo bench`; README
 //! records the medians.
@@ -9,7 +11,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ringwing::analysis::{StartUp, analyze, fe_modal_analysis, fe_start_up, resolve, start_up};
-use ringwing::design::{PRESET_NAMES, preset};
+use ringwing::design::{Design, PRESET_NAMES, PrbModel, preset};
 use ringwing::fe::MeshDensity;
 
 fn resolve_analyses(c: &mut Criterion) {
@@ -21,11 +23,22 @@ fn resolve_analyses(c: &mut Criterion) {
     }
 }
 
+/// Design 3 in the attached-ring PRB model.
+fn attached_design3() -> Option<Design> {
+    let mut design = preset("design3").ok()?;
+    design.options.prb_model = PrbModel::Attached;
+    Some(design)
+}
+
 /// What the design explorer re-solves on every change (a drag): modes,
-/// frequency response, forced response and the transient's initial state.
+/// frequency response, forced response and the transient's initial state;
+/// every preset in the paper's model, Design 3 in the attached-ring one.
 fn per_change(c: &mut Criterion) {
-    for name in PRESET_NAMES {
-        let Ok(design) = preset(name) else { continue };
+    let designs = PRESET_NAMES
+        .iter()
+        .filter_map(|name| Some((name.to_string(), preset(name).ok()?)))
+        .chain(attached_design3().map(|d| ("design3_attached".to_owned(), d)));
+    for (name, design) in designs {
         c.bench_function(&format!("resolve/{name}"), |b| {
             b.iter(|| resolve(black_box(&design)).map(|r| r.analysis.drive_hz))
         });
@@ -33,14 +46,16 @@ fn per_change(c: &mut Criterion) {
 }
 
 fn transient(c: &mut Criterion) {
-    let Ok(design) = preset("design3") else {
-        return;
-    };
+    let designs = preset("design3")
+        .ok()
+        .map(|d| ("design3_0.5s", d))
+        .into_iter()
+        .chain(attached_design3().map(|d| ("design3_attached_0.5s", d)));
     let mut group = c.benchmark_group("start_up");
     group.sample_size(20);
-    group.bench_function("design3_0.5s", |b| {
-        b.iter(|| start_up(black_box(&design), 0.5, None))
-    });
+    for (name, design) in designs {
+        group.bench_function(name, |b| b.iter(|| start_up(black_box(&design), 0.5, None)));
+    }
     group.finish();
 }
 
