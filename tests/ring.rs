@@ -2,6 +2,8 @@
 //! diametral stiffness and Hoppe's n = 2 in-plane bending frequency.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use std::f64::consts::PI;
 
 use ringwing::design::preset;
@@ -75,9 +77,8 @@ fn hoppe_n2_frequency_and_rigid_modes() {
     let f = modal.flapping_frequency_hz().unwrap();
     assert!((f - 566.8).abs() < 1e-3 * 566.8, "{f}: the worked example");
     let ring = &design.ring;
-    let ei = ring.material.youngs_modulus * ring.width * ring.thickness.powi(3) / 12.0;
     let rho_a = ring.material.density * ring.width * ring.thickness;
-    let hoppe = 6.0 / 5f64.sqrt() * (ei / (rho_a * ring.radius.powi(4))).sqrt() / (2.0 * PI);
+    let hoppe = common::hoppe_n2_hz(ring);
     assert!((f - hoppe).abs() < 1e-9 * hoppe, "{f} vs {hoppe}");
     let ring_mass = rho_a * 2.0 * PI * ring.radius;
     let fraction = 10.0 / (72.0 * PI * (PI / 4.0 - 2.0 / PI));

@@ -4,6 +4,8 @@
 //! and the ring's mass.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector, SVector};
@@ -213,9 +215,8 @@ fn hoppe_n2_pair_and_the_rings_mass() {
         .count();
     assert_eq!(rigid, 3);
     let ring = &design.ring;
-    let ei = ring.material.youngs_modulus * ring.width * ring.thickness.powi(3) / 12.0;
     let rho_a = ring.material.density * ring.width * ring.thickness;
-    let hoppe = 6.0 / 5f64.sqrt() * (ei / (rho_a * ring.radius.powi(4))).sqrt() / (2.0 * PI);
+    let hoppe = common::hoppe_n2_hz(ring);
     assert!((hoppe - 566.8).abs() < 0.1, "{hoppe}");
     let pair: Vec<f64> = modal.elastic().take(2).map(|m| m.frequency_hz).collect();
     for f in &pair {

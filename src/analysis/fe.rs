@@ -9,7 +9,7 @@ use num_complex::Complex64;
 use crate::design::Design;
 use crate::error::{Error, Result};
 use crate::fe::{BeamRole, FeModel, MeshDensity, mesh};
-use crate::modes::ModeKind;
+use crate::modes::{ModeKind, flapping_mode, share};
 
 use super::response::{
     FrequencyResponse, ResponsePoint, ellipse_semi_major_axis, response_point, sweep,
@@ -95,7 +95,6 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
     let static_stroke = actuator.dot(&deflection);
     let root = wing_root(&model).map(|(spar, ring, _)| (3 * spar + 2, 3 * ring + 2));
     let static_rotation = root.map_or(0.0, |(s, r)| deflection[s] - deflection[r]);
-    let share = |whole: f64, part: f64| if whole != 0.0 { part / whole } else { 0.0 };
     let mut modes: Vec<FeMode> = frequencies
         .iter()
         .enumerate()
@@ -131,23 +130,14 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
             }
         })
         .collect();
-    // The wing's rotation tells the flapping mode where the actuator turns
-    // it: a clamped wing at the ring's equator, whose root slope the
-    // symmetric ovalisation leaves at zero, is told by the stroke.
-    let turns = static_rotation.abs() * design.ring.radius > 1e-3 * static_stroke.abs();
-    let score = |m: &FeMode| {
-        if turns {
-            m.wing_rotation_share
-        } else {
-            m.actuator_participation
-        }
-    };
-    let flapping = modes
-        .iter()
-        .enumerate()
-        .filter(|(_, m)| m.kind != ModeKind::Rigid && score(m) > 0.0)
-        .max_by(|(_, a), (_, b)| score(a).total_cmp(&score(b)))
-        .map(|(i, _)| i);
+    let flapping = flapping_mode(
+        modes
+            .iter()
+            .map(|m| (m.kind, m.wing_rotation_share, m.actuator_participation)),
+        static_rotation,
+        static_stroke,
+        design.ring.radius,
+    );
     if let Some(i) = flapping {
         modes[i].kind = ModeKind::Flapping;
     }

@@ -166,12 +166,10 @@ pub fn run(command: &Command) -> Result<String> {
                 duration: *duration,
                 frequency_hz: *frequency,
             };
-            let attached = *model == Model::Attached;
-            let model = mesh.model(*model)?;
             transient(
                 design,
-                model,
-                attached,
+                *model,
+                mesh.model(*model)?,
                 request,
                 shape.as_deref(),
                 format.format(),
@@ -195,12 +193,13 @@ fn export_inp(design: &DesignArgs, mesh: &MeshArgs, output: &Path) -> Result<Str
     Ok(report.to_text())
 }
 
-/// `transient`: the start-up of `design`'s `model`, with the beam model's
-/// deformed shape written to `shape`; refuses `shape` on the PRB model.
+/// `transient`: the start-up of `design` in `chosen` (`model` for the
+/// report), with the beam model's deformed shape written to `shape`;
+/// refuses `shape` on the PRB model.
 fn transient(
     design: &DesignArgs,
+    chosen: Model,
     model: report::Model,
-    attached: bool,
     request: StartUpRequest,
     shape: Option<&Path>,
     format: Format,
@@ -212,10 +211,7 @@ fn transient(
             "is the beam model's deformed shape: add --model fe",
         ));
     }
-    let mut loaded = load_design(design)?;
-    if attached {
-        loaded.options.prb_model = PrbModel::Attached;
-    }
+    let loaded = with_model(load_design(design)?, chosen);
     let mut report = report::transient(&loaded, model, request)?;
     if let (
         Some(path),

@@ -240,35 +240,9 @@ fn deformation(x0: [[f64; 2]; 2], u: &Vec6) -> Deformation {
     }
 }
 
-/// An element's deformation in its co-rotated frame, with its forces.
-struct Local {
-    /// Stretch ū (m) and local end rotations θ̄₁, θ̄₂ (rad).
-    ubar: f64,
-    t1: f64,
-    t2: f64,
-    /// Axial force N (N) and end moments M̄₁, M̄₂ (N m).
-    n: f64,
-    m1: f64,
-    m2: f64,
-}
-
-fn local(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> Local {
-    let d = deformation(x0, u);
-    let f = local_stiffness(section, x0) * Vector3::new(d.ubar, d.t1, d.t2);
-    Local {
-        ubar: d.ubar,
-        t1: d.t1,
-        t2: d.t2,
-        n: f[0],
-        m1: f[1],
-        m2: f[2],
-    }
-}
-
-/// The element's strain energy ½ (N ū + M̄₁ θ̄₁ + M̄₂ θ̄₂), J.
+/// The element's strain energy ½ εᵀ K_l ε, J.
 pub fn strain_energy(section: &Section, x0: [[f64; 2]; 2], u: &Vec6) -> f64 {
-    let e = local(section, x0, u);
-    0.5 * (e.n * e.ubar + e.m1 * e.t1 + e.m2 * e.t2)
+    corotational_energy(&LocalLaw::Linear(local_stiffness(section, x0)), x0, u)
 }
 
 /// Consistent mass of a beam of length `l0` (m) at angle `beta0` (rad):
@@ -385,8 +359,8 @@ impl Frame {
     pub fn largest_local_turn(&self, from: &DVector<f64>, to: &DVector<f64>) -> f64 {
         self.elements(from)
             .zip(self.elements(to))
-            .map(|((beam, _, ua, x0), (_, _, ub, _))| {
-                let (a, b) = (local(&beam.section, x0, &ua), local(&beam.section, x0, &ub));
+            .map(|((_, _, ua, x0), (_, _, ub, _))| {
+                let (a, b) = (deformation(x0, &ua), deformation(x0, &ub));
                 (b.t1 - a.t1).abs().max((b.t2 - a.t2).abs())
             })
             .fold(0.0, f64::max)

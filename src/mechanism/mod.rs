@@ -207,6 +207,17 @@ pub struct RingElement {
     pub arcs: Vec<RingArc>,
 }
 
+impl RingElement {
+    /// Each arc with the bodies of its first and second node.
+    pub fn arc_bodies(&self) -> impl Iterator<Item = (usize, usize, &RingArc)> {
+        let n = self.nodes.len();
+        self.arcs
+            .iter()
+            .enumerate()
+            .map(move |(i, arc)| (self.nodes[i].body, self.nodes[(i + 1) % n].body, arc))
+    }
+}
+
 /// One arc of the ring super-element.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RingArc {
@@ -218,9 +229,9 @@ pub struct RingArc {
     pub mass: [[f64; 6]; 6],
 }
 
-/// A flexure as a massless co-rotational Euler–Bernoulli beam between a
-/// point of one body and a point of another (the beam model's element,
-/// [`crate::fe::corotational`]); no coordinates of its own.
+/// A flexure as a massless co-rotational beam between a point of one body
+/// and a point of another (the beam model's element with the shallow-arch
+/// law of [`BeamConnector::law`]); no coordinates of its own.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BeamConnector {
     /// Name ("wing 0 hinge").

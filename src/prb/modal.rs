@@ -6,7 +6,7 @@ use serde::Serialize;
 use super::linalg::null_space;
 use super::linear::LinearModel;
 use crate::error::{Error, Result};
-use crate::modes::ModeKind;
+use crate::modes::{ModeKind, flapping_mode, share};
 
 /// One eigenmode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -162,27 +162,19 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
             reduced_shape: x,
         });
     }
-    let share = |whole: f64, part: f64| if whole != 0.0 { part / whole } else { 0.0 };
     for m in modes.iter_mut().filter(|m| m.kind != ModeKind::Rigid) {
         m.actuator_participation = share(stroke_total, m.actuator_participation);
         m.wing_rotation_share = share(rotation_total, m.wing_rotation_share);
     }
-    // As in the beam model: the wing's rotation tells the flapping mode
-    // where the actuator turns it (|θ| R above 10⁻³ of the stroke).
-    let turns = rotation_total.abs() * lin.length_scale > 1e-3 * stroke_total.abs();
-    let score = |m: &Mode| {
-        if turns {
-            m.wing_rotation_share
-        } else {
-            m.actuator_participation
-        }
-    };
-    let flapping = modes
-        .iter()
-        .enumerate()
-        .filter(|(_, m)| m.kind != ModeKind::Rigid && score(m) > 0.0)
-        .max_by(|(_, a), (_, b)| score(a).total_cmp(&score(b)))
-        .map(|(i, _)| i);
+    // As in the beam model: the wing's rotation tells the flapping mode.
+    let flapping = flapping_mode(
+        modes
+            .iter()
+            .map(|m| (m.kind, m.wing_rotation_share, m.actuator_participation)),
+        rotation_total,
+        stroke_total,
+        lin.length_scale,
+    );
     if let Some(i) = flapping {
         modes[i].kind = ModeKind::Flapping;
     }

@@ -235,33 +235,21 @@ impl System {
             x0: [c.point_a, c.point_b],
             law: c.law(),
         });
-        let arcs = mech.ring_element.iter().flat_map(|ring| {
-            let n = ring.nodes.len();
-            ring.arcs.iter().enumerate().map(move |(i, arc)| {
-                let (a, b) = (ring.nodes[i].body, ring.nodes[(i + 1) % n].body);
-                let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
-                ConnectorEq {
-                    a: Attach::new(mech, Some(a), pa),
-                    b: Attach::new(mech, Some(b), pb),
-                    x0: [pa, pb],
-                    law: LocalLaw::Linear(Matrix3::from_fn(|r, c| arc.stiffness[r][c])),
-                }
-            })
+        let ring_arcs = || mech.ring_element.iter().flat_map(|ring| ring.arc_bodies());
+        let arcs = ring_arcs().map(|(a, b, arc)| {
+            let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
+            ConnectorEq {
+                a: Attach::new(mech, Some(a), pa),
+                b: Attach::new(mech, Some(b), pb),
+                x0: [pa, pb],
+                law: LocalLaw::Linear(Matrix3::from_fn(|r, c| arc.stiffness[r][c])),
+            }
         });
         let connectors = beams.chain(arcs).collect();
-        let mass_blocks = mech
-            .ring_element
-            .iter()
-            .flat_map(|ring| {
-                let n = ring.nodes.len();
-                ring.arcs.iter().enumerate().map(move |(i, arc)| {
-                    let a = ring.nodes[i].body;
-                    let b = ring.nodes[(i + 1) % n].body;
-                    MassBlock {
-                        coords: [3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2],
-                        m: arc.mass,
-                    }
-                })
+        let mass_blocks = ring_arcs()
+            .map(|(a, b, arc)| MassBlock {
+                coords: [3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2],
+                m: arc.mass,
             })
             .collect();
         let dampers = mech
@@ -557,17 +545,16 @@ impl System {
         d: [f64; 3],
         stiffness: &mut DMatrix<f64>,
     ) {
+        let g: [f64; 2] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
         let Some(b) = bu.b.body else {
             // Body b is the ground: A_b = I and only φ_a φ_a remains.
             if let Some(a) = bu.a.body {
                 let (_, a_s) = bu.a.place(pose);
-                let g: [f64; 2] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
                 stiffness[(3 * a + 2, 3 * a + 2)] -= g[0] * a_s[0] + g[1] * a_s[1];
             }
             return;
         };
         let Some(a) = bu.a.body else { return };
-        let g: [f64; 2] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
         let (sin, cos) = pose.rotation(b);
         let f = [cos * g[0] - sin * g[1], sin * g[0] + cos * g[1]];
         let ef = [-f[1], f[0]];

@@ -147,6 +147,16 @@ const REFACTOR_AFTER: usize = 3;
 /// Newton iterations before giving up on a step.
 const MAX_ITERATIONS: usize = 40;
 
+/// Refuses an initial state `x` (`what`) without one entry per coordinate
+/// of `system`.
+fn check_size(system: &System, x: &DVector<f64>, what: &str) -> Result<()> {
+    if x.len() == system.coordinates() {
+        Ok(())
+    } else {
+        Err(Error::Solver(format!("{what} has the wrong size")))
+    }
+}
+
 impl Transient {
     /// Starts from rest in the rest configuration.
     pub fn from_rest(mech: &Mechanism, settings: TransientSettings) -> Result<Transient> {
@@ -164,11 +174,7 @@ impl Transient {
         q: DVector<f64>,
     ) -> Result<Transient> {
         let system = System::new(mech);
-        if q.len() != system.coordinates() {
-            return Err(Error::Solver(
-                "initial configuration has the wrong size".to_owned(),
-            ));
-        }
+        check_size(&system, &q, "initial configuration")?;
         let q = project(&system, q)?;
         let v = DVector::zeros(system.coordinates());
         Transient::from_state(system, settings, q, v)
@@ -184,11 +190,7 @@ impl Transient {
         v: DVector<f64>,
     ) -> Result<Transient> {
         let system = System::new(mech);
-        if v.len() != system.coordinates() {
-            return Err(Error::Solver(
-                "initial velocity has the wrong size".to_owned(),
-            ));
-        }
+        check_size(&system, &v, "initial velocity")?;
         let q = system.rest().clone();
         Transient::from_state(system, settings, q, v)
     }

@@ -131,14 +131,10 @@ fn force_elements(out: &mut String, mech: &Mechanism) {
     for c in &mech.connectors {
         let _ = writeln!(
             out,
-            "beam connector {}: {} ({:.3}, {:.3}) mm / {} ({:.3}, {:.3}) mm, EA {:.4e} N, EI {:.4e} N mm^2",
+            "beam connector {}: {} / {}, EA {:.4e} N, EI {:.4e} N mm^2",
             c.name,
-            name(Some(c.body_a)),
-            1e3 * c.point_a[0],
-            1e3 * c.point_a[1],
-            name(c.body_b),
-            1e3 * c.point_b[0],
-            1e3 * c.point_b[1],
+            located(&name(Some(c.body_a)), c.point_a),
+            located(&name(c.body_b), c.point_b),
             c.axial_stiffness,
             1e6 * c.bending_stiffness
         );
@@ -157,14 +153,15 @@ fn force_elements(out: &mut String, mech: &Mechanism) {
     if let Some(a) = &mech.actuator {
         let _ = writeln!(
             out,
-            "actuator: {} ({:.3}, {:.3}) mm / {} ({:.3}, {:.3}) mm, amplitude {:.4} N",
-            name(Some(a.body_a)),
-            1e3 * a.point_a[0],
-            1e3 * a.point_a[1],
-            name(a.body_b),
-            1e3 * a.point_b[0],
-            1e3 * a.point_b[1],
+            "actuator: {} / {}, amplitude {:.4} N",
+            located(&name(Some(a.body_a)), a.point_a),
+            located(&name(a.body_b), a.point_b),
             a.force_amplitude
         );
     }
+}
+
+/// A body's name and a point on it (m), as "name (x, y) mm".
+fn located(body: &str, point: [f64; 2]) -> String {
+    format!("{body} ({:.3}, {:.3}) mm", 1e3 * point[0], 1e3 * point[1])
 }

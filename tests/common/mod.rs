@@ -6,6 +6,7 @@ use std::process::{Command, Output};
 
 use nalgebra::{SMatrix, SVector};
 
+use ringwing::design::Ring;
 use ringwing::mechanism::{Body, BodyRole, Bushing, Damper, ForcePair, Joint, Mechanism};
 
 fn empty() -> Mechanism {
@@ -116,4 +117,12 @@ pub fn assert_tangent_matches_finite_differences(
             );
         }
     }
+}
+
+/// Hoppe's n = 2 in-plane frequency of the free thin ring, Hz:
+/// ω₂ = (6/√5) √(EI/(ρA R⁴)), EI = E w t³/12, ρA = ρ w t.
+pub fn hoppe_n2_hz(ring: &Ring) -> f64 {
+    let ei = ring.material.youngs_modulus * ring.width * ring.thickness.powi(3) / 12.0;
+    let rho_a = ring.material.density * ring.width * ring.thickness;
+    6.0 / 5f64.sqrt() * (ei / (rho_a * ring.radius.powi(4))).sqrt() / (2.0 * std::f64::consts::PI)
 }
