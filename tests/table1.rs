@@ -4,7 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use ringwing::analysis::Linearised;
-use ringwing::design::{PRESET_NAMES, preset};
+use ringwing::design::{PRESET_NAMES, PrbModel, preset};
 use ringwing::modes::ModeKind;
 
 /// A regression check of the calibration, not a check of the physics: the
@@ -62,12 +62,25 @@ fn design4_flapping_mode_is_not_the_lowest() {
 
 /// The frequency response in the modal basis (with the damping's low rank,
 /// Sherman–Morrison–Woodbury) equals the direct complex solve of the full
-/// reduced system, on every preset, across and beyond the sweep.
+/// reduced system, on every preset in both PRB models, across and beyond
+/// the sweep. The attached-ring model's frequencies span five decades (its
+/// flexure connectors' and ring nodes' stiff directions reach 200 kHz),
+/// which costs both solves digits: there they agree to 10⁻⁵ (measured
+/// 2.9·10⁻⁶ at most).
 #[test]
 fn modal_frequency_response_equals_the_direct_solve() {
     use ringwing::analysis::{frequency_response, response_at};
-    for name in PRESET_NAMES {
-        let lin = Linearised::new(&preset(name).unwrap()).unwrap();
+    for (name, model) in PRESET_NAMES
+        .iter()
+        .flat_map(|n| [(n, PrbModel::TwoHalves), (n, PrbModel::Attached)])
+    {
+        let mut design = preset(name).unwrap();
+        design.options.prb_model = model;
+        let lin = Linearised::new(&design).unwrap();
+        let tolerance = match model {
+            PrbModel::TwoHalves => 1e-7,
+            PrbModel::Attached => 1e-5,
+        };
         let f = lin.flapping_hz().unwrap();
         let force = lin.force_amplitude();
         let fr = frequency_response(&lin.linear, &lin.modal, force, 0.3 * f, 2.0 * f, 57).unwrap();
@@ -82,14 +95,14 @@ fn modal_frequency_response_equals_the_direct_solve() {
                 (p.wing_tip_amplitude, d.wing_tip_amplitude),
             ] {
                 assert!(
-                    (a - b).abs() <= 1e-7 * b.abs().max(1e-30),
-                    "{name} at {} Hz: {a} vs {b}",
+                    (a - b).abs() <= tolerance * b.abs().max(1e-30),
+                    "{name} ({model:?}) at {} Hz: {a} vs {b}",
                     p.frequency_hz
                 );
             }
             if d.stroke_amplitude > 0.0 {
                 let dphi = (p.stroke_phase - d.stroke_phase).sin().abs();
-                assert!(dphi < 1e-7, "{name}: phase");
+                assert!(dphi < tolerance, "{name} ({model:?}): phase");
             }
         }
     }

@@ -65,6 +65,42 @@ pub fn null_space(a: &DMatrix<f64>, rel_tol: f64) -> (DMatrix<f64>, usize, Vec<u
     (basis, pivots.len(), free)
 }
 
+/// A factor L (n × r) of the symmetric positive semi-definite `a` (n × n)
+/// with a ≈ L Lᵀ and r its numerical rank: the pivoted Cholesky
+/// factorisation, stopped once the largest remaining diagonal is below
+/// `rel_tol` times a's largest. Cost O(n² r), against O(n³) for an
+/// eigendecomposition, for matrices of low rank such as the damping of a
+/// few dampers.
+pub fn low_rank_factor(a: &DMatrix<f64>, rel_tol: f64) -> DMatrix<f64> {
+    let n = a.nrows();
+    let mut residual: Vec<f64> = (0..n).map(|i| a[(i, i)]).collect();
+    let largest = residual.iter().fold(0.0, |m: f64, &d| m.max(d));
+    let mut columns: Vec<Vec<f64>> = Vec::new();
+    while columns.len() < n {
+        let (pivot, &d) = residual
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .unwrap_or((0, &0.0));
+        if d <= rel_tol * largest || d <= 0.0 {
+            break;
+        }
+        let root = d.sqrt();
+        let column: Vec<f64> = (0..n)
+            .map(|i| {
+                let earlier: f64 = columns.iter().map(|c| c[i] * c[pivot]).sum();
+                (a[(i, pivot)] - earlier) / root
+            })
+            .collect();
+        for (r, l) in residual.iter_mut().zip(&column) {
+            *r -= l * l;
+        }
+        residual[pivot] = 0.0;
+        columns.push(column);
+    }
+    DMatrix::from_fn(n, columns.len(), |i, c| columns[c][i])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -82,5 +118,17 @@ mod tests {
         assert_eq!(n.ncols(), 2);
         assert!((&a * &n).amax() < 1e-12);
         assert_eq!(n.rank(1e-12), 2);
+    }
+
+    #[test]
+    fn low_rank_factor_of_three_dampers() {
+        let b = DMatrix::from_fn(9, 3, |r, c| {
+            ((r * 7 + c * 3) % 5) as f64 - 2.0 + 0.1 * c as f64
+        });
+        let a = &b * b.transpose();
+        let l = low_rank_factor(&a, 1e-12);
+        assert_eq!(l.ncols(), 3);
+        assert!((&l * l.transpose() - &a).amax() < 1e-12 * a.amax());
+        assert_eq!(low_rank_factor(&DMatrix::zeros(4, 4), 1e-12).ncols(), 0);
     }
 }

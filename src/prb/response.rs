@@ -9,6 +9,7 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
+use super::linalg::low_rank_factor;
 use super::linear::LinearModel;
 use super::modal::ModalAnalysis;
 use crate::error::{Error, Result};
@@ -66,19 +67,27 @@ pub fn harmonic_outputs(lin: &LinearModel, force: f64, frequency_hz: f64) -> Res
 /// damping's low rank (drag acts at a few points: Φᵀ C_r Φ = U Uᵀ, U of rank
 /// r), (Λ − ω² I + iω U Uᵀ) z = Φᵀ f_r is solved by the Sherman–Morrison–
 /// Woodbury identity, z = D⁻¹g − D⁻¹U (I/(iω) + Uᵀ D⁻¹ U)⁻¹ Uᵀ D⁻¹ g with
-/// D = Λ − ω² I: O(k r + r³) per frequency instead of O(k³).
+/// D = Λ − ω² I.
+///
+/// Only a few outputs p·z are read, so every sum over the k modes that the
+/// identity needs is a moment Σᵢ aᵢ/dᵢ of a vector a fixed by the model:
+/// uᵢₐuᵢᵦ (the r × r capacitance), gᵢuᵢₐ (its right-hand side), pᵢgᵢ and
+/// pᵢuᵢₐ (the outputs). Per frequency that is one real matrix–vector
+/// product with 1/dᵢ and an r × r complex solve: O((r² + r n) k + r³)
+/// instead of O(k³).
 pub struct ModalResponse {
     /// ω_i² of each mode, s⁻².
     eigenvalues: Vec<f64>,
-    /// Φᵀ f_r.
-    force: DVector<f64>,
-    /// U (k × r).
-    damping: DMatrix<f64>,
-    /// Outputs in modal coordinates: wing 0's root rotation, the stroke, and
-    /// wing 0's tip x and y.
-    root: Option<DVector<f64>>,
-    stroke: DVector<f64>,
-    tip: Option<[DVector<f64>; 2]>,
+    /// The damping's rank r.
+    rank: usize,
+    /// Whether wing 0's root rotation is an output (after the stroke).
+    root: bool,
+    /// Whether wing 0's tip x and y are outputs (after the root).
+    tip: bool,
+    /// The fixed vectors a, one per row (rows × k), in the order: the
+    /// capacitance's upper triangle by rows, its right-hand side, then per
+    /// output its direct term and its r coupling terms.
+    moments: DMatrix<f64>,
 }
 
 impl ModalResponse {
@@ -94,27 +103,35 @@ impl ModalResponse {
             .iter()
             .map(|m| (2.0 * PI * m.frequency_hz).powi(2))
             .collect();
-        let c_modal = phi.tr_mul(&(&lin.damping * &phi));
-        let c_modal = (&c_modal + c_modal.transpose()) * 0.5;
-        let eig = c_modal.symmetric_eigen();
-        let largest = eig.eigenvalues.amax();
-        let keep: Vec<usize> = (0..k)
-            .filter(|&i| eig.eigenvalues[i] > 1e-12 * largest && largest > 0.0)
-            .collect();
-        let damping = DMatrix::from_fn(k, keep.len(), |r, c| {
-            eig.eigenvectors[(r, keep[c])] * eig.eigenvalues[keep[c]].sqrt()
-        });
-        let project = |row: &DVector<f64>| phi.tr_mul(row);
+        // Φᵀ C_r Φ = (Φᵀ L)(Φᵀ L)ᵀ with C_r = L Lᵀ of the damping's rank.
+        let u = phi.tr_mul(&low_rank_factor(&lin.damping, 1e-12));
+        let g = phi.tr_mul(&lin.actuator);
+        let mut projected = vec![phi.tr_mul(lin.stroke_row())];
+        let root = lin.wing_root_rows.first();
+        projected.extend(root.map(|row| phi.tr_mul(row)));
+        let tip = lin.wing_tip_rows.first();
+        if let Some([x, y]) = tip {
+            projected.extend([phi.tr_mul(x), phi.tr_mul(y)]);
+        }
+        let r = u.ncols();
+        let mut rows: Vec<DVector<f64>> = Vec::new();
+        for a in 0..r {
+            for b in a..r {
+                rows.push(u.column(a).component_mul(&u.column(b)));
+            }
+        }
+        rows.extend((0..r).map(|a| g.component_mul(&u.column(a))));
+        for p in &projected {
+            rows.push(p.component_mul(&g));
+            rows.extend((0..r).map(|a| p.component_mul(&u.column(a))));
+        }
+        let moments = DMatrix::from_fn(rows.len(), k, |row, i| rows[row][i]);
         Ok(ModalResponse {
             eigenvalues,
-            force: phi.tr_mul(&lin.actuator),
-            damping,
-            root: lin.wing_root_rows.first().map(project),
-            stroke: project(lin.stroke_row()),
-            tip: lin
-                .wing_tip_rows
-                .first()
-                .map(|[x, y]| [project(x), project(y)]),
+            rank: r,
+            root: root.is_some(),
+            tip: tip.is_some(),
+            moments,
         })
     }
 
@@ -122,7 +139,7 @@ impl ModalResponse {
     /// number of degrees of freedom (a flexible wing), else the direct
     /// solve is as cheap.
     pub fn pays(&self) -> bool {
-        2 * self.damping.ncols() < self.eigenvalues.len()
+        2 * self.rank < self.eigenvalues.len()
     }
 
     /// The outputs at `frequency_hz` under the force amplitude `force` (N);
@@ -135,37 +152,37 @@ impl ModalResponse {
         if d.iter().any(|v| v.abs() <= 1e-13 * scale) {
             return None;
         }
-        let k = d.len();
-        let mut z: Vec<Complex64> = (0..k)
-            .map(|i| Complex64::new(force * self.force[i] / d[i], 0.0))
-            .collect();
-        let r = self.damping.ncols();
-        if r > 0 {
-            let u = &self.damping;
-            let t = DMatrix::from_fn(r, r, |a, b| {
-                let s: f64 = (0..k).map(|i| u[(i, a)] * u[(i, b)] / d[i]).sum();
-                let diag = if a == b {
-                    Complex64::new(0.0, -1.0 / omega)
-                } else {
-                    Complex64::new(0.0, 0.0)
-                };
-                diag + s
-            });
-            let rhs = DVector::from_fn(r, |a, _| {
-                (0..k).map(|i| z[i] * u[(i, a)]).sum::<Complex64>()
-            });
-            let y = t.lu().solve(&rhs)?;
-            for (i, zi) in z.iter_mut().enumerate() {
-                let s: Complex64 = (0..r).map(|a| y[a] * u[(i, a)]).sum();
-                *zi -= s / d[i];
+        let inverse = DVector::from_iterator(d.len(), d.iter().map(|v| 1.0 / v));
+        let sums = &self.moments * inverse;
+        let r = self.rank;
+        let triangle = r * (r + 1) / 2;
+        let y = if r > 0 {
+            let mut t = DMatrix::from_element(r, r, Complex64::new(0.0, 0.0));
+            let mut next = 0;
+            for a in 0..r {
+                t[(a, a)] = Complex64::new(sums[next], -1.0 / omega);
+                for b in a + 1..r {
+                    let s = Complex64::new(sums[next + b - a], 0.0);
+                    t[(a, b)] = s;
+                    t[(b, a)] = s;
+                }
+                next += r - a;
             }
-        }
-        let dot =
-            |row: &DVector<f64>| -> Complex64 { row.iter().zip(&z).map(|(r, z)| z * *r).sum() };
+            let rhs = DVector::from_fn(r, |a, _| Complex64::new(force * sums[triangle + a], 0.0));
+            t.lu().solve(&rhs)?
+        } else {
+            DVector::zeros(0)
+        };
+        let output = |o: usize| -> Complex64 {
+            let base = triangle + r + o * (r + 1);
+            let coupling: Complex64 = (0..r).map(|a| y[a] * sums[base + 1 + a]).sum();
+            Complex64::new(force * sums[base], 0.0) - coupling
+        };
+        let tip_first = 1 + usize::from(self.root);
         Some(Harmonic {
-            root: self.root.as_ref().map(dot),
-            stroke: dot(&self.stroke),
-            tip: self.tip.as_ref().map(|[x, y]| [dot(x), dot(y)]),
+            root: self.root.then(|| output(1)),
+            stroke: output(0),
+            tip: self.tip.then(|| [output(tip_first), output(tip_first + 1)]),
         })
     }
 }
