@@ -1,7 +1,7 @@
 //! Solver benchmarks: assembly, modal analysis and a 300-point frequency
 //! response of every preset; the app's whole per-change re-solve; and the
 //! 0.5 s start-up transient of Design 3, each of the last two in the
-//! paper's two-halves PRB model and in the attached-ring one; the beam
+//! default attached-ring PRB model and in the paper's two-halves one; the beam
 //! finite-element modal
 //! analysis of Design 3 at the default mesh and the beam model's 0.5 s
 //! start-up of Design 1. Run with `cargo bench`; README
@@ -23,21 +23,22 @@ fn resolve_analyses(c: &mut Criterion) {
     }
 }
 
-/// Design 3 in the attached-ring PRB model.
-fn attached_design3() -> Option<Design> {
+/// Design 3 in the paper's two-halves PRB model.
+fn paper_design3() -> Option<Design> {
     let mut design = preset("design3").ok()?;
-    design.options.prb_model = PrbModel::Attached;
+    design.options.prb_model = PrbModel::TwoHalves;
     Some(design)
 }
 
 /// What the design explorer re-solves on every change (a drag): modes,
 /// frequency response, forced response and the transient's initial state;
-/// every preset in the paper's model, Design 3 in the attached-ring one.
+/// every preset in the default attached-ring model, Design 3 in the
+/// paper's two-halves one.
 fn per_change(c: &mut Criterion) {
     let designs = PRESET_NAMES
         .iter()
         .filter_map(|name| Some((name.to_string(), preset(name).ok()?)))
-        .chain(attached_design3().map(|d| ("design3_attached".to_owned(), d)));
+        .chain(paper_design3().map(|d| ("design3_paper".to_owned(), d)));
     for (name, design) in designs {
         c.bench_function(&format!("resolve/{name}"), |b| {
             b.iter(|| resolve(black_box(&design)).map(|r| r.analysis.drive_hz))
@@ -50,7 +51,7 @@ fn transient(c: &mut Criterion) {
         .ok()
         .map(|d| ("design3_0.5s", d))
         .into_iter()
-        .chain(attached_design3().map(|d| ("design3_attached_0.5s", d)));
+        .chain(paper_design3().map(|d| ("design3_paper_0.5s", d)));
     let mut group = c.benchmark_group("start_up");
     group.sample_size(20);
     for (name, design) in designs {

@@ -3,9 +3,9 @@
 
 The paper gives no dimensions. Every dimension below is a plausible stock size;
 only the strut's lever arm on each wing (its attachment position along the wing)
-is tuned, by bisection on the PRB flapping eigenfrequency computed by
-`ringwing modal`, so that Designs 2, 3 and 4 land on the paper's Table 1 FE
-column (22.58, 21.88, 26.26 Hz). Rerun from the repository root:
+is tuned, by bisection on the flapping eigenfrequency of the paper's
+two-halves PRB model (`ringwing modal --model paper`), so that Designs 2, 3
+and 4 land on the paper's Table 1 FE column (22.58, 21.88, 26.26 Hz). Rerun from the repository root:
 
     python3 scripts/make_presets.py
 
@@ -57,13 +57,13 @@ def write(lever):
     def strut_design(n, title, desc):
         d = base(title, desc)
         return d
-    d2 = base("Design 2: two wings, struts to the ring", "The paper's Design 2 (Fig. 3): two wings hinged on the upper half of the ring, each driven by a strut from the lower half. " + "The paper gives no dimensions. These are plausible ones: a 10 cm wing span (35 mm wings on a 30 mm ring), a spring-steel ring (R 15 mm, strip 5 mm x 0.15 mm) and flexure hinges (25 um thick; 3 mm long at the wing root, 2 mm at the strut ends), 1 mm carbon spars with a 50 um PET membrane, 0.5 mm carbon struts and a 1.5 g solenoid. Only the strut's attachment on the wing (its lever arm about the wing hinge, the designer's main tuning handle) was then tuned, by bisection, so that the PRB flapping eigenfrequency lands on the paper's Table 1 FE value of 22.58 Hz; the struts are vertical at rest.")
+    d2 = base("Design 2: two wings, struts to the ring", "The paper's Design 2 (Fig. 3): two wings hinged on the upper half of the ring, each driven by a strut from the lower half. " + "The paper gives no dimensions. These are plausible ones: a 10 cm wing span (35 mm wings on a 30 mm ring), a spring-steel ring (R 15 mm, strip 5 mm x 0.15 mm) and flexure hinges (25 um thick; 3 mm long at the wing root, 2 mm at the strut ends), 1 mm carbon spars with a 50 um PET membrane, 0.5 mm carbon struts and a 1.5 g solenoid. Only the strut's attachment on the wing (its lever arm about the wing hinge, the designer's main tuning handle) was then tuned, by bisection, so that the flapping eigenfrequency of the paper's two-halves PRB model lands on the paper's Table 1 FE value of 22.58 Hz; the struts are vertical at rest. The default attached-ring PRB model, which sees where the hinges and struts attach, gives 21.77 Hz and the beam model 21.74 Hz.")
     L = lever[2]
     d2["wings"] = [mount(d60, "right"), mount(d120, "left")]
     d2["struts"] = [{"from": ringend(vertical_strut_angle(d60, L, 1, True)), "to": wingend(0, L)},
                     {"from": ringend(vertical_strut_angle(d120, L, -1, True)), "to": wingend(1, L)}]
     out["design2"] = d2
-    d3 = base("Design 3: four wings, struts to the ring", "The paper's Design 3 (Fig. 4): Design 2 doubled, four wings, the upper pair driven by struts from the lower ring half and the lower pair by struts from the upper half (the struts cross). " + "The paper gives no dimensions. These are plausible ones: a 10 cm wing span (35 mm wings on a 30 mm ring), a spring-steel ring (R 15 mm, strip 5 mm x 0.15 mm) and flexure hinges (25 um thick; 3 mm long at the wing root, 2 mm at the strut ends), 1 mm carbon spars with a 50 um PET membrane, 0.5 mm carbon struts and a 1.5 g solenoid. Only the strut's attachment on the wing (its lever arm about the wing hinge, the designer's main tuning handle) was then tuned, by bisection, so that the PRB flapping eigenfrequency lands on the paper's Table 1 FE value of 21.88 Hz; the struts are vertical at rest.")
+    d3 = base("Design 3: four wings, struts to the ring", "The paper's Design 3 (Fig. 4): Design 2 doubled, four wings, the upper pair driven by struts from the lower ring half and the lower pair by struts from the upper half (the struts cross). " + "The paper gives no dimensions. These are plausible ones: a 10 cm wing span (35 mm wings on a 30 mm ring), a spring-steel ring (R 15 mm, strip 5 mm x 0.15 mm) and flexure hinges (25 um thick; 3 mm long at the wing root, 2 mm at the strut ends), 1 mm carbon spars with a 50 um PET membrane, 0.5 mm carbon struts and a 1.5 g solenoid. Only the strut's attachment on the wing (its lever arm about the wing hinge, the designer's main tuning handle) was then tuned, by bisection, so that the flapping eigenfrequency of the paper's two-halves PRB model lands on the paper's Table 1 FE value of 21.88 Hz; the struts are vertical at rest. The default attached-ring PRB model, which sees where the hinges and struts attach, gives 22.65 Hz and the beam model 22.63 Hz.")
     L = lever[3]
     d3["wings"] = [mount(d60, "right"), mount(d120, "left"), mount(-d60, "right"), mount(-d120, "left")]
     d3["struts"] = [{"from": ringend(vertical_strut_angle(d60, L, 1, True)), "to": wingend(0, L)},
@@ -71,7 +71,7 @@ def write(lever):
                     {"from": ringend(vertical_strut_angle(-d60, L, 1, False)), "to": wingend(2, L)},
                     {"from": ringend(vertical_strut_angle(-d120, L, -1, False)), "to": wingend(3, L)}]
     out["design3"] = d3
-    d4 = base("Design 4: four wings, struts between wings", "The paper's Design 4 (Fig. 5): Design 3 with two struts removed; each remaining strut joins an upper wing to the lower wing below it. " + "The paper gives no dimensions. These are plausible ones: a 10 cm wing span (35 mm wings on a 30 mm ring), a spring-steel ring (R 15 mm, strip 5 mm x 0.15 mm) and flexure hinges (25 um thick; 3 mm long at the wing root, 2 mm at the strut ends), 1 mm carbon spars with a 50 um PET membrane, 0.5 mm carbon struts and a 1.5 g solenoid. Only the strut's attachment on the wing (its lever arm about the wing hinge, the designer's main tuning handle) was then tuned, by bisection, so that the PRB flapping eigenfrequency lands on the paper's Table 1 FE value of 26.26 Hz; the struts are vertical at rest.")
+    d4 = base("Design 4: four wings, struts between wings", "The paper's Design 4 (Fig. 5): Design 3 with two struts removed; each remaining strut joins an upper wing to the lower wing below it. " + "The paper gives no dimensions. These are plausible ones: a 10 cm wing span (35 mm wings on a 30 mm ring), a spring-steel ring (R 15 mm, strip 5 mm x 0.15 mm) and flexure hinges (25 um thick; 3 mm long at the wing root, 2 mm at the strut ends), 1 mm carbon spars with a 50 um PET membrane, 0.5 mm carbon struts and a 1.5 g solenoid. Only the strut's attachment on the wing (its lever arm about the wing hinge, the designer's main tuning handle) was then tuned, by bisection, so that the flapping eigenfrequency of the paper's two-halves PRB model lands on the paper's Table 1 FE value of 26.26 Hz; the struts are vertical at rest. The default attached-ring PRB model, which sees where the hinges and struts attach, gives 21.40 Hz and the beam model 21.37 Hz.")
     L = lever[4]
     d4["wings"] = [mount(d60, "right"), mount(d120, "left"), mount(-d60, "right"), mount(-d120, "left")]
     d4["struts"] = [{"from": wingend(2, L), "to": wingend(0, L)}, {"from": wingend(3, L), "to": wingend(1, L)}]
@@ -86,7 +86,7 @@ TARGETS = {2: 22.58, 3: 21.88, 4: 26.26}
 
 def flapping_hz(design, lever):
     write(lever)
-    out = subprocess.run(["target/release/ringwing", "modal", f"assets/designs/design{design}.json", "--json"],
+    out = subprocess.run(["target/release/ringwing", "modal", f"assets/designs/design{design}.json", "--json", "--model", "paper"],
                          capture_output=True, text=True, check=True)
     return json.loads(out.stdout)["flapping_frequency_hz"]
 

@@ -170,7 +170,7 @@ fn an_invalid_drag_is_refused_with_its_reason() {
 }
 
 /// The whole app on Design 3, paused at t = 0 after the start-up transient
-/// has finished, rendered by wgpu (the canvas through the project's own
+/// and the header's beam-model check have finished, rendered by wgpu (the canvas through the project's own
 /// pipeline) and compared with `tests/snapshots/design3.png`; the frame and
 /// solve times are masked. `UPDATE_SNAPSHOTS=1 cargo test --release --test
 /// app` rewrites it.
@@ -178,6 +178,7 @@ fn an_invalid_drag_is_refused_with_its_reason() {
 fn design3_snapshot() {
     let mut harness = harness_sized("design3", [1100.0, 700.0]);
     harness.state_mut().finish_start_up();
+    wait_until(&mut harness, 1000, "the FE check", RingwingApp::fe_check_hz);
     harness.run_steps(3);
     let timings = harness.state().timings_rect();
     harness.mask(timings.expand(2.0));
@@ -418,6 +419,8 @@ fn design3_fe_snapshot() {
     harness.run_steps(1);
     wait_for_fe(&mut harness);
     wait_for_fe_start_up(&mut harness);
+    // The PRB start-up drawn beside the FE one, whole.
+    harness.state_mut().finish_start_up();
     harness.run_steps(3);
     let timings = harness.state().timings_rect();
     harness.mask(timings.expand(2.0));
@@ -493,4 +496,50 @@ fn a_dragged_value_is_one_undo_step() {
         &before,
         "one undo step for the drag"
     );
+}
+
+/// The model switch offers three models: the default PRB (the attached
+/// ring), the paper's PRB and the FE beams. "paper PRB" analyses the design
+/// in the paper's two-halves model (the shown frequency is the library's
+/// solve of it in that model; undo returns to the default one). Once an
+/// edit settles, the results header shows the live beam-model check beside
+/// the PRB frequency, "FE 22.63 Hz, PRB +0.1 %", with the library's FE
+/// flapping frequency of the design.
+#[test]
+fn the_model_switch_has_three_models_and_the_header_checks_the_beam_model() {
+    use ringwing::analysis::fe_modal_analysis;
+    use ringwing::design::PrbModel;
+    use ringwing::fe::MeshDensity;
+
+    let mut harness = harness("design3");
+    let design = preset("design3").unwrap();
+    assert_eq!(design.options.prb_model, PrbModel::Attached);
+    let fe = fe_modal_analysis(&design, MeshDensity::default())
+        .unwrap()
+        .flapping_frequency_hz()
+        .unwrap();
+    let checked = wait_until(&mut harness, 1000, "the FE check", RingwingApp::fe_check_hz);
+    assert!((checked - fe).abs() < 1e-9, "{checked} vs {fe}");
+    harness.run_steps(1);
+    let prb = harness.state().flapping_hz().unwrap();
+    let line = format!("FE {fe:.2} Hz, PRB {:+.1} %", 100.0 * (prb - fe) / fe);
+    assert!(harness.query_by_label(&line).is_some(), "{line}");
+
+    harness.get_by_label("paper PRB").click();
+    harness.run_steps(2);
+    let mut paper = design.clone();
+    paper.options.prb_model = PrbModel::TwoHalves;
+    assert_eq!(harness.state().design(), &paper);
+    let f = harness.state().flapping_hz().unwrap();
+    let expected = Linearised::new(&paper).unwrap().flapping_hz().unwrap();
+    assert_eq!(f, expected);
+    assert!(
+        (f - 21.88).abs() < 0.01,
+        "the paper's model keeps Table 1: {f}"
+    );
+    assert!(harness.query_by_label(&shown_label(f)).is_some());
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &design);
+    assert_eq!(harness.state().flapping_hz().unwrap(), prb);
 }

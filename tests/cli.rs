@@ -91,7 +91,7 @@ fn a_printed_preset_reads_back_as_a_file() {
 
 #[test]
 fn modal_json_has_flapping_frequency_and_sorted_modes() {
-    let v = json(&["modal", "design3", "--json"]);
+    let v = json(&["modal", "design3", "--json", "--model", "paper"]);
     let f = v["flapping_frequency_hz"].as_f64().unwrap();
     assert!((f - 21.88).abs() < 0.02 * 21.88);
     let modes = v["modes"].as_array().unwrap();
@@ -169,6 +169,8 @@ fn set_overrides_a_parameter_on_every_subcommand() {
         "mechanism",
         "design2",
         "--json",
+        "--model",
+        "paper",
         "--set",
         "actuator.mass=0.003",
     ]);
@@ -205,7 +207,7 @@ fn set_overrides_a_parameter_on_every_subcommand() {
 
 #[test]
 fn mechanism_json_describes_bodies_joints_and_elements() {
-    let v = json(&["mechanism", "design3", "--json"]);
+    let v = json(&["mechanism", "design3", "--json", "--model", "paper"]);
     assert_eq!(v["bodies"].as_array().unwrap().len(), 10);
     assert_eq!(v["joints"].as_array().unwrap().len(), 12);
     assert_eq!(v["coordinates"], 30);
@@ -215,7 +217,23 @@ fn mechanism_json_describes_bodies_joints_and_elements() {
     assert!(v["bushings"][0]["stiffness"][1][1].as_f64().unwrap() > 0.0);
     assert!(v["actuator"]["force_amplitude"].as_f64().unwrap() > 0.0);
     assert_eq!(v["dampers"].as_array().unwrap().len(), 4);
-    assert!(ok(&["mechanism", "design3"]).contains("R1"));
+    assert!(ok(&["mechanism", "design3", "--model", "paper"]).contains("R1"));
+    // The default, attached-ring model: a ring node at each of the
+    // actuator's 2 points, the 4 hinges and the 4 struts' ring ends, and 4
+    // more that split the long arcs across the equator; one arc between
+    // each pair of neighbours; a beam connector per wing hinge and per strut
+    // end; no joints.
+    let v = json(&["mechanism", "design3", "--json"]);
+    let ring = &v["ring_element"];
+    assert_eq!(ring["nodes"].as_array().unwrap().len(), 14);
+    let arcs = ring["arcs"].as_array().unwrap();
+    assert_eq!(arcs.len(), 14);
+    assert_eq!(arcs[0]["mass"].as_array().unwrap().len(), 6);
+    assert_eq!(arcs[0]["stiffness"].as_array().unwrap().len(), 3);
+    assert_eq!(v["connectors"].as_array().unwrap().len(), 12);
+    assert_eq!(v["joints"].as_array().unwrap().len(), 0);
+    let e = bad(&["mechanism", "design3", "--model", "fe"]);
+    assert!(e.contains("model") && e.contains("export-inp"), "{e}");
 }
 
 #[test]
@@ -411,7 +429,8 @@ fn the_beam_mesh_can_be_refined() {
 /// `sweep --set` sweeps the overridden design: `--set ring.thickness=0.0002`
 /// gives exactly the library's `frequency_response` of Design 3 with that
 /// override (every point and the peak); the stiffer ring moves the peak up
-/// by more than 10 % from the unset sweep, to just below (within 5 %) the
+/// by more than 4 % from the unset sweep (measured 5.3 %: the flexures hold
+/// most of Design 3's strain energy), to just below (within 5 %) the
 /// overridden design's flapping eigenfrequency, as a damped resonance
 /// peaks. `--set actuator.force_amplitude=0.6` (twice the preset's) doubles
 /// every amplitude and leaves the phases, the peak frequency and its
@@ -441,7 +460,7 @@ fn sweep_set_sweeps_the_overridden_design() {
         num(&thicker["peak"], "frequency_hz"),
         num(&unset["peak"], "frequency_hz"),
     );
-    assert!(peak > 1.1 * peak0, "{peak0} -> {peak} Hz");
+    assert!(peak > 1.04 * peak0, "{peak0} -> {peak} Hz");
     let flapping = lin.flapping_hz().unwrap();
     assert!(
         peak < flapping && peak > 0.95 * flapping,

@@ -53,7 +53,7 @@ fn released_flapping(design: &Design, steps: u32, rho_infinity: f64) -> (f64, f6
 #[test]
 fn energy_is_conserved_over_a_hundred_periods() {
     let (worst, drift) = released_flapping(
-        &preset("design3").unwrap(),
+        &common::paper_preset("design3"),
         2 * TRANSIENT_STEPS_PER_PERIOD,
         0.95,
     );

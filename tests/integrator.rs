@@ -9,7 +9,6 @@ use std::f64::consts::PI;
 
 use nalgebra::DVector;
 use ringwing::analysis::{Linearised, TRANSIENT_STEPS_PER_PERIOD};
-use ringwing::design::preset;
 use ringwing::mechanism::{Damper, Mechanism};
 use ringwing::prb::{LinearModel, Transient, TransientSettings};
 
@@ -187,7 +186,7 @@ fn centre_of_mass(mech: &Mechanism, q: &DVector<f64>) -> [f64; 2] {
 /// centre by F t²/(2M) ≈ 2·10⁻¹⁴ m.
 #[test]
 fn internal_forces_keep_the_centre_of_mass_in_place() {
-    let lin = Linearised::new(&preset("design3").unwrap()).unwrap();
+    let lin = Linearised::new(&common::paper_preset("design3")).unwrap();
     let drive = lin.flapping_hz().unwrap();
     let mut free = lin.mechanism.clone();
     free.dampers.clear();
@@ -256,7 +255,7 @@ fn damper_on_a_hinged_body_is_a_rotational_damper_c_r_squared() {
 /// rotational damping c r_cp² = 1.500625·10⁻⁶ N m s.
 #[test]
 fn design3_wing_damper_reduces_to_c_r_cp_squared_at_the_hinge() {
-    let design = preset("design3").unwrap();
+    let design = common::paper_preset("design3");
     let mech = Mechanism::from_design(&design).unwrap();
     let c = design.aerodynamics.damping_coefficient;
     let r_cp = design.wing.centre_of_pressure_fraction * design.wing.span;

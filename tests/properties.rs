@@ -259,16 +259,19 @@ proptest! {
     /// Stiffness is linear in every Young's modulus and mass independent of
     /// it, so scaling all moduli by s scales K by s and leaves M: every PRB
     /// eigenfrequency scales by √s (relative 10⁻⁶; the rigid modes stay at
-    /// 0 Hz), and the flapping frequency with them. Powers of two only, as
-    /// for the beam model below: with other factors K's rounding changes,
-    /// and on the generated designs' worst-conditioned cases (two wings a
-    /// few 10⁻⁵ rad apart on a ring, flexures 5 µm thick) a mode then moved
-    /// by 1.6·10⁻⁶, round-off rather than physics; the presets are checked
-    /// at other factors in `prb_preset_frequencies_scale_as_the_root_of_the_moduli`.
+    /// 0 Hz), and the flapping frequency with them. Powers of four only:
+    /// with other factors K's rounding changes, and on the generated
+    /// designs' worst-conditioned cases (two wings a few 10⁻⁵ rad apart on a
+    /// ring, flexures 5 µm thick) a mode then moved by 1.6·10⁻⁶; and the
+    /// attached-ring model's arc masses come from a Cholesky condensation of
+    /// the arc's stiffness, exact under scaling only where √s is (at s = 0.5
+    /// a 50 µm ring's mode moved by 1.7·10⁻⁵). That is round-off rather than
+    /// physics; the presets are checked at other factors in
+    /// `prb_preset_frequencies_scale_as_the_root_of_the_moduli`.
     #[test]
     fn prb_frequencies_scale_as_the_root_of_the_moduli(
         d in design(),
-        s in prop::sample::select(vec![0.25, 0.5, 2.0, 4.0]),
+        s in prop::sample::select(vec![0.25, 4.0, 1.0 / 16.0, 16.0]),
     ) {
         let Ok(base) = Linearised::new(&d) else { return Ok(()) };
         let scaled = Linearised::new(&with_moduli_scaled(&d, s)).unwrap();

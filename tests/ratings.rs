@@ -3,9 +3,11 @@
 //! the ring's peak bending stress from the actuator stroke (Roark, §2).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use std::f64::consts::PI;
 
-use ringwing::design::{Design, preset};
+use ringwing::design::Design;
 use ringwing::mechanism::{Joint, Mechanism};
 use ringwing::prb::{LinearModel, modal_analysis, static_response};
 
@@ -16,7 +18,7 @@ fn rel(a: f64, b: f64) -> f64 {
 /// Design 3 with its wing flexures made l × 3 mm × 50 µm spring steel,
 /// E = 210 GPa, allowed stress 1200 MPa (the worked examples of docs/model.md §3).
 fn design3_with_wing_hinge(length: f64) -> Design {
-    let mut d = preset("design3").unwrap();
+    let mut d = common::paper_preset("design3");
     let h = &mut d.wing_hinge;
     h.length = length;
     h.width = 3e-3;
@@ -119,7 +121,7 @@ fn wing_flexure_stiffness_stress_and_rotation_limit() {
 /// form E w t³/(12 l) of each flexure's dimensions.
 #[test]
 fn plane_strain_option_scales_every_flexure_by_its_own_poisson_factor() {
-    let mut plain = preset("design3").unwrap();
+    let mut plain = common::paper_preset("design3");
     plain.strut_hinge.material.poissons_ratio = 0.35;
     let mut strained = plain.clone();
     strained.options.plane_strain_hinges = true;
@@ -175,7 +177,7 @@ fn plane_strain_option_scales_every_flexure_by_its_own_poisson_factor() {
 #[test]
 fn ring_stress_from_the_stroke_follows_roark() {
     for name in ["design3", "ring"] {
-        let d = preset(name).unwrap();
+        let d = common::paper_preset(name);
         let ring = &d.ring;
         let (r, w, t, e) = (
             ring.radius,
@@ -219,7 +221,7 @@ fn ring_stress_from_the_stroke_follows_roark() {
 /// stiffness.
 #[test]
 fn ring_stress_of_the_static_stroke_is_that_of_the_load_point_moment() {
-    let d = preset("ring").unwrap();
+    let d = common::paper_preset("ring");
     let mech = Mechanism::from_design(&d).unwrap();
     let lin = LinearModel::new(&mech).unwrap();
     let modal = modal_analysis(&lin).unwrap();

@@ -5,6 +5,8 @@
 //! envelope against 1 − exp(−t/τ), τ = 2Q/ω (docs/model.md §6).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use std::f64::consts::PI;
 
 use ringwing::analysis::response_at;
@@ -102,10 +104,10 @@ fn quality_factor_and_amplification_from_the_half_power_points() {
 /// points and X_ss the amplitude the start-up settles at (its largest
 /// rotation over 0.4 to 0.5 s, some 8τ on; the nonlinear transient's,
 /// about 4 % below the linear steady amplitude): 16.5°, 22.3° and 24.4° at
-/// 0.05, 0.10 and 0.15 s, within 5 %.
+/// 0.05, 0.10 and 0.15 s, within 5 %, in the paper's two-halves model.
 #[test]
 fn start_up_follows_the_resonance_envelope() {
-    let design = preset("design3").unwrap();
+    let design = common::paper_preset("design3");
     let lin = Linearised::new(&design).unwrap();
     let drive = lin.drive_hz().unwrap();
     let (_, q) = independent_peak(&lin);

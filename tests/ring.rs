@@ -39,7 +39,7 @@ fn worked_example_stiffness() {
 /// beam model checks Roark independently (tests/fe_beam.rs).
 #[test]
 fn static_diametral_stiffness_of_the_free_ring() {
-    let design = preset("ring").unwrap();
+    let design = common::paper_preset("ring");
     let mech = Mechanism::from_design(&design).unwrap();
     let lin = LinearModel::new(&mech).unwrap();
     let modal = modal_analysis(&lin).unwrap();
@@ -65,7 +65,7 @@ fn static_diametral_stiffness_of_the_free_ring() {
 /// rigid modes of free flight.
 #[test]
 fn hoppe_n2_frequency_and_rigid_modes() {
-    let design = preset("ring").unwrap();
+    let design = common::paper_preset("ring");
     let lin = LinearModel::new(&Mechanism::from_design(&design).unwrap()).unwrap();
     let modal = modal_analysis(&lin).unwrap();
     let rigid = modal

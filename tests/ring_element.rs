@@ -404,3 +404,61 @@ fn the_hinge_angle_derivative_follows_the_beam_model() {
         );
     }
 }
+
+/// Attachments closer along the ring than its thickness share one ring
+/// node, each at its own point on it: Design 3 with strut 0's ring end
+/// 0.004 rad (0.06 mm) from the lower right hinge builds one node fewer,
+/// solves (as an arc element that short, its axial mode near 10 MHz would
+/// swamp the modes in round-off) and keeps the beam model's flapping
+/// frequency within 1 %.
+#[test]
+fn attachments_closer_than_the_ring_thickness_share_a_node() {
+    use ringwing::design::StrutEnd;
+    let base = preset("design3").unwrap();
+    let mut close = base.clone();
+    let hinge = close.wings[2].ring_angle;
+    close.struts[0].from = StrutEnd::Ring {
+        angle: hinge + 0.004,
+    };
+    close.validate().unwrap();
+    let nodes = |d: &Design| {
+        let mech = Mechanism::from_design(d).unwrap();
+        mech.ring_element.unwrap().nodes.len()
+    };
+    assert_eq!(nodes(&close), nodes(&base) - 1);
+    let (prb, fe) = attached_and_fe(&close);
+    assert!(
+        (prb - fe).abs() < 0.01 * fe,
+        "{prb} Hz vs the beam model's {fe} Hz"
+    );
+}
+
+/// A mode followed through an edit by its shape: every mode of Design 3 is
+/// most like itself (MAC 1), and after moving every strut lever by 3 % the
+/// flapping mode is most like the new flapping mode (MAC above 0.99).
+#[test]
+fn modes_are_followed_by_their_shape() {
+    use ringwing::analysis::Linearised;
+    use ringwing::design::StrutEnd;
+    let base = Linearised::new(&preset("design3").unwrap()).unwrap();
+    let mass = base.linear.system.mass_matrix();
+    for (i, mode) in base.modal.modes.iter().enumerate().skip(3) {
+        let (j, mac) = base.modal.most_like(&mode.shape, &mass).unwrap();
+        assert_eq!(j, i);
+        assert!((mac - 1.0).abs() < 1e-9, "mode {i}: {mac}");
+    }
+    let mut moved = preset("design3").unwrap();
+    for strut in &mut moved.struts {
+        if let StrutEnd::Wing { position, .. } = &mut strut.to {
+            *position *= 1.03;
+        }
+    }
+    let edited = Linearised::new(&moved).unwrap();
+    let flapping = base.modal.flapping_mode().unwrap();
+    let (j, mac) = edited
+        .modal
+        .most_like(&flapping.shape, &edited.linear.system.mass_matrix())
+        .unwrap();
+    assert_eq!(Some(j), edited.modal.flapping);
+    assert!(mac > 0.99, "{mac}");
+}

@@ -8,15 +8,18 @@ use ringwing::design::{PRESET_NAMES, PrbModel, preset};
 use ringwing::modes::ModeKind;
 
 /// A regression check of the calibration, not a check of the physics: the
-/// presets' strut levers were bisected until this very PRB frequency landed
-/// on the paper's Table 1 FE column (22.58, 21.88, 26.26 Hz), so this pins
-/// the PRB model's output on the presets at 10⁻⁴. What guards the physics
+/// presets' strut levers were bisected until the flapping frequency of the
+/// paper's two-halves PRB model landed on the paper's Table 1 FE column
+/// (22.58, 21.88, 26.26 Hz), so this pins that model's output on the
+/// presets at 10⁻⁴. What guards the physics
 /// is the PRB model against the beam model and the closed forms of the
 /// other test files.
 #[test]
 fn presets_stay_on_their_table_1_calibration() {
     for (name, paper_hz) in [("design2", 22.58), ("design3", 21.88), ("design4", 26.26)] {
-        let lin = Linearised::new(&preset(name).unwrap()).unwrap();
+        let mut design = preset(name).unwrap();
+        design.options.prb_model = PrbModel::TwoHalves;
+        let lin = Linearised::new(&design).unwrap();
         let f = lin.flapping_hz().unwrap();
         assert!(
             (f - paper_hz).abs() < 1e-4 * paper_hz,

@@ -2,7 +2,7 @@
 //! state and push commands; [`super::RingwingApp::apply`], once per frame,
 //! is the only place that writes the design, the history and the files.
 
-use crate::design::Design;
+use crate::design::{Design, PrbModel};
 
 use super::{ModelView, Motion};
 
@@ -33,6 +33,9 @@ pub enum Command {
     SetSymmetric(bool),
     /// Show the PRB or the FE model in the results and on the canvas.
     SetModel(ModelView),
+    /// Analyse the design in this pseudo-rigid-body model (a design option,
+    /// so one undo step) and show the PRB results.
+    SetPrbModel(PrbModel),
     /// What the canvas animates.
     SetMotion(Motion),
     /// Show the beam model's start-up on the canvas: replayed, or at its

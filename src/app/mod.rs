@@ -12,6 +12,7 @@
 mod canvas;
 mod canvas_view;
 mod command;
+mod fe_check;
 mod fe_view;
 mod files;
 mod history;
@@ -137,6 +138,9 @@ struct Jobs {
     fe: fe_view::FeState,
     /// The design the FE state belongs to.
     fe_design: Option<Design>,
+    /// The live check of the last settled design's beam-model flapping
+    /// frequency, shown beside the PRB model's.
+    fe_check: Option<fe_check::FeCheck>,
 }
 
 /// How the results are shown (not saved).
@@ -226,6 +230,7 @@ impl RingwingApp {
                 shown_flapping_hz: None,
                 fe: fe_view::FeState::Idle,
                 fe_design: None,
+                fe_check: None,
             },
             view: ViewSettings {
                 motion: Motion::Forced,
@@ -403,8 +408,34 @@ impl RingwingApp {
         self.jobs.fe.poll();
     }
 
+    /// Starts the live beam-model check of the design once an edit settles
+    /// (not while a handle or value is dragged), and moves it on.
+    fn step_fe_check(&mut self) {
+        let stale = self
+            .jobs
+            .fe_check
+            .as_ref()
+            .is_none_or(|c| c.design() != &self.saved.design);
+        if self.edit.is_none() && stale {
+            self.jobs.fe_check = Some(fe_check::FeCheck::start(&self.saved.design));
+        }
+        if let Some(check) = self.jobs.fe_check.as_mut() {
+            check.poll();
+        }
+    }
+
+    /// The live check's beam-model flapping frequency, Hz, once solved for
+    /// the current design.
+    pub fn fe_check_hz(&self) -> Option<f64> {
+        let check = self.jobs.fe_check.as_ref()?;
+        if check.design() != &self.saved.design {
+            return None;
+        }
+        check.result()?.as_ref().ok().copied()
+    }
+
     /// Where the named controls (`symmetric`, `save`, `load`, `export csv`,
-    /// `model prb`, `model fe`) were drawn in the last frame.
+    /// `model prb`, `model paper`, `model fe`) were drawn in the last frame.
     pub fn controls(&self) -> &[(&'static str, egui::Rect)] {
         &self.layout.controls
     }
@@ -428,6 +459,17 @@ impl RingwingApp {
         let t0 = Instant::now();
         let resolved = resolve(&design)?;
         let solve_time = t0.elapsed();
+        // The mode animated follows its shape through the edit, not its rank.
+        if let Motion::Mode(i) = self.view.motion
+            && let Some(old) = self.jobs.solved.as_ref()
+            && let Some(shape) = old.lin.modal.modes.get(i).map(|m| &m.shape)
+            && let Some((j, _)) = resolved
+                .lin
+                .modal
+                .most_like(shape, &resolved.lin.linear.system.mass_matrix())
+        {
+            self.view.motion = Motion::Mode(j);
+        }
         self.jobs.shown_flapping_hz = resolved.lin.modal.flapping_frequency_hz();
         self.jobs.start_up = Some(Recorder::new(resolved.start_up));
         self.jobs.solved = Some(Solved {
@@ -502,6 +544,13 @@ impl RingwingApp {
             Command::OpenLink(fragment) => self.open_link(&fragment),
             Command::SetSymmetric(on) => self.saved.symmetric = on,
             Command::SetModel(view) => self.view.model_view = view,
+            Command::SetPrbModel(model) => {
+                let mut design = self.saved.design.clone();
+                design.options.prb_model = model;
+                if self.propose(design) {
+                    self.view.model_view = ModelView::Prb;
+                }
+            }
             Command::SetMotion(motion) => self.view.motion = motion,
             Command::ShowFeStartUp { peak } => {
                 self.view.motion = Motion::StartUp;
@@ -646,7 +695,14 @@ impl eframe::App for RingwingApp {
         web::each_frame(self);
         self.step_start_up();
         self.step_fe();
-        let computing = self.jobs.start_up.as_ref().is_some_and(|j| !j.done()) || self.fe_running();
+        self.step_fe_check();
+        let checking = self
+            .jobs
+            .fe_check
+            .as_ref()
+            .is_some_and(|c| c.result().is_none());
+        let computing =
+            self.jobs.start_up.as_ref().is_some_and(|j| !j.done()) || self.fe_running() || checking;
         if self.view.playing || computing {
             ctx.request_repaint();
         }

@@ -5,10 +5,12 @@
 use eframe::egui::{self, RichText};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
+use super::fe_check;
 use super::fe_view::{self, FeState, ModelView, StartUpState};
 use super::theme::Palette;
 use super::{Command, Motion, RingwingApp};
 use crate::analysis::{FrequencyResponse, ModeSummary, START_UP_SECONDS, StartUp as _};
+use crate::design::PrbModel;
 
 /// The paper's Table 1: (preset, FE frequency Hz, test frequency Hz).
 const TABLE_1: [(&str, f64, f64); 3] = [
@@ -22,20 +24,47 @@ pub fn results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     egui::ScrollArea::vertical().show(ui, |ui| {
         ui.horizontal(|ui| {
             ui.label("model");
-            let mut model = app.view.model_view;
-            let prb = ui
-                .selectable_value(&mut model, ModelView::Prb, "PRB")
-                .on_hover_text("The pseudo-rigid-body multibody model, re-solved on every change");
-            let fe = ui
-                .selectable_value(&mut model, ModelView::Fe, "FE beams")
-                .on_hover_text(
+            let shown = app.view.model_view;
+            let prb_model = app.saved.design.options.prb_model;
+            let choices = [
+                (
+                    "model prb",
+                    "PRB",
+                    Some(PrbModel::Attached),
+                    "The pseudo-rigid-body model that sees where hinges and struts attach \
+                     (the ring condensed onto its attachment points, flexures as beams), \
+                     re-solved on every change",
+                ),
+                (
+                    "model paper",
+                    "paper PRB",
+                    Some(PrbModel::TwoHalves),
+                    "The paper's pseudo-rigid-body model: two rigid ring halves, flexures as \
+                     pins at the ring (the presets' Table 1 calibration), re-solved on every \
+                     change",
+                ),
+                (
+                    "model fe",
+                    "FE beams",
+                    None,
                     "The beam finite-element model of the same design (real flexures, the \
                      ring's own modes), solved in the background",
-                );
-            app.layout.controls.push(("model prb", prb.rect));
-            app.layout.controls.push(("model fe", fe.rect));
-            if model != app.view.model_view {
-                app.commands.push(Command::SetModel(model));
+                ),
+            ];
+            for (name, label, model, hover) in choices {
+                let selected = match model {
+                    Some(m) => shown == ModelView::Prb && prb_model == m,
+                    None => shown == ModelView::Fe,
+                };
+                let response = ui.selectable_label(selected, label).on_hover_text(hover);
+                app.layout.controls.push((name, response.rect));
+                if response.clicked() && !selected {
+                    app.commands.push(match model {
+                        Some(m) if m != prb_model => Command::SetPrbModel(m),
+                        Some(_) => Command::SetModel(ModelView::Prb),
+                        None => Command::SetModel(ModelView::Fe),
+                    });
+                }
             }
         });
         if let Some(results) = ModelResults::of(app, ui) {
@@ -156,6 +185,18 @@ fn model_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui, results: &ModelRes
         "solved in {:.0} ms",
         results.solve_time.as_secs_f64() * 1e3
     ));
+    if results.model == ModelView::Prb {
+        let check = app
+            .jobs
+            .fe_check
+            .as_ref()
+            .filter(|c| c.design() == &app.saved.design);
+        ui.label(fe_check::summary(check, results.flapping_hz))
+            .on_hover_text(
+                "The beam finite-element model's flapping frequency of this design, solved \
+                 in the background once an edit settles, and how far the PRB model is from it",
+            );
+    }
     ui.label(&results.details);
     if let Some(response) = &results.response {
         response_summary_ui(ui, response);

@@ -11,11 +11,14 @@ use crate::report::{self, Format};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Model {
     /// The pseudo-rigid-body multibody model the design names (by default
-    /// the paper's two-halves model).
+    /// the attached-ring model).
     Prb,
     /// The attached-ring PRB model: the ring condensed onto its attachment
     /// points, flexures as beam connectors.
     Attached,
+    /// The paper's PRB model: two rigid ring halves, flexures as pins at
+    /// the ring points.
+    Paper,
     /// The beam finite-element model.
     Fe,
 }
@@ -60,7 +63,7 @@ impl MeshArgs {
     /// or the PRB model, which refuses `--refine`.
     pub fn model(&self, model: Model) -> Result<report::Model> {
         match model {
-            Model::Prb | Model::Attached => self.prb().map(|()| report::Model::Prb),
+            Model::Prb | Model::Attached | Model::Paper => self.prb().map(|()| report::Model::Prb),
             Model::Fe => Ok(report::Model::Fe(self.density())),
         }
     }
@@ -127,6 +130,10 @@ pub enum Command {
         /// Print JSON (SI units) instead of a table.
         #[arg(long)]
         json: bool,
+        /// Which pseudo-rigid-body model (`fe` has none: `export-inp` writes
+        /// the beam model).
+        #[arg(long, value_enum, default_value = "prb")]
+        model: Model,
     },
     /// Eigenfrequencies and the flapping mode.
     Modal {

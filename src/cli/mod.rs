@@ -110,10 +110,13 @@ fn open_app() -> ExitCode {
 }
 
 /// `design` in the PRB model `model` asks for: the attached-ring model for
-/// `--model attached`, else as the design names it.
+/// `--model attached`, the paper's two halves for `--model paper`, else as
+/// the design names it.
 fn with_model(mut design: Design, model: Model) -> Design {
-    if model == Model::Attached {
-        design.options.prb_model = PrbModel::Attached;
+    match model {
+        Model::Attached => design.options.prb_model = PrbModel::Attached,
+        Model::Paper => design.options.prb_model = PrbModel::TwoHalves,
+        Model::Prb | Model::Fe => {}
     }
     design
 }
@@ -124,8 +127,20 @@ pub fn run(command: &Command) -> Result<String> {
     match command {
         Command::Presets => Ok(report::presets()?.to_text()),
         Command::Preset { name } => Ok(report::preset(name)?.to_text()),
-        Command::Mechanism { design, json } => {
-            report::mechanism(&load_design(design)?)?.write(json_or_text(*json))
+        Command::Mechanism {
+            design,
+            json,
+            model,
+        } => {
+            if *model == Model::Fe {
+                return Err(Error::invalid(
+                    "model",
+                    "fe",
+                    "must be a pseudo-rigid-body model (prb, attached or paper); export-inp \
+                     writes the beam model",
+                ));
+            }
+            report::mechanism(&with_model(load_design(design)?, *model))?.write(json_or_text(*json))
         }
         Command::Modal {
             design,

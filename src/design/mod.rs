@@ -253,12 +253,12 @@ pub struct ModelOptions {
 pub enum PrbModel {
     /// The ring as a linear super-element with a node at every point where
     /// something attaches to it, riding in floating frames; flexures as
-    /// beam connectors or pins at their middles.
+    /// beam connectors or pins at their middles (the default).
+    #[default]
     Attached,
     /// The paper's model (§4.5): two rigid ring halves joined by the ring's
-    /// stiffness, flexures as pins at the ring points (the default, on
-    /// which the presets are calibrated).
-    #[default]
+    /// stiffness, flexures as pins at the ring points (the model the
+    /// presets' strut levers were tuned in, to Table 1).
     TwoHalves,
 }
 

@@ -13,8 +13,11 @@ use crate::design::{Design, FlexureHinge, FlexureModel, PrbModel, StrutEnd, Wing
 use crate::error::{Error, Result};
 use crate::fe::Section;
 
-/// Ring angles closer than this (rad) are one ring node.
-const SAME_ANGLE: f64 = 1e-9;
+/// Attachments closer along the ring than this many ring thicknesses share
+/// one ring node (each at its own point on it). An arc that short is not a
+/// thin curved beam but a solid block, and as an element its axial mode
+/// (some 10 MHz) would swamp the mechanism's modes in round-off.
+const SAME_NODE_THICKNESSES: f64 = 1.0;
 
 /// Share of the ring's mass lumped on each of R1 and R2: 0.29715.
 ///
@@ -489,14 +492,20 @@ fn attached(design: &Design) -> Result<Mechanism> {
             }
         }
     }
-    let angles = ring_node_angles(&attachments, SAME_ANGLE);
+    let same = SAME_NODE_THICKNESSES * ring.thickness / r;
+    let angles = ring_node_angles(&attachments, same);
+    // The node an attachment merged into: the nearest, within `same`.
     let node_at = |angle: f64| -> Result<usize> {
+        let apart = |a: f64| {
+            let d = (a - angle).rem_euclid(2.0 * PI);
+            d.min(2.0 * PI - d)
+        };
         angles
             .iter()
-            .position(|&a| {
-                let d = (a - angle).rem_euclid(2.0 * PI);
-                d < 2.0 * SAME_ANGLE || 2.0 * PI - d < 2.0 * SAME_ANGLE
-            })
+            .enumerate()
+            .min_by(|a, b| apart(*a.1).total_cmp(&apart(*b.1)))
+            .filter(|(_, a)| apart(**a) <= same * (1.0 + 1e-9))
+            .map(|(i, _)| i)
             .ok_or_else(|| Error::invalid("ring", angle, "no ring node at this angle"))
     };
     let top = node_at(PI / 2.0)?;

@@ -56,11 +56,43 @@ impl ModalAnalysis {
     pub fn elastic(&self) -> impl Iterator<Item = &Mode> {
         self.modes.iter().filter(|m| m.kind != ModeKind::Rigid)
     }
+
+    /// The mode whose shape is most like `shape` (body coordinates of the
+    /// same bodies, as [`Mode::shape`]) and how alike, by the mass-weighted
+    /// modal assurance criterion MAC = (aᵀMb)² / ((aᵀMa)(bᵀMb)) with
+    /// `mass` the body coordinates' mass matrix (1: the same shape, 0:
+    /// mass-orthogonal). `None` when the sizes differ or `shape` carries
+    /// no mass. This follows a mode through an edit by its shape rather
+    /// than by its rank.
+    pub fn most_like(&self, shape: &DVector<f64>, mass: &DMatrix<f64>) -> Option<(usize, f64)> {
+        if shape.len() != mass.nrows() || mass.nrows() != mass.ncols() {
+            return None;
+        }
+        let weighted = mass * shape;
+        let own = shape.dot(&weighted);
+        if own <= 0.0 {
+            return None;
+        }
+        self.modes
+            .iter()
+            .enumerate()
+            .filter(|(_, m)| m.shape.len() == shape.len())
+            .map(|(i, m)| {
+                let cross = m.shape.dot(&weighted);
+                let theirs = m.shape.dot(&(mass * &m.shape));
+                (i, cross * cross / (own * theirs))
+            })
+            .filter(|(_, mac)| mac.is_finite())
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+    }
 }
 
 /// Relative size (to the largest) below which an elastic eigenvalue ω²
-/// counts as a degree of freedom with no stiffness.
-const ZERO_EIGENVALUE: f64 = 1e-12;
+/// counts as a degree of freedom with no stiffness. The round-off of the
+/// reduced eigenproblem is about ε λ_max ≈ 2·10⁻¹⁶ λ_max, so this sits 50
+/// times above it: the attached-ring model's stiff directions reach
+/// λ_max ≈ 10¹⁵ s⁻², where a 5 Hz mode is 10⁻¹² of it.
+const ZERO_EIGENVALUE: f64 = 1e-14;
 
 /// L⁻¹ for the Cholesky factor L Lᵀ = `mass`; `Err` with `why` when `mass`
 /// is not positive definite.

@@ -229,8 +229,18 @@ const f3 = cliFlapping("design3");
   const hinge = s.handles.find((h) => h.label === "wing 0 hinge handle");
   await page.mouse.move(hinge.x, hinge.y);
   await page.mouse.down();
-  await page.mouse.move(hinge.x - 30, hinge.y - 20, { steps: 10 });
+  // The re-solve each drag frame takes in the page (a measurement for
+  // README, not a check: speed is measured by the benchmarks).
+  const solves = [];
+  for (let k = 1; k <= 10; k++) {
+    await page.mouse.move(hinge.x - 3 * k, hinge.y - 2 * k);
+    solves.push((await frames(page, 1)).solve_seconds * 1e3);
+  }
   await page.mouse.up();
+  solves.sort((a, b) => a - b);
+  console.log(
+    `re-solve per drag frame in the page: median ${solves[5].toFixed(1)} ms, largest ${solves[9].toFixed(1)} ms`,
+  );
   const dragged = await frames(page);
   check(
     Math.abs(dragged.flapping_frequency_hz - f3) > 0.01,

@@ -126,3 +126,11 @@ pub fn hoppe_n2_hz(ring: &Ring) -> f64 {
     let rho_a = ring.material.density * ring.width * ring.thickness;
     6.0 / 5f64.sqrt() * (ei / (rho_a * ring.radius.powi(4))).sqrt() / (2.0 * std::f64::consts::PI)
 }
+
+/// Shipped design `name` in the paper's two-halves PRB model (for the
+/// checks of that model's own identities and calibration).
+pub fn paper_preset(name: &str) -> ringwing::design::Design {
+    let mut design = ringwing::design::preset(name).expect("a shipped design");
+    design.options.prb_model = ringwing::design::PrbModel::TwoHalves;
+    design
+}
