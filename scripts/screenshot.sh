@@ -25,7 +25,7 @@ trap 'kill "$app" "$xvfb" 2>/dev/null || true' EXIT
 sleep 2
 # A fresh persistence folder, so the app opens on its default design.
 export XDG_DATA_HOME="$(mktemp -d)"
-DISPLAY="$display" target/release/ringwing &
+DISPLAY="$display" "${CARGO_TARGET_DIR:-target}/release/ringwing" &
 app=$!
 sleep 8
 import -display "$display" -window root docs/screenshot.png

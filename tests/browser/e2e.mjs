@@ -117,6 +117,16 @@ async function state(page) {
 }
 
 /// Waits until the app has drawn `n` more frames.
+/// Whether the page's frequency `page` (Hz) is the native command line's
+/// `native` for the same design file. Not to the bit: the browser's maths
+/// library differs from the native one in the last bit of sin and cos, and
+/// the attached-ring model, whose frequencies span five decades (stiff
+/// ring nodes and connectors), turns that into about 10⁻⁵ of the flapping
+/// frequency (measured 8.7·10⁻⁶).
+function nativeAgrees(page, native) {
+  return Math.abs(page - native) <= 1e-4 * Math.abs(native);
+}
+
 async function frames(page, n = 4) {
   const start = (await state(page)).frames;
   await page.waitForFunction(
@@ -260,8 +270,8 @@ const f3 = cliFlapping("design3");
   await download.saveAs(savedPath);
   const savedHz = cliFlapping(savedPath);
   check(
-    Math.abs(savedHz - dragged.flapping_frequency_hz) < 1e-9,
-    `Save downloads ${download.suggestedFilename()}, which the command line solves to the shown ${savedHz.toFixed(4)} Hz`,
+    nativeAgrees(dragged.flapping_frequency_hz, savedHz),
+    `Save downloads ${download.suggestedFilename()}, which the command line solves to the shown frequency (${savedHz.toFixed(6)} Hz, page ${dragged.flapping_frequency_hz.toFixed(6)} Hz)`,
   );
 
   // Load opens a design from the file picker; a malformed file is refused.
@@ -287,15 +297,16 @@ const f3 = cliFlapping("design3");
   };
   s = await load(editedPath);
   const editedHz = cliFlapping(editedPath);
+  const loadedHz = s.flapping_frequency_hz;
   check(
-    Math.abs(s.flapping_frequency_hz - editedHz) < 1e-9,
-    `Load opens a design from the file picker (${s.flapping_frequency_hz.toFixed(4)} Hz, command line ${editedHz.toFixed(4)} Hz)`,
+    nativeAgrees(loadedHz, editedHz),
+    `Load opens a design from the file picker (${loadedHz.toFixed(6)} Hz, command line ${editedHz.toFixed(6)} Hz)`,
   );
   const brokenPath = path.join(scratch, "broken.json");
   fs.writeFileSync(brokenPath, '{ "ring": ');
   s = await load(brokenPath);
   check(
-    typeof s.message === "string" && s.message.includes("broken.json") && Math.abs(s.flapping_frequency_hz - editedHz) < 1e-9,
+    typeof s.message === "string" && s.message.includes("broken.json") && s.flapping_frequency_hz === loadedHz,
     `a malformed file is refused, naming it, and the design is kept (message: ${s.message})`,
   );
   await page.keyboard.press("Control+Z");
