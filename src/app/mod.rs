@@ -409,14 +409,11 @@ impl RingwingApp {
     }
 
     /// Starts the live beam-model check of the design once an edit settles
-    /// (not while a handle or value is dragged), and moves it on.
+    /// (not while a handle or value is dragged) while a PRB view shows it
+    /// (the FE view solves the beam model itself), and moves it on.
     fn step_fe_check(&mut self) {
-        let stale = self
-            .jobs
-            .fe_check
-            .as_ref()
-            .is_none_or(|c| c.design() != &self.saved.design);
-        if self.edit.is_none() && stale {
+        let settled = self.edit.is_none() && self.view.model_view == ModelView::Prb;
+        if settled && self.current_fe_check().is_none() {
             self.jobs.fe_check = Some(fe_check::FeCheck::start(&self.saved.design));
         }
         if let Some(check) = self.jobs.fe_check.as_mut() {
@@ -424,14 +421,19 @@ impl RingwingApp {
         }
     }
 
+    /// The live beam-model check of the current design, if one is under
+    /// way or done.
+    fn current_fe_check(&self) -> Option<&fe_check::FeCheck> {
+        self.jobs
+            .fe_check
+            .as_ref()
+            .filter(|c| c.design() == &self.saved.design)
+    }
+
     /// The live check's beam-model flapping frequency, Hz, once solved for
     /// the current design.
     pub fn fe_check_hz(&self) -> Option<f64> {
-        let check = self.jobs.fe_check.as_ref()?;
-        if check.design() != &self.saved.design {
-            return None;
-        }
-        check.result()?.as_ref().ok().copied()
+        self.current_fe_check()?.result()?.as_ref().ok().copied()
     }
 
     /// Where the named controls (`symmetric`, `save`, `load`, `export csv`,

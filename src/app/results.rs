@@ -186,16 +186,14 @@ fn model_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui, results: &ModelRes
         results.solve_time.as_secs_f64() * 1e3
     ));
     if results.model == ModelView::Prb {
-        let check = app
-            .jobs
-            .fe_check
-            .as_ref()
-            .filter(|c| c.design() == &app.saved.design);
-        ui.label(fe_check::summary(check, results.flapping_hz))
-            .on_hover_text(
-                "The beam finite-element model's flapping frequency of this design, solved \
+        ui.label(fe_check::summary(
+            app.current_fe_check(),
+            results.flapping_hz,
+        ))
+        .on_hover_text(
+            "The beam finite-element model's flapping frequency of this design, solved \
                  in the background once an edit settles, and how far the PRB model is from it",
-            );
+        );
     }
     ui.label(&results.details);
     if let Some(response) = &results.response {
