@@ -543,3 +543,56 @@ fn the_model_switch_has_three_models_and_the_header_checks_the_beam_model() {
     assert_eq!(harness.state().design(), &design);
     assert_eq!(harness.state().flapping_hz().unwrap(), prb);
 }
+
+/// The Tune row: a typed target and the Tune button set the chosen
+/// parameter (the ring's thickness by default) to the value the library's
+/// tuning finds, as one undo step, and say what they set; a target no
+/// value reaches is refused with the reason and keeps the design.
+#[test]
+fn the_tune_row_puts_the_flapping_mode_at_the_typed_target() {
+    use ringwing::analysis::{TUNE_TOLERANCE_HZ, prb_flapping_hz, tune};
+
+    let mut harness = harness("design3");
+    let before = harness.state().design().clone();
+    harness.get_by_label("flapping at").click();
+    harness.run_steps(1);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    harness.get_by_label("flapping at").type_text("25");
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    let button = harness
+        .state()
+        .controls()
+        .iter()
+        .find(|(name, _)| *name == "tune")
+        .map(|(_, rect)| rect.center())
+        .unwrap();
+    harness.hover_at(button);
+    harness.run_steps(1);
+    harness.drag_at(button);
+    harness.run_steps(1);
+    harness.drop_at(button);
+    harness.run_steps(2);
+    let expected = tune(&before, "ring.thickness", 25.0, &prb_flapping_hz).unwrap();
+    assert_eq!(harness.state().design(), &expected.design);
+    let f = harness.state().flapping_hz().unwrap();
+    assert!((f - 25.0).abs() < TUNE_TOLERANCE_HZ, "{f}");
+    let notice = harness.state().notice().unwrap().to_owned();
+    assert!(notice.starts_with("tuned ring.thickness to"), "{notice}");
+    assert!(harness.query_by_label(&notice).is_some(), "{notice}");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &before, "one undo step");
+
+    harness.state_mut().apply(ringwing::app::Command::Tune {
+        key: "ring.thickness",
+        target_hz: 2500.0,
+    });
+    harness.run_steps(1);
+    assert_eq!(harness.state().design(), &before);
+    let refused = harness.state().message().unwrap();
+    assert!(
+        refused.contains("out of reach of ring.thickness"),
+        "{refused}"
+    );
+}

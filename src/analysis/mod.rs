@@ -6,6 +6,7 @@ mod energy;
 mod fe;
 mod response;
 mod start_up;
+mod tune;
 
 pub use energy::{EnergyBalance, energy_balance};
 pub use fe::{
@@ -17,6 +18,7 @@ pub use response::{
     response_at, response_point, sweep,
 };
 pub use start_up::{PrbStartUp, Progress, StartUp, StartUpSample};
+pub use tune::{TUNE_TOLERANCE_HZ, Tuning, tune};
 
 use nalgebra::DVector;
 use num_complex::Complex64;
@@ -128,6 +130,19 @@ impl Linearised {
         let basis = self.linear.basis.map(|v| Complex64::new(v, 0.0));
         Ok(basis * x)
     }
+}
+
+/// The flapping frequency of `design`'s PRB model (the one its options
+/// name), Hz.
+pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
+    Linearised::new(design)?.flapping_hz()
+}
+
+/// The flapping frequency of `design`'s beam model meshed at `density`, Hz.
+pub fn fe_flapping_hz(design: &Design, density: crate::fe::MeshDensity) -> Result<f64> {
+    fe_modal_analysis(design, density)?
+        .flapping_frequency_hz()
+        .ok_or_else(|| Error::Solver("the design has no flapping mode".to_owned()))
 }
 
 /// Modal analysis plus a [`SWEEP_POINTS`]-point frequency response around the

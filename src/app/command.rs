@@ -54,4 +54,13 @@ pub enum Command {
     Load,
     /// Export the plotted frequency response and start-up as CSV.
     ExportCsv,
+    /// Set the parameter at `key` (a row of the parameter table) to the
+    /// value that puts the PRB flapping mode at `target_hz` (one undo
+    /// step), or say why no value does.
+    Tune {
+        /// The parameter's dotted key.
+        key: &'static str,
+        /// The flapping frequency wanted, Hz.
+        target_hz: f64,
+    },
 }

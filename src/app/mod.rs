@@ -35,7 +35,7 @@ use nalgebra::DVector;
 use num_complex::Complex64;
 use web_time::Instant;
 
-use crate::analysis::{Analysis, Linearised, PrbStartUp, resolve};
+use crate::analysis::{Analysis, Linearised, PrbStartUp, prb_flapping_hz, resolve};
 use crate::design::{Design, from_fragment, preset, to_fragment};
 use history::History;
 use recorder::Recorder;
@@ -156,6 +156,17 @@ struct ViewSettings {
     /// Whether the beam model's start-up shows its largest amplitude (the
     /// paper's Fig. 8) rather than replaying.
     fe_peak: bool,
+    /// The parameter panel's tuning controls.
+    tune: TuneSettings,
+}
+
+/// What the parameter panel's Tune row varies and aims at.
+struct TuneSettings {
+    /// The parameter to vary, a key of [`crate::design::PARAMETERS`].
+    key: &'static str,
+    /// The flapping frequency wanted, Hz; `None` until typed (the field
+    /// shows the present flapping frequency).
+    target_hz: Option<f64>,
 }
 
 /// What the last frame drew where, and its timing (for hit tests, the
@@ -180,6 +191,9 @@ pub struct RingwingApp {
     history: History,
     /// The last refused edit, with its reason.
     message: Option<String>,
+    /// What the last command that succeeded has to say (a tuning's
+    /// result), until the next edit.
+    notice: Option<String>,
     /// The edit under way, if one is.
     edit: Option<Edit>,
     /// A handle being dragged on the canvas.
@@ -221,6 +235,7 @@ impl RingwingApp {
             saved,
             history: History::default(),
             message: None,
+            notice: None,
             edit: None,
             drag: None,
             commands: Vec::new(),
@@ -239,6 +254,10 @@ impl RingwingApp {
                 sim_time_secs: 0.0,
                 model_view: ModelView::Prb,
                 fe_peak: false,
+                tune: TuneSettings {
+                    key: "ring.thickness",
+                    target_hz: None,
+                },
             },
             layout: Layout {
                 handle_positions: Vec::new(),
@@ -501,6 +520,7 @@ impl RingwingApp {
             return true;
         }
         let previous = self.saved.design.clone();
+        self.notice = None;
         match self.solve(candidate) {
             Ok(()) => {
                 self.history.record(previous);
@@ -527,6 +547,7 @@ impl RingwingApp {
                 });
             }
             Command::PreviewEdit(design) => {
+                self.notice = None;
                 let refused = self.solve(design).err().map(|e| e.to_string());
                 self.message.clone_from(&refused);
                 if let Some(edit) = self.edit.as_mut() {
@@ -562,7 +583,38 @@ impl RingwingApp {
             Command::Save => files::save(self),
             Command::Load => files::load(self),
             Command::ExportCsv => files::export_csv(self),
+            Command::Tune { key, target_hz } => self.tune(key, target_hz),
         }
+    }
+
+    /// Tunes the parameter at `key` so that the design's PRB flapping mode
+    /// sits at `target_hz` (one undo step), saying what it set; or keeps
+    /// the design and says why no value does.
+    fn tune(&mut self, key: &'static str, target_hz: f64) {
+        if self.edit.is_some() {
+            return;
+        }
+        self.view.tune.target_hz = Some(target_hz);
+        match crate::analysis::tune(&self.saved.design, key, target_hz, &prb_flapping_hz) {
+            Ok(tuned) => {
+                if self.propose(tuned.design) {
+                    let shown = crate::design::parameter(key).map_or_else(
+                        || tuned.value.to_string(),
+                        |p| format!("{:.4} {}", p.scale * tuned.value, p.unit),
+                    );
+                    self.notice = Some(format!(
+                        "tuned {key} to {shown}: flapping mode at {:.3} Hz",
+                        tuned.flapping_frequency_hz
+                    ));
+                }
+            }
+            Err(e) => self.message = Some(e.to_string()),
+        }
+    }
+
+    /// What the last successful command has to say, if anything.
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref()
     }
 
     /// Carries out the commands the panels gave this frame, in order.

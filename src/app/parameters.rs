@@ -6,7 +6,7 @@
 use eframe::egui;
 
 use super::{Command, RingwingApp};
-use crate::design::{Design, Group, Optional, Parameter, UnsetMeans};
+use crate::design::{Design, Group, Optional, PARAMETERS, Parameter, UnsetMeans, parameter};
 
 /// Where an unticked "drive at the flapping mode" starts the drive frequency
 /// when no flapping frequency has been solved, Hz.
@@ -100,6 +100,7 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         // earlier row's change has replaced the app's.
         let design = app.saved.design.clone();
         ui.heading(&design.name);
+        tune_ui(app, ui);
         for group in Group::ALL {
             egui::CollapsingHeader::new(group.title())
                 .default_open(true)
@@ -119,4 +120,63 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                 });
         }
     });
+}
+
+/// The Tune row: the parameter to vary, the flapping frequency wanted (Hz)
+/// and the button that asks for the value between them.
+fn tune_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    egui::CollapsingHeader::new("Tune")
+        .default_open(true)
+        .show(ui, |ui| {
+            egui::Grid::new("tune").num_columns(2).show(ui, |ui| {
+                ui.label("vary")
+                    .on_hover_text("The parameter the tuning sets");
+                let chosen = parameter(app.view.tune.key);
+                let title =
+                    |p: &Parameter| format!("{} {}", p.group.title().to_lowercase(), p.label);
+                egui::ComboBox::from_id_salt("tune key")
+                    .selected_text(chosen.map_or_else(String::new, title))
+                    .show_ui(ui, |ui| {
+                        for p in PARAMETERS.iter().filter(|p| p.optional.is_none()) {
+                            ui.selectable_value(&mut app.view.tune.key, p.key, title(p))
+                                .on_hover_text(p.tooltip);
+                        }
+                    });
+                ui.end_row();
+                let label = ui
+                    .label("flapping at")
+                    .on_hover_text("The PRB flapping frequency wanted");
+                let mut target = app
+                    .view
+                    .tune
+                    .target_hz
+                    .or(app.jobs.shown_flapping_hz)
+                    .unwrap_or(FALLBACK_DRIVE_HZ);
+                let field = ui
+                    .add(
+                        egui::DragValue::new(&mut target)
+                            .speed(0.01)
+                            .range(0.01..=1e5)
+                            .max_decimals(3)
+                            .suffix(" Hz"),
+                    )
+                    .labelled_by(label.id);
+                if field.changed() {
+                    app.view.tune.target_hz = Some(target);
+                }
+                ui.end_row();
+                ui.label("");
+                let button = ui.button("Tune").on_hover_text(
+                    "Set the parameter so that the flapping mode sits at the target",
+                );
+                app.layout.controls.push(("tune", button.rect));
+                if button.clicked() {
+                    app.commands.push(Command::Tune {
+                        key: app.view.tune.key,
+                        target_hz: target,
+                    });
+                }
+                ui.end_row();
+            });
+        });
 }

@@ -66,12 +66,13 @@ pub fn top_bar_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
             super::files::files_ui(app, ui);
         });
         // Always one status line, so that a message does not shift the canvas.
-        match &app.message {
-            Some(m) => ui.colored_label(
+        match (&app.message, &app.notice) {
+            (Some(m), _) => ui.colored_label(
                 Palette::for_visuals(ui.visuals()).refused,
                 format!("refused: {m}"),
             ),
-            None => ui.weak("drag the handles on the canvas, or type values on the left"),
+            (None, Some(n)) => ui.label(n.as_str()),
+            (None, None) => ui.weak("drag the handles on the canvas, or type values on the left"),
         };
     });
 }

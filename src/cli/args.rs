@@ -215,6 +215,29 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Find the value of one parameter that puts the flapping mode at a
+    /// target frequency.
+    Tune {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// The flapping frequency wanted, Hz.
+        #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+        target_hz: f64,
+        /// The parameter to vary: any numeric key `--set` accepts
+        /// (`ring.thickness`, `struts.0.to.position`, `wings.1.ring_angle`).
+        #[arg(long, value_name = "KEY")]
+        vary: String,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+        /// The pseudo-rigid-body model (default) or the beam finite elements.
+        #[arg(long, value_enum, default_value = "prb")]
+        model: Model,
+        /// The beam mesh.
+        #[command(flatten)]
+        mesh: MeshArgs,
+    },
     /// Write the beam finite-element model as a CalculiX / Abaqus input deck
     /// (B31 beams, in-plane constraints, a *FREQUENCY step).
     ExportInp {

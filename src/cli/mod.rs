@@ -193,6 +193,17 @@ pub fn run(command: &Command) -> Result<String> {
         Command::Energy { design, json } => {
             report::energy(&load_design(design)?)?.write(json_or_text(*json))
         }
+        Command::Tune {
+            design,
+            target_hz,
+            vary,
+            json,
+            model,
+            mesh,
+        } => {
+            let chosen = with_model(load_design(design)?, *model);
+            report::tune(&chosen, vary, *target_hz, mesh.model(*model)?)?.write(json_or_text(*json))
+        }
         Command::ExportInp {
             design,
             output,

@@ -364,6 +364,13 @@ impl Design {
         overrides::apply_all(self, pairs)
     }
 
+    /// The number at dotted `key` (as [`Design::with_override`] names it),
+    /// SI; `None` for an optional number left unset. Fails naming the key
+    /// when it is unknown or holds no number.
+    pub fn number_at(&self, key: &str) -> Result<Option<f64>> {
+        overrides::number_at(self, key)
+    }
+
     /// Checks every rule a design must satisfy, reporting the first broken one.
     pub fn validate(&self) -> Result<()> {
         validate::validate(self)

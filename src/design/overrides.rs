@@ -37,6 +37,21 @@ fn below_a_value(key: &str) -> String {
     }
 }
 
+/// The error for a dotted key whose part `depth` of `parts` is not below
+/// the node before it, with `hint` (the keys known there) or, where that
+/// node is a value, what it is.
+fn unknown_below(parts: &[&str], depth: usize, hint: String) -> Error {
+    let hint = if hint.is_empty() {
+        below_a_value(&parts[..depth].join("."))
+    } else {
+        hint
+    };
+    Error::UnknownKey {
+        key: parts[..=depth].join("."),
+        hint,
+    }
+}
+
 /// Parses a `--set` value: JSON where it parses (numbers, booleans, `null`,
 /// objects), else the text itself as a string.
 fn parse_value(text: &str) -> Value {
@@ -87,20 +102,14 @@ fn set(root: &mut Value, key: &str, text: &str) -> Result<()> {
     }
     let mut node = &mut *root;
     for (depth, part) in parts.iter().enumerate() {
-        let mut hint = known_keys(node);
+        let hint = known_keys(node);
         let next = match node {
             Value::Object(map) => map.get_mut(*part),
             Value::Array(items) => part.parse::<usize>().ok().and_then(|i| items.get_mut(i)),
             _ => None,
         };
         let Some(next) = next else {
-            if hint.is_empty() {
-                hint = below_a_value(&parts[..depth].join("."));
-            }
-            return Err(Error::UnknownKey {
-                key: parts[..=depth].join("."),
-                hint,
-            });
+            return Err(unknown_below(&parts, depth, hint));
         };
         node = next;
     }
@@ -127,4 +136,35 @@ fn set(root: &mut Value, key: &str, text: &str) -> Result<()> {
     Design::deserialize(&*root)
         .map(|_| ())
         .map_err(|e| Error::invalid(key, text, format!("does not fit the design: {e}")))
+}
+
+/// The number at dotted `key` in `design` (`None` for an optional number left
+/// unset), naming the key when it is unknown or holds no number.
+pub(super) fn number_at(design: &Design, key: &str) -> Result<Option<f64>> {
+    let root = serde_json::to_value(design).map_err(|e| Error::Malformed {
+        source_name: "design".to_owned(),
+        message: e.to_string(),
+    })?;
+    let parts: Vec<&str> = key.split('.').collect();
+    let mut node = &root;
+    for (depth, part) in parts.iter().enumerate() {
+        let next = match node {
+            Value::Object(map) => map.get(*part),
+            Value::Array(items) => part.parse::<usize>().ok().and_then(|i| items.get(i)),
+            _ => None,
+        };
+        let Some(next) = next else {
+            return Err(unknown_below(&parts, depth, known_keys(node)));
+        };
+        node = next;
+    }
+    match node {
+        Value::Number(n) => Ok(n.as_f64()),
+        Value::Null => Ok(None),
+        other => Err(Error::invalid(
+            key,
+            other,
+            format!("is {}, not a number", describe(other)),
+        )),
+    }
 }

@@ -1,8 +1,8 @@
 //! What each subcommand reports, as plain data, and how a report is written.
 //!
 //! One function per subcommand computes its report: [`presets`], [`preset`],
-//! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`] and
-//! [`deck`]. A report holds SI values and no formatting. The [`Report`]
+//! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`], [`tune`]
+//! and [`deck`]. A report holds SI values and no formatting. The [`Report`]
 //! trait writes it as text (mm, g, degrees and Hz, for reading), as CSV or
 //! as JSON (SI, frequencies in Hz, named `_hz`). Each CSV column is defined
 //! once, in [`csv`], and the app's export selects from the same columns.
@@ -19,6 +19,7 @@ mod modal;
 mod presets;
 mod sweep;
 mod transient;
+mod tune;
 
 pub use deck::{DeckReport, deck};
 pub use energy::{EnergyReport, energy};
@@ -29,6 +30,7 @@ pub use sweep::{SweepRange, SweepReport, sweep};
 pub use transient::{
     DeformedBeam, DeformedShape, StartUpRequest, TransientModel, TransientReport, transient,
 };
+pub use tune::{TuneReport, tune};
 
 use crate::error::{Error, Result};
 use crate::fe::MeshDensity;
