@@ -560,19 +560,7 @@ fn the_tune_row_puts_the_flapping_mode_at_the_typed_target() {
     harness.get_by_label("flapping at").type_text("25");
     harness.key_press(egui::Key::Enter);
     harness.run_steps(2);
-    let button = harness
-        .state()
-        .controls()
-        .iter()
-        .find(|(name, _)| *name == "tune")
-        .map(|(_, rect)| rect.center())
-        .unwrap();
-    harness.hover_at(button);
-    harness.run_steps(1);
-    harness.drag_at(button);
-    harness.run_steps(1);
-    harness.drop_at(button);
-    harness.run_steps(2);
+    press_control(&mut harness, "tune");
     let expected = tune(&before, "ring.thickness", 25.0, &prb_flapping_hz).unwrap();
     assert_eq!(harness.state().design(), &expected.design);
     let f = harness.state().flapping_hz().unwrap();
@@ -594,5 +582,61 @@ fn the_tune_row_puts_the_flapping_mode_at_the_typed_target() {
     assert!(
         refused.contains("out of reach of ring.thickness"),
         "{refused}"
+    );
+}
+
+/// Presses the named control (as `RingwingApp::controls` lists it).
+fn press_control(harness: &mut Harness<'static, RingwingApp>, name: &str) {
+    let at = harness
+        .state()
+        .controls()
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, rect)| rect.center())
+        .unwrap_or_else(|| panic!("no control {name}"));
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.drop_at(at);
+    harness.run_steps(2);
+}
+
+/// The Check button runs the library's design checks on the design shown
+/// and lists them with the count of each verdict; once the design changes
+/// they are marked stale.
+#[test]
+fn the_check_button_lists_the_design_checks_and_marks_them_stale() {
+    use ringwing::analysis::{CheckSettings, Verdict, design_checks};
+
+    let mut harness = harness("design3");
+    assert!(harness.state().checks().is_none());
+    press_control(&mut harness, "check");
+    let expected = design_checks(&preset("design3").unwrap(), CheckSettings::default()).unwrap();
+    let (shown, current) = harness.state().checks().unwrap();
+    assert!(current);
+    assert_eq!(shown.as_ref().unwrap(), &expected);
+    let count = |v: Verdict| expected.checks.iter().filter(|c| c.verdict == v).count();
+    let summary = format!(
+        "{} checks at {:.2} Hz: {} pass, {} warn, {} fail",
+        expected.checks.len(),
+        expected.drive_frequency_hz,
+        count(Verdict::Pass),
+        count(Verdict::Warn),
+        count(Verdict::Fail)
+    );
+    assert!(harness.query_by_label(&summary).is_some(), "{summary}");
+    assert!(
+        harness
+            .query_by_label("stale: the design changed; press Check")
+            .is_none()
+    );
+    harness.state_mut().open_preset("design2");
+    harness.run_steps(2);
+    assert!(!harness.state().checks().unwrap().1);
+    assert!(
+        harness
+            .query_by_label("stale: the design changed; press Check")
+            .is_some()
     );
 }

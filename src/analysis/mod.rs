@@ -2,12 +2,19 @@
 //! start-up and its energy balance. Each function takes a [`Design`] (or its
 //! [`Mechanism`]) and returns plain data.
 
+mod checks;
 mod energy;
 mod fe;
 mod response;
 mod start_up;
 mod tune;
 
+pub use checks::{
+    BUCKLING_MARGIN, Bound, CLAMPED_PINNED_LENGTH_FACTOR, CLEARANCE_CAUTION, Check, CheckSettings,
+    DEFAULT_MASS_TARGET, DesignChecks, LEVER_CAUTION, Part, RING_ENERGY_SHARE, RING_STROKE_CAUTION,
+    RING_STROKE_LIMIT, Rule, STRESS_CAUTION, Verdict, clamped_pinned_buckling_load, design_checks,
+    ring_energy_share, segment_distance,
+};
 pub use energy::{EnergyBalance, energy_balance};
 pub use fe::{
     FE_MODES, FE_START_UP_ALPHA, FE_STEPS_PER_PERIOD, FeModalAnalysis, FeMode, FeSnapshot,

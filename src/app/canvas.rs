@@ -365,3 +365,67 @@ pub fn handle_sense() -> Sense {
 
 /// How far one arrow-key press moves a focused handle, m.
 pub const NUDGE: f64 = 0.25e-3;
+
+/// Where a check that warns or fails marks its part on the canvas: the
+/// flexures and strut ends it names (a circle at the pivot), the wings and
+/// struts (their members), or the ring (its outline); world points, m.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CheckMark {
+    /// A circle about this point.
+    Point([f64; 2]),
+    /// A member drawn over.
+    Member([[f64; 2]; 2]),
+    /// The ring's outline: its centre and radius.
+    Ring([f64; 2], f64),
+}
+
+/// The marks of every check of `checks` that is not a pass, with its
+/// verdict, for `design`'s mechanism `mech` in configuration `q`.
+pub fn check_marks(
+    design: &Design,
+    mech: &Mechanism,
+    q: &DVector<f64>,
+    checks: &crate::analysis::DesignChecks,
+) -> Vec<(crate::analysis::Verdict, CheckMark)> {
+    use crate::analysis::{Part, Verdict};
+    use crate::design::StrutEnd;
+    let pose = crate::prb::pose(mech, q);
+    let flexure = |name: &str| {
+        pose.flexures
+            .iter()
+            .find(|f| f.name == name)
+            .map(|f| CheckMark::Point(f.point))
+    };
+    let members = |want: &dyn Fn(BodyRole) -> bool| -> Vec<CheckMark> {
+        pose.members
+            .iter()
+            .filter(|m| want(m.role))
+            .map(|m| CheckMark::Member(m.ends))
+            .collect()
+    };
+    let wing =
+        |w: usize| members(&|r| matches!(r, BodyRole::WingSegment { wing, .. } if wing == w));
+    let strut = |s: usize| members(&|r| matches!(r, BodyRole::Strut { strut } if strut == s));
+    let mut marks = Vec::new();
+    for check in checks.checks.iter().filter(|c| c.verdict != Verdict::Pass) {
+        let found: Vec<CheckMark> = match &check.part {
+            Part::Vehicle => Vec::new(),
+            Part::Ring => vec![CheckMark::Ring(pose.ring_centre, design.ring.radius)],
+            Part::Flexure { name } => flexure(name).into_iter().collect(),
+            Part::StrutEnd { strut, wing } => design
+                .struts
+                .get(*strut)
+                .into_iter()
+                .flat_map(|m| [("from", &m.from), ("to", &m.to)])
+                .filter(|(_, end)| matches!(end, StrutEnd::Wing { wing: w, .. } if w == wing))
+                .filter_map(|(end, _)| flexure(&format!("strut {strut} {end} flexure")))
+                .collect(),
+            Part::Wings { wings: [a, b] } => wing(*a).into_iter().chain(wing(*b)).collect(),
+            Part::WingAndStrut { wing: w, strut: s } => {
+                wing(*w).into_iter().chain(strut(*s)).collect()
+            }
+        };
+        marks.extend(found.into_iter().map(|m| (check.verdict, m)));
+    }
+    marks
+}

@@ -1,13 +1,15 @@
 //! The canvas: the structure to scale drawn by the project's renderer, its
-//! animation, the scale bar, the captions and the handles.
+//! animation, the scale bar, the captions, the parts the design checks
+//! mark and the handles.
 
 use eframe::egui::{self, Align2, FontId};
 
-use super::canvas::{self, Handle};
+use super::canvas::{self, CheckMark, Handle};
 use super::fe_view::{self, ModelView};
 use super::recorder::frame_at;
 use super::theme::{self, Palette};
 use super::{Command, Drag, Motion, RingwingApp};
+use crate::analysis::Verdict;
 use crate::design::Design;
 use crate::render::{self, Scene};
 
@@ -81,6 +83,7 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         }
     }
     render::paint(&painter, &scene, &view, app.wgpu);
+    check_marks_ui(app, &painter, &view, &palette, &design);
     canvas::scale_bar(&painter, &view, &palette);
     let label = fe_label.unwrap_or_else(|| match app.view.motion {
         Motion::Forced => "forced response at the drive frequency".to_owned(),
@@ -120,6 +123,48 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         palette.ink,
     );
     handles_ui(app, ui, &view, &palette, &design);
+}
+
+/// Marks the parts whose design checks fail (in the refusal colour) or
+/// warn, while the checks are of the design shown in the PRB view.
+fn check_marks_ui(
+    app: &RingwingApp,
+    painter: &egui::Painter,
+    view: &render::View,
+    palette: &Palette,
+    design: &Design,
+) {
+    let (Some((Ok(checks), true)), Some(solved), ModelView::Prb) =
+        (app.checks(), &app.jobs.solved, app.view.model_view)
+    else {
+        return;
+    };
+    let mech = &solved.lin.mechanism;
+    let q = app
+        .shown_configuration()
+        .unwrap_or_else(|| solved.lin.linear.system.rest().clone());
+    for (verdict, mark) in canvas::check_marks(design, mech, &q, checks) {
+        let color = match verdict {
+            Verdict::Fail => palette.refused,
+            _ => theme::stress_color(0.9),
+        };
+        let stroke = egui::Stroke::new(2.0, color);
+        match mark {
+            CheckMark::Point(p) => {
+                painter.circle_stroke(view.to_screen(p), 2.0 * theme::HINGE_RADIUS, stroke);
+            }
+            CheckMark::Member([a, b]) => {
+                painter.line_segment([view.to_screen(a), view.to_screen(b)], stroke);
+            }
+            CheckMark::Ring(c, r) => {
+                painter.circle_stroke(
+                    view.to_screen(c),
+                    (r * view.points_per_metre) as f32,
+                    stroke,
+                );
+            }
+        }
+    }
 }
 
 /// Every handle of `design`: its hit area (each reaching at most halfway

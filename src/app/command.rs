@@ -54,6 +54,8 @@ pub enum Command {
     Load,
     /// Export the plotted frequency response and start-up as CSV.
     ExportCsv,
+    /// Run the design checks on the design shown.
+    RunChecks,
     /// Set the parameter at `key` (a row of the parameter table) to the
     /// value that puts the PRB flapping mode at `target_hz` (one undo
     /// step), or say why no value does.

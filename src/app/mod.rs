@@ -35,7 +35,10 @@ use nalgebra::DVector;
 use num_complex::Complex64;
 use web_time::Instant;
 
-use crate::analysis::{Analysis, Linearised, PrbStartUp, prb_flapping_hz, resolve};
+use crate::analysis::{
+    Analysis, CheckSettings, DesignChecks, Linearised, PrbStartUp, design_checks, prb_flapping_hz,
+    resolve,
+};
 use crate::design::{Design, from_fragment, preset, to_fragment};
 use history::History;
 use recorder::Recorder;
@@ -141,6 +144,8 @@ struct Jobs {
     /// The live check of the last settled design's beam-model flapping
     /// frequency, shown beside the PRB model's.
     fe_check: Option<fe_check::FeCheck>,
+    /// The last design checks asked for, with the design they checked.
+    checks: Option<(Design, Result<DesignChecks, String>)>,
 }
 
 /// How the results are shown (not saved).
@@ -158,6 +163,9 @@ struct ViewSettings {
     fe_peak: bool,
     /// The parameter panel's tuning controls.
     tune: TuneSettings,
+    /// Whether the results panel scrolls the design checks into view next
+    /// frame (they have just run).
+    reveal_checks: bool,
 }
 
 /// What the parameter panel's Tune row varies and aims at.
@@ -243,6 +251,7 @@ impl RingwingApp {
                 solved: None,
                 start_up: None,
                 shown_flapping_hz: None,
+                checks: None,
                 fe: fe_view::FeState::Idle,
                 fe_design: None,
                 fe_check: None,
@@ -258,6 +267,7 @@ impl RingwingApp {
                     key: "ring.thickness",
                     target_hz: None,
                 },
+                reveal_checks: false,
             },
             layout: Layout {
                 handle_positions: Vec::new(),
@@ -456,7 +466,8 @@ impl RingwingApp {
     }
 
     /// Where the named controls (`symmetric`, `save`, `load`, `export csv`,
-    /// `model prb`, `model paper`, `model fe`) were drawn in the last frame.
+    /// `model prb`, `model paper`, `model fe`, `tune`, `check`) were drawn in the
+    /// last frame.
     pub fn controls(&self) -> &[(&'static str, egui::Rect)] {
         &self.layout.controls
     }
@@ -584,6 +595,13 @@ impl RingwingApp {
             Command::Load => files::load(self),
             Command::ExportCsv => files::export_csv(self),
             Command::Tune { key, target_hz } => self.tune(key, target_hz),
+            Command::RunChecks => {
+                let design = self.saved.design.clone();
+                let checks =
+                    design_checks(&design, CheckSettings::default()).map_err(|e| e.to_string());
+                self.jobs.checks = Some((design, checks));
+                self.view.reveal_checks = true;
+            }
         }
     }
 
@@ -610,6 +628,15 @@ impl RingwingApp {
             }
             Err(e) => self.message = Some(e.to_string()),
         }
+    }
+
+    /// The design checks and whether they are of the design shown (`false`:
+    /// the design changed since they ran); `None` before any ran.
+    pub fn checks(&self) -> Option<(&Result<DesignChecks, String>, bool)> {
+        self.jobs
+            .checks
+            .as_ref()
+            .map(|(design, checks)| (checks, design == &self.saved.design))
     }
 
     /// What the last successful command has to say, if anything.

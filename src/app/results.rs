@@ -1,15 +1,17 @@
 //! The results panel: the model switch, the flapping frequency, the
 //! animation controls, the frequency response and start-up plots, the mode
-//! table and the paper's Table 1.
+//! table, the paper's Table 1 and the design checks.
 
 use eframe::egui::{self, RichText};
 use egui_plot::{Legend, Line, Plot, PlotPoints, VLine};
 
 use super::fe_check;
 use super::fe_view::{self, FeState, ModelView, StartUpState};
-use super::theme::Palette;
+use super::theme::{self, Palette};
 use super::{Command, Motion, RingwingApp};
-use crate::analysis::{FrequencyResponse, ModeSummary, START_UP_SECONDS, StartUp as _};
+use crate::analysis::{
+    Bound, FrequencyResponse, ModeSummary, START_UP_SECONDS, StartUp as _, Verdict,
+};
 use crate::design::PrbModel;
 
 /// The paper's Table 1: (preset, FE frequency Hz, test frequency Hz).
@@ -72,7 +74,83 @@ pub fn results_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         }
         ui.separator();
         table_1_ui(app, ui);
+        ui.separator();
+        checks_ui(app, ui);
     });
+}
+
+/// The design checks (the top bar's Check button runs them, and they
+/// scroll into view): the count of each verdict and one row per check,
+/// those that warn or fail first and the passing ones folded, in MPa, mm,
+/// %, g; marked stale once the design has changed since they ran.
+fn checks_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    let heading = ui.strong("Design checks");
+    if std::mem::take(&mut app.view.reveal_checks) {
+        heading.scroll_to_me(Some(egui::Align::TOP));
+    }
+    let palette = Palette::for_visuals(ui.visuals());
+    match app.checks() {
+        None => {
+            ui.weak("press Check above to check the design");
+        }
+        Some((Err(e), _)) => {
+            ui.colored_label(palette.refused, format!("the checks did not run: {e}"));
+        }
+        Some((Ok(checks), current)) => {
+            if !current {
+                ui.colored_label(palette.refused, "stale: the design changed; press Check");
+            }
+            let count = |v: Verdict| checks.checks.iter().filter(|c| c.verdict == v).count();
+            ui.label(format!(
+                "{} checks at {:.2} Hz: {} pass, {} warn, {} fail",
+                checks.checks.len(),
+                checks.drive_frequency_hz,
+                count(Verdict::Pass),
+                count(Verdict::Warn),
+                count(Verdict::Fail)
+            ));
+            let row = |ui: &mut egui::Ui, check: &crate::analysis::Check| {
+                let (text, color) = match check.verdict {
+                    Verdict::Pass => ("pass", ui.visuals().weak_text_color()),
+                    Verdict::Warn => ("warn", theme::stress_color(0.9)),
+                    Verdict::Fail => ("FAIL", palette.refused),
+                };
+                let (_, unit, scale) = check.rule.units();
+                let sign = match check.bound {
+                    Bound::AtMost => "≤",
+                    Bound::AtLeast => "≥",
+                };
+                let value = if check.value.is_finite() {
+                    format!("{:.3} {unit}", check.value * scale)
+                } else {
+                    "none".to_owned()
+                };
+                ui.horizontal_wrapped(|ui| {
+                    ui.colored_label(color, text);
+                    ui.label(format!(
+                        "{}: {}, {value} {sign} {:.3} {unit}",
+                        check.part,
+                        check.rule.title(),
+                        check.limit * scale
+                    ));
+                });
+            };
+            let mut rows: Vec<_> = checks.checks.iter().collect();
+            rows.sort_by_key(|c| std::cmp::Reverse(c.verdict));
+            let (flagged, passing): (Vec<_>, Vec<_>) =
+                rows.into_iter().partition(|c| c.verdict != Verdict::Pass);
+            for check in flagged {
+                row(ui, check);
+            }
+            egui::CollapsingHeader::new(format!("{} passing", passing.len()))
+                .id_salt("passing checks")
+                .show(ui, |ui| {
+                    for check in passing {
+                        row(ui, check);
+                    }
+                });
+        }
+    }
 }
 
 /// What the results view shows of the model shown, whichever it is.

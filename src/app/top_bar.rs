@@ -64,6 +64,15 @@ pub fn top_bar_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
             app.layout.controls.push(("symmetric", checkbox.rect));
             theme_ui(ui);
             super::files::files_ui(app, ui);
+            let check = ui.button("Check").on_hover_text(
+                "Check the design: stresses over the steady cycle and the start-up, strut \
+                 buckling, clearances, the PRB model's validity and the mass (listed under the \
+                 results, failing parts marked on the canvas)",
+            );
+            app.layout.controls.push(("check", check.rect));
+            if check.clicked() {
+                app.commands.push(Command::RunChecks);
+            }
         });
         // Always one status line, so that a message does not shift the canvas.
         match (&app.message, &app.notice) {

@@ -215,6 +215,24 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Check the design: stresses, strut buckling, clearances, the PRB
+    /// model's validity and the mass, each against its limit.
+    Check {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+        /// The vehicle's mass target, g.
+        #[arg(
+            long,
+            value_name = "G",
+            default_value_t = 4.0,
+            allow_negative_numbers = true
+        )]
+        mass_target_g: f64,
+    },
     /// Find the value of one parameter that puts the flapping mode at a
     /// target frequency.
     Tune {

@@ -15,6 +15,7 @@ use clap::Parser;
 
 pub use args::{Cli, Command, DesignArgs, MeshArgs, Model, TableFormat};
 
+use crate::analysis::CheckSettings;
 use crate::design::{Design, PRESET_NAMES, PrbModel, preset};
 use crate::error::{Error, Result};
 use crate::report::{self, Format, Report, StartUpRequest, SweepRange, TransientModel};
@@ -192,6 +193,23 @@ pub fn run(command: &Command) -> Result<String> {
         }
         Command::Energy { design, json } => {
             report::energy(&load_design(design)?)?.write(json_or_text(*json))
+        }
+        Command::Check {
+            design,
+            json,
+            mass_target_g,
+        } => {
+            if !(mass_target_g.is_finite() && *mass_target_g > 0.0) {
+                return Err(Error::invalid(
+                    "mass-target-g",
+                    mass_target_g,
+                    "must be a positive mass in grams",
+                ));
+            }
+            let settings = CheckSettings {
+                mass_target: mass_target_g * 1e-3,
+            };
+            report::check(&load_design(design)?, settings)?.write(json_or_text(*json))
         }
         Command::Tune {
             design,

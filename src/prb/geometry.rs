@@ -3,9 +3,9 @@
 //! their joints, the flexures' rotations and the actuator's ends, for
 //! whoever draws or inspects the mechanism. SI units: m, rad.
 
-use nalgebra::{DVector, SVector};
+use nalgebra::{DVector, Matrix3, SVector};
 
-use crate::fe::corotational_with;
+use crate::fe::{LocalLaw, corotational_energy, corotational_with};
 use crate::mechanism::{BeamConnector, BodyRole, FlexureRating, Mechanism};
 
 /// World position (m) of the point `p` (m, at rest) carried by body `b` in
@@ -54,6 +54,9 @@ pub struct Member {
 /// A flexure hinge in a configuration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Flexure<'a> {
+    /// Its joint's or connector's name ("wing 0 hinge", "strut 1 to
+    /// flexure").
+    pub name: &'a str,
     /// Its pivot in the world, m.
     pub point: [f64; 2],
     /// Its rotation (the relative rotation of its two bodies), rad.
@@ -63,6 +66,9 @@ pub struct Flexure<'a> {
     pub stress: f64,
     /// Its two ends in the world, m (both at the pivot for a pin).
     pub ends: [[f64; 2]; 2],
+    /// Its axial force along its chord, N, tension positive (a beam
+    /// connector's; 0 for a pin, whose force is a constraint's).
+    pub axial_force: f64,
     /// Its bending limits.
     pub rating: &'a FlexureRating,
 }
@@ -130,10 +136,12 @@ pub fn pose<'a>(mech: &'a Mechanism, q: &DVector<f64>) -> Pose<'a> {
         let point = world_point(mech, q, j.body_a, j.point);
         let rotation = body_rotation(q, Some(j.body_a)) - body_rotation(q, j.body_b);
         Some(Flexure {
+            name: &j.name,
             point,
             rotation,
             stress: rating.stress(rotation),
             ends: [point, point],
+            axial_force: 0.0,
             rating,
         })
     });
@@ -173,11 +181,140 @@ fn connector_flexure<'a>(
         rb,
     ]);
     let (f, _) = corotational_with(&c.law(), [c.point_a, c.point_b], &u);
+    let chord = [pb[0] - pa[0], pb[1] - pa[1]];
+    let length = chord[0].hypot(chord[1]);
+    // The force on the second end along the chord: N e for a bar in
+    // tension N.
+    let axial_force = if length > 0.0 {
+        (f[3] * chord[0] + f[4] * chord[1]) / length
+    } else {
+        0.0
+    };
     Some(Flexure {
+        name: &c.name,
         point: [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])],
         rotation: rb - ra,
         stress: rating.stress_from_moment(f[2].abs().max(f[5].abs())),
         ends: [pa, pb],
+        axial_force,
         rating,
     })
+}
+
+/// The end displacements (u, v, θ at each end; m, rad) from rest of a beam
+/// between point `pa` of body `a` and point `pb` of body `b` (`None`: the
+/// ground) in configuration `q`.
+fn beam_ends(
+    mech: &Mechanism,
+    q: &DVector<f64>,
+    (a, pa): (usize, [f64; 2]),
+    (b, pb): (Option<usize>, [f64; 2]),
+) -> SVector<f64, 6> {
+    let wa = world_point(mech, q, a, pa);
+    let wb = b.map_or(pb, |b| world_point(mech, q, b, pb));
+    SVector::<f64, 6>::from([
+        wa[0] - pa[0],
+        wa[1] - pa[1],
+        body_rotation(q, Some(a)),
+        wb[0] - pb[0],
+        wb[1] - pb[1],
+        body_rotation(q, b),
+    ])
+}
+
+/// The largest bending moment at the ring super-element's nodes in
+/// configuration `q`, N m (the arcs' end moments; a ring loaded only at
+/// its nodes bends most at a node or where its moment turns within an
+/// arc, which the nodes every 45° at most sample); `None` for a mechanism
+/// without the super-element.
+pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
+    let ring = mech.ring_element.as_ref()?;
+    let moment = ring
+        .arc_bodies()
+        .map(|(a, b, arc)| {
+            let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
+            let u = beam_ends(mech, q, (a, pa), (Some(b), pb));
+            let law = LocalLaw::Linear(Matrix3::from_fn(|r, c| arc.stiffness[r][c]));
+            let (f, _) = corotational_with(&law, [pa, pb], &u);
+            f[2].abs().max(f[5].abs())
+        })
+        .fold(0.0, f64::max);
+    Some(moment)
+}
+
+/// Where a mechanism's strain energy sits in a configuration, J.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StrainEnergies {
+    /// The ring's: its super-element's arcs, or the two halves' bushing.
+    pub ring: f64,
+    /// Each flexure's (a joint's spring or a beam connector's), by name.
+    pub flexures: Vec<(String, f64)>,
+    /// The other springs' (the joints of a flexible wing's segments).
+    pub other: f64,
+}
+
+impl StrainEnergies {
+    /// The whole strain energy, J.
+    pub fn total(&self) -> f64 {
+        self.ring + self.other + self.flexures.iter().map(|(_, e)| e).sum::<f64>()
+    }
+}
+
+/// The strain energy of each elastic part of `mech` in configuration `q`.
+pub fn strain_energies(mech: &Mechanism, q: &DVector<f64>) -> StrainEnergies {
+    let mut out = StrainEnergies {
+        ring: 0.0,
+        flexures: Vec::new(),
+        other: 0.0,
+    };
+    for j in &mech.joints {
+        let rel = body_rotation(q, Some(j.body_a)) - body_rotation(q, j.body_b);
+        let e = 0.5 * j.stiffness * rel * rel;
+        if j.flexure.is_some() {
+            out.flexures.push((j.name.clone(), e));
+        } else {
+            out.other += e;
+        }
+    }
+    for c in &mech.connectors {
+        let u = beam_ends(mech, q, (c.body_a, c.point_a), (c.body_b, c.point_b));
+        let e = corotational_energy(&c.law(), [c.point_a, c.point_b], &u);
+        if c.flexure.is_some() {
+            out.flexures.push((c.name.clone(), e));
+        } else {
+            out.other += e;
+        }
+    }
+    if let Some(ring) = &mech.ring_element {
+        for (a, b, arc) in ring.arc_bodies() {
+            let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
+            let u = beam_ends(mech, q, (a, pa), (Some(b), pb));
+            let law = LocalLaw::Linear(Matrix3::from_fn(|r, c| arc.stiffness[r][c]));
+            out.ring += corotational_energy(&law, [pa, pb], &u);
+        }
+    }
+    for bu in &mech.bushings {
+        // The two halves' ring: the relative motion (dx, dy in the second
+        // body's frame, dφ) of the bushing's point, as the solver's.
+        let a = world_point(mech, q, bu.body_a, bu.point);
+        let b = bu
+            .body_b
+            .map_or(bu.point, |b| world_point(mech, q, b, bu.point));
+        let phi_b = body_rotation(q, bu.body_b);
+        let (sin, cos) = phi_b.sin_cos();
+        let w = [a[0] - b[0], a[1] - b[1]];
+        let d = [
+            cos * w[0] + sin * w[1],
+            -sin * w[0] + cos * w[1],
+            body_rotation(q, Some(bu.body_a)) - phi_b,
+        ];
+        let mut e = 0.0;
+        for r in 0..3 {
+            for c in 0..3 {
+                e += 0.5 * d[r] * bu.stiffness[r][c] * d[c];
+            }
+        }
+        out.ring += e;
+    }
+    out
 }

@@ -12,7 +12,10 @@ mod sparse_lu;
 mod system;
 mod transient;
 
-pub use geometry::{Flexure, Member, Pose, body_rotation, pose, rest_configuration, world_point};
+pub use geometry::{
+    Flexure, Member, Pose, StrainEnergies, body_rotation, pose, rest_configuration,
+    ring_peak_moment, strain_energies, world_point,
+};
 pub use linalg::null_space;
 pub use linear::LinearModel;
 pub use modal::{ModalAnalysis, Mode, modal_analysis, static_response};

@@ -1,8 +1,8 @@
 //! What each subcommand reports, as plain data, and how a report is written.
 //!
 //! One function per subcommand computes its report: [`presets`], [`preset`],
-//! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`], [`tune`]
-//! and [`deck`]. A report holds SI values and no formatting. The [`Report`]
+//! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`], [`tune`],
+//! [`check`] and [`deck`]. A report holds SI values and no formatting. The [`Report`]
 //! trait writes it as text (mm, g, degrees and Hz, for reading), as CSV or
 //! as JSON (SI, frequencies in Hz, named `_hz`). Each CSV column is defined
 //! once, in [`csv`], and the app's export selects from the same columns.
@@ -11,6 +11,7 @@
 //! arguments into a report's inputs and picks the format, and the app
 //! writes its plotted results through [`csv::table`].
 
+mod check;
 pub mod csv;
 mod deck;
 mod energy;
@@ -21,6 +22,7 @@ mod sweep;
 mod transient;
 mod tune;
 
+pub use check::{CheckReport, check};
 pub use deck::{DeckReport, deck};
 pub use energy::{EnergyReport, energy};
 pub use mechanism::{MechanismReport, mechanism};

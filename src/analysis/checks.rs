@@ -1,0 +1,647 @@
+//! Design checks: whether a design could be built and whether the PRB
+//! model holds for it, rule by rule, each with its value, its limit, its
+//! margin and a verdict.
+//!
+//! The checks run in the attached-ring PRB model with beam flexures (the
+//! model that agrees with the beam model and gives every flexure its end
+//! moments and axial force), whatever model the design names:
+//!
+//! - **stress**: the peak surface bending stress 6 M / (w t²) of every
+//!   flexure from the larger of its end moments, and of the ring from the
+//!   largest moment at its nodes, over the steady cycle at the design's drive
+//!   frequency and force (the linear model's response, 72 instants) and over
+//!   the nonlinear start-up from rest (0.5 s at the drive frequency, which
+//!   ends in the nonlinear steady cycle where the design's quality factor is
+//!   below about 10), against the material's allowed stress (a warning above
+//!   80 % of it);
+//! - **buckling** of each strut flexure: Euler's load of a clamped–pinned
+//!   strip, π² E I / (0.699 l)² (Timoshenko & Gere, §2.4), over the largest
+//!   compressive force in it over both, at least 3;
+//! - **clearance** between the spars of two wings, and between a wing's spar
+//!   and a strut not attached to it, over the nonlinear start-up: the
+//!   closest approach of their centre lines less their radii, at least 0
+//!   (a warning below 0.5 mm);
+//! - **validity of the PRB model**: a strut's lever on its wing (its
+//!   distance from the root) at least the wing flexure's length (else the
+//!   strut would push on the flexure itself; a warning below five times);
+//!   the ring's share of the strain energy in the flapping mode (a warning
+//!   below 60 %: the paper's premise is a ring resonator); the ring's
+//!   largest stroke over its radius (thin-ring theory is linear: a warning
+//!   above 5 %, a failure above 10 %);
+//! - **mass** of the vehicle (bodies and ring; the flexures are massless in
+//!   the model, about a milligram each) against a target, 4 g by default.
+
+use nalgebra::DVector;
+use serde::Serialize;
+
+use super::{Linearised, PrbStartUp, START_UP_SECONDS, StartUp};
+use crate::design::{Design, FlexureModel, PrbModel, StrutEnd, WingRoot};
+use crate::error::{Error, Result};
+use crate::mechanism::{BodyRole, Mechanism};
+use crate::prb::{pose, rest_configuration, ring_peak_moment, strain_energies};
+
+/// The vehicle's mass target of the paper's micro air vehicle, kg.
+pub const DEFAULT_MASS_TARGET: f64 = 0.004;
+
+/// Stress above this share of the allowed stress is a warning.
+pub const STRESS_CAUTION: f64 = 0.8;
+
+/// The least ratio of a strut flexure's Euler load to its largest
+/// compressive force.
+pub const BUCKLING_MARGIN: f64 = 3.0;
+
+/// Effective length factor of a clamped–pinned column (Timoshenko & Gere):
+/// P_cr = π² E I / (0.699 l)² = 20.19 E I / l².
+pub const CLAMPED_PINNED_LENGTH_FACTOR: f64 = 0.699;
+
+/// Clearance below this is a warning, m.
+pub const CLEARANCE_CAUTION: f64 = 0.5e-3;
+
+/// A strut lever below this many wing flexure lengths is a warning.
+pub const LEVER_CAUTION: f64 = 5.0;
+
+/// The ring's least share of the flapping mode's strain energy for a ring
+/// resonator.
+pub const RING_ENERGY_SHARE: f64 = 0.6;
+
+/// The ring's stroke over its radius above which thin-ring theory fails,
+/// and above which it is a warning.
+pub const RING_STROKE_LIMIT: f64 = 0.10;
+/// See [`RING_STROKE_LIMIT`].
+pub const RING_STROKE_CAUTION: f64 = 0.05;
+
+/// Instants of the steady cycle sampled.
+const CYCLE_SAMPLES: usize = 72;
+
+/// The largest body coordinate of a mode or of the linear steady response
+/// scaled down to evaluate its energies, stresses and forces, rad or m
+/// (small, so that they are the linear model's).
+const ENERGY_PROBE_ROTATION: f64 = 1e-6;
+
+/// What a check is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Rule {
+    /// A flexure's peak bending stress over the steady cycle.
+    FlexureStressSteady,
+    /// A flexure's peak bending stress over the start-up.
+    FlexureStressStartUp,
+    /// The ring's peak bending stress over the steady cycle.
+    RingStressSteady,
+    /// The ring's peak bending stress over the start-up.
+    RingStressStartUp,
+    /// A strut flexure's Euler load over its largest compressive force.
+    StrutBuckling,
+    /// The closest approach of two wings' spars.
+    WingClearance,
+    /// The closest approach of a wing's spar and a strut.
+    WingStrutClearance,
+    /// A strut's lever on its wing over the wing flexure's length.
+    StrutLever,
+    /// The ring's share of the flapping mode's strain energy.
+    RingEnergyShare,
+    /// The ring's largest stroke over its radius.
+    RingStroke,
+    /// The vehicle's mass.
+    VehicleMass,
+}
+
+impl Rule {
+    /// The rule in words.
+    pub fn title(self) -> &'static str {
+        match self {
+            Rule::FlexureStressSteady => "flexure stress, steady cycle",
+            Rule::FlexureStressStartUp => "flexure stress, start-up",
+            Rule::RingStressSteady => "ring stress, steady cycle",
+            Rule::RingStressStartUp => "ring stress, start-up",
+            Rule::StrutBuckling => "strut flexure buckling (Euler load / peak compression)",
+            Rule::WingClearance => "clearance between wings",
+            Rule::WingStrutClearance => "clearance between wing and strut",
+            Rule::StrutLever => "strut lever / wing flexure length",
+            Rule::RingEnergyShare => "ring's share of the flapping mode's strain energy",
+            Rule::RingStroke => "ring stroke / radius",
+            Rule::VehicleMass => "vehicle mass",
+        }
+    }
+
+    /// The value's SI unit (empty for a ratio) and the display unit and
+    /// scale.
+    pub fn units(self) -> (&'static str, &'static str, f64) {
+        match self {
+            Rule::FlexureStressSteady
+            | Rule::FlexureStressStartUp
+            | Rule::RingStressSteady
+            | Rule::RingStressStartUp => ("Pa", "MPa", 1e-6),
+            Rule::WingClearance | Rule::WingStrutClearance => ("m", "mm", 1e3),
+            Rule::StrutBuckling | Rule::StrutLever => ("", "", 1.0),
+            Rule::RingEnergyShare | Rule::RingStroke => ("", "%", 100.0),
+            Rule::VehicleMass => ("kg", "g", 1e3),
+        }
+    }
+}
+
+/// The part a check is about.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Part {
+    /// The whole vehicle.
+    Vehicle,
+    /// The ring.
+    Ring,
+    /// A flexure, by its name in the mechanism ("wing 0 hinge", "strut 1
+    /// to flexure").
+    Flexure {
+        /// Its name.
+        name: String,
+    },
+    /// Two wings.
+    Wings {
+        /// Their indices in the design.
+        wings: [usize; 2],
+    },
+    /// A wing and a strut.
+    WingAndStrut {
+        /// The wing's index.
+        wing: usize,
+        /// The strut's index.
+        strut: usize,
+    },
+    /// A strut's end on a wing.
+    StrutEnd {
+        /// The strut's index.
+        strut: usize,
+        /// The wing's index.
+        wing: usize,
+    },
+}
+
+impl std::fmt::Display for Part {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Part::Vehicle => write!(f, "vehicle"),
+            Part::Ring => write!(f, "ring"),
+            Part::Flexure { name } => write!(f, "{name}"),
+            Part::Wings { wings: [a, b] } => write!(f, "wings {a} and {b}"),
+            Part::WingAndStrut { wing, strut } => write!(f, "wing {wing} and strut {strut}"),
+            Part::StrutEnd { strut, wing } => write!(f, "strut {strut} on wing {wing}"),
+        }
+    }
+}
+
+/// A check's outcome.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    /// Within the limit and the caution.
+    Pass,
+    /// Within the limit but near it, or a rule of the PRB model's premise
+    /// broken.
+    Warn,
+    /// Beyond the limit.
+    Fail,
+}
+
+/// Which side of its limit a value must lie on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Bound {
+    /// value ≤ limit; margin = limit / value.
+    AtMost,
+    /// value ≥ limit; margin = value / limit (clearance: value − limit, m).
+    AtLeast,
+}
+
+/// One rule applied to one part.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Check {
+    /// The rule.
+    pub rule: Rule,
+    /// The part.
+    pub part: Part,
+    /// The value, SI (the rule's unit, [`Rule::units`]).
+    pub value: f64,
+    /// The limit, SI.
+    pub limit: f64,
+    /// Which side of the limit the value must lie on.
+    pub bound: Bound,
+    /// How far inside the limit the value is: limit / value or value /
+    /// limit (1: at the limit; above 1: inside); for a clearance, whose
+    /// limit is zero, the clearance itself, m.
+    pub margin: f64,
+    /// Pass, warn or fail.
+    pub verdict: Verdict,
+}
+
+impl Check {
+    /// The check of `value` against `limit`: failing beyond it (or only
+    /// warning where `breach` is [`Verdict::Warn`]), warning beyond
+    /// `caution`.
+    fn new(
+        rule: Rule,
+        part: Part,
+        value: f64,
+        limit: f64,
+        bound: Bound,
+        caution: Option<f64>,
+        breach: Verdict,
+    ) -> Check {
+        let (beyond, near) = match bound {
+            Bound::AtMost => (value > limit, caution.is_some_and(|c| value > c)),
+            Bound::AtLeast => (value < limit, caution.is_some_and(|c| value < c)),
+        };
+        let margin = match (bound, limit == 0.0) {
+            (Bound::AtLeast, true) => value,
+            (Bound::AtMost, _) => limit / value,
+            (Bound::AtLeast, false) => value / limit,
+        };
+        let verdict = if beyond || value.is_nan() {
+            breach
+        } else if near {
+            Verdict::Warn
+        } else {
+            Verdict::Pass
+        };
+        Check {
+            rule,
+            part,
+            value,
+            limit,
+            bound,
+            margin,
+            verdict,
+        }
+    }
+}
+
+/// What the checks are measured against.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CheckSettings {
+    /// The vehicle's mass target, kg.
+    pub mass_target: f64,
+}
+
+impl Default for CheckSettings {
+    fn default() -> Self {
+        CheckSettings {
+            mass_target: DEFAULT_MASS_TARGET,
+        }
+    }
+}
+
+/// Every check of a design.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignChecks {
+    /// The drive frequency of the steady cycle and the start-up, Hz.
+    pub drive_frequency_hz: f64,
+    /// The checks, rule by rule.
+    pub checks: Vec<Check>,
+}
+
+impl DesignChecks {
+    /// The worst verdict.
+    pub fn verdict(&self) -> Verdict {
+        self.checks
+            .iter()
+            .map(|c| c.verdict)
+            .max()
+            .unwrap_or(Verdict::Pass)
+    }
+}
+
+/// The largest values over a run, per part.
+struct Extremes {
+    /// Per flexure of the pose, in its order: peak stress, Pa.
+    flexure_stress: Vec<f64>,
+    /// Per flexure: the largest compressive force, N (0: never in
+    /// compression).
+    compression: Vec<f64>,
+    /// The ring's peak moment, N m.
+    ring_moment: f64,
+    /// The ring's largest |stroke|, m.
+    stroke: f64,
+    /// Per pair of members' parts: the closest approach of their centre
+    /// lines, m.
+    approach: Vec<f64>,
+}
+
+/// A pair of parts whose clearance is checked: the members of each (their
+/// indices in a pose's members) and the sum of their radii.
+struct Pair {
+    part: Part,
+    rule: Rule,
+    first: Vec<usize>,
+    second: Vec<usize>,
+    radii: f64,
+}
+
+/// The pairs of parts whose clearance is checked: every two wings, and
+/// every wing with every strut not attached to it.
+fn clearance_pairs(design: &Design, mech: &Mechanism) -> Vec<Pair> {
+    // The members of a pose are the bodies with ends, in order.
+    let members_of = |want: &dyn Fn(BodyRole) -> bool| -> Vec<usize> {
+        mech.bodies
+            .iter()
+            .filter(|b| b.ends.is_some())
+            .enumerate()
+            .filter(|(_, b)| want(b.role))
+            .map(|(m, _)| m)
+            .collect()
+    };
+    let wing =
+        |w: usize| members_of(&|r| matches!(r, BodyRole::WingSegment { wing, .. } if wing == w));
+    let strut = |s: usize| members_of(&|r| matches!(r, BodyRole::Strut { strut } if strut == s));
+    let spar = 0.5 * design.wing.spar.diameter;
+    let rod = 0.5 * design.strut.diameter;
+    let mut pairs = Vec::new();
+    for a in 0..design.wings.len() {
+        for b in a + 1..design.wings.len() {
+            pairs.push(Pair {
+                part: Part::Wings { wings: [a, b] },
+                rule: Rule::WingClearance,
+                first: wing(a),
+                second: wing(b),
+                radii: 2.0 * spar,
+            });
+        }
+        for (s, mount) in design.struts.iter().enumerate() {
+            let attached = [&mount.from, &mount.to]
+                .iter()
+                .any(|end| matches!(end, StrutEnd::Wing { wing, .. } if *wing == a));
+            if !attached {
+                pairs.push(Pair {
+                    part: Part::WingAndStrut { wing: a, strut: s },
+                    rule: Rule::WingStrutClearance,
+                    first: wing(a),
+                    second: strut(s),
+                    radii: spar + rod,
+                });
+            }
+        }
+    }
+    pairs
+}
+
+/// The closest distance between the segments `a` and `b` (m); 0 where
+/// they cross.
+pub fn segment_distance(a: [[f64; 2]; 2], b: [[f64; 2]; 2]) -> f64 {
+    let cross = |o: [f64; 2], p: [f64; 2], q: [f64; 2]| {
+        (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])
+    };
+    let (d1, d2) = (cross(b[0], b[1], a[0]), cross(b[0], b[1], a[1]));
+    let (d3, d4) = (cross(a[0], a[1], b[0]), cross(a[0], a[1], b[1]));
+    if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+        return 0.0;
+    }
+    let to_segment = |p: [f64; 2], s: [[f64; 2]; 2]| {
+        let d = [s[1][0] - s[0][0], s[1][1] - s[0][1]];
+        let length2 = d[0] * d[0] + d[1] * d[1];
+        let t = if length2 > 0.0 {
+            (((p[0] - s[0][0]) * d[0] + (p[1] - s[0][1]) * d[1]) / length2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (p[0] - s[0][0] - t * d[0]).hypot(p[1] - s[0][1] - t * d[1])
+    };
+    to_segment(a[0], b)
+        .min(to_segment(a[1], b))
+        .min(to_segment(b[0], a))
+        .min(to_segment(b[1], a))
+}
+
+impl Extremes {
+    fn new(flexures: usize, pairs: usize) -> Extremes {
+        Extremes {
+            flexure_stress: vec![0.0; flexures],
+            compression: vec![0.0; flexures],
+            ring_moment: 0.0,
+            stroke: 0.0,
+            approach: vec![f64::INFINITY; pairs],
+        }
+    }
+
+    /// Takes in the configuration `q` of `mech`, its stresses, forces and
+    /// stroke times `gain`.
+    fn add(&mut self, mech: &Mechanism, pairs: &[Pair], q: &DVector<f64>, gain: f64) {
+        let p = pose(mech, q);
+        for (i, f) in p.flexures.iter().enumerate() {
+            if let (Some(s), Some(c)) =
+                (self.flexure_stress.get_mut(i), self.compression.get_mut(i))
+            {
+                *s = s.max(gain * f.stress);
+                *c = c.max(-gain * f.axial_force);
+            }
+        }
+        let ring = gain * ring_peak_moment(mech, q).unwrap_or(0.0);
+        self.ring_moment = self.ring_moment.max(ring);
+        self.stroke = self.stroke.max(gain * p.stroke.abs());
+        for (pair, closest) in pairs.iter().zip(&mut self.approach) {
+            for a in pair.first.iter().filter_map(|&m| p.members.get(m)) {
+                for b in pair.second.iter().filter_map(|&m| p.members.get(m)) {
+                    *closest = closest.min(segment_distance(a.ends, b.ends));
+                }
+            }
+        }
+    }
+}
+
+/// `design` in the model the checks use: the attached ring, beam flexures.
+fn checked_model(design: &Design) -> Design {
+    let mut d = design.clone();
+    d.options.prb_model = PrbModel::Attached;
+    d.options.flexures = FlexureModel::Beam;
+    d
+}
+
+/// Euler's load of a clamped–pinned strip of `length` (m), `thickness` (m)
+/// and `width` (m) with bending modulus `modulus` (Pa): π² E I / (0.699 l)²
+/// with I = w t³ / 12, N.
+pub fn clamped_pinned_buckling_load(modulus: f64, length: f64, thickness: f64, width: f64) -> f64 {
+    let inertia = width * thickness.powi(3) / 12.0;
+    std::f64::consts::PI.powi(2) * modulus * inertia
+        / (CLAMPED_PINNED_LENGTH_FACTOR * length).powi(2)
+}
+
+/// The ring's share of the strain energy of `lin`'s flapping mode (0 to 1).
+pub fn ring_energy_share(lin: &Linearised) -> Result<f64> {
+    let mode = lin
+        .modal
+        .flapping_mode()
+        .ok_or_else(|| Error::Mechanism("the design has no flapping mode".to_owned()))?;
+    let largest = mode.shape.amax();
+    if largest == 0.0 {
+        return Err(Error::Mechanism(
+            "the flapping mode does not move".to_owned(),
+        ));
+    }
+    let q = rest_configuration(&lin.mechanism) + &mode.shape * (ENERGY_PROBE_ROTATION / largest);
+    let energies = strain_energies(&lin.mechanism, &q);
+    Ok(energies.ring / energies.total())
+}
+
+/// Every check of `design` at its drive frequency and force (see the
+/// module's documentation).
+pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignChecks> {
+    let model = checked_model(design);
+    let lin = Linearised::new(&model)?;
+    let mech = &lin.mechanism;
+    let drive = lin.drive_hz()?;
+    let forced = lin.forced_response(drive)?;
+    let rest = rest_configuration(mech);
+    let pairs = clearance_pairs(design, mech);
+    let flexure_count = pose(mech, &rest).flexures.len();
+
+    // The steady cycle of the linear model: its stresses, forces and stroke
+    // are linear in the motion, so each instant is taken at a small
+    // multiple of it and scaled back (a large rotation superposed linearly
+    // would stretch the flexures).
+    let largest = forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let scale = if largest > 0.0 {
+        ENERGY_PROBE_ROTATION / largest
+    } else {
+        1.0
+    };
+    let mut steady = Extremes::new(flexure_count, 0);
+    for k in 0..CYCLE_SAMPLES {
+        let phase = 2.0 * std::f64::consts::PI * k as f64 / CYCLE_SAMPLES as f64;
+        let (sin, cos) = phase.sin_cos();
+        let q = DVector::from_iterator(
+            rest.len(),
+            rest.iter()
+                .zip(forced.iter())
+                .map(|(r, z)| r + scale * (z.re * sin + z.im * cos)),
+        );
+        steady.add(mech, &[], &q, 1.0 / scale);
+    }
+    let mut start = Extremes::new(flexure_count, pairs.len());
+    let mut run = PrbStartUp::new(&lin, START_UP_SECONDS, Some(drive))?;
+    while !run.advance(1)?.finished {
+        start.add(mech, &pairs, run.configuration(), 1.0);
+    }
+    start.add(mech, &pairs, run.configuration(), 1.0);
+
+    let mut checks = Vec::new();
+    let at_rest = pose(mech, &rest);
+    for (i, f) in at_rest.flexures.iter().enumerate() {
+        let part = || Part::Flexure {
+            name: f.name.to_owned(),
+        };
+        let allowed = f.rating.allowed_stress;
+        for (rule, run) in [
+            (Rule::FlexureStressSteady, &steady),
+            (Rule::FlexureStressStartUp, &start),
+        ] {
+            checks.push(Check::new(
+                rule,
+                part(),
+                run.flexure_stress[i],
+                allowed,
+                Bound::AtMost,
+                Some(STRESS_CAUTION * allowed),
+                Verdict::Fail,
+            ));
+        }
+    }
+    if let Some(ring) = &mech.ring {
+        for (rule, run) in [
+            (Rule::RingStressSteady, &steady),
+            (Rule::RingStressStartUp, &start),
+        ] {
+            checks.push(Check::new(
+                rule,
+                Part::Ring,
+                run.ring_moment / ring.section_modulus,
+                ring.allowed_stress,
+                Bound::AtMost,
+                Some(STRESS_CAUTION * ring.allowed_stress),
+                Verdict::Fail,
+            ));
+        }
+    }
+    for (i, f) in at_rest.flexures.iter().enumerate() {
+        if !f.name.starts_with("strut") {
+            continue;
+        }
+        let r = f.rating;
+        let load = clamped_pinned_buckling_load(r.modulus, r.length, r.thickness, r.width);
+        let compression = steady.compression[i].max(start.compression[i]);
+        checks.push(Check::new(
+            Rule::StrutBuckling,
+            Part::Flexure {
+                name: f.name.to_owned(),
+            },
+            load / compression,
+            BUCKLING_MARGIN,
+            Bound::AtLeast,
+            None,
+            Verdict::Fail,
+        ));
+    }
+    for (k, pair) in pairs.iter().enumerate() {
+        let approach = start.approach[k];
+        checks.push(Check::new(
+            pair.rule,
+            pair.part.clone(),
+            approach - pair.radii,
+            0.0,
+            Bound::AtLeast,
+            Some(CLEARANCE_CAUTION),
+            Verdict::Fail,
+        ));
+    }
+    for (s, mount) in design.struts.iter().enumerate() {
+        for end in [&mount.from, &mount.to] {
+            if let StrutEnd::Wing { wing, position, .. } = end
+                && design
+                    .wings
+                    .get(*wing)
+                    .is_some_and(|w| w.root == WingRoot::Hinged)
+            {
+                checks.push(Check::new(
+                    Rule::StrutLever,
+                    Part::StrutEnd {
+                        strut: s,
+                        wing: *wing,
+                    },
+                    position / design.wing_hinge.length,
+                    1.0,
+                    Bound::AtLeast,
+                    Some(LEVER_CAUTION),
+                    Verdict::Fail,
+                ));
+            }
+        }
+    }
+    if mech.ring.is_some() && lin.modal.flapping_mode().is_some() {
+        checks.push(Check::new(
+            Rule::RingEnergyShare,
+            Part::Ring,
+            ring_energy_share(&lin)?,
+            RING_ENERGY_SHARE,
+            Bound::AtLeast,
+            None,
+            Verdict::Warn,
+        ));
+    }
+    checks.push(Check::new(
+        Rule::RingStroke,
+        Part::Ring,
+        steady.stroke.max(start.stroke) / design.ring.radius,
+        RING_STROKE_LIMIT,
+        Bound::AtMost,
+        Some(RING_STROKE_CAUTION),
+        Verdict::Fail,
+    ));
+    checks.push(Check::new(
+        Rule::VehicleMass,
+        Part::Vehicle,
+        mech.total_mass(),
+        settings.mass_target,
+        Bound::AtMost,
+        None,
+        Verdict::Fail,
+    ));
+    Ok(DesignChecks {
+        drive_frequency_hz: drive,
+        checks,
+    })
+}

@@ -1,0 +1,103 @@
+//! `check`: the design checks, rule by rule, with value, limit, margin and
+//! verdict.
+
+use std::fmt::Write as _;
+
+use serde_json::json;
+
+use crate::analysis::{Bound, CheckSettings, DesignChecks, Verdict, design_checks};
+use crate::design::Design;
+use crate::error::Result;
+
+use super::{Report, json_text};
+
+/// The checks of a design.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckReport {
+    /// The checks.
+    pub checks: DesignChecks,
+}
+
+/// Checks `design` against `settings` ([`crate::analysis::design_checks`]).
+pub fn check(design: &Design, settings: CheckSettings) -> Result<CheckReport> {
+    Ok(CheckReport {
+        checks: design_checks(design, settings)?,
+    })
+}
+
+/// A verdict as the table writes it.
+fn verdict_text(v: Verdict) -> &'static str {
+    match v {
+        Verdict::Pass => "pass",
+        Verdict::Warn => "WARN",
+        Verdict::Fail => "FAIL",
+    }
+}
+
+impl Report for CheckReport {
+    /// One row per check in MPa, mm, %, g, the worst first, then the
+    /// count of each verdict.
+    fn to_text(&self) -> String {
+        let c = &self.checks;
+        let mut out = format!(
+            "design checks at the drive frequency {:.3} Hz (attached-ring PRB model, beam \
+             flexures; steady cycle and 0.5 s start-up)\n\n{:<6} {:<54} {:<22} {:>12} {:>14} {:>8}\n",
+            c.drive_frequency_hz, "", "rule", "part", "value", "limit", "margin"
+        );
+        let mut rows: Vec<_> = c.checks.iter().collect();
+        rows.sort_by_key(|r| std::cmp::Reverse(r.verdict));
+        for r in rows {
+            let (_, unit, scale) = r.rule.units();
+            let shown = |v: f64| {
+                if v.is_finite() {
+                    format!("{:.3} {unit}", v * scale)
+                } else {
+                    "none".to_owned()
+                }
+            };
+            let limit = match r.bound {
+                Bound::AtMost => format!("≤ {}", shown(r.limit)),
+                Bound::AtLeast => format!("≥ {}", shown(r.limit)),
+            };
+            let margin = if r.limit == 0.0 {
+                String::new()
+            } else if r.margin.is_finite() {
+                format!("{:.2}", r.margin)
+            } else {
+                "∞".to_owned()
+            };
+            let _ = writeln!(
+                out,
+                "{:<6} {:<54} {:<22} {:>12} {:>14} {:>8}",
+                verdict_text(r.verdict),
+                r.rule.title(),
+                r.part.to_string(),
+                shown(r.value),
+                limit,
+                margin
+            );
+        }
+        let count = |v: Verdict| c.checks.iter().filter(|r| r.verdict == v).count();
+        let _ = writeln!(
+            out,
+            "\n{} checks: {} pass, {} warn, {} fail",
+            c.checks.len(),
+            count(Verdict::Pass),
+            count(Verdict::Warn),
+            count(Verdict::Fail)
+        );
+        out
+    }
+
+    /// `{"drive_frequency_hz", "verdict", "checks": [{"rule", "part",
+    /// "value", "limit", "bound", "margin", "verdict"}]}`, SI (an infinite
+    /// value or margin, as a strut never in compression has, is `null`);
+    /// keys sorted.
+    fn to_json(&self) -> Result<String> {
+        json_text(&json!({
+            "drive_frequency_hz": self.checks.drive_frequency_hz,
+            "verdict": self.checks.verdict(),
+            "checks": self.checks.checks,
+        }))
+    }
+}

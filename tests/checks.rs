@@ -1,0 +1,293 @@
+//! The design checks against closed forms: a flexure's stress at a given
+//! rotation and end load, Euler's load of a clamped–pinned strip, the
+//! clearance of two rotating segments; the ring's share of the flapping
+//! mode's strain energy against the beam model's; and what `check` reports
+//! on the presets.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use nalgebra::DVector;
+use ringwing::analysis::{
+    CheckSettings, Linearised, Part, Rule, Verdict, clamped_pinned_buckling_load, design_checks,
+    fe_modal_analysis, ring_energy_share, segment_distance,
+};
+use ringwing::design::{StrutEnd, preset};
+use ringwing::fe::{BeamRole, MeshDensity, strain_energy};
+use ringwing::mechanism::{BeamConnector, Body, BodyRole, FlexureRating, Mechanism};
+use ringwing::prb::pose;
+
+/// A 3 mm × 2 mm × 25 µm spring-steel flexure.
+const LENGTH: f64 = 3e-3;
+const WIDTH: f64 = 2e-3;
+const THICKNESS: f64 = 25e-6;
+const MODULUS: f64 = 210e9;
+
+fn inertia() -> f64 {
+    WIDTH * THICKNESS.powi(3) / 12.0
+}
+
+/// One flexure from a free body's point (l, 0) to the ground at the origin:
+/// a cantilever clamped at the origin whose tip is the body.
+fn cantilever() -> Mechanism {
+    let mut m = Mechanism::empty();
+    m.bodies.push(Body {
+        name: "tip".into(),
+        mass: 1e-3,
+        moment_of_inertia: 1e-9,
+        centre: [LENGTH, 0.0],
+        role: BodyRole::Other,
+        ends: None,
+    });
+    m.connectors.push(BeamConnector {
+        name: "flexure".into(),
+        body_a: 0,
+        point_a: [LENGTH, 0.0],
+        body_b: None,
+        point_b: [0.0, 0.0],
+        axial_stiffness: MODULUS * WIDTH * THICKNESS,
+        bending_stiffness: MODULUS * inertia(),
+        flexure: Some(FlexureRating {
+            length: LENGTH,
+            thickness: THICKNESS,
+            width: WIDTH,
+            modulus: MODULUS,
+            allowed_stress: 600e6,
+        }),
+    });
+    m
+}
+
+/// The cantilever's tip where a tip force `p` (N, across) and moment `m`
+/// (N m) put it by Euler–Bernoulli theory, with the inextensible beam's
+/// shortening ∫ ½ w′² dx (so that it carries no axial force) plus an axial
+/// stretch `du` (m).
+fn tip_configuration(p: f64, m: f64, du: f64) -> DVector<f64> {
+    let ei = MODULUS * inertia();
+    let v = p * LENGTH.powi(3) / (3.0 * ei) + m * LENGTH.powi(2) / (2.0 * ei);
+    let theta = p * LENGTH.powi(2) / (2.0 * ei) + m * LENGTH / ei;
+    // w′(x) = (P/EI)(L x − x²/2) + (M/EI) x; three-point Gauss–Legendre
+    // is exact for the quartic ½ w′².
+    let slope = |x: f64| p / ei * (LENGTH * x - 0.5 * x * x) + m / ei * x;
+    let half = 0.5 * LENGTH;
+    let g = (0.6_f64).sqrt();
+    let shortening = half
+        * 0.5
+        * (5.0 / 9.0 * slope(half * (1.0 - g)).powi(2)
+            + 8.0 / 9.0 * slope(half).powi(2)
+            + 5.0 / 9.0 * slope(half * (1.0 + g)).powi(2));
+    DVector::from_vec(vec![LENGTH - shortening + du, v, theta])
+}
+
+/// Under a pure end moment the flexure turns θ = M l / EI and its surface
+/// stress is Howell's E t θ / (2 l); under a tip force and moment the root
+/// carries M + P l, so σ = 6 (M + P l) / (w t²); stretched by δ its axial
+/// force is E A δ / l. Small loads, where the elastica is the linear beam
+/// (10⁻³).
+#[test]
+fn a_flexures_stress_and_force_follow_its_end_loads() {
+    let mech = cantilever();
+    let ei = MODULUS * inertia();
+    let m = 1e-6;
+    let theta = m * LENGTH / ei;
+    let flexure = pose(&mech, &tip_configuration(0.0, m, 0.0)).flexures[0];
+    let howell = MODULUS * THICKNESS * theta / (2.0 * LENGTH);
+    assert!(
+        (flexure.stress / howell - 1.0).abs() < 1e-3,
+        "{} vs {howell}",
+        flexure.stress
+    );
+    assert!((flexure.rotation.abs() - theta).abs() < 1e-3 * theta);
+
+    let p = 2e-4;
+    let flexure = pose(&mech, &tip_configuration(p, m, 0.0)).flexures[0];
+    let root = 6.0 * (m + p * LENGTH) / (WIDTH * THICKNESS * THICKNESS);
+    assert!(
+        (flexure.stress / root - 1.0).abs() < 1e-3,
+        "{} vs {root}",
+        flexure.stress
+    );
+
+    let stretch = 1e-9;
+    let flexure = pose(&mech, &tip_configuration(0.0, 0.0, stretch)).flexures[0];
+    let tension = MODULUS * WIDTH * THICKNESS * stretch / LENGTH;
+    assert!(
+        (flexure.axial_force / tension - 1.0).abs() < 1e-3,
+        "{} vs {tension}",
+        flexure.axial_force
+    );
+    let flexure = pose(&mech, &tip_configuration(0.0, 0.0, -stretch)).flexures[0];
+    assert!(
+        (flexure.axial_force / tension + 1.0).abs() < 1e-3,
+        "compression is negative"
+    );
+}
+
+/// Euler's load of a clamped–pinned column is 20.19 E I / l² (Timoshenko
+/// & Gere, Theory of Elastic Stability, §2.5: the root of tan kl = kl,
+/// kl = 4.4934).
+#[test]
+fn a_clamped_pinned_strips_euler_load() {
+    let load = clamped_pinned_buckling_load(MODULUS, 2e-3, THICKNESS, WIDTH);
+    let kl: f64 = 4.493_409_457_909_064;
+    let exact = kl * kl * MODULUS * inertia() / (2e-3_f64).powi(2);
+    assert!((load / exact - 1.0).abs() < 1e-3, "{load} vs {exact}");
+    assert!((kl * kl - 20.19).abs() < 0.01);
+}
+
+/// Two wings of span L hinged at (0, ±h), turned towards each other by θ:
+/// their tips are closest, 2 (h − L sin θ) apart, until they cross.
+#[test]
+fn the_clearance_of_two_rotating_segments() {
+    let (h, span) = (13e-3, 35e-3);
+    let wing = |sign: f64, theta: f64| -> [[f64; 2]; 2] {
+        [
+            [0.0, sign * h],
+            [span * theta.cos(), sign * (h - span * theta.sin())],
+        ]
+    };
+    for degrees in [0.0_f64, 5.0, 10.0, 20.0] {
+        let theta = degrees.to_radians();
+        let d = segment_distance(wing(1.0, theta), wing(-1.0, theta));
+        let exact = 2.0 * (h - span * theta.sin());
+        assert!((d - exact).abs() < 1e-12, "{degrees}°: {d} vs {exact}");
+    }
+    // Past sin θ = h / L the wings cross.
+    let theta = (h / span).asin() + 0.05;
+    assert_eq!(segment_distance(wing(1.0, theta), wing(-1.0, theta)), 0.0);
+    // Collinear and apart; a point's distance to a segment's interior.
+    let a = [[0.0, 0.0], [1.0, 0.0]];
+    assert!((segment_distance(a, [[3.0, 0.0], [4.0, 0.0]]) - 2.0).abs() < 1e-15);
+    assert!((segment_distance(a, [[0.5, 2.0], [0.5, 1.0]]) - 1.0).abs() < 1e-15);
+}
+
+/// The beam model's share of the flapping mode's strain energy held by
+/// the ring's beams.
+fn fe_ring_share(name: &str) -> f64 {
+    let fe = fe_modal_analysis(&preset(name).unwrap(), MeshDensity::default()).unwrap();
+    let mode = &fe.modes[fe.flapping.unwrap()];
+    let frame = &fe.model.frame;
+    // Small, so that the energies are the linear mode's.
+    let scale = 1e-6 / mode.shape.amax();
+    let (mut ring, mut total) = (0.0, 0.0);
+    for (beam, role) in frame.beams.iter().zip(&fe.model.roles) {
+        let dofs = [
+            3 * beam.a,
+            3 * beam.a + 1,
+            3 * beam.a + 2,
+            3 * beam.b,
+            3 * beam.b + 1,
+            3 * beam.b + 2,
+        ];
+        let u = nalgebra::SVector::<f64, 6>::from_fn(|i, _| scale * mode.shape[dofs[i]]);
+        let e = strain_energy(
+            &beam.section,
+            [frame.nodes[beam.a], frame.nodes[beam.b]],
+            &u,
+        );
+        total += e;
+        if *role == BeamRole::Ring {
+            ring += e;
+        }
+    }
+    ring / total
+}
+
+/// The ring's share of the flapping mode's strain energy, the check of the
+/// paper's ring-resonator premise, against the beam model's share in its
+/// ring beams (a second method: 1 % of the share; measured ≤ 0.03 %, 6.93,
+/// 14.51 and 5.05 % on Designs 2 to 4); the bare ring holds all of it.
+#[test]
+fn the_rings_energy_share_agrees_with_the_beam_model() {
+    let ring = Linearised::new(&preset("ring").unwrap()).unwrap();
+    assert!((ring_energy_share(&ring).unwrap() - 1.0).abs() < 1e-9);
+    for name in ["design2", "design3", "design4"] {
+        let prb = ring_energy_share(&Linearised::new(&preset(name).unwrap()).unwrap()).unwrap();
+        let fe = fe_ring_share(name);
+        assert!(
+            (prb / fe - 1.0).abs() < 0.01,
+            "{name}: PRB {prb:.4}, FE {fe:.4}"
+        );
+        assert!(
+            prb < 0.2,
+            "{name}: the shipped presets are not ring resonators ({prb:.3})"
+        );
+    }
+}
+
+/// What `check` finds on the shipped Design 3: its strut ends lie inside
+/// the 3 mm wing flexures (the lever over the flexure length is the
+/// design's own numbers), its wing flexures pass the allowed stress, the
+/// ring holds a small share of the energy, and its mass is the mechanism's.
+#[test]
+fn the_shipped_design3_fails_the_checks_the_issue_names() {
+    let design = preset("design3").unwrap();
+    let checks = design_checks(&design, CheckSettings::default()).unwrap();
+    assert_eq!(checks.verdict(), Verdict::Fail);
+    let find = |rule: Rule, part: &Part| {
+        checks
+            .checks
+            .iter()
+            .find(|c| c.rule == rule && &c.part == part)
+            .unwrap_or_else(|| panic!("{rule:?} on {part}"))
+    };
+    let StrutEnd::Wing { position, .. } = design.struts[0].to else {
+        panic!("strut 0 ends on wing 0");
+    };
+    let lever = find(Rule::StrutLever, &Part::StrutEnd { strut: 0, wing: 0 });
+    assert_eq!(lever.value, position / design.wing_hinge.length);
+    assert_eq!(lever.verdict, Verdict::Fail);
+    let hinge = Part::Flexure {
+        name: "wing 0 hinge".into(),
+    };
+    assert_eq!(
+        find(Rule::FlexureStressSteady, &hinge).verdict,
+        Verdict::Fail
+    );
+    assert_eq!(
+        find(Rule::FlexureStressStartUp, &hinge).verdict,
+        Verdict::Fail
+    );
+    assert_eq!(
+        find(Rule::RingEnergyShare, &Part::Ring).verdict,
+        Verdict::Warn
+    );
+    let mass = find(Rule::VehicleMass, &Part::Vehicle);
+    let mechanism = Linearised::new(&design).unwrap().mechanism.total_mass();
+    assert!((mass.value / mechanism - 1.0).abs() < 1e-12);
+    assert_eq!(mass.verdict, Verdict::Pass);
+    let light = design_checks(&design, CheckSettings { mass_target: 1e-3 }).unwrap();
+    let mass = light
+        .checks
+        .iter()
+        .find(|c| c.rule == Rule::VehicleMass)
+        .unwrap();
+    assert_eq!(mass.verdict, Verdict::Fail);
+    assert!((mass.margin - 1e-3 / mass.value).abs() < 1e-15);
+}
+
+/// The command line prints the table and the JSON, and refuses a mass
+/// target that is no mass.
+#[test]
+fn the_check_command_reports_each_rule() {
+    let text = common::ringwing_ok(&["check", "design3"]);
+    assert!(
+        text.contains("FAIL   strut lever / wing flexure length"),
+        "{text}"
+    );
+    assert!(text.contains("checks:"), "{text}");
+    let json: serde_json::Value =
+        serde_json::from_str(&common::ringwing_ok(&["check", "design3", "--json"])).unwrap();
+    assert_eq!(json["verdict"], "fail");
+    let checks = json["checks"].as_array().unwrap();
+    assert!(checks.iter().any(|c| c["rule"] == "strut_buckling"
+        && c["part"]["kind"] == "flexure"
+        && c["verdict"] == "pass"));
+    let out = common::ringwing(&["check", "design3", "--mass-target-g", "-1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("mass-target-g = -1")
+    );
+}
