@@ -319,6 +319,17 @@ fn bad_input_names_the_parameter_and_the_rule() {
         e.contains("wings.0.ring_angle") && e.contains("half"),
         "{e}"
     );
+    // Two wings on one side less than a spar's diameter apart overlap.
+    let e = bad(&[
+        "modal",
+        "design3",
+        "--set",
+        "wings.2.ring_angle=1.0471975511965976",
+    ]);
+    assert!(
+        e.contains("wings.2.ring_angle") && e.contains("wing 0's") && e.contains("overlap"),
+        "{e}"
+    );
     let e = bad(&["modal", "no-such-design"]);
     assert!(e.contains("no-such-design"), "{e}");
     let e = bad(&["sweep", "design3", "--from", "30", "--to", "10"]);

@@ -193,6 +193,27 @@ pub fn validate(design: &Design) -> Result<()> {
                  so that the wing points away from the ring",
             ));
         }
+        // Two wings on one side run parallel at rest from their roots:
+        // closer than a spar's diameter, their flexures and spars overlap.
+        let height = |angle: f64| design.ring.radius * angle.sin();
+        if let Some((j, other)) = design.wings[..i].iter().enumerate().find(|(_, w)| {
+            w.side == mount.side
+                && (height(w.ring_angle) - height(mount.ring_angle)).abs()
+                    < design.wing.spar.diameter
+        }) {
+            return Err(Error::invalid(
+                key,
+                mount.ring_angle,
+                format!(
+                    "puts wing {i}'s root {:.2} mm from wing {j}'s (at {:.4} rad), less than the \
+                     spar's diameter ({:.2} mm) apart across the span: the two wings' flexures \
+                     and spars would overlap",
+                    1e3 * (height(other.ring_angle) - height(mount.ring_angle)).abs(),
+                    other.ring_angle,
+                    1e3 * design.wing.spar.diameter
+                ),
+            ));
+        }
     }
     for (i, strut) in design.struts.iter().enumerate() {
         validate_strut(design, i, &strut.from, &strut.to)?;
