@@ -291,3 +291,15 @@ fn the_check_command_reports_each_rule() {
             .contains("mass-target-g = -1")
     );
 }
+
+/// Design 1's two wings point opposite ways from one clamp at the ring's
+/// top: they meet there by design, which is no clash.
+#[test]
+fn wings_from_one_root_are_not_a_clash() {
+    let checks = design_checks(&preset("design1").unwrap(), CheckSettings::default()).unwrap();
+    assert!(
+        checks.checks.iter().all(|c| c.rule != Rule::WingClearance),
+        "{:?}",
+        checks.checks
+    );
+}

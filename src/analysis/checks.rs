@@ -17,8 +17,9 @@
 //! - **buckling** of each strut flexure: Euler's load of a clamped–pinned
 //!   strip, π² E I / (0.699 l)² (Timoshenko & Gere, §2.4), over the largest
 //!   compressive force in it over both, at least 3;
-//! - **clearance** between the spars of two wings, and between a wing's spar
-//!   and a strut not attached to it, over the nonlinear start-up: the
+//! - **clearance** between the spars of two wings (but two pointing opposite
+//!   ways from one root), and between a wing's spar and a strut not
+//!   attached to it, over the nonlinear start-up: the
 //!   closest approach of their centre lines less their radii, at least 0
 //!   (a warning below 0.5 mm);
 //! - **validity of the PRB model**: a strut's lever on its wing (its
@@ -355,6 +356,16 @@ fn clearance_pairs(design: &Design, mech: &Mechanism) -> Vec<Pair> {
     let mut pairs = Vec::new();
     for a in 0..design.wings.len() {
         for b in a + 1..design.wings.len() {
+            // Two wings pointing opposite ways from one root (Design 1's
+            // clamped pair) meet there by design.
+            let (wa, wb) = (&design.wings[a], &design.wings[b]);
+            let (ra, rb) = (
+                design.ring_point(wa.ring_angle),
+                design.ring_point(wb.ring_angle),
+            );
+            if wa.side != wb.side && (ra[0] - rb[0]).hypot(ra[1] - rb[1]) < 2.0 * spar {
+                continue;
+            }
             pairs.push(Pair {
                 part: Part::Wings { wings: [a, b] },
                 rule: Rule::WingClearance,
