@@ -1,7 +1,12 @@
 //! A design as a URL fragment: the preset it starts from plus the
 //! parameters that differ, as `--set`-style dotted keys, so that a link
 //! reproduces a design exactly and reads like the command line:
-//! `preset=design3&ring.thickness=0.0002&struts.0.to.position=0.0013`.
+//! `v=2&preset=design3&ring.thickness=0.0002&struts.0.to.position=0.0013`.
+//!
+//! `v` is the version of the presets the link was made against
+//! ([`PRESET_VERSION`]). A link without it was made before Designs 2 to 4
+//! were redesigned, and opens the first versions it was made for
+//! (`design3` names `design3-v1`).
 //!
 //! Decoding goes through [`Design::with_overrides`] (every key set, then one
 //! validation), so a malformed or hostile
@@ -12,6 +17,18 @@ use serde_json::Value;
 
 use super::{Design, PRESET_NAMES, preset};
 use crate::error::{Error, Result};
+
+/// The version of the presets a link names: 2 since Designs 2 to 4 were
+/// redesigned to pass the design checks (links without a version are 1).
+pub const PRESET_VERSION: u32 = 2;
+
+/// The name in today's presets of preset `name` of a version-1 link.
+fn version_1_name(name: &str) -> String {
+    match name {
+        "design2" | "design3" | "design4" => format!("{name}-v1"),
+        other => other.to_owned(),
+    }
+}
 
 /// Longest fragment accepted, bytes.
 pub const MAX_FRAGMENT_BYTES: usize = 16 * 1024;
@@ -69,7 +86,7 @@ pub fn to_fragment(design: &Design, base: &str) -> Result<String> {
     let b = serde_json::to_value(design).map_err(|e| malformed(e.to_string()))?;
     let mut diffs = Vec::new();
     differences("", &a, &b, &mut diffs);
-    let mut out = format!("preset={base}");
+    let mut out = format!("v={PRESET_VERSION}&preset={base}");
     for (k, v) in diffs {
         out.push('&');
         out.push_str(&k);
@@ -92,16 +109,34 @@ pub fn from_fragment(fragment: &str) -> Result<(String, Design)> {
         return Err(malformed(format!("longer than {MAX_FRAGMENT_BYTES} bytes")));
     }
     let mut parts = text.split('&').filter(|p| !p.is_empty());
-    let Some(first) = parts.next() else {
+    let Some(mut first) = parts.next() else {
         return Err(malformed("empty: expected preset=NAME first"));
     };
-    let Some(name) = first.strip_prefix("preset=") else {
+    let versioned = match first.strip_prefix("v=") {
+        Some(v) if v == PRESET_VERSION.to_string() => {
+            first = parts.next().unwrap_or("");
+            true
+        }
+        Some(v) => {
+            return Err(malformed(format!(
+                "v = {v}: the presets' version must be {PRESET_VERSION} (or absent, for a link \
+                 made before it)"
+            )));
+        }
+        None => false,
+    };
+    let Some(given) = first.strip_prefix("preset=") else {
         return Err(malformed(format!(
             "must start with preset=NAME, one of {}",
             PRESET_NAMES.join(", ")
         )));
     };
-    let design = preset(name)?;
+    let name = if versioned {
+        given.to_owned()
+    } else {
+        version_1_name(given)
+    };
+    let design = preset(&name)?;
     let mut values: Vec<(&str, String)> = Vec::new();
     for (count, part) in parts.enumerate() {
         if count >= MAX_FRAGMENT_ENTRIES {
@@ -118,5 +153,5 @@ pub fn from_fragment(fragment: &str) -> Result<(String, Design)> {
         values.push((key, value.into_owned()));
     }
     let pairs: Vec<(&str, &str)> = values.iter().map(|(k, v)| (*k, v.as_str())).collect();
-    Ok((name.to_owned(), design.with_overrides(&pairs)?))
+    Ok((name, design.with_overrides(&pairs)?))
 }

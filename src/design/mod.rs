@@ -16,7 +16,9 @@ mod parameters;
 mod presets;
 mod validate;
 
-pub use fragment::{MAX_FRAGMENT_BYTES, MAX_FRAGMENT_ENTRIES, from_fragment, to_fragment};
+pub use fragment::{
+    MAX_FRAGMENT_BYTES, MAX_FRAGMENT_ENTRIES, PRESET_VERSION, from_fragment, to_fragment,
+};
 pub use parameters::{Group, Optional, PARAMETERS, Parameter, UnsetMeans, ValidRange, parameter};
 pub use presets::{PRESET_NAMES, preset};
 

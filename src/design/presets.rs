@@ -7,7 +7,21 @@ use super::Design;
 use crate::error::{Error, Result};
 
 /// Preset names, in the order they are listed.
-pub const PRESET_NAMES: [&str; 5] = ["ring", "design1", "design2", "design3", "design4"];
+///
+/// `design2-v1` to `design4-v1` are the first versions of Designs 2 to 4,
+/// calibrated in the paper's two-halves PRB model to Table 1, kept so that
+/// links and files made for them still open them (a link without a preset
+/// version, `v=2`, names them); they fail the design checks.
+pub const PRESET_NAMES: [&str; 8] = [
+    "ring",
+    "design1",
+    "design2",
+    "design3",
+    "design4",
+    "design2-v1",
+    "design3-v1",
+    "design4-v1",
+];
 
 fn preset_text(name: &str) -> Option<&'static str> {
     Some(match name {
@@ -16,6 +30,9 @@ fn preset_text(name: &str) -> Option<&'static str> {
         "design2" => include_str!("../../assets/designs/design2.json"),
         "design3" => include_str!("../../assets/designs/design3.json"),
         "design4" => include_str!("../../assets/designs/design4.json"),
+        "design2-v1" => include_str!("../../assets/designs/design2-v1.json"),
+        "design3-v1" => include_str!("../../assets/designs/design3-v1.json"),
+        "design4-v1" => include_str!("../../assets/designs/design4-v1.json"),
         _ => return None,
     })
 }

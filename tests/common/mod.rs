@@ -128,9 +128,14 @@ pub fn hoppe_n2_hz(ring: &Ring) -> f64 {
 }
 
 /// Shipped design `name` in the paper's two-halves PRB model (for the
-/// checks of that model's own identities and calibration).
+/// checks of that model's own identities and calibration): for Designs 2 to
+/// 4 their first versions, `design3-v1`, which were calibrated in it.
 pub fn paper_preset(name: &str) -> ringwing::design::Design {
-    let mut design = ringwing::design::preset(name).expect("a shipped design");
+    let name = match name {
+        "design2" | "design3" | "design4" => format!("{name}-v1"),
+        other => other.to_owned(),
+    };
+    let mut design = ringwing::design::preset(&name).expect("a shipped design");
     design.options.prb_model = ringwing::design::PrbModel::TwoHalves;
     design
 }
