@@ -272,14 +272,15 @@ fn a_link_opens_its_design_and_an_edit_gives_a_link_back() {
         .state_mut()
         .open_link("#preset=design2&ring.thickness=0.00026");
     harness.run_steps(2);
-    let expected = preset("design2")
+    // A link without the presets' version was made for the first Design 2.
+    let expected = preset("design2-v1")
         .unwrap()
         .with_override("ring.thickness", "0.00026")
         .unwrap();
     assert_eq!(harness.state().design(), &expected);
     assert_eq!(harness.state().message(), None);
     let link = harness.state().link_fragment().unwrap();
-    assert!(link.starts_with("preset=design2&"), "{link}");
+    assert!(link.starts_with("v=2&preset=design2-v1&"), "{link}");
     let mut other = harness_sized("design1", [1280.0, 800.0]);
     other.state_mut().open_link(&link);
     assert_eq!(other.state().design(), &expected);
@@ -383,7 +384,7 @@ fn the_fe_switch_solves_the_beam_model_in_the_background() {
     );
     assert!(harness.query_by_label("this FE").is_some());
     assert!(
-        harness.query_by_label(&format!("{f:.2}")).is_some(),
+        harness.query_all_by_label(&format!("{f:.2}")).count() >= 1,
         "Table 1 row"
     );
     // An edit makes the FE result stale until it is solved again.
@@ -501,7 +502,8 @@ fn a_dragged_value_is_one_undo_step() {
 /// The model switch offers three models: the default PRB (the attached
 /// ring), the paper's PRB and the FE beams. "paper PRB" analyses the design
 /// in the paper's two-halves model (the shown frequency is the library's
-/// solve of it in that model; undo returns to the default one). Once an
+/// solve of it in that model; undo returns to the default one), on the
+/// first Design 3, which was calibrated in it. Once an
 /// edit settles, the results header shows the live beam-model check beside
 /// the PRB frequency, "FE 22.63 Hz, PRB +0.1 %", with the library's FE
 /// flapping frequency of the design.
@@ -511,8 +513,8 @@ fn the_model_switch_has_three_models_and_the_header_checks_the_beam_model() {
     use ringwing::design::PrbModel;
     use ringwing::fe::MeshDensity;
 
-    let mut harness = harness("design3");
-    let design = preset("design3").unwrap();
+    let mut harness = harness("design3-v1");
+    let design = preset("design3-v1").unwrap();
     assert_eq!(design.options.prb_model, PrbModel::Attached);
     let fe = fe_modal_analysis(&design, MeshDensity::default())
         .unwrap()

@@ -12,7 +12,7 @@ use ringwing::analysis::{
     CheckSettings, Linearised, Part, Rule, Verdict, clamped_pinned_buckling_load, design_checks,
     fe_modal_analysis, ring_energy_share, segment_distance,
 };
-use ringwing::design::{StrutEnd, preset};
+use ringwing::design::{PRESET_NAMES, StrutEnd, preset};
 use ringwing::fe::{BeamRole, MeshDensity, strain_energy};
 use ringwing::mechanism::{BeamConnector, Body, BodyRole, FlexureRating, Mechanism};
 use ringwing::prb::pose;
@@ -195,33 +195,62 @@ fn fe_ring_share(name: &str) -> f64 {
 
 /// The ring's share of the flapping mode's strain energy, the check of the
 /// paper's ring-resonator premise, against the beam model's share in its
-/// ring beams (a second method: 1 % of the share; measured ≤ 0.03 %, 6.93,
-/// 14.51 and 5.05 % on Designs 2 to 4); the bare ring holds all of it.
+/// ring beams (a second method: 1 % of the share; measured ≤ 0.03 % on the
+/// first versions of Designs 2 to 4, 6.93, 14.51 and 5.05 %, which were
+/// no ring resonators); the redesigned presets' rings hold at least 60 %;
+/// the bare ring holds all of it.
 #[test]
 fn the_rings_energy_share_agrees_with_the_beam_model() {
     let ring = Linearised::new(&preset("ring").unwrap()).unwrap();
     assert!((ring_energy_share(&ring).unwrap() - 1.0).abs() < 1e-9);
-    for name in ["design2", "design3", "design4"] {
+    for name in PRESET_NAMES
+        .iter()
+        .filter(|n| n.starts_with("design") && **n != "design1")
+    {
         let prb = ring_energy_share(&Linearised::new(&preset(name).unwrap()).unwrap()).unwrap();
         let fe = fe_ring_share(name);
         assert!(
             (prb / fe - 1.0).abs() < 0.01,
             "{name}: PRB {prb:.4}, FE {fe:.4}"
         );
-        assert!(
-            prb < 0.2,
-            "{name}: the shipped presets are not ring resonators ({prb:.3})"
-        );
+        if name.ends_with("-v1") {
+            assert!(prb < 0.2, "{name}: not a ring resonator ({prb:.3})");
+        } else {
+            assert!(prb >= 0.6, "{name}: a ring resonator ({prb:.3})");
+        }
     }
 }
 
-/// What `check` finds on the shipped Design 3: its strut ends lie inside
-/// the 3 mm wing flexures (the lever over the flexure length is the
+/// Every device preset passes every check at its own drive and force
+/// (Designs 2 to 4 without a warning; Design 1 with the ring's stroke over
+/// its radius, 7.7 %, as its one warning). The bare ring is a verification
+/// case, undamped and driven at its resonance, whose steady cycle is
+/// unbounded: it is not checked.
+#[test]
+fn every_preset_passes_every_check() {
+    for name in ["design1", "design2", "design3", "design4"] {
+        let checks = design_checks(&preset(name).unwrap(), CheckSettings::default()).unwrap();
+        let expected = if name == "design1" {
+            Verdict::Warn
+        } else {
+            Verdict::Pass
+        };
+        let worst: Vec<_> = checks
+            .checks
+            .iter()
+            .filter(|c| c.verdict != Verdict::Pass)
+            .collect();
+        assert_eq!(checks.verdict(), expected, "{name}: {worst:?}");
+    }
+}
+
+/// What `check` finds on the first version of Design 3: its strut ends
+/// lie inside the 3 mm wing flexures (the lever over the flexure length is the
 /// design's own numbers), its wing flexures pass the allowed stress, the
 /// ring holds a small share of the energy, and its mass is the mechanism's.
 #[test]
-fn the_shipped_design3_fails_the_checks_the_issue_names() {
-    let design = preset("design3").unwrap();
+fn the_first_design3_fails_the_checks_the_issue_names() {
+    let design = preset("design3-v1").unwrap();
     let checks = design_checks(&design, CheckSettings::default()).unwrap();
     assert_eq!(checks.verdict(), Verdict::Fail);
     let find = |rule: Rule, part: &Part| {
@@ -266,18 +295,18 @@ fn the_shipped_design3_fails_the_checks_the_issue_names() {
     assert!((mass.margin - 1e-3 / mass.value).abs() < 1e-15);
 }
 
-/// The command line prints the table and the JSON, and refuses a mass
-/// target that is no mass.
+/// The command line prints the table and the JSON (of a design that
+/// fails), and refuses a mass target that is no mass.
 #[test]
 fn the_check_command_reports_each_rule() {
-    let text = common::ringwing_ok(&["check", "design3"]);
+    let text = common::ringwing_ok(&["check", "design3-v1"]);
     assert!(
         text.contains("FAIL   strut lever / wing flexure length"),
         "{text}"
     );
     assert!(text.contains("checks:"), "{text}");
     let json: serde_json::Value =
-        serde_json::from_str(&common::ringwing_ok(&["check", "design3", "--json"])).unwrap();
+        serde_json::from_str(&common::ringwing_ok(&["check", "design3-v1", "--json"])).unwrap();
     assert_eq!(json["verdict"], "fail");
     let checks = json["checks"].as_array().unwrap();
     assert!(checks.iter().any(|c| c["rule"] == "strut_buckling"

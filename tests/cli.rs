@@ -1,5 +1,7 @@
 //! The command line: every subcommand, `--set`, and clear one-line errors
-//! with exit status 2 for bad input.
+//! with exit status 2 for bad input. The tests that pin numbers or override
+//! geometry use the first versions of Designs 2 to 4 (`design3-v1`), whose
+//! dimensions they were written for.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
@@ -69,7 +71,7 @@ fn rel(a: f64, b: f64) -> f64 {
 #[test]
 fn presets_are_listed_and_printed() {
     let list = ok(&["presets"]);
-    for name in ["ring", "design1", "design2", "design3", "design4"] {
+    for name in ringwing::design::PRESET_NAMES {
         assert!(list.contains(name), "{list}");
         let design = json(&["preset", name]);
         assert_eq!(design["schema_version"], 1);
@@ -82,16 +84,16 @@ fn a_printed_preset_reads_back_as_a_file() {
     let dir = std::env::temp_dir().join(format!("ringwing-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("d3.json");
-    std::fs::write(&path, ok(&["preset", "design3"])).unwrap();
+    std::fs::write(&path, ok(&["preset", "design3-v1"])).unwrap();
     let from_file = json(&["modal", path.to_str().unwrap(), "--json"]);
-    let from_preset = json(&["modal", "design3", "--json"]);
+    let from_preset = json(&["modal", "design3-v1", "--json"]);
     assert_eq!(from_file, from_preset);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn modal_json_has_flapping_frequency_and_sorted_modes() {
-    let v = json(&["modal", "design3", "--json", "--model", "paper"]);
+    let v = json(&["modal", "design3-v1", "--json", "--model", "paper"]);
     let f = v["flapping_frequency_hz"].as_f64().unwrap();
     assert!((f - 21.88).abs() < 0.02 * 21.88);
     let modes = v["modes"].as_array().unwrap();
@@ -114,7 +116,7 @@ fn modal_json_has_flapping_frequency_and_sorted_modes() {
 /// big the mesh is; `--model prb` is the default; another model is refused.
 #[test]
 fn modal_takes_the_beam_model_too() {
-    for design in ["design1", "design3"] {
+    for design in ["design1", "design3-v1"] {
         let fe = json(&["modal", design, "--json", "--model", "fe"]);
         assert_eq!(fe["model"], "fe");
         assert!(fe["beams"].as_u64().unwrap() > 48);
@@ -140,9 +142,9 @@ fn modal_takes_the_beam_model_too() {
         (peak - fe_flapping).abs() < 1e-3 * fe_flapping,
         "{peak} vs {fe_flapping}"
     );
-    let text = ok(&["modal", "design3", "--model", "fe"]);
+    let text = ok(&["modal", "design3-v1", "--model", "fe"]);
     assert!(text.contains("beam finite elements") && text.contains("flapping frequency"));
-    let e = bad(&["modal", "design3", "--model", "abaqus"]);
+    let e = bad(&["modal", "design3-v1", "--model", "abaqus"]);
     assert!(
         e.contains("--model") && e.contains("prb") && e.contains("fe"),
         "{e}"
@@ -152,12 +154,12 @@ fn modal_takes_the_beam_model_too() {
 /// A thicker ring is stiffer: the flapping frequency rises.
 #[test]
 fn set_overrides_a_parameter_on_every_subcommand() {
-    let base = json(&["modal", "design3", "--json"])["flapping_frequency_hz"]
+    let base = json(&["modal", "design3-v1", "--json"])["flapping_frequency_hz"]
         .as_f64()
         .unwrap();
     let stiffer = json(&[
         "modal",
-        "design3",
+        "design3-v1",
         "--json",
         "--set",
         "ring.thickness=0.0002",
@@ -167,7 +169,7 @@ fn set_overrides_a_parameter_on_every_subcommand() {
     assert!(stiffer > base * 1.05);
     let mech = json(&[
         "mechanism",
-        "design2",
+        "design2-v1",
         "--json",
         "--model",
         "paper",
@@ -178,7 +180,7 @@ fn set_overrides_a_parameter_on_every_subcommand() {
     assert!(r1 > 0.0015);
     let s = ok(&[
         "sweep",
-        "design2",
+        "design2-v1",
         "--from",
         "10",
         "--to",
@@ -192,7 +194,7 @@ fn set_overrides_a_parameter_on_every_subcommand() {
     assert_eq!(s.lines().count(), 6);
     let t = ok(&[
         "transient",
-        "design2",
+        "design2-v1",
         "--duration",
         "0.05",
         "--csv",
@@ -201,13 +203,19 @@ fn set_overrides_a_parameter_on_every_subcommand() {
     ]);
     assert!(t.starts_with("time_s,"));
     assert!(
-        ok(&["energy", "design2", "--set", "actuator.force_amplitude=0.2"]).contains("imbalance")
+        ok(&[
+            "energy",
+            "design2-v1",
+            "--set",
+            "actuator.force_amplitude=0.2"
+        ])
+        .contains("imbalance")
     );
 }
 
 #[test]
 fn mechanism_json_describes_bodies_joints_and_elements() {
-    let v = json(&["mechanism", "design3", "--json", "--model", "paper"]);
+    let v = json(&["mechanism", "design3-v1", "--json", "--model", "paper"]);
     assert_eq!(v["bodies"].as_array().unwrap().len(), 10);
     assert_eq!(v["joints"].as_array().unwrap().len(), 12);
     assert_eq!(v["coordinates"], 30);
@@ -217,13 +225,13 @@ fn mechanism_json_describes_bodies_joints_and_elements() {
     assert!(v["bushings"][0]["stiffness"][1][1].as_f64().unwrap() > 0.0);
     assert!(v["actuator"]["force_amplitude"].as_f64().unwrap() > 0.0);
     assert_eq!(v["dampers"].as_array().unwrap().len(), 4);
-    assert!(ok(&["mechanism", "design3", "--model", "paper"]).contains("R1"));
+    assert!(ok(&["mechanism", "design3-v1", "--model", "paper"]).contains("R1"));
     // The default, attached-ring model: a ring node at each of the
     // actuator's 2 points, the 4 hinges and the 4 struts' ring ends, and 4
     // more that split the long arcs across the equator; one arc between
     // each pair of neighbours; a beam connector per wing hinge and per strut
     // end; no joints.
-    let v = json(&["mechanism", "design3", "--json"]);
+    let v = json(&["mechanism", "design3-v1", "--json"]);
     let ring = &v["ring_element"];
     assert_eq!(ring["nodes"].as_array().unwrap().len(), 14);
     let arcs = ring["arcs"].as_array().unwrap();
@@ -232,25 +240,31 @@ fn mechanism_json_describes_bodies_joints_and_elements() {
     assert_eq!(arcs[0]["stiffness"].as_array().unwrap().len(), 3);
     assert_eq!(v["connectors"].as_array().unwrap().len(), 12);
     assert_eq!(v["joints"].as_array().unwrap().len(), 0);
-    let e = bad(&["mechanism", "design3", "--model", "fe"]);
+    let e = bad(&["mechanism", "design3-v1", "--model", "fe"]);
     assert!(e.contains("model") && e.contains("export-inp"), "{e}");
 }
 
 #[test]
 fn sweep_and_transient_formats() {
-    let v = json(&[
-        "sweep", "design3", "--from", "15", "--to", "30", "--points", "31", "--json",
-    ]);
+    let sweep = [
+        "sweep",
+        "design3-v1",
+        "--from",
+        "15",
+        "--to",
+        "30",
+        "--points",
+        "31",
+    ];
+    let v = json(&[&sweep[..], &["--json"]].concat());
     assert_eq!(v["points"].as_array().unwrap().len(), 31);
     let q = v["peak"]["quality_factor"].as_f64().unwrap();
     assert!(q > 1.0 && q < 20.0, "{q}");
-    let text = ok(&[
-        "sweep", "design3", "--from", "15", "--to", "30", "--points", "31",
-    ]);
+    let text = ok(&sweep);
     assert!(text.contains("quality factor"));
     let t = json(&[
         "transient",
-        "design3",
+        "design3-v1",
         "--duration",
         "0.1",
         "--frequency",
@@ -265,31 +279,32 @@ fn sweep_and_transient_formats() {
             .all(|s| s["wing_root_rotation"].as_f64().unwrap().is_finite())
     );
     assert!(
-        ok(&["transient", "design3", "--duration", "0.1"]).contains("largest wing-root rotation")
+        ok(&["transient", "design3-v1", "--duration", "0.1"])
+            .contains("largest wing-root rotation")
     );
 }
 
 #[test]
 fn bad_input_names_the_parameter_and_the_rule() {
-    let e = bad(&["modal", "design3", "--set", "ring.thickness=-0.001"]);
+    let e = bad(&["modal", "design3-v1", "--set", "ring.thickness=-0.001"]);
     assert!(
         e.contains("ring.thickness") && e.contains("positive"),
         "{e}"
     );
-    let e = bad(&["modal", "design3", "--set", "ring.thickness=0"]);
+    let e = bad(&["modal", "design3-v1", "--set", "ring.thickness=0"]);
     assert!(e.contains("ring.thickness"), "{e}");
-    let e = bad(&["modal", "design3", "--set", "ring.thickness=NaN"]);
+    let e = bad(&["modal", "design3-v1", "--set", "ring.thickness=NaN"]);
     assert!(
         e.contains("ring.thickness") && e.contains("finite number"),
         "{e}"
     );
-    let e = bad(&["modal", "design3", "--set", "ring.thikness=0.001"]);
+    let e = bad(&["modal", "design3-v1", "--set", "ring.thikness=0.001"]);
     assert!(e.contains("ring.thikness") && e.contains("radius"), "{e}");
-    let e = bad(&["modal", "design3", "--set", "wings.9.ring_angle=1"]);
+    let e = bad(&["modal", "design3-v1", "--set", "wings.9.ring_angle=1"]);
     assert!(e.contains("wings.9"), "{e}");
-    let e = bad(&["modal", "design3", "--set", "ring.radius"]);
+    let e = bad(&["modal", "design3-v1", "--set", "ring.radius"]);
     assert!(e.contains("key=value"), "{e}");
-    let e = bad(&["modal", "design3", "--set", "wing_hinge.length=0.04"]);
+    let e = bad(&["modal", "design3-v1", "--set", "wing_hinge.length=0.04"]);
     assert!(
         e.contains("wing_hinge.length") && e.contains("shorter than wing.span"),
         "{e}"
@@ -299,7 +314,7 @@ fn bad_input_names_the_parameter_and_the_rule() {
     // A strut whose line passes through its wing's hinge cannot close its loop.
     let e = bad(&[
         "modal",
-        "design2",
+        "design2-v1",
         "--set",
         "struts.0.from.angle=-1.0471975511965976",
         "--set",
@@ -309,12 +324,12 @@ fn bad_input_names_the_parameter_and_the_rule() {
         e.contains("struts.0") && e.contains("cannot close its loop"),
         "{e}"
     );
-    let e = bad(&["modal", "design2", "--set", "struts.0.to.position=0.5"]);
+    let e = bad(&["modal", "design2-v1", "--set", "struts.0.to.position=0.5"]);
     assert!(
         e.contains("struts.0.to.position") && e.contains("wing.span"),
         "{e}"
     );
-    let e = bad(&["modal", "design3", "--set", "wings.0.ring_angle=0.01"]);
+    let e = bad(&["modal", "design3-v1", "--set", "wings.0.ring_angle=0.01"]);
     assert!(
         e.contains("wings.0.ring_angle") && e.contains("half"),
         "{e}"
@@ -322,7 +337,7 @@ fn bad_input_names_the_parameter_and_the_rule() {
     // Two wings on one side less than a spar's diameter apart overlap.
     let e = bad(&[
         "modal",
-        "design3",
+        "design3-v1",
         "--set",
         "wings.2.ring_angle=1.0471975511965976",
     ]);
@@ -332,13 +347,13 @@ fn bad_input_names_the_parameter_and_the_rule() {
     );
     let e = bad(&["modal", "no-such-design"]);
     assert!(e.contains("no-such-design"), "{e}");
-    let e = bad(&["sweep", "design3", "--from", "30", "--to", "10"]);
+    let e = bad(&["sweep", "design3-v1", "--from", "30", "--to", "10"]);
     assert!(e.contains("to"), "{e}");
-    let e = bad(&["transient", "design3", "--duration", "-1"]);
+    let e = bad(&["transient", "design3-v1", "--duration", "-1"]);
     assert!(e.contains("duration"), "{e}");
     let e = bad(&[
         "transient",
-        "design3",
+        "design3-v1",
         "--duration",
         "100",
         "--frequency",
@@ -346,7 +361,7 @@ fn bad_input_names_the_parameter_and_the_rule() {
     ]);
     assert!(e.contains("duration") && e.contains("periods"), "{e}");
     let e = bad(&["preset", "design9"]);
-    assert!(e.contains("design9") && e.contains("design3"), "{e}");
+    assert!(e.contains("design9") && e.contains("design3-v1"), "{e}");
 }
 
 #[test]
@@ -358,7 +373,7 @@ fn malformed_files_are_rejected() {
         ("version.json", "{\"schema_version\": 7}"),
         (
             "unknown.json",
-            &ok(&["preset", "design2"]).replacen("\"ring\": {", "\"ring\": {\"colour\": 1,", 1),
+            &ok(&["preset", "design2-v1"]).replacen("\"ring\": {", "\"ring\": {\"colour\": 1,", 1),
         ),
     ];
     for (file, text) in cases {
@@ -373,9 +388,9 @@ fn malformed_files_are_rejected() {
 /// A ring angle beyond one turn either way is refused, naming it.
 #[test]
 fn ring_angles_beyond_a_turn_are_refused() {
-    let e = bad(&["modal", "design3", "--set", "wings.0.ring_angle=1e9"]);
+    let e = bad(&["modal", "design3-v1", "--set", "wings.0.ring_angle=1e9"]);
     assert!(e.contains("wings.0.ring_angle") && e.contains("2π"), "{e}");
-    let e = bad(&["modal", "design3", "--set", "struts.0.from.angle=-7"]);
+    let e = bad(&["modal", "design3-v1", "--set", "struts.0.from.angle=-7"]);
     assert!(e.contains("struts.0.from.angle"), "{e}");
 }
 
@@ -388,13 +403,13 @@ fn the_beam_models_deformed_shape_is_written() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("shape.csv");
     let p = path.to_str().unwrap();
-    let text = ok(&["transient", "design3", "--model", "fe", "--shape", p]);
+    let text = ok(&["transient", "design3-v1", "--model", "fe", "--shape", p]);
     assert!(
         text.contains("deformed shape at the largest wing-root rotation"),
         "{text}"
     );
     let csv = std::fs::read_to_string(&path).unwrap();
-    let beams = json(&["modal", "design3", "--json", "--model", "fe"])["beams"]
+    let beams = json(&["modal", "design3-v1", "--json", "--model", "fe"])["beams"]
         .as_u64()
         .unwrap();
     let mut lines = csv.lines();
@@ -411,7 +426,7 @@ fn the_beam_models_deformed_shape_is_written() {
         let v: Vec<f64> = r[3..].iter().map(|x| x.parse().unwrap()).collect();
         (v[4] - v[0]).abs() > 1e-4
     }));
-    let e = bad(&["transient", "design3", "--shape", p]);
+    let e = bad(&["transient", "design3-v1", "--shape", p]);
     assert!(e.contains("shape") && e.contains("--model fe"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -421,9 +436,15 @@ fn the_beam_models_deformed_shape_is_written() {
 /// on the PRB model, it is refused, naming the option.
 #[test]
 fn the_beam_mesh_can_be_refined() {
-    let coarse = json(&["modal", "design3", "--json", "--model", "fe"]);
+    let coarse = json(&["modal", "design3-v1", "--json", "--model", "fe"]);
     let fine = json(&[
-        "modal", "design3", "--json", "--model", "fe", "--refine", "3",
+        "modal",
+        "design3-v1",
+        "--json",
+        "--model",
+        "fe",
+        "--refine",
+        "3",
     ]);
     assert!(fine["beams"].as_u64().unwrap() > 2 * coarse["beams"].as_u64().unwrap());
     let (f0, f1) = (
@@ -431,9 +452,9 @@ fn the_beam_mesh_can_be_refined() {
         fine["flapping_frequency_hz"].as_f64().unwrap(),
     );
     assert!((f1 - f0).abs() < 5e-3 * f0, "{f0} -> {f1} Hz");
-    let e = bad(&["modal", "design3", "--model", "fe", "--refine", "9"]);
+    let e = bad(&["modal", "design3-v1", "--model", "fe", "--refine", "9"]);
     assert!(e.contains("--refine"), "{e}");
-    let e = bad(&["modal", "design3", "--refine", "2"]);
+    let e = bad(&["modal", "design3-v1", "--refine", "2"]);
     assert!(e.contains("refine") && e.contains("--model fe"), "{e}");
 }
 
@@ -449,9 +470,9 @@ fn the_beam_mesh_can_be_refined() {
 #[test]
 fn sweep_set_sweeps_the_overridden_design() {
     let range = ["--from", "15", "--to", "35", "--points", "81", "--json"];
-    let sweep = |set: &[&str]| json(&[&["sweep", "design3"], &range[..], set].concat());
+    let sweep = |set: &[&str]| json(&[&["sweep", "design3-v1"], &range[..], set].concat());
     let thicker = sweep(&["--set", "ring.thickness=0.0002"]);
-    let d = overridden("design3", &[("ring.thickness", "0.0002")]);
+    let d = overridden("design3-v1", &[("ring.thickness", "0.0002")]);
     let lin = Linearised::new(&d).unwrap();
     let library = frequency_response(
         &lin.linear,
@@ -519,14 +540,14 @@ fn transient_set_integrates_the_overridden_design() {
     let run = |set: &[&str]| {
         json(
             &[
-                &["transient", "design3", "--duration", "0.05", "--json"],
+                &["transient", "design3-v1", "--duration", "0.05", "--json"],
                 set,
             ]
             .concat(),
         )
     };
     let half = run(&["--set", "actuator.force_amplitude=0.15"]);
-    let d = overridden("design3", &[("actuator.force_amplitude", "0.15")]);
+    let d = overridden("design3-v1", &[("actuator.force_amplitude", "0.15")]);
     let samples: Vec<_> = start_up(&d, 0.05, None)
         .unwrap()
         .iter()
@@ -571,14 +592,14 @@ fn transient_set_integrates_the_overridden_design() {
 fn energy_set_balances_the_overridden_design() {
     let energy = |force: Option<&str>| {
         let set = force.map(|f| format!("actuator.force_amplitude={f}"));
-        let mut args = vec!["energy", "design3", "--json"];
+        let mut args = vec!["energy", "design3-v1", "--json"];
         if let Some(set) = &set {
             args.extend(["--set", set]);
         }
         json(&args)
     };
     let half = energy(Some("0.15"));
-    let d = overridden("design3", &[("actuator.force_amplitude", "0.15")]);
+    let d = overridden("design3-v1", &[("actuator.force_amplitude", "0.15")]);
     assert!(
         half == as_printed(&energy_balance(&d).unwrap()),
         "the CLI's energy balance differs from the library's: {half}"
@@ -618,7 +639,7 @@ fn set_reaches_the_beam_model() {
             &[
                 &[
                     "transient",
-                    "design3",
+                    "design3-v1",
                     "--model",
                     "fe",
                     "--duration",
@@ -631,7 +652,7 @@ fn set_reaches_the_beam_model() {
         )
     };
     let half = run(&["--set", "actuator.force_amplitude=0.15"]);
-    let d = overridden("design3", &[("actuator.force_amplitude", "0.15")]);
+    let d = overridden("design3-v1", &[("actuator.force_amplitude", "0.15")]);
     let fe = fe_modal_analysis(&d, MeshDensity::refined(1)).unwrap();
     let start = fe_start_up(&fe, &d, 0.05, None).unwrap();
     let library = serde_json::json!({ "model": "fe", "samples": start.samples() });
@@ -649,8 +670,17 @@ fn set_reaches_the_beam_model() {
         json(
             &[
                 &[
-                    "sweep", "design3", "--model", "fe", "--from", "15", "--to", "35", "--points",
-                    "41", "--json",
+                    "sweep",
+                    "design3-v1",
+                    "--model",
+                    "fe",
+                    "--from",
+                    "15",
+                    "--to",
+                    "35",
+                    "--points",
+                    "41",
+                    "--json",
                 ],
                 set,
             ]
@@ -658,7 +688,7 @@ fn set_reaches_the_beam_model() {
         )
     };
     let thicker = sweep(&["--set", "ring.thickness=0.0002"]);
-    let d = overridden("design3", &[("ring.thickness", "0.0002")]);
+    let d = overridden("design3-v1", &[("ring.thickness", "0.0002")]);
     let fe = fe_modal_analysis(&d, MeshDensity::refined(1)).unwrap();
     let library = fe_frequency_response(&fe, 15.0, 35.0, 41).unwrap();
     assert!(

@@ -84,7 +84,8 @@ fn every_preset_meshes_to_its_real_geometry_and_mass() {
             }
         }
         let h = &d.wing_hinge;
-        let hinge_ei = h.material.youngs_modulus * h.width * h.thickness.powi(3) / 12.0;
+        let hinge_ei =
+            h.bending_modulus(d.options.plane_strain_hinges) * h.width * h.thickness.powi(3) / 12.0;
         for (i, mount) in d.wings.iter().enumerate() {
             let flexure: Vec<_> = frame
                 .beams
@@ -323,12 +324,18 @@ fn design1_resonates_alike_in_the_fe_and_prb_models() {
 /// pencil L⁻¹ K L⁻ᵀ of every preset's whole beam model: the 57 lowest
 /// elastic frequencies within 10⁻⁵ (the rigid modes read 0 in both), and
 /// the actuator participation shares of the modes found adding up to at most
-/// 1 (to the round-off of the static solve, 10⁻⁵) and more than 0.9.
+/// 1 (to the round-off of the static solve, 10⁻⁵) and more than 0.9. On the
+/// bare ring, Design 1 and the first versions of Designs 2 to 4: the
+/// redesigned presets' 10 µm flexures put the pencil's largest eigenvalue
+/// near 10¹⁸ s⁻², where the dense solver's backward error ε‖A‖ (about
+/// 100 s⁻²) is half a per cent of the flapping mode's ω² (its Design 2
+/// came out 0.1 % off in frequency), so it cannot referee them (CalculiX
+/// does, `tests/calculix.rs`).
 #[test]
 fn sparse_modes_match_the_dense_eigensolver() {
     use ringwing::analysis::FE_MODES;
 
-    for name in PRESET_NAMES {
+    for name in ["ring", "design1", "design2-v1", "design3-v1", "design4-v1"] {
         let fe = fe_modal_analysis(&preset(name).unwrap(), MeshDensity::default()).unwrap();
         let model = &fe.model;
         let n = model.frame.dof();

@@ -2,14 +2,16 @@
 //! hostile fragments are refused with a message naming what is wrong.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use ringwing::design::{MAX_FRAGMENT_BYTES, PRESET_NAMES, from_fragment, preset, to_fragment};
+use ringwing::design::{
+    MAX_FRAGMENT_BYTES, PRESET_NAMES, PRESET_VERSION, from_fragment, preset, to_fragment,
+};
 use ringwing::error::Error;
 
 #[test]
 fn an_unchanged_preset_is_just_its_name() {
     for name in PRESET_NAMES {
         let f = to_fragment(&preset(name).unwrap(), name).unwrap();
-        assert_eq!(f, format!("preset={name}"));
+        assert_eq!(f, format!("v={PRESET_VERSION}&preset={name}"));
         let (base, design) = from_fragment(&format!("#{f}")).unwrap();
         assert_eq!(base, name);
         assert_eq!(design, preset(name).unwrap());
@@ -85,7 +87,7 @@ fn bad_fragments_are_refused_with_a_reason() {
 fn keys_that_belong_together_round_trip_in_any_order() {
     let design = preset("design3")
         .unwrap()
-        .with_overrides(&[("wing.span", "0.05"), ("struts.0.to.position", "0.04")])
+        .with_overrides(&[("wing.span", "0.06"), ("struts.0.to.position", "0.05")])
         .unwrap();
     let link = to_fragment(&design, "design3").unwrap();
     assert!(
@@ -99,7 +101,30 @@ fn keys_that_belong_together_round_trip_in_any_order() {
     assert!(
         preset("design3")
             .unwrap()
-            .with_override("struts.0.to.position", "0.04")
+            .with_override("struts.0.to.position", "0.05")
             .is_err()
     );
+}
+
+/// A link made before Designs 2 to 4 were redesigned carries no preset
+/// version: it opens the first versions it was made for, by their names
+/// today; a version other than today's is refused.
+#[test]
+fn a_link_without_a_version_opens_the_first_presets() {
+    for n in [2, 3, 4] {
+        let (name, design) = from_fragment(&format!("#preset=design{n}")).unwrap();
+        assert_eq!(name, format!("design{n}-v1"));
+        assert_eq!(design, preset(&name).unwrap());
+        let (name, design) =
+            from_fragment(&format!("preset=design{n}&ring.thickness=0.0002")).unwrap();
+        assert_eq!(name, format!("design{n}-v1"));
+        assert_eq!(design.ring.thickness, 0.0002);
+        assert_eq!(design.ring.radius, preset(&name).unwrap().ring.radius);
+    }
+    let (name, _) = from_fragment("preset=ring").unwrap();
+    assert_eq!(name, "ring");
+    let (name, _) = from_fragment(&format!("v={PRESET_VERSION}&preset=design3")).unwrap();
+    assert_eq!(name, "design3");
+    let e = from_fragment("v=7&preset=design3").unwrap_err().to_string();
+    assert!(e.contains("v = 7") && e.contains("version"), "{e}");
 }

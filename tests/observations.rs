@@ -38,30 +38,33 @@ fn fe_turn_per_stroke(design: &Design) -> f64 {
 /// "Design 4's wings turn about half as far as Design 3's for the same
 /// ring deformation": its struts join an upper and a lower wing, so the
 /// ring's stroke shares itself between two wing rotations. With the same
-/// general dimensions (the presets differ only in their struts and their
-/// levers, 1.21 and 0.92 mm), the ratio of wing rotation per stroke is
-/// 0.45 in the attached-ring and the beam model, which agree to 1 %; in
-/// the paper's two-halves model, which moves every hinge and strut end as
-/// its rigid half, it is 0.66.
+/// general dimensions (each pair differs only in its struts), the ratio of
+/// wing rotation per stroke is, in the attached-ring and the beam model
+/// (which agree within 1 %), 0.52 for the presets and 0.45 for their first
+/// versions (levers 1.21 and 0.92 mm); in the paper's two-halves model,
+/// which moves every hinge and strut end as its rigid half, 0.50 and 0.66.
 #[test]
 fn design4s_wings_turn_about_half_as_far_as_design3s() {
-    let attached = prb_turn_per_stroke(&in_model("design4", PrbModel::Attached))
-        / prb_turn_per_stroke(&in_model("design3", PrbModel::Attached));
-    let fe = fe_turn_per_stroke(&preset("design4").unwrap())
-        / fe_turn_per_stroke(&preset("design3").unwrap());
-    let paper = prb_turn_per_stroke(&in_model("design4", PrbModel::TwoHalves))
-        / prb_turn_per_stroke(&in_model("design3", PrbModel::TwoHalves));
-    for (model, ratio) in [("attached", attached), ("fe", fe)] {
+    for (suffix, paper_range) in [("", 0.4..0.6), ("-v1", 0.6..0.75)] {
+        let (d3, d4) = (format!("design3{suffix}"), format!("design4{suffix}"));
+        let attached = prb_turn_per_stroke(&in_model(&d4, PrbModel::Attached))
+            / prb_turn_per_stroke(&in_model(&d3, PrbModel::Attached));
+        let fe =
+            fe_turn_per_stroke(&preset(&d4).unwrap()) / fe_turn_per_stroke(&preset(&d3).unwrap());
+        let paper = prb_turn_per_stroke(&in_model(&d4, PrbModel::TwoHalves))
+            / prb_turn_per_stroke(&in_model(&d3, PrbModel::TwoHalves));
+        for (model, ratio) in [("attached", attached), ("fe", fe)] {
+            assert!(
+                (0.4..0.6).contains(&ratio),
+                "{d4} over {d3}, {model}: {ratio:.3}"
+            );
+        }
+        assert!((attached / fe - 1.0).abs() < 0.01, "{attached} vs {fe}");
         assert!(
-            (0.4..0.6).contains(&ratio),
-            "{model}: Design 4 over Design 3, {ratio:.3}"
+            paper_range.contains(&paper),
+            "{d4} over {d3}, the paper's model: {paper:.3}"
         );
     }
-    assert!((attached / fe - 1.0).abs() < 0.01, "{attached} vs {fe}");
-    assert!(
-        (0.6..0.75).contains(&paper),
-        "the paper's model: {paper:.3}"
-    );
 }
 
 /// The elastic modes other than the flapping one within 10 % of it.
@@ -76,12 +79,20 @@ fn near_flapping(modes: &[ModeSummary]) -> usize {
         .count()
 }
 
-/// "Design 4 has eigenmodes close to its flapping mode": three other
-/// elastic modes within 10 % of it in the default PRB model and in the
-/// beam model, where Design 3 has one.
+/// "Design 4 has eigenmodes close to its flapping mode": the first
+/// version has three other elastic modes within 10 % of it in the default
+/// PRB model and in the beam model, where Design 3's has one. The
+/// redesigned presets have none: their flapping modes are the ring's, and
+/// Design 4's wing pairs swinging with their struts, held by the
+/// flexures alone, lie at 9.3 and 9.6 Hz, far below its 26.26 Hz.
 #[test]
 fn design4_has_eigenmodes_close_to_its_flapping_mode() {
-    for (name, expected) in [("design4", 3), ("design3", 1)] {
+    for (name, expected) in [
+        ("design4-v1", 3),
+        ("design3-v1", 1),
+        ("design4", 0),
+        ("design3", 0),
+    ] {
         let design = preset(name).unwrap();
         let lin = Linearised::new(&design).unwrap();
         let prb: Vec<ModeSummary> = lin.modal.modes.iter().map(ModeSummary::from).collect();

@@ -9,15 +9,24 @@ use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{RngAlgorithm, RngSeed, TestRng, TestRunner};
 use ringwing::analysis::{FeModalAnalysis, Linearised, analyze, fe_modal_analysis, start_up};
-use ringwing::design::{Design, PrbModel, StrutEnd, preset};
+use ringwing::design::{Design, PRESET_NAMES, PrbModel, StrutEnd, preset};
 use ringwing::error::Error;
 use ringwing::fe::MeshDensity;
 use ringwing::modes::ModeKind;
 
-/// A preset with its geometry and sections perturbed over wide ranges.
+/// A preset with its geometry and sections perturbed over wide ranges: the
+/// bare ring, Design 1 and the first versions of Designs 2 to 4, whose
+/// hinges at 60° leave room to turn them by up to ±0.4 rad (the redesigned
+/// presets' at 80° would cross to the ring's other side half the time).
 fn design() -> impl Strategy<Value = Design> {
     (
-        prop::sample::select(vec!["ring", "design1", "design2", "design3", "design4"]),
+        prop::sample::select(vec![
+            "ring",
+            "design1",
+            "design2-v1",
+            "design3-v1",
+            "design4-v1",
+        ]),
         (0.005..0.04f64, 5e-5..0.6e-3f64, 1e-3..0.01f64),
         (5e-6..1e-4f64, 0.5e-3..5e-3f64),
         (0.01..0.06f64, 0.2e-3..2e-3f64, 1u32..6),
@@ -96,14 +105,19 @@ fn with_moduli_scaled(d: &Design, s: f64) -> Design {
 
 /// Checks that `scaled` is `base` times √s mode by mode: elastic modes to
 /// 10⁻⁶ relative, rigid ones (0 Hz) to 10⁻⁹ of the highest frequency.
-fn frequencies_scale(base: &[f64], scaled: &[f64], s: f64) -> Result<(), TestCaseError> {
+fn frequencies_scale(
+    base: &[f64],
+    scaled: &[f64],
+    s: f64,
+    tolerance: f64,
+) -> Result<(), TestCaseError> {
     prop_assert_eq!(base.len(), scaled.len());
     let root = s.sqrt();
     let top = base.iter().copied().fold(0.0, f64::max) * root;
     for (i, (&f, &g)) in base.iter().zip(scaled).enumerate() {
         let want = f * root;
         prop_assert!(
-            (g - want).abs() <= 1e-6 * want + 1e-9 * top,
+            (g - want).abs() <= tolerance * want + 1e-9 * top,
             "mode {}: {} Hz × √{} = {} Hz, found {} Hz",
             i,
             f,
@@ -275,7 +289,7 @@ proptest! {
     ) {
         let Ok(base) = Linearised::new(&d) else { return Ok(()) };
         let scaled = Linearised::new(&with_moduli_scaled(&d, s)).unwrap();
-        frequencies_scale(&prb_frequencies(&base), &prb_frequencies(&scaled), s)?;
+        frequencies_scale(&prb_frequencies(&base), &prb_frequencies(&scaled), s, 1e-6)?;
         let (f, g) = (base.flapping_hz().unwrap(), scaled.flapping_hz().unwrap());
         prop_assert!((g - f * s.sqrt()).abs() <= 1e-6 * g, "flapping {} Hz -> {} Hz at s = {}", f, g, s);
     }
@@ -332,7 +346,7 @@ proptest! {
     ) {
         let Ok(base) = fe_modal_analysis(&d, COARSE) else { return Ok(()) };
         let scaled = fe_modal_analysis(&with_moduli_scaled(&d, s), COARSE).unwrap();
-        frequencies_scale(&fe_frequencies(&base), &fe_frequencies(&scaled), s)?;
+        frequencies_scale(&fe_frequencies(&base), &fe_frequencies(&scaled), s, 1e-6)?;
         for fe in [&base, &scaled] {
             prop_assert_eq!(fe.modes.iter().filter(|m| m.kind == ModeKind::Rigid).count(), 3);
             prop_assert_eq!(fe.modes.iter().filter(|m| m.kind == ModeKind::Flapping).count(), 1);
@@ -361,7 +375,7 @@ fn prb_preset_frequencies_scale_as_the_root_of_the_moduli() {
             for s in [0.3, 3.3] {
                 let scaled = Linearised::new(&with_moduli_scaled(&d, s)).unwrap();
                 if let Err(e) =
-                    frequencies_scale(&prb_frequencies(&base), &prb_frequencies(&scaled), s)
+                    frequencies_scale(&prb_frequencies(&base), &prb_frequencies(&scaled), s, 1e-6)
                 {
                     panic!("{name}, {model:?}, s = {s}: {e}");
                 }
@@ -372,23 +386,37 @@ fn prb_preset_frequencies_scale_as_the_root_of_the_moduli() {
 
 /// On the presets, at the beam model's default mesh, the √s scaling holds
 /// for factors that are not powers of two, where K's rounding changes:
-/// every eigenfrequency within 10⁻⁶ (measured: at most 1.1·10⁻⁷, Design 4).
+/// every eigenfrequency within 10⁻⁶ on the bare ring, Design 1 and the
+/// first versions of Designs 2 to 4 (measured: at most 1.1·10⁻⁷), and
+/// within 3·10⁻⁵ on the redesigned ones (measured 1.0·10⁻⁵ on Design 4's
+/// 9.3 Hz mode, held by 10 µm flexures alone, eleven decades below the
+/// mesh's stiffest).
 #[test]
 fn fe_preset_frequencies_scale_as_the_root_of_the_moduli() {
-    for name in ["ring", "design1", "design2", "design3", "design4"] {
+    for name in PRESET_NAMES {
+        let tolerance = if matches!(name, "design2" | "design3" | "design4") {
+            3e-5
+        } else {
+            1e-6
+        };
         let d = preset(name).unwrap();
         let base = fe_modal_analysis(&d, MeshDensity::refined(1)).unwrap();
         for s in [0.3, 3.3] {
             let scaled =
                 fe_modal_analysis(&with_moduli_scaled(&d, s), MeshDensity::refined(1)).unwrap();
-            if let Err(e) = frequencies_scale(&fe_frequencies(&base), &fe_frequencies(&scaled), s) {
+            if let Err(e) = frequencies_scale(
+                &fe_frequencies(&base),
+                &fe_frequencies(&scaled),
+                s,
+                tolerance,
+            ) {
                 panic!("{name}, s = {s}: {e}");
             }
         }
     }
 }
 
-/// A plausible Design 2 variant (drawn by the generator above) on which the
+/// A plausible variant of the first Design 2 (drawn by the generator) on which the
 /// sparse eigensolver's Krylov subspace (`fe::lowest_modes`) ran out before
 /// its modes converged, and Rayleigh–Ritz on it returned 40.215 and
 /// 42.032 Hz for the two lowest elastic modes (42.142 and 45.283 Hz ÷√1.7
@@ -400,7 +428,7 @@ fn fe_preset_frequencies_scale_as_the_root_of_the_moduli() {
 /// round-off, as designed and with the moduli scaled.
 #[test]
 fn fe_frequencies_scale_on_an_ill_conditioned_design() {
-    let d = preset("design2")
+    let d = preset("design2-v1")
         .unwrap()
         .with_overrides(&[
             ("ring.radius", "0.012615127978977089"),

@@ -1,4 +1,5 @@
-//! The presets of Designs 2, 3 and 4 against the paper's Table 1, the
+//! The presets of Designs 2, 3 and 4 (and their first versions) against
+//! the paper's Table 1, the
 //! flapping mode (the one the actuator drives hardest, not necessarily the
 //! lowest), and the modal frequency response against the direct solve.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -7,16 +8,47 @@ use ringwing::analysis::Linearised;
 use ringwing::design::{PRESET_NAMES, PrbModel, preset};
 use ringwing::modes::ModeKind;
 
-/// A regression check of the calibration, not a check of the physics: the
-/// presets' strut levers were bisected until the flapping frequency of the
-/// paper's two-halves PRB model landed on the paper's Table 1 FE column
-/// (22.58, 21.88, 26.26 Hz), so this pins that model's output on the
-/// presets at 10⁻⁴. What guards the physics
-/// is the PRB model against the beam model and the closed forms of the
-/// other test files.
+/// The paper's Table 1 FE column, Hz.
+const TABLE_1: [(&str, f64); 3] = [("design2", 22.58), ("design3", 21.88), ("design4", 26.26)];
+
+/// The presets were calibrated on the beam model: only each ring's
+/// thickness was tuned (`ringwing tune … --vary ring.thickness --model fe`)
+/// until the beam model's flapping frequency landed on Table 1's FE column
+/// (within 0.5 %; a regression pin of that calibration, measured within
+/// 10⁻⁷); the default PRB model, which is independent of the beam model,
+/// then agrees with it within 1 % (measured ≤ 0.05 %).
 #[test]
-fn presets_stay_on_their_table_1_calibration() {
-    for (name, paper_hz) in [("design2", 22.58), ("design3", 21.88), ("design4", 26.26)] {
+fn presets_are_calibrated_on_the_beam_model_and_the_prb_model_follows() {
+    use ringwing::analysis::fe_flapping_hz;
+    use ringwing::fe::MeshDensity;
+
+    for (name, paper_hz) in TABLE_1 {
+        let design = preset(name).unwrap();
+        let fe = fe_flapping_hz(&design, MeshDensity::default()).unwrap();
+        assert!(
+            (fe / paper_hz - 1.0).abs() < 0.005,
+            "{name}: FE {fe} Hz vs Table 1 {paper_hz} Hz"
+        );
+        let prb = Linearised::new(&design).unwrap().flapping_hz().unwrap();
+        assert!(
+            (prb / fe - 1.0).abs() < 0.01,
+            "{name}: PRB {prb} Hz vs FE {fe} Hz"
+        );
+    }
+}
+
+/// A regression check of a calibration, not a check of the physics: the
+/// first versions' strut levers were bisected until the flapping frequency
+/// of the paper's two-halves PRB model landed on the paper's Table 1 FE
+/// column (22.58, 21.88, 26.26 Hz), so this pins that model's output on
+/// `design2-v1` to `design4-v1` at 10⁻⁴, keeping the paper's results
+/// reproducible. What guards the physics is the PRB model against the beam
+/// model and the closed forms of the other test files.
+#[test]
+fn the_first_presets_stay_on_their_table_1_calibration() {
+    for (name, paper_hz) in TABLE_1 {
+        let name = format!("{name}-v1");
+        let name = name.as_str();
         let mut design = preset(name).unwrap();
         design.options.prb_model = PrbModel::TwoHalves;
         let lin = Linearised::new(&design).unwrap();
@@ -68,8 +100,9 @@ fn design4_flapping_mode_is_not_the_lowest() {
 /// reduced system, on every preset in both PRB models, across and beyond
 /// the sweep. The attached-ring model's frequencies span five decades (its
 /// flexure connectors' and ring nodes' stiff directions reach 200 kHz),
-/// which costs both solves digits: there they agree to 10⁻⁵ (measured
-/// 2.9·10⁻⁶ at most).
+/// which costs both solves digits: there they agree to 3·10⁻⁵ (measured
+/// 2.9·10⁻⁶ on the first versions of the presets, 1.6·10⁻⁵ on Design 4,
+/// whose 10 µm flexures stretch that span further).
 #[test]
 fn modal_frequency_response_equals_the_direct_solve() {
     use ringwing::analysis::{frequency_response, response_at};
@@ -82,7 +115,7 @@ fn modal_frequency_response_equals_the_direct_solve() {
         let lin = Linearised::new(&design).unwrap();
         let tolerance = match model {
             PrbModel::TwoHalves => 1e-7,
-            PrbModel::Attached => 1e-5,
+            PrbModel::Attached => 3e-5,
         };
         let f = lin.flapping_hz().unwrap();
         let force = lin.force_amplitude();

@@ -243,7 +243,7 @@ const f3 = cliFlapping("design3");
   // README, not a check: speed is measured by the benchmarks).
   const solves = [];
   for (let k = 1; k <= 10; k++) {
-    await page.mouse.move(hinge.x - 3 * k, hinge.y - 2 * k);
+    await page.mouse.move(hinge.x + 3 * k, hinge.y + 2 * k);
     solves.push((await frames(page, 1)).solve_seconds * 1e3);
   }
   await page.mouse.up();
@@ -337,15 +337,22 @@ const f3 = cliFlapping("design3");
     `its link reproduces it in a fresh profile (${s.flapping_frequency_hz.toFixed(6)} Hz)`,
   );
 
-  // A design fragment opens that design; a typed-in one is followed.
+  // A design fragment opens that design; a typed-in one is followed. A
+  // link without the presets' version (made before Designs 2 to 4 were
+  // redesigned) opens the first version it was made for.
   const sets = ["ring.thickness=0.00026"];
-  const f2 = cliFlapping("design2", sets);
-  await linked.goto(`${base}#preset=design2&${sets[0]}`);
-  s = await frames(linked);
-  check(
-    Math.abs(s.flapping_frequency_hz - f2) < 0.01,
-    `#preset=design2&${sets[0]} opens that design (${s.flapping_frequency_hz.toFixed(4)} Hz; command line ${f2.toFixed(4)} Hz)`,
-  );
+  for (const [link, preset] of [
+    [`v=2&preset=design2&${sets[0]}`, "design2"],
+    [`preset=design2&${sets[0]}`, "design2-v1"],
+  ]) {
+    const f2 = cliFlapping(preset, sets);
+    await linked.goto(`${base}#${link}`);
+    s = await frames(linked);
+    check(
+      Math.abs(s.flapping_frequency_hz - f2) < 0.01,
+      `#${link} opens ${preset} (${s.flapping_frequency_hz.toFixed(4)} Hz; command line ${f2.toFixed(4)} Hz)`,
+    );
+  }
 
   await linked.close();
 
