@@ -100,9 +100,8 @@ fn design4_flapping_mode_is_not_the_lowest() {
 /// reduced system, on every preset in both PRB models, across and beyond
 /// the sweep. The attached-ring model's frequencies span five decades (its
 /// flexure connectors' and ring nodes' stiff directions reach 200 kHz),
-/// which costs both solves digits: there they agree to 3·10⁻⁵ (measured
-/// 2.9·10⁻⁶ on the first versions of the presets, 1.6·10⁻⁵ on Design 4,
-/// whose 10 µm flexures stretch that span further).
+/// which costs both solves digits: there they agree to 10⁻⁵ (measured
+/// 2.9·10⁻⁶ at most).
 #[test]
 fn modal_frequency_response_equals_the_direct_solve() {
     use ringwing::analysis::{frequency_response, response_at};
@@ -115,7 +114,7 @@ fn modal_frequency_response_equals_the_direct_solve() {
         let lin = Linearised::new(&design).unwrap();
         let tolerance = match model {
             PrbModel::TwoHalves => 1e-7,
-            PrbModel::Attached => 3e-5,
+            PrbModel::Attached => 1e-5,
         };
         let f = lin.flapping_hz().unwrap();
         let force = lin.force_amplitude();

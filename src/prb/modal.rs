@@ -3,7 +3,6 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use super::linalg::null_space;
 use super::linear::LinearModel;
 use crate::error::{Error, Result};
 use crate::modes::{ModeKind, flapping_mode, share};
@@ -144,8 +143,19 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
                 reduced_shape: x,
             });
         }
-        let (z, _, _) = null_space(&(rigid.transpose() * &lin.mass), 1e-12);
-        z
+        // An orthonormal basis of the M-orthogonal complement of the rigid
+        // motions, null(Rᵀ M) = range(M R)⊥: the last columns of the full Q
+        // of M R's Householder QR. (A row-echelon null space pivots on the
+        // first entry above its tolerance, which can be tiny beside the
+        // others: its basis then has entries of 10¹¹ and the elastic
+        // frequencies came out with random errors of 10⁻⁴.)
+        let qr = (&lin.mass * rigid).qr();
+        let mut q_transposed = DMatrix::identity(k, k);
+        qr.q_tr_mul(&mut q_transposed);
+        q_transposed
+            .transpose()
+            .columns(rigid.ncols(), k - rigid.ncols())
+            .into_owned()
     } else {
         DMatrix::identity(k, k)
     };
