@@ -128,3 +128,25 @@ fn a_link_without_a_version_opens_the_first_presets() {
     let e = from_fragment("v=7&preset=design3").unwrap_err().to_string();
     assert!(e.contains("v = 7") && e.contains("version"), "{e}");
 }
+
+/// A dragged hinge's angle, whose shortest decimal the default float parser
+/// read back one unit in the last place off: links and `--set` values
+/// read every f64 back to the bit.
+#[test]
+fn every_float_reads_back_to_the_bit() {
+    let angle = 0.974_992_066_199_824_3_f64;
+    let mut d = preset("design3").unwrap();
+    d.wings[0].ring_angle = angle;
+    let link = to_fragment(&d, "design3").unwrap();
+    assert!(
+        link.contains("wings.0.ring_angle=0.9749920661998243"),
+        "{link}"
+    );
+    let (_, back) = from_fragment(&link).unwrap();
+    assert_eq!(back.wings[0].ring_angle.to_bits(), angle.to_bits());
+    let set = preset("design3")
+        .unwrap()
+        .with_override("wings.0.ring_angle", "0.9749920661998243")
+        .unwrap();
+    assert_eq!(set.wings[0].ring_angle.to_bits(), angle.to_bits());
+}

@@ -332,9 +332,12 @@ const f3 = cliFlapping("design3");
   const fresh = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   const linked = await open(fresh, `${base}#${dragged.fragment}`, errors);
   s = await frames(linked);
+  // The same design (its fragment, exactly) and its frequency to 10⁻⁷ (the
+  // dragged page's last solve and a fresh one agree to about 10⁻⁹).
   check(
-    Math.abs(s.flapping_frequency_hz - dragged.flapping_frequency_hz) < 1e-9,
-    `its link reproduces it in a fresh profile (${s.flapping_frequency_hz.toFixed(6)} Hz)`,
+    s.fragment === dragged.fragment &&
+      Math.abs(s.flapping_frequency_hz - dragged.flapping_frequency_hz) <= 1e-7 * dragged.flapping_frequency_hz,
+    `its link reproduces it in a fresh profile (${s.flapping_frequency_hz.toFixed(9)} Hz, dragged ${dragged.flapping_frequency_hz.toFixed(9)} Hz; #${s.fragment})`,
   );
 
   // A design fragment opens that design; a typed-in one is followed. A
