@@ -116,17 +116,16 @@ async function state(page) {
   return JSON.parse(await page.evaluate(() => window.wasmBindings.ringwing_state()));
 }
 
-/// Waits until the app has drawn `n` more frames.
 /// Whether the page's frequency `page` (Hz) is the native command line's
-/// `native` for the same design file. Not to the bit: the browser's maths
-/// library differs from the native one in the last bit of sin and cos, and
-/// the attached-ring model, whose frequencies span five decades (stiff
-/// ring nodes and connectors), turns that into about 10⁻⁵ of the flapping
-/// frequency (measured 8.7·10⁻⁶).
+/// `native` for the same design file, to 10⁻⁴: the browser's maths library
+/// may differ from the native one in the last bit of sin and cos (they now
+/// agree to every printed digit; 6 to 9·10⁻⁶ apart before the modal
+/// analysis's elastic basis came from a Householder QR).
 function nativeAgrees(page, native) {
   return Math.abs(page - native) <= 1e-4 * Math.abs(native);
 }
 
+/// Waits until the app has drawn `n` more frames.
 async function frames(page, n = 4) {
   const start = (await state(page)).frames;
   await page.waitForFunction(
