@@ -299,6 +299,19 @@ pub struct DesignChecks {
 }
 
 impl DesignChecks {
+    /// How many checks have `verdict`.
+    pub fn count(&self, verdict: Verdict) -> usize {
+        self.checks.iter().filter(|c| c.verdict == verdict).count()
+    }
+
+    /// The checks, those that fail first, then those that warn, then those
+    /// that pass, each in their order.
+    pub fn worst_first(&self) -> Vec<&Check> {
+        let mut rows: Vec<&Check> = self.checks.iter().collect();
+        rows.sort_by_key(|c| std::cmp::Reverse(c.verdict));
+        rows
+    }
+
     /// The worst verdict.
     pub fn verdict(&self) -> Verdict {
         self.checks
@@ -348,9 +361,8 @@ fn clearance_pairs(design: &Design, mech: &Mechanism) -> Vec<Pair> {
             .map(|(m, _)| m)
             .collect()
     };
-    let wing =
-        |w: usize| members_of(&|r| matches!(r, BodyRole::WingSegment { wing, .. } if wing == w));
-    let strut = |s: usize| members_of(&|r| matches!(r, BodyRole::Strut { strut } if strut == s));
+    let wing = |w: usize| members_of(&|r| r.wing() == Some(w));
+    let strut = |s: usize| members_of(&|r| r.strut() == Some(s));
     let spar = 0.5 * design.wing.spar.diameter;
     let rod = 0.5 * design.strut.diameter;
     let mut pairs = Vec::new();
@@ -499,7 +511,8 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
     let forced = lin.forced_response(drive)?;
     let rest = rest_configuration(mech);
     let pairs = clearance_pairs(design, mech);
-    let flexure_count = pose(mech, &rest).flexures.len();
+    let at_rest = pose(mech, &rest);
+    let flexure_count = at_rest.flexures.len();
 
     // The steady cycle of the linear model: its stresses, forces and stroke
     // are linear in the motion, so each instant is taken at a small
@@ -531,7 +544,6 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
     start.add(mech, &pairs, run.configuration(), 1.0);
 
     let mut checks = Vec::new();
-    let at_rest = pose(mech, &rest);
     for (i, f) in at_rest.flexures.iter().enumerate() {
         let part = || Part::Flexure {
             name: f.name.to_owned(),

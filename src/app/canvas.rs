@@ -403,9 +403,8 @@ pub fn check_marks(
             .map(|m| CheckMark::Member(m.ends))
             .collect()
     };
-    let wing =
-        |w: usize| members(&|r| matches!(r, BodyRole::WingSegment { wing, .. } if wing == w));
-    let strut = |s: usize| members(&|r| matches!(r, BodyRole::Strut { strut } if strut == s));
+    let wing = |w: usize| members(&|r| r.wing() == Some(w));
+    let strut = |s: usize| members(&|r| r.strut() == Some(s));
     let mut marks = Vec::new();
     for check in checks.checks.iter().filter(|c| c.verdict != Verdict::Pass) {
         let found: Vec<CheckMark> = match &check.part {
@@ -418,7 +417,7 @@ pub fn check_marks(
                 .into_iter()
                 .flat_map(|m| [("from", &m.from), ("to", &m.to)])
                 .filter(|(_, end)| matches!(end, StrutEnd::Wing { wing: w, .. } if w == wing))
-                .filter_map(|(end, _)| flexure(&format!("strut {strut} {end} flexure")))
+                .filter_map(|(end, _)| flexure(&crate::mechanism::strut_flexure_name(*strut, end)))
                 .collect(),
             Part::Wings { wings: [a, b] } => wing(*a).into_iter().chain(wing(*b)).collect(),
             Part::WingAndStrut { wing: w, strut: s } => {

@@ -3,17 +3,14 @@
 //! a thread; in the browser, which has no threads here, in the frame after
 //! the edit), for the results header beside the PRB model's.
 
-use crate::analysis::fe_modal_analysis;
+use crate::analysis::fe_flapping_hz;
 use crate::design::Design;
 use crate::fe::MeshDensity;
 
 /// The beam model's flapping frequency of `design`, Hz, or why there is
 /// none.
 fn flapping_hz(design: &Design) -> Result<f64, String> {
-    fe_modal_analysis(design, MeshDensity::default())
-        .map_err(|e| e.to_string())?
-        .flapping_frequency_hz()
-        .ok_or_else(|| "the beam model has no flapping mode".to_owned())
+    fe_flapping_hz(design, MeshDensity::default()).map_err(|e| e.to_string())
 }
 
 /// The check of one design.

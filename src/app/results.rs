@@ -9,10 +9,9 @@ use super::fe_check;
 use super::fe_view::{self, FeState, ModelView, StartUpState};
 use super::theme::{self, Palette};
 use super::{Command, Motion, RingwingApp};
-use crate::analysis::{
-    Bound, FrequencyResponse, ModeSummary, START_UP_SECONDS, StartUp as _, Verdict,
-};
+use crate::analysis::{FrequencyResponse, ModeSummary, START_UP_SECONDS, StartUp as _, Verdict};
 use crate::design::PrbModel;
+use crate::report::{limit_text, value_text};
 
 /// The paper's Table 1: (preset, FE frequency Hz, test frequency Hz).
 const TABLE_1: [(&str, f64, f64); 3] = [
@@ -100,14 +99,13 @@ fn checks_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
             if !current {
                 ui.colored_label(palette.refused, "stale: the design changed; press Check");
             }
-            let count = |v: Verdict| checks.checks.iter().filter(|c| c.verdict == v).count();
             ui.label(format!(
                 "{} checks at {:.2} Hz: {} pass, {} warn, {} fail",
                 checks.checks.len(),
                 checks.drive_frequency_hz,
-                count(Verdict::Pass),
-                count(Verdict::Warn),
-                count(Verdict::Fail)
+                checks.count(Verdict::Pass),
+                checks.count(Verdict::Warn),
+                checks.count(Verdict::Fail)
             ));
             let row = |ui: &mut egui::Ui, check: &crate::analysis::Check| {
                 let (text, color) = match check.verdict {
@@ -115,30 +113,21 @@ fn checks_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                     Verdict::Warn => ("warn", theme::stress_color(0.9)),
                     Verdict::Fail => ("FAIL", palette.refused),
                 };
-                let (_, unit, scale) = check.rule.units();
-                let sign = match check.bound {
-                    Bound::AtMost => "≤",
-                    Bound::AtLeast => "≥",
-                };
-                let value = if check.value.is_finite() {
-                    format!("{:.3} {unit}", check.value * scale)
-                } else {
-                    "none".to_owned()
-                };
                 ui.horizontal_wrapped(|ui| {
                     ui.colored_label(color, text);
                     ui.label(format!(
-                        "{}: {}, {value} {sign} {:.3} {unit}",
+                        "{}: {}, {} {}",
                         check.part,
                         check.rule.title(),
-                        check.limit * scale
+                        value_text(check),
+                        limit_text(check)
                     ));
                 });
             };
-            let mut rows: Vec<_> = checks.checks.iter().collect();
-            rows.sort_by_key(|c| std::cmp::Reverse(c.verdict));
-            let (flagged, passing): (Vec<_>, Vec<_>) =
-                rows.into_iter().partition(|c| c.verdict != Verdict::Pass);
+            let (flagged, passing): (Vec<_>, Vec<_>) = checks
+                .worst_first()
+                .into_iter()
+                .partition(|c| c.verdict != Verdict::Pass);
             for check in flagged {
                 row(ui, check);
             }

@@ -82,6 +82,24 @@ impl MeshArgs {
     }
 }
 
+/// Which model to analyse, and the beam model's mesh.
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// The pseudo-rigid-body model (default) or the beam finite elements.
+    #[arg(long, value_enum, default_value = "prb")]
+    pub model: Model,
+    /// The beam mesh.
+    #[command(flatten)]
+    pub mesh: MeshArgs,
+}
+
+impl ModelArgs {
+    /// The report layer's `model` ([`MeshArgs::model`]).
+    pub fn report_model(&self) -> Result<report::Model> {
+        self.mesh.model(self.model)
+    }
+}
+
 /// Output format of tabular results.
 #[derive(Debug, Args)]
 #[group(multiple = false)]
@@ -143,12 +161,9 @@ pub enum Command {
         /// Print JSON.
         #[arg(long)]
         json: bool,
-        /// The pseudo-rigid-body model (default) or the beam finite elements.
-        #[arg(long, value_enum, default_value = "prb")]
-        model: Model,
-        /// The beam mesh.
+        /// The model and the beam model's mesh.
         #[command(flatten)]
-        mesh: MeshArgs,
+        models: ModelArgs,
     },
     /// Steady-state frequency response of the wing-root rotation and stroke.
     Sweep {
@@ -167,12 +182,9 @@ pub enum Command {
         /// Output format.
         #[command(flatten)]
         format: TableFormat,
-        /// The pseudo-rigid-body model (default) or the beam finite elements.
-        #[arg(long, value_enum, default_value = "prb")]
-        model: Model,
-        /// The beam mesh.
+        /// The model and the beam model's mesh.
         #[command(flatten)]
-        mesh: MeshArgs,
+        models: ModelArgs,
     },
     /// Nonlinear start-up transient from rest (the paper's Fig. 9).
     Transient {
@@ -193,12 +205,9 @@ pub enum Command {
         /// Output format.
         #[command(flatten)]
         format: TableFormat,
-        /// The pseudo-rigid-body model (default) or the beam finite elements.
-        #[arg(long, value_enum, default_value = "prb")]
-        model: Model,
-        /// The beam mesh.
+        /// The model and the beam model's mesh.
         #[command(flatten)]
-        mesh: MeshArgs,
+        models: ModelArgs,
         /// With `--model fe`: write the deformed shape at the largest
         /// wing-root rotation (the largest stroke for a design without
         /// wings; the paper's Fig. 8) to this CSV file, one row per beam, SI
@@ -249,12 +258,9 @@ pub enum Command {
         /// Print JSON.
         #[arg(long)]
         json: bool,
-        /// The pseudo-rigid-body model (default) or the beam finite elements.
-        #[arg(long, value_enum, default_value = "prb")]
-        model: Model,
-        /// The beam mesh.
+        /// The model and the beam model's mesh.
         #[command(flatten)]
-        mesh: MeshArgs,
+        models: ModelArgs,
     },
     /// Write the beam finite-element model as a CalculiX / Abaqus input deck
     /// (B31 beams, in-plane constraints, a *FREQUENCY step).

@@ -13,7 +13,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-pub use args::{Cli, Command, DesignArgs, MeshArgs, Model, TableFormat};
+pub use args::{Cli, Command, DesignArgs, MeshArgs, Model, ModelArgs, TableFormat};
 
 use crate::analysis::CheckSettings;
 use crate::design::{Design, PRESET_NAMES, PrbModel, preset};
@@ -146,11 +146,10 @@ pub fn run(command: &Command) -> Result<String> {
         Command::Modal {
             design,
             json,
-            model,
-            mesh,
+            models,
         } => {
-            let chosen = with_model(load_design(design)?, *model);
-            report::modal(&chosen, mesh.model(*model)?)?.write(json_or_text(*json))
+            let (chosen, model) = load_in(design, models)?;
+            report::modal(&chosen, model)?.write(json_or_text(*json))
         }
         Command::Sweep {
             design,
@@ -158,38 +157,29 @@ pub fn run(command: &Command) -> Result<String> {
             to,
             points,
             format,
-            model,
-            mesh,
+            models,
         } => {
-            let design = with_model(load_design(design)?, *model);
+            let (design, model) = load_in(design, models)?;
             let range = SweepRange {
                 from_hz: *from,
                 to_hz: *to,
                 points: *points,
             };
-            report::sweep(&design, mesh.model(*model)?, range)?.write(format.format())
+            report::sweep(&design, model, range)?.write(format.format())
         }
         Command::Transient {
             design,
             duration,
             frequency,
             format,
-            model,
-            mesh,
+            models,
             shape,
         } => {
             let request = StartUpRequest {
                 duration: *duration,
                 frequency_hz: *frequency,
             };
-            transient(
-                design,
-                *model,
-                mesh.model(*model)?,
-                request,
-                shape.as_deref(),
-                format.format(),
-            )
+            transient(design, models, request, shape.as_deref(), format.format())
         }
         Command::Energy { design, json } => {
             report::energy(&load_design(design)?)?.write(json_or_text(*json))
@@ -216,11 +206,10 @@ pub fn run(command: &Command) -> Result<String> {
             target_hz,
             vary,
             json,
-            model,
-            mesh,
+            models,
         } => {
-            let chosen = with_model(load_design(design)?, *model);
-            report::tune(&chosen, vary, *target_hz, mesh.model(*model)?)?.write(json_or_text(*json))
+            let (chosen, model) = load_in(design, models)?;
+            report::tune(&chosen, vary, *target_hz, model)?.write(json_or_text(*json))
         }
         Command::ExportInp {
             design,
@@ -237,17 +226,24 @@ fn export_inp(design: &DesignArgs, mesh: &MeshArgs, output: &Path) -> Result<Str
     Ok(report.to_text())
 }
 
-/// `transient`: the start-up of `design` in `chosen` (`model` for the
-/// report), with the beam model's deformed shape written to `shape`;
-/// refuses `shape` on the PRB model.
+/// The design `design` names in the PRB model `models` asks for, and the
+/// report layer's model.
+fn load_in(design: &DesignArgs, models: &ModelArgs) -> Result<(Design, report::Model)> {
+    let loaded = with_model(load_design(design)?, models.model);
+    Ok((loaded, models.report_model()?))
+}
+
+/// `transient`: the start-up of `design` in the model `models` asks for,
+/// with the beam model's deformed shape written to `shape`; refuses
+/// `shape` on the PRB model.
 fn transient(
     design: &DesignArgs,
-    chosen: Model,
-    model: report::Model,
+    models: &ModelArgs,
     request: StartUpRequest,
     shape: Option<&Path>,
     format: Format,
 ) -> Result<String> {
+    let model = models.report_model()?;
     if let (report::Model::Prb, Some(path)) = (model, shape) {
         return Err(Error::invalid(
             "shape",
@@ -255,7 +251,7 @@ fn transient(
             "is the beam model's deformed shape: add --model fe",
         ));
     }
-    let loaded = with_model(load_design(design)?, chosen);
+    let loaded = with_model(load_design(design)?, models.model);
     let mut report = report::transient(&loaded, model, request)?;
     if let (
         Some(path),

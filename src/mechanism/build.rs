@@ -7,7 +7,7 @@ use nalgebra::Matrix3;
 use super::ring::{arc_local_stiffness, arc_mass, ring_arcs, ring_node_angles};
 use super::{
     BeamConnector, Body, BodyRole, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism,
-    RingArc, RingElement, RingNode, RingRating, WingProbe,
+    RingArc, RingElement, RingNode, RingRating, WingProbe, strut_flexure_name,
 };
 use crate::design::{Design, FlexureHinge, FlexureModel, PrbModel, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
@@ -389,7 +389,7 @@ fn two_halves(design: &Design) -> Result<Mechanism> {
         let body = m.bodies.len() - 1;
         for (j, end_name) in ["from", "to"].iter().enumerate() {
             m.joints.push(Joint {
-                name: format!("strut {i} {end_name} flexure"),
+                name: strut_flexure_name(i, end_name),
                 body_a: body,
                 body_b: Some(ends[j].0),
                 point: ends[j].1,
@@ -635,7 +635,7 @@ fn attached(design: &Design) -> Result<Mechanism> {
         m.bodies.push(strut_rod(design, i, rod));
         let body = m.bodies.len() - 1;
         for (j, end_name) in ["from", "to"].iter().enumerate() {
-            let name = format!("strut {i} {end_name} flexure");
+            let name = strut_flexure_name(i, end_name);
             if pins {
                 m.joints.push(Joint {
                     name,

@@ -59,6 +59,30 @@ pub enum BodyRole {
     Other,
 }
 
+impl BodyRole {
+    /// The wing a wing segment belongs to.
+    pub fn wing(self) -> Option<usize> {
+        match self {
+            BodyRole::WingSegment { wing, .. } => Some(wing),
+            _ => None,
+        }
+    }
+
+    /// The strut a strut's rod stands for.
+    pub fn strut(self) -> Option<usize> {
+        match self {
+            BodyRole::Strut { strut } => Some(strut),
+            _ => None,
+        }
+    }
+}
+
+/// The name of the flexure at end `end` (`"from"` or `"to"`) of strut
+/// `strut`, as the mechanism names its joint or connector.
+pub fn strut_flexure_name(strut: usize, end: &str) -> String {
+    format!("strut {strut} {end} flexure")
+}
+
 /// The ring's bending limits: peak bending stress from the actuator's
 /// stroke.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -227,6 +251,14 @@ pub struct RingArc {
     /// Its consistent mass on (x, y, φ) of its first node, then of its
     /// second (kg, kg m, kg m²), constant in the world's axes.
     pub mass: [[f64; 6]; 6],
+}
+
+impl RingArc {
+    /// Its law in its chord's co-rotated frame: linear, its
+    /// [`RingArc::stiffness`].
+    pub fn law(&self) -> crate::fe::LocalLaw {
+        crate::fe::LocalLaw::Linear(nalgebra::Matrix3::from_fn(|r, c| self.stiffness[r][c]))
+    }
 }
 
 /// A flexure as a massless co-rotational beam between a point of one body

@@ -3,7 +3,7 @@
 //! their joints, the flexures' rotations and the actuator's ends, for
 //! whoever draws or inspects the mechanism. SI units: m, rad.
 
-use nalgebra::{DVector, Matrix3, SVector};
+use nalgebra::{DVector, SVector};
 
 use crate::fe::{LocalLaw, corotational_energy, corotational_with};
 use crate::mechanism::{BeamConnector, BodyRole, FlexureRating, Mechanism};
@@ -167,19 +167,8 @@ fn connector_flexure<'a>(
     c: &'a BeamConnector,
 ) -> Option<Flexure<'a>> {
     let rating = c.flexure.as_ref()?;
-    let pa = world_point(mech, q, c.body_a, c.point_a);
-    let pb = c
-        .body_b
-        .map_or(c.point_b, |b| world_point(mech, q, b, c.point_b));
-    let (ra, rb) = (body_rotation(q, Some(c.body_a)), body_rotation(q, c.body_b));
-    let u = SVector::<f64, 6>::from([
-        pa[0] - c.point_a[0],
-        pa[1] - c.point_a[1],
-        ra,
-        pb[0] - c.point_b[0],
-        pb[1] - c.point_b[1],
-        rb,
-    ]);
+    let ([pa, pb], u) = beam_ends(mech, q, (c.body_a, c.point_a), (c.body_b, c.point_b));
+    let (ra, rb) = (u[2], u[5]);
     let (f, _) = corotational_with(&c.law(), [c.point_a, c.point_b], &u);
     let chord = [pb[0] - pa[0], pb[1] - pa[1]];
     let length = chord[0].hypot(chord[1]);
@@ -201,25 +190,41 @@ fn connector_flexure<'a>(
     })
 }
 
-/// The end displacements (u, v, θ at each end; m, rad) from rest of a beam
-/// between point `pa` of body `a` and point `pb` of body `b` (`None`: the
-/// ground) in configuration `q`.
+/// Where the ends of a beam between point `pa` of body `a` and point `pb`
+/// of body `b` (`None`: the ground) are in configuration `q` (m), and their
+/// displacements from rest (u, v, θ at each end; m, rad).
 fn beam_ends(
     mech: &Mechanism,
     q: &DVector<f64>,
     (a, pa): (usize, [f64; 2]),
     (b, pb): (Option<usize>, [f64; 2]),
-) -> SVector<f64, 6> {
+) -> ([[f64; 2]; 2], SVector<f64, 6>) {
     let wa = world_point(mech, q, a, pa);
     let wb = b.map_or(pb, |b| world_point(mech, q, b, pb));
-    SVector::<f64, 6>::from([
+    let u = SVector::<f64, 6>::from([
         wa[0] - pa[0],
         wa[1] - pa[1],
         body_rotation(q, Some(a)),
         wb[0] - pb[0],
         wb[1] - pb[1],
         body_rotation(q, b),
-    ])
+    ]);
+    ([wa, wb], u)
+}
+
+/// Each arc of `mech`'s ring super-element with its law, its ends at rest
+/// (its nodes' centres, m) and their displacements in configuration `q`.
+fn ring_arcs<'a>(
+    mech: &'a Mechanism,
+    q: &'a DVector<f64>,
+) -> impl Iterator<Item = (LocalLaw, [[f64; 2]; 2], SVector<f64, 6>)> + 'a {
+    mech.ring_element.iter().flat_map(move |ring| {
+        ring.arc_bodies().map(move |(a, b, arc)| {
+            let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
+            let (_, u) = beam_ends(mech, q, (a, pa), (Some(b), pb));
+            (arc.law(), [pa, pb], u)
+        })
+    })
 }
 
 /// The largest bending moment at the ring super-element's nodes in
@@ -228,14 +233,10 @@ fn beam_ends(
 /// arc, which the nodes every 45° at most sample); `None` for a mechanism
 /// without the super-element.
 pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
-    let ring = mech.ring_element.as_ref()?;
-    let moment = ring
-        .arc_bodies()
-        .map(|(a, b, arc)| {
-            let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
-            let u = beam_ends(mech, q, (a, pa), (Some(b), pb));
-            let law = LocalLaw::Linear(Matrix3::from_fn(|r, c| arc.stiffness[r][c]));
-            let (f, _) = corotational_with(&law, [pa, pb], &u);
+    mech.ring_element.as_ref()?;
+    let moment = ring_arcs(mech, q)
+        .map(|(law, x0, u)| {
+            let (f, _) = corotational_with(&law, x0, &u);
             f[2].abs().max(f[5].abs())
         })
         .fold(0.0, f64::max);
@@ -277,7 +278,7 @@ pub fn strain_energies(mech: &Mechanism, q: &DVector<f64>) -> StrainEnergies {
         }
     }
     for c in &mech.connectors {
-        let u = beam_ends(mech, q, (c.body_a, c.point_a), (c.body_b, c.point_b));
+        let (_, u) = beam_ends(mech, q, (c.body_a, c.point_a), (c.body_b, c.point_b));
         let e = corotational_energy(&c.law(), [c.point_a, c.point_b], &u);
         if c.flexure.is_some() {
             out.flexures.push((c.name.clone(), e));
@@ -285,14 +286,9 @@ pub fn strain_energies(mech: &Mechanism, q: &DVector<f64>) -> StrainEnergies {
             out.other += e;
         }
     }
-    if let Some(ring) = &mech.ring_element {
-        for (a, b, arc) in ring.arc_bodies() {
-            let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
-            let u = beam_ends(mech, q, (a, pa), (Some(b), pb));
-            let law = LocalLaw::Linear(Matrix3::from_fn(|r, c| arc.stiffness[r][c]));
-            out.ring += corotational_energy(&law, [pa, pb], &u);
-        }
-    }
+    out.ring += ring_arcs(mech, q)
+        .map(|(law, x0, u)| corotational_energy(&law, x0, &u))
+        .sum::<f64>();
     for bu in &mech.bushings {
         // The two halves' ring: the relative motion (dx, dy in the second
         // body's frame, dφ) of the bushing's point, as the solver's.

@@ -8,7 +8,7 @@
 //! Φ the revolute joints' position constraints r_a + A(φ_a) s_a − r_b − A(φ_b) s_b
 //! (m), and Q the forces of springs, bushings, dampers, actuator and gravity.
 
-use nalgebra::{DMatrix, DVector, Matrix3, SVector};
+use nalgebra::{DMatrix, DVector, SVector};
 
 use crate::fe::{LocalLaw, corotational_energy, corotational_with};
 use crate::mechanism::Mechanism;
@@ -242,7 +242,7 @@ impl System {
                 a: Attach::new(mech, Some(a), pa),
                 b: Attach::new(mech, Some(b), pb),
                 x0: [pa, pb],
-                law: LocalLaw::Linear(Matrix3::from_fn(|r, c| arc.stiffness[r][c])),
+                law: arc.law(),
             }
         });
         let connectors = beams.chain(arcs).collect();

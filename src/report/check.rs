@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 
 use serde_json::json;
 
-use crate::analysis::{Bound, CheckSettings, DesignChecks, Verdict, design_checks};
+use crate::analysis::{Bound, Check, CheckSettings, DesignChecks, Verdict, design_checks};
 use crate::design::Design;
 use crate::error::Result;
 
@@ -23,6 +23,31 @@ pub fn check(design: &Design, settings: CheckSettings) -> Result<CheckReport> {
     Ok(CheckReport {
         checks: design_checks(design, settings)?,
     })
+}
+
+/// `v` (SI) in `check`'s display unit ("703.762 MPa"), or "none" where it
+/// is infinite.
+fn shown(check: &Check, v: f64) -> String {
+    let (_, unit, scale) = check.rule.units();
+    if v.is_finite() {
+        format!("{:.3} {unit}", v * scale)
+    } else {
+        "none".to_owned()
+    }
+}
+
+/// A check's value in its display unit, for the text table and the app.
+pub fn value_text(check: &Check) -> String {
+    shown(check, check.value)
+}
+
+/// A check's limit with its side, in its display unit ("≤ 600.000 MPa").
+pub fn limit_text(check: &Check) -> String {
+    let side = match check.bound {
+        Bound::AtMost => "≤",
+        Bound::AtLeast => "≥",
+    };
+    format!("{side} {}", shown(check, check.limit))
 }
 
 /// A verdict as the table writes it.
@@ -44,21 +69,7 @@ impl Report for CheckReport {
              flexures; steady cycle and 0.5 s start-up)\n\n{:<6} {:<54} {:<22} {:>12} {:>14} {:>8}\n",
             c.drive_frequency_hz, "", "rule", "part", "value", "limit", "margin"
         );
-        let mut rows: Vec<_> = c.checks.iter().collect();
-        rows.sort_by_key(|r| std::cmp::Reverse(r.verdict));
-        for r in rows {
-            let (_, unit, scale) = r.rule.units();
-            let shown = |v: f64| {
-                if v.is_finite() {
-                    format!("{:.3} {unit}", v * scale)
-                } else {
-                    "none".to_owned()
-                }
-            };
-            let limit = match r.bound {
-                Bound::AtMost => format!("≤ {}", shown(r.limit)),
-                Bound::AtLeast => format!("≥ {}", shown(r.limit)),
-            };
+        for r in c.worst_first() {
             let margin = if r.limit == 0.0 {
                 String::new()
             } else if r.margin.is_finite() {
@@ -72,19 +83,18 @@ impl Report for CheckReport {
                 verdict_text(r.verdict),
                 r.rule.title(),
                 r.part.to_string(),
-                shown(r.value),
-                limit,
+                value_text(r),
+                limit_text(r),
                 margin
             );
         }
-        let count = |v: Verdict| c.checks.iter().filter(|r| r.verdict == v).count();
         let _ = writeln!(
             out,
             "\n{} checks: {} pass, {} warn, {} fail",
             c.checks.len(),
-            count(Verdict::Pass),
-            count(Verdict::Warn),
-            count(Verdict::Fail)
+            c.count(Verdict::Pass),
+            c.count(Verdict::Warn),
+            c.count(Verdict::Fail)
         );
         out
     }

@@ -22,7 +22,7 @@ mod sweep;
 mod transient;
 mod tune;
 
-pub use check::{CheckReport, check};
+pub use check::{CheckReport, check, limit_text, value_text};
 pub use deck::{DeckReport, deck};
 pub use energy::{EnergyReport, energy};
 pub use mechanism::{MechanismReport, mechanism};
