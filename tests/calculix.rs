@@ -22,7 +22,7 @@ use std::path::Path;
 use std::process::Command;
 
 use ringwing::analysis::fe_modal_analysis;
-use ringwing::design::{PRESET_NAMES, preset};
+use ringwing::design::{ARCHIVED_NAMES, PRESET_NAMES, preset};
 use ringwing::fe::{FREQUENCY_MODES, MeshDensity, SUBDIVISION, mesh, to_inp};
 use ringwing::modes::ModeKind;
 
@@ -161,7 +161,7 @@ fn parse(text: &str) -> ParsedDeck {
 /// sections equal the beam model's, point masses included (10⁻⁹).
 #[test]
 fn the_exported_deck_holds_the_beam_model() {
-    for name in PRESET_NAMES {
+    for &name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
         let design = preset(name).unwrap();
         let model = mesh(&design, MeshDensity::default()).unwrap();
         let exported = to_inp(&design, &model);
@@ -262,7 +262,7 @@ fn calculix_reproduces_the_elastic_modes_below_600_hz() {
     let dir = std::env::temp_dir().join(format!("ringwing-ccx-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let mut worst: f64 = 0.0;
-    for name in PRESET_NAMES {
+    for &name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
         let fe = fe_modal_analysis(&preset(name).unwrap(), MeshDensity::default()).unwrap();
         let flapping = fe.flapping_frequency_hz();
         let ours: Vec<f64> = fe

@@ -311,19 +311,14 @@ fn bad_input_names_the_parameter_and_the_rule() {
     );
     // Design 1's wings are clamped: its hinge dimensions are not used.
     ok(&["modal", "design1", "--set", "wing_hinge.length=0.04"]);
-    // A strut whose line passes through its wing's hinge cannot close its loop.
-    let e = bad(&[
-        "modal",
-        "design2-v1",
-        "--set",
-        "struts.0.from.angle=-1.0471975511965976",
-        "--set",
-        "struts.0.to.position=0.00001",
-    ]);
+    // A strut end on the wing's flexure would bend it sideways.
+    let e = bad(&["modal", "design2", "--set", "struts.0.to.position=0.0009"]);
     assert!(
-        e.contains("struts.0") && e.contains("cannot close its loop"),
+        e.contains("struts.0.to.position = 0.0009")
+            && e.contains("must lie on the rigid wing, at least the flexure's length"),
         "{e}"
     );
+    ok(&["modal", "design2", "--set", "struts.0.to.position=0.001"]);
     let e = bad(&["modal", "design2-v1", "--set", "struts.0.to.position=0.5"]);
     assert!(
         e.contains("struts.0.to.position") && e.contains("wing.span"),

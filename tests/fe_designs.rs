@@ -5,10 +5,12 @@
 //! under mesh refinement.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use std::f64::consts::PI;
 
 use ringwing::analysis::fe_modal_analysis;
-use ringwing::design::{PRESET_NAMES, StrutEnd, WingRoot, preset};
+use ringwing::design::{ARCHIVED_NAMES, PRESET_NAMES, StrutEnd, WingRoot, preset};
 use ringwing::fe::{BeamRole, MeshDensity, mesh};
 use ringwing::modes::ModeKind;
 
@@ -51,7 +53,7 @@ fn the_bare_ring_preset_rings_at_hoppes_frequencies() {
 /// computed from the design's dimensions.
 #[test]
 fn every_preset_meshes_to_its_real_geometry_and_mass() {
-    for name in PRESET_NAMES {
+    for &name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
         let d = preset(name).unwrap();
         let model = mesh(&d, MeshDensity::default()).unwrap();
         let frame = &model.frame;
@@ -102,8 +104,10 @@ fn every_preset_meshes_to_its_real_geometry_and_mass() {
                         let ei = b.section.bending_stiffness;
                         assert!((ei - hinge_ei).abs() < 1e-9 * hinge_ei);
                     }
-                    // Centred on the ring point, the PRB model's pivot.
+                    // From the ring point along the wing, as the attached
+                    // PRB model's connector.
                     let p = d.ring_point(mount.ring_angle);
+                    let dir = mount.side.sign();
                     let xs: Vec<f64> = flexure
                         .iter()
                         .flat_map(|b| [frame.nodes[b.a][0], frame.nodes[b.b][0]])
@@ -113,8 +117,9 @@ fn every_preset_meshes_to_its_real_geometry_and_mass() {
                         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
                             (a.min(x), b.max(x))
                         });
+                    let (near, far) = if dir > 0.0 { (lo, hi) } else { (hi, lo) };
                     assert!(
-                        (lo + hi - 2.0 * p[0]).abs() < 1e-12 && (hi - lo - h.length).abs() < 1e-12,
+                        (near - p[0]).abs() < 1e-12 && (far - p[0] - dir * h.length).abs() < 1e-12,
                         "{name} wing {i}: flexure from {lo} to {hi} m, ring point {}",
                         p[0]
                     );
@@ -137,10 +142,8 @@ fn every_preset_meshes_to_its_real_geometry_and_mass() {
             );
         }
         // Mass from the design: ring, flexures, spars and membranes, strut
-        // rods and their flexures, actuator; a hinged wing's flexure is
-        // centred on its ring point, with a mount of the bare spar rod from
-        // the ring point to the flexure's start and a lever of it from the
-        // flexure's end back to each strut end within the flexure.
+        // rods and their flexures, actuator; a hinged wing's flexure runs
+        // from its ring point along the wing, the spar from its end.
         let ring_mass = d.ring.material.density * 2.0 * PI * r * d.ring.width * d.ring.thickness;
         let w = &d.wing;
         let spar_density = w.spar.material.density * PI * w.spar.diameter.powi(2) / 4.0
@@ -148,24 +151,12 @@ fn every_preset_meshes_to_its_real_geometry_and_mass() {
         let flexure_density =
             |f: &ringwing::design::FlexureHinge| f.material.density * f.width * f.thickness;
         let mut expected = ring_mass + d.actuator.mass;
-        let rod = w.spar.material.density * PI * w.spar.diameter.powi(2) / 4.0;
-        for (i, mount) in d.wings.iter().enumerate() {
-            let half = match mount.root {
-                WingRoot::Hinged => 0.5 * h.length,
+        for mount in &d.wings {
+            let flexure = match mount.root {
+                WingRoot::Hinged => h.length,
                 WingRoot::Clamped => 0.0,
             };
-            expected +=
-                flexure_density(h) * 2.0 * half + spar_density * (w.span - half) + rod * half;
-            for s in &d.struts {
-                for end in [&s.from, &s.to] {
-                    if let StrutEnd::Wing { wing, position, .. } = end
-                        && *wing == i
-                        && *position < half
-                    {
-                        expected += rod * (half - position);
-                    }
-                }
-            }
+            expected += flexure_density(h) * flexure + spar_density * (w.span - flexure);
         }
         let rod_density = d.strut.material.density * PI * d.strut.diameter.powi(2) / 4.0;
         for s in &d.struts {
@@ -325,31 +316,20 @@ fn design1_resonates_alike_in_the_fe_and_prb_models() {
 /// elastic frequencies within 10⁻⁵ (the rigid modes read 0 in both), and
 /// the actuator participation shares of the modes found adding up to at most
 /// 1 (to the round-off of the static solve, 10⁻⁵) and more than 0.9. On the
-/// bare ring, Design 1 and the first versions of Designs 2 to 4: the
-/// redesigned presets' 10 µm flexures put the pencil's largest eigenvalue
-/// near 10¹⁸ s⁻², where the dense solver's backward error ε‖A‖ (about
-/// 100 s⁻²) is half a per cent of the flapping mode's ω² (its Design 2
-/// came out 0.1 % off in frequency), so it cannot referee them (CalculiX
-/// does, `tests/calculix.rs`).
+/// bare ring and Design 1: the short thin flexures of Designs 2 to 4 (10 µm
+/// of the presets; 0.86 to 1.2 mm of the archived first versions) put the
+/// pencil's largest eigenvalue near 10¹⁸ s⁻², where the dense solver's
+/// backward error ε‖A‖ (about 100 s⁻²) is half a per cent of the flapping
+/// mode's ω² (Design 2 came out 0.1 % off in frequency, its first version
+/// 0.04 %), so it cannot referee them (CalculiX does, `tests/calculix.rs`).
 #[test]
 fn sparse_modes_match_the_dense_eigensolver() {
     use ringwing::analysis::FE_MODES;
 
-    for name in ["ring", "design1", "design2-v1", "design3-v1", "design4-v1"] {
+    for name in ["ring", "design1"] {
         let fe = fe_modal_analysis(&preset(name).unwrap(), MeshDensity::default()).unwrap();
-        let model = &fe.model;
-        let n = model.frame.dof();
-        let rest = model.frame.rest_matrices(&model.point_masses).unwrap();
-        let (k, m) = (rest.stiffness.to_dense(), rest.mass.to_dense());
-        let l_inv = m.cholesky().unwrap().l().try_inverse().unwrap();
-        let a = &l_inv * &k * l_inv.transpose();
-        let mut dense: Vec<f64> = (&a + a.transpose())
-            .scale(0.5)
-            .symmetric_eigenvalues()
-            .iter()
-            .map(|l| l.max(0.0).sqrt() / (2.0 * PI))
-            .collect();
-        dense.sort_by(f64::total_cmp);
+        let n = fe.model.frame.dof();
+        let dense = common::dense_frequencies(&fe.model);
         assert_eq!(fe.modes.len(), FE_MODES.min(n), "{name}");
         for (i, mode) in fe.modes.iter().enumerate().skip(3) {
             let d = dense[i];

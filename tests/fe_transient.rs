@@ -177,15 +177,15 @@ fn design1_starts_up_in_the_beam_model() {
 /// its work; 10⁻³, the two sums' difference); past 0.05 s, kinetic plus
 /// strain energy plus the drag's dissipation never exceeds that work, and
 /// falls short of it only by HHT's own numerical damping at α = −0.05: at
-/// most 2 % of the work for Designs 2 to 4 (measured 0.3 % to 1.0 %) and
+/// most 2 % of the work for Designs 2 to 4 (measured 0.06 % to 0.07 %) and
 /// 75 % for Design 1 (measured 67 %: its drive excites a resonance that
 /// almost nothing else damps, Q about 9000); the deformed shape kept is at
 /// the largest wing-root rotation. Designs 2 to 4 (Q 3 to 5, settled by
-/// 0.4 s) and their first versions end at the steady amplitude of
-/// `fe_frequency_response` at the drive frequency within 4 % (wing-root
-/// rotation and stroke; measured up to 2.41 % on the first versions, the
-/// beams' nonlinearity at 10° to 18°, and 2.7 % on Design 2, whose ring's
-/// stroke reaches 5 % of its radius).
+/// 0.4 s) end at the steady amplitude of `fe_frequency_response` at the
+/// drive frequency within 4 % (wing-root rotation and stroke; measured
+/// −0.4 to −3.0 % in rotation and −0.5 to −3.8 % in stroke, the most on
+/// Design 2, whose ring's stroke reaches 5 % of its radius: the ring's
+/// own nonlinearity, which the linear response does not have).
 #[test]
 fn every_preset_starts_up_in_the_beam_model() {
     use ringwing::analysis::{fe_frequency_response, fe_modal_analysis, fe_start_up};
@@ -270,7 +270,7 @@ fn every_preset_starts_up_in_the_beam_model() {
 /// rule (HHT's α = 0, no numerical damping of its own): kinetic plus strain
 /// energy plus the drag's dissipation equals the actuator's work within
 /// 5·10⁻⁴ of the work at every step past the first period (measured
-/// 1.9·10⁻⁴ to 2.0·10⁻⁴). The step's kinetic, work and dissipation terms
+/// 0.6·10⁻⁴ to 1.8·10⁻⁴). The step's kinetic, work and dissipation terms
 /// are exact for the rule; what remains is its trapezoid on the
 /// co-rotational beams' strain energy, Δu·(f_n + f_n+1)/2 against ΔU (a
 /// Newton tolerance 10⁴ times tighter left it unchanged).

@@ -3,13 +3,14 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use ringwing::design::{
-    MAX_FRAGMENT_BYTES, PRESET_NAMES, PRESET_VERSION, from_fragment, preset, to_fragment,
+    ARCHIVED_NAMES, MAX_FRAGMENT_BYTES, PRESET_NAMES, PRESET_VERSION, from_fragment, preset,
+    to_fragment,
 };
 use ringwing::error::Error;
 
 #[test]
 fn an_unchanged_preset_is_just_its_name() {
-    for name in PRESET_NAMES {
+    for &name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
         let f = to_fragment(&preset(name).unwrap(), name).unwrap();
         assert_eq!(f, format!("v={PRESET_VERSION}&preset={name}"));
         let (base, design) = from_fragment(&format!("#{f}")).unwrap();

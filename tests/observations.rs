@@ -39,13 +39,16 @@ fn fe_turn_per_stroke(design: &Design) -> f64 {
 /// ring deformation": its struts join an upper and a lower wing, so the
 /// ring's stroke shares itself between two wing rotations. With the same
 /// general dimensions (each pair differs only in its struts), the ratio of
-/// wing rotation per stroke is, in the attached-ring and the beam model
-/// (which agree within 1 %), 0.52 for the presets and 0.45 for their first
-/// versions (levers 1.21 and 0.92 mm); in the paper's two-halves model,
-/// which moves every hinge and strut end as its rigid half, 0.50 and 0.66.
+/// wing rotation per stroke of the presets is 0.52 in the attached-ring
+/// and the beam model (which agree within 1 %) and 0.50 in the paper's
+/// two-halves model, which moves every hinge and strut end as its rigid
+/// half. The archived first versions, whose struts end just past their
+/// wing flexures (levers 1.21 and 0.91 mm on flexures of 1.2 and 0.9 mm),
+/// give 0.66 in the paper's model but 0.82 in the two that see where
+/// things attach: the observation holds for the presets only.
 #[test]
 fn design4s_wings_turn_about_half_as_far_as_design3s() {
-    for (suffix, paper_range) in [("", 0.4..0.6), ("-v1", 0.6..0.75)] {
+    for (suffix, range, paper_range) in [("", 0.4..0.6, 0.4..0.6), ("-v1", 0.75..0.9, 0.6..0.75)] {
         let (d3, d4) = (format!("design3{suffix}"), format!("design4{suffix}"));
         let attached = prb_turn_per_stroke(&in_model(&d4, PrbModel::Attached))
             / prb_turn_per_stroke(&in_model(&d3, PrbModel::Attached));
@@ -55,7 +58,7 @@ fn design4s_wings_turn_about_half_as_far_as_design3s() {
             / prb_turn_per_stroke(&in_model(&d3, PrbModel::TwoHalves));
         for (model, ratio) in [("attached", attached), ("fe", fe)] {
             assert!(
-                (0.4..0.6).contains(&ratio),
+                range.contains(&ratio),
                 "{d4} over {d3}, {model}: {ratio:.3}"
             );
         }
@@ -79,17 +82,17 @@ fn near_flapping(modes: &[ModeSummary]) -> usize {
         .count()
 }
 
-/// "Design 4 has eigenmodes close to its flapping mode": the first
-/// version has three other elastic modes within 10 % of it in the default
-/// PRB model and in the beam model, where Design 3's has one. The
-/// redesigned presets have none: their flapping modes are the ring's, and
-/// Design 4's wing pairs swinging with their struts, held by the
+/// "Design 4 has eigenmodes close to its flapping mode": the archived
+/// first version has two other elastic modes within 10 % of it (−9 % and
+/// +4.5 %) in the default PRB model and in the beam model, where Design 3's
+/// has none. The presets have none: their flapping modes are the ring's,
+/// and Design 4's wing pairs swinging with their struts, held by the
 /// flexures alone, lie at 9.3 and 9.6 Hz, far below its 26.26 Hz.
 #[test]
 fn design4_has_eigenmodes_close_to_its_flapping_mode() {
     for (name, expected) in [
-        ("design4-v1", 3),
-        ("design3-v1", 1),
+        ("design4-v1", 2),
+        ("design3-v1", 0),
         ("design4", 0),
         ("design3", 0),
     ] {

@@ -5,11 +5,13 @@
 //! and one flapping mode, and most generated designs do solve.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{RngAlgorithm, RngSeed, TestRng, TestRunner};
 use ringwing::analysis::{FeModalAnalysis, Linearised, analyze, fe_modal_analysis, start_up};
-use ringwing::design::{Design, PRESET_NAMES, PrbModel, StrutEnd, preset};
+use ringwing::design::{ARCHIVED_NAMES, Design, PRESET_NAMES, PrbModel, StrutEnd, preset};
 use ringwing::error::Error;
 use ringwing::fe::MeshDensity;
 use ringwing::modes::ModeKind;
@@ -61,7 +63,7 @@ fn design() -> impl Strategy<Value = Design> {
                     for end in [&mut strut.from, &mut strut.to] {
                         match end {
                             StrutEnd::Ring { angle } => *angle += ds,
-                            StrutEnd::Wing { position, .. } => *position = lever,
+                            StrutEnd::Wing { position, .. } => *position = hl + lever,
                         }
                     }
                 }
@@ -386,16 +388,17 @@ fn prb_preset_frequencies_scale_as_the_root_of_the_moduli() {
 
 /// On the presets, at the beam model's default mesh, the √s scaling holds
 /// for factors that are not powers of two, where K's rounding changes:
-/// every eigenfrequency within 10⁻⁶ on the bare ring, Design 1 and the
-/// first versions of Designs 2 to 4 (measured: at most 1.1·10⁻⁷), and
-/// within 3·10⁻⁵ on the redesigned ones (measured 1.0·10⁻⁵ on Design 4's
-/// 9.3 Hz mode, held by 10 µm flexures alone, eleven decades below the
-/// mesh's stiffest).
+/// every eigenfrequency within 10⁻⁶ on the presets (measured: at most
+/// 5.6·10⁻⁷, on Design 4's 9.4 Hz mode, held by 10 µm flexures alone), and
+/// within 2·10⁻⁴ on the archived first versions of Designs 2 to 4, whose
+/// 16 µm wing flexures under 1 mm put their softest modes further below the
+/// mesh's stiffest (measured 7.7·10⁻⁵, on the first Design 2's 26.3 Hz
+/// mode).
 #[test]
 fn fe_preset_frequencies_scale_as_the_root_of_the_moduli() {
-    for name in PRESET_NAMES {
-        let tolerance = if matches!(name, "design2" | "design3" | "design4") {
-            3e-5
+    for &name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
+        let tolerance = if ARCHIVED_NAMES.contains(&name) {
+            2e-4
         } else {
             1e-6
         };
@@ -416,16 +419,15 @@ fn fe_preset_frequencies_scale_as_the_root_of_the_moduli() {
     }
 }
 
-/// A plausible variant of the first Design 2 (drawn by the generator) on which the
-/// sparse eigensolver's Krylov subspace (`fe::lowest_modes`) ran out before
-/// its modes converged, and Rayleigh–Ritz on it returned 40.215 and
-/// 42.032 Hz for the two lowest elastic modes (42.142 and 45.283 Hz ÷√1.7
-/// with every modulus × 1.7), where a dense solve of the same K and M
-/// (Cholesky reduction and nalgebra's symmetric eigensolver) gives 42.078
-/// and 42.765 Hz, the same to 2·10⁻⁵ with the moduli × 1.7 or with
-/// `--refine 2`. The solver now falls back to that dense solve when its
-/// subspace is exhausted. Checked here to 10⁻³, well above the problem's
-/// round-off, as designed and with the moduli scaled.
+/// A plausible variant of the first Design 2 (drawn by the generator) on
+/// which the sparse eigensolver's Krylov subspace (`fe::lowest_modes`) once
+/// ran out before its modes converged, and Rayleigh–Ritz on it returned the
+/// two lowest elastic modes 4.4 and 1.7 % off a dense solve of the same K
+/// and M. The solver now falls back to that dense solve when its subspace is
+/// exhausted. Checked here against the dense solve ([`common::dense_frequencies`])
+/// to 10⁻³, well above the problem's round-off, as designed and with every
+/// modulus × 1.7 (÷√1.7). Its strut ends lie past its 3.2 mm wing flexures,
+/// on the rigid wing, as validation asks.
 #[test]
 fn fe_frequencies_scale_on_an_ill_conditioned_design() {
     let d = preset("design2-v1")
@@ -442,9 +444,9 @@ fn fe_frequencies_scale_on_an_ill_conditioned_design() {
             ("wings.0.ring_angle", "1.0972780479067803"),
             ("wings.1.ring_angle", "2.0443146056830126"),
             ("struts.0.from.angle", "-0.7290635829762743"),
-            ("struts.0.to.position", "0.0015764752937169936"),
+            ("struts.0.to.position", "0.004798783"),
             ("struts.1.from.angle", "-1.9128021973267224"),
-            ("struts.1.to.position", "0.0015764752937169936"),
+            ("struts.1.to.position", "0.004798783"),
             ("actuator.mass", "0.012767634692334832"),
             ("actuator.force_amplitude", "0.17464362523538252"),
             ("aerodynamics.damping_coefficient", "0.004950198976304952"),
@@ -453,15 +455,17 @@ fn fe_frequencies_scale_on_an_ill_conditioned_design() {
     let s: f64 = 1.7;
     let base = fe_modal_analysis(&d, MeshDensity::refined(1)).unwrap();
     let scaled = fe_modal_analysis(&with_moduli_scaled(&d, s), MeshDensity::refined(1)).unwrap();
+    let dense = common::dense_frequencies(&base.model);
     let (f, g) = (fe_frequencies(&base), fe_frequencies(&scaled));
-    for (mode, dense) in [(3, 42.078), (4, 42.765)] {
+    for mode in [3, 4] {
         for (found, what) in [
             (f[mode], "as designed"),
             (g[mode] / s.sqrt(), "moduli × 1.7, ÷√1.7"),
         ] {
             assert!(
-                (found - dense).abs() < 1e-3 * dense,
-                "mode {mode} ({what}): {found} Hz, dense solve {dense} Hz"
+                (found - dense[mode]).abs() < 1e-3 * dense[mode],
+                "mode {mode} ({what}): {found} Hz, dense solve {} Hz",
+                dense[mode]
             );
         }
     }

@@ -7,7 +7,7 @@ mod common;
 
 use std::f64::consts::PI;
 
-use ringwing::design::Design;
+use ringwing::design::{Design, StrutEnd};
 use ringwing::mechanism::{Joint, Mechanism};
 use ringwing::prb::{LinearModel, modal_analysis, static_response};
 
@@ -25,6 +25,13 @@ fn design3_with_wing_hinge(length: f64) -> Design {
     h.thickness = 50e-6;
     h.material.youngs_modulus = 210e9;
     h.material.yield_strength = 1200e6;
+    // The strut ends past the flexure, on the rigid wing, as validation
+    // asks (the joints' ratings do not depend on where they are).
+    for strut in &mut d.struts {
+        if let StrutEnd::Wing { position, .. } = &mut strut.to {
+            *position = 3e-3;
+        }
+    }
     d
 }
 

@@ -235,13 +235,14 @@ fn hoppe_n2_pair_and_the_rings_mass() {
 }
 
 /// The attached-ring model against the beam model (its default mesh) on
-/// every preset: the flapping frequency within 1 % (measured: ring −0.25 %,
-/// Design 1 −0.10 %, Designs 2 to 4 +0.13, +0.11 and +0.17 %), where the
-/// paper's two-halves model parts from it by up to 23 %.
+/// every preset and archived design: the flapping frequency within 1 %
+/// (measured: ring −0.25 %, Design 1 −0.10 %, Designs 2 to 4 +0.01, +0.01
+/// and +0.04 %, their first versions +0.12, +0.11 and +0.15 %), where the
+/// paper's two-halves model parts from it by up to 20 %.
 #[test]
 fn the_attached_model_predicts_the_beam_models_flapping_frequency() {
-    use ringwing::design::PRESET_NAMES;
-    for name in PRESET_NAMES {
+    use ringwing::design::{ARCHIVED_NAMES, PRESET_NAMES};
+    for &name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
         let (prb, fe) = attached_and_fe(&preset(name).unwrap());
         assert!(
             (prb - fe).abs() < 1e-2 * fe,
@@ -252,8 +253,8 @@ fn the_attached_model_predicts_the_beam_models_flapping_frequency() {
 
 /// The attached-ring model's 0.5 s start-up against the beam model's on
 /// Designs 2 to 4, each at its own model's drive (the flapping frequency):
-/// the largest wing-root rotation within 5 % (measured: +0.9, +0.5 and
-/// +1.0 %; both models put the paper's drag, −c v, on each wing's centre of
+/// the largest wing-root rotation within 5 % (measured: +0.95, +0.79 and
+/// +0.55 %; both models put the paper's drag, −c v, on each wing's centre of
 /// pressure).
 #[test]
 fn the_attached_start_up_follows_the_beam_model() {
@@ -327,7 +328,7 @@ fn attached_and_fe(design: &Design) -> (f64, f64) {
 /// 1 to 10 mm, ring thickness and radius ±40 % and both flexures' thickness
 /// ±50 % about the preset. Where a draw is a valid design (all 24 are), the
 /// attached model's flapping frequency is within 2 % of the beam model's
-/// (measured: at most +0.62 %).
+/// (measured: at most +0.57 %).
 #[test]
 fn the_attached_model_follows_the_beam_model_across_the_design_space() {
     use ringwing::design::StrutEnd;
@@ -383,8 +384,8 @@ fn the_attached_model_follows_the_beam_model_across_the_design_space() {
 /// Moving every hinge of Designs 2 to 4 together retunes the design in
 /// both models alike: the derivative of the flapping frequency by the
 /// hinges' elevation (central differences, ±2° about 60°) in the attached
-/// model within 10 % of the beam model's (measured: −0.64, −0.36 and
-/// −1.41 %; −1.23, −2.26 and −1.45 Hz/rad in the beam model, where the
+/// model within 10 % of the beam model's (measured: −0.03, +0.12 and
+/// +0.10 %; −14.7, −16.7 and −38.7 Hz/rad in the beam model, where the
 /// paper's model does not move at all).
 #[test]
 fn the_hinge_angle_derivative_follows_the_beam_model() {

@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 
 use ringwing::analysis::frequency_response;
 use ringwing::analysis::{Linearised, start_up};
-use ringwing::design::{PRESET_NAMES, preset};
+use ringwing::design::{ARCHIVED_NAMES, PRESET_NAMES, preset};
 
 /// `x` to `digits` significant figures.
 fn sig(x: f64, digits: i32) -> String {
@@ -74,7 +74,7 @@ fn summary(name: &str) -> String {
 
 #[test]
 fn preset_summaries() {
-    for name in PRESET_NAMES {
+    for &name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
         insta::assert_snapshot!(name, summary(name));
     }
 }

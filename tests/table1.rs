@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use ringwing::analysis::Linearised;
-use ringwing::design::{PRESET_NAMES, PrbModel, preset};
+use ringwing::design::{ARCHIVED_NAMES, PRESET_NAMES, PrbModel, preset};
 use ringwing::modes::ModeKind;
 
 /// The paper's Table 1 FE column, Hz.
@@ -16,7 +16,7 @@ const TABLE_1: [(&str, f64); 3] = [("design2", 22.58), ("design3", 21.88), ("des
 /// until the beam model's flapping frequency landed on Table 1's FE column
 /// (within 0.5 %; a regression pin of that calibration, measured within
 /// 10⁻⁷); the default PRB model, which is independent of the beam model,
-/// then agrees with it within 1 % (measured ≤ 0.05 %).
+/// then agrees with it within 1 % (measured ≤ 0.04 %).
 #[test]
 fn presets_are_calibrated_on_the_beam_model_and_the_prb_model_follows() {
     use ringwing::analysis::fe_flapping_hz;
@@ -41,8 +41,10 @@ fn presets_are_calibrated_on_the_beam_model_and_the_prb_model_follows() {
 /// first versions' strut levers were bisected until the flapping frequency
 /// of the paper's two-halves PRB model landed on the paper's Table 1 FE
 /// column (22.58, 21.88, 26.26 Hz), so this pins that model's output on
-/// `design2-v1` to `design4-v1` at 10⁻⁴, keeping the paper's results
-/// reproducible. What guards the physics is the PRB model against the beam
+/// the archived `design2-v1` to `design4-v1` at 10⁻⁴, keeping the paper's
+/// results reproducible. Their wing flexures were since shortened to lie
+/// inside the levers at the same stiffness E w t³/(12 l), which is all the
+/// paper's model sees of them, so the calibration stands. What guards the physics is the PRB model against the beam
 /// model and the closed forms of the other test files.
 #[test]
 fn the_first_presets_stay_on_their_table_1_calibration() {
@@ -62,7 +64,7 @@ fn the_first_presets_stay_on_their_table_1_calibration() {
 
 #[test]
 fn every_preset_has_three_rigid_modes_and_one_flapping_mode() {
-    for name in PRESET_NAMES {
+    for &name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
         let lin = Linearised::new(&preset(name).unwrap()).unwrap();
         let kinds: Vec<_> = lin.modal.modes.iter().map(|m| m.kind).collect();
         assert_eq!(
@@ -107,6 +109,7 @@ fn modal_frequency_response_equals_the_direct_solve() {
     use ringwing::analysis::{frequency_response, response_at};
     for (name, model) in PRESET_NAMES
         .iter()
+        .chain(&ARCHIVED_NAMES)
         .flat_map(|n| [(n, PrbModel::TwoHalves), (n, PrbModel::Attached)])
     {
         let mut design = preset(name).unwrap();

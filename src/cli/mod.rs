@@ -16,14 +16,14 @@ use clap::Parser;
 pub use args::{Cli, Command, DesignArgs, MeshArgs, Model, ModelArgs, TableFormat};
 
 use crate::analysis::CheckSettings;
-use crate::design::{Design, PRESET_NAMES, PrbModel, preset};
+use crate::design::{Design, PRESET_NAMES, PrbModel, is_named_design, preset};
 use crate::error::{Error, Result};
 use crate::report::{self, Format, Report, StartUpRequest, SweepRange, TransientModel};
 use args::json_or_text;
 
 /// Loads the design named by `args` (preset or file) and applies its overrides.
 pub fn load_design(args: &DesignArgs) -> Result<Design> {
-    let mut design = if PRESET_NAMES.contains(&args.design.as_str()) {
+    let mut design = if is_named_design(&args.design) {
         preset(&args.design)?
     } else {
         let text = std::fs::read_to_string(&args.design).map_err(|e| Error::Malformed {

@@ -20,7 +20,7 @@ pub use fragment::{
     MAX_FRAGMENT_BYTES, MAX_FRAGMENT_ENTRIES, PRESET_VERSION, from_fragment, to_fragment,
 };
 pub use parameters::{Group, Optional, PARAMETERS, Parameter, UnsetMeans, ValidRange, parameter};
-pub use presets::{PRESET_NAMES, preset};
+pub use presets::{ARCHIVED_NAMES, PRESET_NAMES, is_named_design, preset};
 
 use serde::{Deserialize, Serialize};
 

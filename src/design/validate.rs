@@ -254,6 +254,18 @@ fn validate_strut(design: &Design, i: usize, from: &StrutEnd, to: &StrutEnd) -> 
                         ),
                     ));
                 }
+                let flexure = design.wing_hinge.length;
+                if mount.root == WingRoot::Hinged && position < flexure {
+                    return Err(Error::invalid(
+                        format!("{key}.position"),
+                        position,
+                        format!(
+                            "must lie on the rigid wing, at least the flexure's length \
+                             (wing_hinge.length = {flexure} m) from wing {wing}'s hinge: a strut \
+                             on the flexure bends it sideways"
+                        ),
+                    ));
+                }
                 finite(&format!("{key}.offset"), offset)?;
                 if offset.abs() > design.wing.span {
                     return Err(Error::invalid(

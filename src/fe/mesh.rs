@@ -6,17 +6,14 @@
 //!   points at ±90°) and the gaps between them filled evenly, at least
 //!   [`MeshDensity::ring_elements`] beams in all.
 //! - A hinged wing's flexure is a thin beam of the hinge's real length,
-//!   thickness and width centred on the ring point, where the PRB model has
-//!   its pivot (a small-length flexural pivot turns about its middle): a
-//!   stiff mount (the spar's rod) runs from the ring node half the hinge
-//!   length back along the span to the flexure's start, and the spar (spar
-//!   stiffness, spar plus membrane mass per length) runs from the flexure's
-//!   end to the tip at `wing.span` from the ring point. A clamped wing
-//!   (Design 1) is spar from the ring point on.
+//!   thickness and width from the ring node along the wing, and the spar
+//!   (spar stiffness, spar plus membrane mass per length) runs from the
+//!   flexure's end to the tip at `wing.span` from the ring point, as the
+//!   attached-ring PRB model has it. A clamped wing (Design 1) is spar from
+//!   the ring point on.
 //! - A strut is a strut flexure at each end with the rod between them,
-//!   joined rigidly to the ring node and to the wing at its attachment. An
-//!   attachment within the flexure's wing-side half is on a stiff lever from
-//!   the spar's start, as the PRB model has it on the rigid wing; an end
+//!   joined rigidly to the ring node and to the wing at its attachment
+//!   (validation keeps it on the spar, past the wing's flexure); an end
 //!   offset from the span is reached by a stiff arm.
 //! - The actuator's mass is lumped half at (0, R) and half at (0, −R), where
 //!   its force pair acts.
@@ -88,10 +85,8 @@ pub enum BeamRole {
         /// Index into the design's wings.
         wing: usize,
     },
-    /// A stiff part of wing `wing` off its spar, of the spar's rod without
-    /// the membrane: a hinged wing's mount from the ring node to its flexure,
-    /// a lever to a strut end within the flexure, or an arm to a strut end
-    /// offset from the span.
+    /// A stiff arm of wing `wing` off its spar, of the spar's rod without
+    /// the membrane, to a strut end offset from the span.
     Bracket {
         /// Index into the design's wings.
         wing: usize,
@@ -355,8 +350,7 @@ struct Sections {
     strut_flexure: Section,
     /// The spar with the membrane's mass.
     spar: Section,
-    /// A hinged wing's stiff mount and levers, and arms to offset strut
-    /// ends: the spar's rod, without the membrane.
+    /// Arms to offset strut ends: the spar's rod, without the membrane.
     bracket: Section,
     strut_rod: Section,
 }
@@ -425,29 +419,26 @@ fn ring_node(angles: &[f64], angle: f64) -> Result<usize> {
         .ok_or_else(|| Error::invalid("ring", angle, "no ring node at this angle"))
 }
 
-/// Where the spar of wing `i` starts along its span, m: past the flexure's
-/// wing-side half (the flexure centred on the ring point, the PRB model's
-/// pivot), or at the ring point for a clamped wing.
+/// Where the spar of wing `i` starts along its span, m: at the flexure's
+/// end, or at the ring point for a clamped wing.
 fn spar_start(design: &Design, i: usize) -> f64 {
     match design.wings.get(i).map(|m| m.root) {
-        Some(WingRoot::Hinged) => 0.5 * design.wing_hinge.length.min(design.wing.span),
+        Some(WingRoot::Hinged) => design.wing_hinge.length.min(design.wing.span),
         _ => 0.0,
     }
 }
 
 /// Where the drag of wing `i` acts along its span, m (not inside the
-/// flexure's wing-side half).
+/// flexure).
 fn wing_centre_of_pressure(design: &Design, i: usize) -> f64 {
     let w = &design.wing;
     (w.centre_of_pressure_fraction * w.span).max(spar_start(design, i))
 }
 
-/// Wing `i` as beams from its ring node: a hinged wing's stiff mount back
-/// to the flexure's start, the flexure, then the spar through its stations
-/// (the centre of pressure, the strut attachments, evenly spaced nodes) to
-/// the tip; strut ends within the flexure's wing-side half on stiff levers
-/// from the spar's start. Returns its nodes and its stations (position
-/// along the span m, node).
+/// Wing `i` as beams from its ring node: a hinged wing's flexure, then the
+/// spar through its stations (the centre of pressure, the strut
+/// attachments, evenly spaced nodes) to the tip. Returns its nodes and its
+/// stations (position along the span m, node).
 fn mesh_wing(
     b: &mut Builder,
     design: &Design,
@@ -462,51 +453,36 @@ fn mesh_wing(
     let origin = design.ring_point(mount.ring_angle);
     let dir = mount.side.sign();
     let point = |s: f64| [origin[0] + dir * s, origin[1]];
-    let half = spar_start(design, i);
+    let start = spar_start(design, i);
     let cp = wing_centre_of_pressure(design, i);
     let mut at: Vec<f64> = vec![cp];
     let ns = density.spar_elements.max(1);
-    at.extend((1..=ns).map(|k| half + (w.span - half) * k as f64 / ns as f64));
-    // Strut ends on this wing: on the spar, or within the flexure's
-    // wing-side half on a lever from the spar's start.
-    let mut levers = Vec::new();
+    at.extend((1..=ns).map(|k| start + (w.span - start) * k as f64 / ns as f64));
+    // Strut ends on this wing, on the spar.
     for s in &design.struts {
         for end in [&s.from, &s.to] {
             if let StrutEnd::Wing { wing, position, .. } = end
                 && *wing == i
-                && *position > 0.0
             {
-                let p = position.min(w.span);
-                if p < half {
-                    levers.push(p);
-                } else {
-                    at.push(p);
-                }
+                at.push(position.min(w.span));
             }
         }
     }
     at.sort_by(f64::total_cmp);
     at.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * w.span);
-    at.retain(|&s| s > half + 1e-9 * w.span);
+    at.retain(|&s| s > start + 1e-9 * w.span);
     let mut last = root;
-    if half > 0.0 {
-        let mount_end = b.line(
-            root,
-            point(-half),
-            1,
-            sections.bracket,
-            BeamRole::Bracket { wing: i },
-        );
+    if start > 0.0 {
         last = b.line(
-            mount_end,
-            point(half),
+            root,
+            point(start),
             density.flexure_elements,
             sections.wing_flexure,
             BeamRole::WingFlexure { wing: i },
         );
     }
     let spar_root = last;
-    let mut list = vec![(half, spar_root)];
+    let mut list = vec![(start, spar_root)];
     let mut cp_node = spar_root;
     for &s in &at {
         let node = b.node(point(s));
@@ -516,18 +492,6 @@ fn mesh_wing(
         }
         list.push((s, node));
         last = node;
-    }
-    levers.sort_by(f64::total_cmp);
-    levers.dedup_by(|a, b| (*a - *b).abs() < 1e-9 * w.span);
-    for p in levers {
-        let node = b.line(
-            spar_root,
-            point(p),
-            1,
-            sections.bracket,
-            BeamRole::Bracket { wing: i },
-        );
-        list.push((p, node));
     }
     let nodes = WingNodes {
         ring: root,

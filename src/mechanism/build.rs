@@ -139,8 +139,9 @@ struct WingBodies {
 }
 
 impl WingBodies {
-    /// The segment carrying the point `position` (m) along the span; the
-    /// first for a point before it (a rigid lever over the flexure).
+    /// The segment carrying the point `position` (m) along the span
+    /// (validation keeps a strut end past the wing's flexure, where the
+    /// first segment starts).
     fn segment_at(&self, position: f64) -> usize {
         let k = ((position - self.start) / self.segment_length).max(0.0) as usize;
         self.segments[k.min(self.segments.len() - 1)]
@@ -457,19 +458,16 @@ fn strut_ends(
 ///   ring is an arc with its closed-form stiffness in its chord's
 ///   co-rotated frame, and its consistent mass on its two nodes
 ///   ([`RingElement`]).
-/// - A hinged wing's flexure is centred on its ring point, as in the beam
-///   model ([`crate::fe::mesh`]): from half its length back along the span
-///   (a stiff mount of the ring node) to half its length along the wing,
-///   where the rigid wing (spar and membrane) starts and reaches to
+/// - A hinged wing's flexure runs from its ring point along the wing for its
+///   length, as in the beam model ([`crate::fe::mesh`]); the rigid wing
+///   (spar and membrane) starts at the flexure's end and reaches to
 ///   `wing.span` from the ring point. The flexure is a [`BeamConnector`]
 ///   between the ring node and the wing ([`FlexureModel::Beam`]) or
-///   Howell's pin K = EI/l at its middle, the ring point
-///   ([`FlexureModel::Pin`]). A clamped wing starts at its ring point, held
-///   by the clamp 2EI/h.
+///   Howell's pin K = EI/l at its middle ([`FlexureModel::Pin`]). A clamped
+///   wing starts at its ring point, held by the clamp 2EI/h.
 /// - A strut's flexures run from each end along the strut for their length,
 ///   the rigid rod between them; an end on a wing sits on the wing's
-///   segment there (within the flexure's wing-side half: on a rigid lever
-///   from the wing's start, as in the beam model).
+///   segment there (validation keeps it past the wing's flexure).
 /// - Drag is a viscous damper at each wing's centre of pressure (not inside
 ///   its flexure); the actuator pushes its two ring nodes apart.
 fn attached(design: &Design) -> Result<Mechanism> {
@@ -574,7 +572,7 @@ fn attached(design: &Design) -> Result<Mechanism> {
         let node = node_at(mount.ring_angle)?;
         let root = design.ring_point(mount.ring_angle);
         let dir = mount.side.sign();
-        let half = 0.5 * design.wing_hinge.length;
+        let length = design.wing_hinge.length;
         let (start, joint) = match (mount.root, pins) {
             (WingRoot::Clamped, _) => (
                 0.0,
@@ -587,16 +585,16 @@ fn attached(design: &Design) -> Result<Mechanism> {
                 }),
             ),
             (WingRoot::Hinged, true) => (
-                half,
+                length,
                 Some(RootJoint {
                     parent: Some(node),
-                    point: root,
+                    point: add(root, [0.5 * dir * length, 0.0]),
                     stiffness: wing_k,
                     rating: Some(wing_rating.clone()),
                     name: "hinge",
                 }),
             ),
-            (WingRoot::Hinged, false) => (half, None),
+            (WingRoot::Hinged, false) => (length, None),
         };
         let bodies = m.add_wing(
             design,
@@ -613,7 +611,7 @@ fn attached(design: &Design) -> Result<Mechanism> {
             wing_connectors.push(BeamConnector {
                 name: format!("wing {i} hinge"),
                 body_a: node,
-                point_a: add(root, [-dir * half, 0.0]),
+                point_a: root,
                 body_b: Some(bodies.segments[0]),
                 point_b: add(root, [dir * bodies.start, 0.0]),
                 axial_stiffness: wing_section.axial_stiffness,

@@ -489,6 +489,11 @@ impl Transient {
                 self.last_iterations = iterations;
                 return Ok(());
             }
+            if !full && size > previous_size {
+                // A growing increment with an old matrix: start again from
+                // the predictor with full Newton rather than follow it.
+                return Err(Error::Solver("modified Newton diverged".to_owned()));
+            }
             if full || size > SLOW_CONTRACTION * previous_size {
                 // Slow convergence with an old matrix: refresh it.
                 self.factor(q, lambda, beta_p, gamma_p)?;

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use crate::design::{self, Design, PRESET_NAMES};
+use crate::design::{self, ARCHIVED_NAMES, Design, PRESET_NAMES};
 use crate::error::Result;
 
 use super::Report;
@@ -14,9 +14,12 @@ pub struct PresetEntry {
     pub key: &'static str,
     /// The design's own name.
     pub name: String,
+    /// An archived design: opened by name, not offered among the presets.
+    pub archived: bool,
 }
 
-/// The shipped designs, in their order.
+/// The shipped designs, in their order: the presets, then the archived
+/// designs.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PresetsReport {
     /// The designs.
@@ -25,12 +28,16 @@ pub struct PresetsReport {
 
 /// Lists the shipped designs.
 pub fn presets() -> Result<PresetsReport> {
+    let archived = ARCHIVED_NAMES.iter().map(|key| (key, true));
     let presets = PRESET_NAMES
         .iter()
-        .map(|&key| {
+        .map(|key| (key, false))
+        .chain(archived)
+        .map(|(&key, archived)| {
             Ok(PresetEntry {
                 key,
                 name: design::preset(key)?.name,
+                archived,
             })
         })
         .collect::<Result<_>>()?;
@@ -38,11 +45,17 @@ pub fn presets() -> Result<PresetsReport> {
 }
 
 impl Report for PresetsReport {
-    /// One line per design: its key, then its name.
+    /// One line per design: its key, then its name; the archived designs
+    /// under their own heading.
     fn to_text(&self) -> String {
         let mut out = String::new();
+        let mut heading = false;
         for p in &self.presets {
-            let _ = writeln!(out, "{:<8} {}", p.key, p.name);
+            if p.archived && !heading {
+                out.push_str("archived (they fail the design checks):\n");
+                heading = true;
+            }
+            let _ = writeln!(out, "{:<10} {}", p.key, p.name);
         }
         out
     }

@@ -139,3 +139,21 @@ pub fn paper_preset(name: &str) -> ringwing::design::Design {
     design.options.prb_model = ringwing::design::PrbModel::TwoHalves;
     design
 }
+
+/// Every natural frequency (Hz, ascending) of a beam model's rest pencil by a
+/// dense solve: the Cholesky reduction L⁻¹ K L⁻ᵀ and nalgebra's symmetric
+/// eigensolver (the referee of the sparse eigensolver).
+pub fn dense_frequencies(model: &ringwing::fe::FeModel) -> Vec<f64> {
+    let rest = model.frame.rest_matrices(&model.point_masses).unwrap();
+    let (k, m) = (rest.stiffness.to_dense(), rest.mass.to_dense());
+    let l_inv = m.cholesky().unwrap().l().try_inverse().unwrap();
+    let a = &l_inv * &k * l_inv.transpose();
+    let mut dense: Vec<f64> = (&a + a.transpose())
+        .scale(0.5)
+        .symmetric_eigenvalues()
+        .iter()
+        .map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
+    dense.sort_by(f64::total_cmp);
+    dense
+}
