@@ -129,7 +129,8 @@ fn tune_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         .default_open(true)
         .show(ui, |ui| {
             egui::Grid::new("tune").num_columns(2).show(ui, |ui| {
-                ui.label("vary")
+                let vary = ui
+                    .label("vary")
                     .on_hover_text("The parameter the tuning sets");
                 let chosen = parameter(app.view.tune.key);
                 let title =
@@ -141,7 +142,9 @@ fn tune_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                             ui.selectable_value(&mut app.view.tune.key, p.key, title(p))
                                 .on_hover_text(p.tooltip);
                         }
-                    });
+                    })
+                    .response
+                    .labelled_by(vary.id);
                 ui.end_row();
                 let label = ui
                     .label("flapping at")
