@@ -334,3 +334,32 @@ fn wings_from_one_root_are_not_a_clash() {
         checks.checks
     );
 }
+
+/// The bare ring driven at its own n = 2 frequency has no damping, so it has
+/// no steady cycle: its steady stress and stroke are unbounded (infinite,
+/// "unbounded" in the table, `null` in the JSON) and fail, where the linear
+/// solve alone would have shown round-off-sized numbers near 10¹³ MPa.
+#[test]
+fn an_undamped_drive_at_resonance_has_no_steady_cycle() {
+    let mut ring = preset("ring").unwrap();
+    ring.actuator.drive_frequency_hz = None;
+    let checks = design_checks(&ring, CheckSettings::default()).unwrap();
+    let steady = checks
+        .checks
+        .iter()
+        .find(|c| c.rule == Rule::RingStressSteady)
+        .unwrap();
+    assert_eq!(steady.value, f64::INFINITY);
+    assert_eq!(steady.verdict, Verdict::Fail);
+    let start = checks
+        .checks
+        .iter()
+        .find(|c| c.rule == Rule::RingStressStartUp)
+        .unwrap();
+    assert!(start.value.is_finite(), "the start-up is finite");
+    let text = common::ringwing_ok(&["check", "ring", "--set", "actuator.drive_frequency_hz=null"]);
+    assert!(
+        text.contains("ring stress, steady cycle") && text.contains("unbounded"),
+        "{text}"
+    );
+}

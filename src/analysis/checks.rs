@@ -338,6 +338,34 @@ struct Extremes {
     approach: Vec<f64>,
 }
 
+impl Extremes {
+    /// The steady cycle of an undamped drive at resonance, which has none:
+    /// its amplitude grows without bound, and so every stress, force and
+    /// the stroke.
+    fn unbounded(&mut self) {
+        self.flexure_stress.fill(f64::INFINITY);
+        self.compression.fill(f64::INFINITY);
+        self.ring_moment = f64::INFINITY;
+        self.stroke = f64::INFINITY;
+    }
+}
+
+/// Whether the drive at `drive_hz` meets an elastic mode that the actuator
+/// excites with no damping at all: then there is no steady cycle (the
+/// linear response's amplitude grows without bound; only the round-off of
+/// the solve keeps it finite).
+fn drives_an_undamped_resonance(lin: &Linearised, drive_hz: f64) -> bool {
+    lin.linear.damping.amax() == 0.0
+        && lin.modal.elastic().any(|m| {
+            (m.frequency_hz / drive_hz - 1.0).abs() < UNDAMPED_RESONANCE
+                && m.actuator_participation > 0.0
+        })
+}
+
+/// How close (relative) an undamped drive must come to an eigenfrequency
+/// to count as at resonance.
+const UNDAMPED_RESONANCE: f64 = 1e-6;
+
 /// A pair of parts whose clearance is checked: the members of each (their
 /// indices in a pose's members) and the sum of their radii.
 struct Pair {
@@ -535,6 +563,9 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
                 .map(|(r, z)| r + scale * (z.re * sin + z.im * cos)),
         );
         steady.add(mech, &[], &q, 1.0 / scale);
+    }
+    if drives_an_undamped_resonance(&lin, drive) {
+        steady.unbounded();
     }
     let mut start = Extremes::new(flexure_count, pairs.len());
     let mut run = PrbStartUp::new(&lin, START_UP_SECONDS, Some(drive))?;

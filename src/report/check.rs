@@ -25,14 +25,16 @@ pub fn check(design: &Design, settings: CheckSettings) -> Result<CheckReport> {
     })
 }
 
-/// `v` (SI) in `check`'s display unit ("703.762 MPa"), or "none" where it
-/// is infinite.
+/// `v` (SI) in `check`'s display unit ("703.762 MPa"); where it is
+/// infinite, "unbounded" for a value that must stay below its limit (an
+/// undamped drive at resonance) and "none" for one that must stay above
+/// (the buckling margin of a strut never in compression).
 fn shown(check: &Check, v: f64) -> String {
     let (_, unit, scale) = check.rule.units();
-    if v.is_finite() {
-        format!("{:.3} {unit}", v * scale)
-    } else {
-        "none".to_owned()
+    match (v.is_finite(), check.bound) {
+        (true, _) => format!("{:.3} {unit}", v * scale),
+        (false, Bound::AtMost) => "unbounded".to_owned(),
+        (false, Bound::AtLeast) => "none".to_owned(),
     }
 }
 
