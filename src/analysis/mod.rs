@@ -134,8 +134,7 @@ impl Linearised {
     /// q(t) = q₀ + Im(Q e^{iωt}) under the force F₀ sin ωt.
     pub fn forced_response(&self, frequency_hz: f64) -> Result<DVector<Complex64>> {
         let x = harmonic_solution(&self.linear, self.force_amplitude(), frequency_hz)?;
-        let basis = self.linear.basis.map(|v| Complex64::new(v, 0.0));
-        Ok(basis * x)
+        Ok(self.linear.to_body_complex(&x))
     }
 }
 

@@ -126,7 +126,9 @@ pub fn frequency_response(
     to_hz: f64,
     points: usize,
 ) -> Result<FrequencyResponse> {
-    let solver = ModalResponse::new(lin, modal)?;
+    // The peak and half-power searches stay within the sweep's band but
+    // for a band's width beyond it.
+    let solver = ModalResponse::new(lin, modal, 2.0 * to_hz)?;
     let use_modal = solver.pays();
     let eval = |f: f64| match use_modal
         .then(|| solver.at(force, f).and_then(|h| point_of(f, &h)))

@@ -7,6 +7,7 @@
 //! so that M_r ẍ + C_r ẋ + K_r x = f_r F(t) for q = q₀ + N x.
 
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 
 use super::linalg::null_space;
 use super::system::System;
@@ -40,6 +41,8 @@ pub struct LinearModel {
     /// A length of the mechanism, m: the ring's radius, or its largest
     /// distance of a body from the origin.
     pub length_scale: f64,
+    /// Whether the mechanism has no joints, so that `basis` is the identity.
+    unconstrained: bool,
 }
 
 impl LinearModel {
@@ -87,20 +90,27 @@ impl LinearModel {
         let mut k_full = DMatrix::zeros(n, n);
         let mut c_full = DMatrix::zeros(n, n);
         system.tangent(&q0, &lambda0, &mut k_full, &mut c_full);
-        let m_n = system.mass_matrix() * &basis;
+        // Without joints the basis is the identity: x = q − q₀.
+        let unconstrained = m == 0;
         let bt = basis.transpose();
-        let mass = &bt * m_n;
-        let stiffness = &bt * (&k_full * &basis);
-        let damping = &bt * (&c_full * &basis);
+        let project = |a: DMatrix<f64>| {
+            if unconstrained { a } else { &bt * (a * &basis) }
+        };
+        let project_row = |v: DVector<f64>| if unconstrained { v } else { &bt * v };
+        let mass = project(system.mass_matrix().clone());
+        let stiffness = project(k_full);
+        let damping = project(c_full);
         let mut f_act = DVector::zeros(n);
         system.actuator_vector(&q0, &mut f_act);
-        let actuator = &bt * f_act;
+        let actuator = project_row(f_act);
         let wings = mech.wings.len();
-        let wing_root_rows = (0..wings).map(|w| &bt * system.wing_root_row(w)).collect();
+        let wing_root_rows = (0..wings)
+            .map(|w| project_row(system.wing_root_row(w)))
+            .collect();
         let wing_tip_rows = (0..wings)
             .map(|w| {
                 let [rx, ry] = system.wing_tip_rows(&q0, w);
-                [&bt * rx, &bt * ry]
+                [project_row(rx), project_row(ry)]
             })
             .collect();
         let rigid = if system.is_grounded() {
@@ -118,6 +128,7 @@ impl LinearModel {
             |r| r.radius,
         );
         Ok(LinearModel {
+            unconstrained,
             length_scale,
             rigid,
             system,
@@ -129,6 +140,25 @@ impl LinearModel {
             wing_root_rows,
             wing_tip_rows,
         })
+    }
+
+    /// A motion in body coordinates, N x, from one in independent
+    /// coordinates x (no product where the basis is the identity).
+    pub fn to_body(&self, x: &DVector<f64>) -> DVector<f64> {
+        if self.unconstrained {
+            x.clone()
+        } else {
+            &self.basis * x
+        }
+    }
+
+    /// [`LinearModel::to_body`] of a complex amplitude.
+    pub fn to_body_complex(&self, x: &DVector<Complex64>) -> DVector<Complex64> {
+        if self.unconstrained {
+            x.clone()
+        } else {
+            self.basis.map(|v| Complex64::new(v, 0.0)) * x
+        }
     }
 
     /// Number of independent coordinates k.

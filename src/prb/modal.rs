@@ -139,7 +139,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
                 kind: ModeKind::Rigid,
                 actuator_participation: 0.0,
                 wing_rotation_share: 0.0,
-                shape: &lin.basis * &x,
+                shape: lin.to_body(&x),
                 reduced_shape: x,
             });
         }
@@ -200,7 +200,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
             kind: ModeKind::Other,
             actuator_participation: stroke,
             wing_rotation_share: rotation,
-            shape: &lin.basis * &x,
+            shape: lin.to_body(&x),
             reduced_shape: x,
         });
     }

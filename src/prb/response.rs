@@ -26,6 +26,14 @@ pub struct Harmonic {
     pub tip: Option<[Complex64; 2]>,
 }
 
+/// How far (in ω²) above the highest frequency asked for a mode must lie for
+/// [`ModalResponse`] to take it by its quasi-static series.
+const STIFF_RATIO: f64 = 100.0;
+
+/// Terms of the series of a stiff mode's response: its remainder is below
+/// 100⁻⁴ = 10⁻⁸ of the stiff modes' part.
+const SERIES_TERMS: usize = 4;
+
 /// The complex amplitude X (independent coordinates) of the steady response
 /// to the force pair F₀ sin(2π f t): (K_r − ω² M_r + iω C_r) X = f_r F₀.
 pub fn harmonic_solution(
@@ -75,9 +83,24 @@ pub fn harmonic_outputs(lin: &LinearModel, force: f64, frequency_hz: f64) -> Res
 /// pᵢuᵢₐ (the outputs). Per frequency that is one real matrix–vector
 /// product with 1/dᵢ and an r × r complex solve: O((r² + r n) k + r³)
 /// instead of O(k³).
+///
+/// Modes far above the frequencies asked for (ω_i² ≥ [`STIFF_RATIO`] times
+/// the highest) respond quasi-statically: their part of each moment is the
+/// series Σₙ ω²ⁿ Σᵢ aᵢ/ω_i^(2n+2), summed beforehand to [`SERIES_TERMS`]
+/// terms, whose remainder is below (1/[`STIFF_RATIO`])^[`SERIES_TERMS`] of
+/// it. The attached-ring model's stiff ring and connector directions, most
+/// of its modes, then cost four columns.
 pub struct ModalResponse {
     /// ω_i² of each mode, s⁻².
     eigenvalues: Vec<f64>,
+    /// ω_i² of the modes summed exactly below the highest frequency asked
+    /// for, s⁻².
+    soft: Vec<f64>,
+    /// ω² up to which the series for the other modes holds, s⁻².
+    series_bound: f64,
+    /// The moments of the soft modes, then the series' sums (rows ×
+    /// (soft + [`SERIES_TERMS`])).
+    truncated: DMatrix<f64>,
     /// The damping's rank r.
     rank: usize,
     /// Whether wing 0's root rotation is an output (after the stroke).
@@ -91,14 +114,16 @@ pub struct ModalResponse {
 }
 
 impl ModalResponse {
-    /// Prepares the modal solve from `lin` and its complete set of modes.
-    pub fn new(lin: &LinearModel, modal: &ModalAnalysis) -> Result<ModalResponse> {
+    /// Prepares the modal solve from `lin` and its complete set of modes,
+    /// for frequencies up to `highest_hz` (beyond it every mode is summed
+    /// exactly).
+    pub fn new(lin: &LinearModel, modal: &ModalAnalysis, highest_hz: f64) -> Result<ModalResponse> {
         let k = lin.dof();
         if modal.modes.len() != k {
             return Err(Error::Solver("incomplete set of modes".to_owned()));
         }
         let phi = DMatrix::from_fn(k, k, |r, c| modal.modes[c].reduced_shape[r]);
-        let eigenvalues = modal
+        let eigenvalues: Vec<f64> = modal
             .modes
             .iter()
             .map(|m| (2.0 * PI * m.frequency_hz).powi(2))
@@ -126,8 +151,26 @@ impl ModalResponse {
             rows.extend((0..r).map(|a| p.component_mul(&u.column(a))));
         }
         let moments = DMatrix::from_fn(rows.len(), k, |row, i| rows[row][i]);
+        let series_bound = (2.0 * PI * highest_hz).powi(2);
+        let stiff = |l: f64| l >= STIFF_RATIO * series_bound;
+        let soft_columns: Vec<usize> = (0..k).filter(|&i| !stiff(eigenvalues[i])).collect();
+        let soft = soft_columns.iter().map(|&i| eigenvalues[i]).collect();
+        let columns = soft_columns.len();
+        let truncated = DMatrix::from_fn(rows.len(), columns + SERIES_TERMS, |row, c| {
+            if c < columns {
+                return moments[(row, soft_columns[c])];
+            }
+            let n = (c - columns) as i32;
+            (0..k)
+                .filter(|&i| stiff(eigenvalues[i]))
+                .map(|i| moments[(row, i)] / eigenvalues[i].powi(n + 1))
+                .sum()
+        });
         Ok(ModalResponse {
             eigenvalues,
+            soft,
+            series_bound,
+            truncated,
             rank: r,
             root: root.is_some(),
             tip: tip.is_some(),
@@ -148,12 +191,23 @@ impl ModalResponse {
         let w2 = (2.0 * PI * frequency_hz).powi(2);
         let omega = w2.sqrt();
         let scale = self.eigenvalues.iter().fold(w2, |a, &b| a.max(b));
-        let d: Vec<f64> = self.eigenvalues.iter().map(|l| l - w2).collect();
+        let (exact, moments) = if w2 <= self.series_bound {
+            (&self.soft, &self.truncated)
+        } else {
+            (&self.eigenvalues, &self.moments)
+        };
+        let d: Vec<f64> = exact.iter().map(|l| l - w2).collect();
         if d.iter().any(|v| v.abs() <= 1e-13 * scale) {
             return None;
         }
-        let inverse = DVector::from_iterator(d.len(), d.iter().map(|v| 1.0 / v));
-        let sums = &self.moments * inverse;
+        let series = (0..moments.ncols() - d.len()).scan(1.0, |power, _| {
+            let term = *power;
+            *power *= w2;
+            Some(term)
+        });
+        let inverse =
+            DVector::from_iterator(moments.ncols(), d.iter().map(|v| 1.0 / v).chain(series));
+        let sums = moments * inverse;
         let r = self.rank;
         let triangle = r * (r + 1) / 2;
         let y = if r > 0 {
