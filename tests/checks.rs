@@ -9,8 +9,9 @@ mod common;
 
 use nalgebra::DVector;
 use ringwing::analysis::{
-    CheckSettings, Linearised, Part, Rule, Verdict, clamped_pinned_buckling_load, design_checks,
-    fe_modal_analysis, ring_energy_share, segment_distance,
+    Check, CheckSettings, DesignChecks, Linearised, Part, Rule, Verdict,
+    clamped_pinned_buckling_load, design_checks, fe_modal_analysis, ring_energy_share,
+    segment_distance,
 };
 use ringwing::design::{ARCHIVED_NAMES, PRESET_NAMES, StrutEnd, preset};
 use ringwing::fe::{BeamRole, MeshDensity, strain_energy};
@@ -288,11 +289,7 @@ fn the_first_design3_fails_the_checks_the_issue_names() {
     assert!((mass.value / mechanism - 1.0).abs() < 1e-12);
     assert_eq!(mass.verdict, Verdict::Pass);
     let light = design_checks(&design, CheckSettings { mass_target: 1e-3 }).unwrap();
-    let mass = light
-        .checks
-        .iter()
-        .find(|c| c.rule == Rule::VehicleMass)
-        .unwrap();
+    let mass = first(&light, Rule::VehicleMass);
     assert_eq!(mass.verdict, Verdict::Fail);
     assert!((mass.margin - 1e-3 / mass.value).abs() < 1e-15);
 }
@@ -344,22 +341,19 @@ fn an_undamped_drive_at_resonance_has_no_steady_cycle() {
     let mut ring = preset("ring").unwrap();
     ring.actuator.drive_frequency_hz = None;
     let checks = design_checks(&ring, CheckSettings::default()).unwrap();
-    let steady = checks
-        .checks
-        .iter()
-        .find(|c| c.rule == Rule::RingStressSteady)
-        .unwrap();
+    let steady = first(&checks, Rule::RingStressSteady);
     assert_eq!(steady.value, f64::INFINITY);
     assert_eq!(steady.verdict, Verdict::Fail);
-    let start = checks
-        .checks
-        .iter()
-        .find(|c| c.rule == Rule::RingStressStartUp)
-        .unwrap();
+    let start = first(&checks, Rule::RingStressStartUp);
     assert!(start.value.is_finite(), "the start-up is finite");
     let text = common::ringwing_ok(&["check", "ring", "--set", "actuator.drive_frequency_hz=null"]);
     assert!(
         text.contains("ring stress, steady cycle") && text.contains("unbounded"),
         "{text}"
     );
+}
+
+/// The first check of `rule` among `checks`.
+fn first(checks: &DesignChecks, rule: Rule) -> &Check {
+    checks.checks.iter().find(|c| c.rule == rule).unwrap()
 }
