@@ -642,3 +642,89 @@ fn the_check_button_lists_the_design_checks_and_marks_them_stale() {
             .is_some()
     );
 }
+
+/// The canvas zooms about the pointer (a pinch or Ctrl+wheel: egui's zoom
+/// delta), the empty canvas pans when dragged, and F fits the structure
+/// again; none of it is an edit of the design, and the view is kept for
+/// the design when another is opened and this one again.
+#[test]
+fn the_canvas_zooms_about_the_pointer_pans_and_fits() {
+    let mut harness = harness("design3");
+    let before = harness.state().design().clone();
+    let at =
+        |h: &Harness<'static, RingwingApp>| h.state().handle_position(Handle::WingRoot(0)).unwrap();
+    let fitted = at(&harness);
+    // The ring's centre, between the upper right and the lower left hinge:
+    // no handle there.
+    let lower_left = harness
+        .state()
+        .handle_position(Handle::WingRoot(3))
+        .unwrap();
+    let centre = fitted + (lower_left - fitted) * 0.5;
+    harness.hover_at(centre);
+    harness.run_steps(1);
+    harness.event(egui::Event::Zoom(2.0));
+    harness.run_steps(2);
+    let zoomed = at(&harness);
+    let expected = centre + (fitted - centre) * 2.0;
+    assert!(
+        zoomed.distance(expected) < 0.5,
+        "zoomed about the pointer: {zoomed:?}, expected {expected:?}"
+    );
+    let delta = egui::vec2(30.0, -20.0);
+    press_and_move(&mut harness, centre, delta, 4);
+    harness.drop_at(centre + delta);
+    harness.run_steps(2);
+    let panned = at(&harness);
+    assert!(
+        panned.distance(zoomed + delta) < 0.5,
+        "panned with the pointer: {panned:?}, expected {:?}",
+        zoomed + delta
+    );
+    assert_eq!(
+        harness.state().design(),
+        &before,
+        "zoom and pan are no edit"
+    );
+    let kept = harness.state().canvas_zoom();
+    assert!((kept.0 - 2.0).abs() < 1e-6, "zoom {}", kept.0);
+    harness.state_mut().open_preset("design2");
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().canvas_zoom(),
+        (1.0, [0.0, 0.0]),
+        "design 2 fitted"
+    );
+    harness.state_mut().open_preset("design3");
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().canvas_zoom(),
+        kept,
+        "the view is kept per design"
+    );
+    harness.hover_at(centre);
+    harness.run_steps(1);
+    harness.key_press(egui::Key::F);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().canvas_zoom(),
+        (1.0, [0.0, 0.0]),
+        "F fits the structure again"
+    );
+}
+
+/// Ctrl+Y redoes, as Ctrl+Shift+Z does.
+#[test]
+fn ctrl_y_redoes() {
+    let mut harness = harness("design3");
+    let before = harness.state().design().clone();
+    drag(&mut harness, Handle::WingRoot(0), egui::vec2(-10.0, -12.0));
+    let after = harness.state().design().clone();
+    assert_ne!(after, before);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &before);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Y);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &after);
+}

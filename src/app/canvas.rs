@@ -216,6 +216,60 @@ pub fn dragged(
     d
 }
 
+/// Smallest and largest zoom over the fitted view.
+const ZOOM_RANGE: std::ops::RangeInclusive<f64> = 0.25..=400.0;
+
+/// How the designer zoomed and panned the canvas, over the view that fits
+/// the structure ([`fit_view`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CanvasZoom {
+    /// Screen scale over the fitted one (1: fitted).
+    pub zoom: f64,
+    /// World point at the canvas's centre, m.
+    pub centre: [f64; 2],
+}
+
+impl Default for CanvasZoom {
+    /// The fitted view.
+    fn default() -> Self {
+        CanvasZoom {
+            zoom: 1.0,
+            centre: [0.0, 0.0],
+        }
+    }
+}
+
+impl CanvasZoom {
+    /// The view it makes of the `fitted` one.
+    pub fn apply(&self, fitted: &View) -> View {
+        View {
+            rect: fitted.rect,
+            centre: self.centre,
+            points_per_metre: fitted.points_per_metre * self.zoom,
+        }
+    }
+
+    /// Zooms by `factor` (within [`ZOOM_RANGE`]) about the screen point
+    /// `at`, which keeps the world point under it.
+    pub fn zoom_about(&mut self, fitted: &View, factor: f64, at: Pos2) {
+        let world = self.apply(fitted).to_world(at);
+        self.zoom = (self.zoom * factor).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
+        let ppm = fitted.points_per_metre * self.zoom;
+        let c = fitted.rect.center();
+        self.centre = [
+            world[0] - f64::from(at.x - c.x) / ppm,
+            world[1] + f64::from(at.y - c.y) / ppm,
+        ];
+    }
+
+    /// Moves the structure on screen by `delta` points.
+    pub fn pan(&mut self, fitted: &View, delta: egui::Vec2) {
+        let ppm = fitted.points_per_metre * self.zoom;
+        self.centre[0] -= f64::from(delta.x) / ppm;
+        self.centre[1] += f64::from(delta.y) / ppm;
+    }
+}
+
 /// The view that fits `design` into `rect`.
 pub fn fit_view(design: &Design, rect: Rect) -> View {
     let extent = (design.ring.radius

@@ -20,7 +20,7 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, palette.background);
     let design = app.saved.design.clone();
-    let view = canvas::fit_view(&design, rect);
+    let view = zoom_and_pan(app, ui, &design, rect);
     let mut scene = Scene::default();
     let fe = app
         .fe_flapping_hz()
@@ -123,6 +123,54 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         palette.ink,
     );
     handles_ui(app, ui, &view, &palette, &design);
+}
+
+/// How much one point of wheel scrolling zooms (e-fold per 500 points).
+const WHEEL_ZOOM: f64 = 0.002;
+
+/// The canvas's view: the fitted one, zoomed and panned as the designer
+/// asked and kept per design. The wheel (or a pinch) zooms about the
+/// pointer, dragging the empty canvas pans, a double-click or the F key
+/// fits the structure again. Interacts before the handles, so that they,
+/// on top, win the pointer.
+fn zoom_and_pan(
+    app: &mut RingwingApp,
+    ui: &mut egui::Ui,
+    design: &Design,
+    rect: egui::Rect,
+) -> render::View {
+    let fitted = canvas::fit_view(design, rect);
+    let key = app.saved.preset.clone();
+    let mut zoom = app.view.zooms.get(&key).copied().unwrap_or_default();
+    let background = ui
+        .interact(
+            rect,
+            egui::Id::unique("ringwing canvas background"),
+            egui::Sense::click_and_drag(),
+        )
+        .on_hover_text("wheel or pinch: zoom · drag: pan · double-click or F: fit");
+    background.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "canvas"));
+    if background.dragged() {
+        zoom.pan(&fitted, background.drag_delta());
+    }
+    let pointer = ui
+        .input(|i| i.pointer.hover_pos())
+        .filter(|p| rect.contains(*p));
+    let fit_key = pointer.is_some()
+        && !ui.ctx().egui_wants_keyboard_input()
+        && ui.input_mut(|i| i.consume_key(egui::Modifiers::NONE, egui::Key::F));
+    if background.double_clicked() || fit_key {
+        zoom = canvas::CanvasZoom::default();
+    }
+    if let Some(at) = pointer {
+        let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        let factor = f64::from(pinch) * (f64::from(scroll) * WHEEL_ZOOM).exp();
+        if factor != 1.0 {
+            zoom.zoom_about(&fitted, factor, at);
+        }
+    }
+    app.view.zooms.insert(key, zoom);
+    zoom.apply(&fitted)
 }
 
 /// Marks the parts whose design checks fail (in the refusal colour) or

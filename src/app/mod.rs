@@ -166,6 +166,9 @@ struct ViewSettings {
     /// Whether the results panel scrolls the design checks into view next
     /// frame (they have just run).
     reveal_checks: bool,
+    /// The canvas's zoom and pan per design (by the name the picker shows),
+    /// restored when the design is opened again.
+    zooms: std::collections::HashMap<String, canvas::CanvasZoom>,
 }
 
 /// What the parameter panel's Tune row varies and aims at.
@@ -268,6 +271,7 @@ impl RingwingApp {
                     target_hz: None,
                 },
                 reveal_checks: false,
+                zooms: std::collections::HashMap::new(),
             },
             layout: Layout {
                 handle_positions: Vec::new(),
@@ -475,6 +479,18 @@ impl RingwingApp {
     /// The message of the last refused edit.
     pub fn message(&self) -> Option<&str> {
         self.message.as_deref()
+    }
+
+    /// The canvas's zoom over the fitted view and the world point at its
+    /// centre (m) for the design shown.
+    pub fn canvas_zoom(&self) -> (f64, [f64; 2]) {
+        let z = self
+            .view
+            .zooms
+            .get(&self.saved.preset)
+            .copied()
+            .unwrap_or_default();
+        (z.zoom, z.centre)
     }
 
     /// Screen position of `handle` in the last frame.
@@ -752,7 +768,8 @@ impl RingwingApp {
             egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
             egui::Key::Z,
         );
-        if ctx.input_mut(|i| i.consume_shortcut(&redo)) {
+        let redo_y = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::Y);
+        if ctx.input_mut(|i| i.consume_shortcut(&redo) || i.consume_shortcut(&redo_y)) {
             self.commands.push(Command::Redo);
         } else if ctx.input_mut(|i| i.consume_shortcut(&undo)) {
             self.commands.push(Command::Undo);
