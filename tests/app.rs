@@ -449,18 +449,48 @@ fn save_and_load_at_the_typed_path() {
         ..Saved::default()
     });
     harness.run_steps(1);
+    let file = path.file_name().unwrap().to_str().unwrap().to_owned();
     harness.get_by_label("Save").click();
     harness.run_steps(2);
     let saved =
         ringwing::design::Design::from_json(&std::fs::read_to_string(&path).unwrap(), "").unwrap();
     assert_eq!(saved, design);
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(
+        notice.starts_with("saved the design to ") && notice.ends_with(&file),
+        "{notice}"
+    );
+    assert_eq!(harness.state().origin(), file, "the picker names the file");
     harness.state_mut().open_preset("design2");
     harness.run_steps(2);
     assert_ne!(harness.state().design(), &design);
+    assert_eq!(harness.state().origin(), "design2");
     harness.get_by_label("Load").click();
     harness.run_steps(2);
     assert_eq!(harness.state().design(), &design, "loaded");
     assert_eq!(harness.state().message(), None);
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(
+        notice.starts_with("opened ") && notice.ends_with(&file),
+        "{notice}"
+    );
+    assert_eq!(harness.state().origin(), file);
+    assert!(!harness.state().modified());
+    assert!(
+        harness.query_by_label(&design.name).is_some(),
+        "no modified mark"
+    );
+    drag(&mut harness, Handle::WingRoot(0), egui::vec2(-6.0, -8.0));
+    assert!(harness.state().modified());
+    assert!(
+        harness
+            .query_by_label(&format!("{} (modified)", design.name))
+            .is_some(),
+        "the heading marks the change"
+    );
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert!(!harness.state().modified(), "undone, as it was opened");
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run_steps(2);
     assert_eq!(
@@ -468,6 +498,16 @@ fn save_and_load_at_the_typed_path() {
         &preset("design2").unwrap(),
         "undo the load"
     );
+    harness.get_by_label("Export CSV").click();
+    harness.run_steps(2);
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(notice.starts_with("exported "), "{notice}");
+    let exported: Vec<&str> = notice["exported ".len()..].split(" and ").collect();
+    assert!(!exported.is_empty());
+    for csv in exported {
+        assert!(csv.ends_with(".csv"), "{csv}");
+        std::fs::remove_file(csv).unwrap();
+    }
     std::fs::remove_file(&path).unwrap();
 }
 

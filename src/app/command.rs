@@ -12,6 +12,15 @@ pub enum Command {
     /// Accept this design if it validates and solves (one undo step), else
     /// keep the current one and say why.
     Propose(Design),
+    /// Open the design read from the file `name` (one undo step): as
+    /// [`Command::Propose`], and the file is what the design is then
+    /// compared with and named after.
+    OpenFile {
+        /// The file's name or path, as shown.
+        name: String,
+        /// The design it holds.
+        design: Design,
+    },
     /// An edit that runs over several frames (a handle or a value dragged)
     /// begins: the design now is what undo returns to.
     BeginEdit,

@@ -47,13 +47,27 @@ pub fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     }
 }
 
-/// Saves the design as JSON at the typed path; the message says why not.
+/// Saves the design as JSON at the typed path, and says so; the message
+/// says why not.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn save(app: &mut RingwingApp) {
     let text = app.saved.design.to_json() + "\n";
-    app.message = std::fs::write(&app.saved.path, text)
-        .err()
-        .map(|e| format!("cannot write {}: {e}", app.saved.path));
+    let path = app.saved.path.clone();
+    match std::fs::write(&path, text) {
+        Ok(()) => {
+            app.message = None;
+            app.notice = Some(format!("saved the design to {}", shown_path(&path)));
+            app.saved_as(&path);
+        }
+        Err(e) => app.message = Some(format!("cannot write {path}: {e}")),
+    }
+}
+
+/// `path` made absolute where it can be, so that a notice says where a
+/// file went whatever folder the app was started in.
+#[cfg(not(target_arch = "wasm32"))]
+fn shown_path(path: &str) -> String {
+    std::path::absolute(path).map_or_else(|_| path.to_owned(), |p| p.display().to_string())
 }
 
 /// Proposes the design JSON at the typed path; the message says why not.
@@ -61,9 +75,10 @@ pub fn save(app: &mut RingwingApp) {
 pub fn load(app: &mut RingwingApp) {
     match std::fs::read_to_string(&app.saved.path) {
         Ok(text) => match Design::from_json(&text, &app.saved.path) {
-            Ok(d) => {
-                app.propose(d);
-            }
+            Ok(design) => app.apply(Command::OpenFile {
+                name: shown_path(&app.saved.path),
+                design,
+            }),
             Err(e) => app.message = Some(e.to_string()),
         },
         Err(e) => app.message = Some(format!("cannot read {}: {e}", app.saved.path)),
@@ -79,12 +94,20 @@ pub fn export_csv(app: &mut RingwingApp) {
         .strip_suffix(".json")
         .unwrap_or(&app.saved.path)
         .to_owned();
+    let mut written = Vec::new();
     app.message = csv_files(app).into_iter().find_map(|(name, text)| {
         let path = format!("{stem}.{name}.csv");
-        std::fs::write(&path, text)
-            .err()
-            .map(|e| format!("cannot write {path}: {e}"))
+        match std::fs::write(&path, text) {
+            Ok(()) => {
+                written.push(shown_path(&path));
+                None
+            }
+            Err(e) => Some(format!("cannot write {path}: {e}")),
+        }
     });
+    if app.message.is_none() {
+        app.notice = Some(format!("exported {}", written.join(" and ")));
+    }
 }
 
 /// The stem of the browser's download names.
@@ -97,8 +120,12 @@ fn stem(app: &RingwingApp) -> String {
 #[cfg(target_arch = "wasm32")]
 pub fn save(app: &mut RingwingApp) {
     let text = app.saved.design.to_json() + "\n";
-    app.message =
-        super::web::download(&format!("{}.json", stem(app)), &text, "application/json").err();
+    let name = format!("{}.json", stem(app));
+    app.message = super::web::download(&name, &text, "application/json").err();
+    if app.message.is_none() {
+        app.notice = Some(format!("downloaded the design as {name}"));
+        app.saved_as(&name);
+    }
 }
 
 /// Opens the file picker; the picked design is proposed when it arrives.
@@ -111,9 +138,16 @@ pub fn load(app: &mut RingwingApp) {
 #[cfg(target_arch = "wasm32")]
 pub fn export_csv(app: &mut RingwingApp) {
     let stem = stem(app);
+    let mut names = Vec::new();
     app.message = csv_files(app).into_iter().find_map(|(name, text)| {
-        super::web::download(&format!("{stem}.{name}.csv"), &text, "text/csv").err()
+        let file = format!("{stem}.{name}.csv");
+        let failed = super::web::download(&file, &text, "text/csv").err();
+        names.push(file);
+        failed
     });
+    if app.message.is_none() {
+        app.notice = Some(format!("downloaded {}", names.join(" and ")));
+    }
 }
 
 /// The plotted frequency response and start-up transient as CSV texts, each

@@ -83,6 +83,11 @@ impl Default for Saved {
     }
 }
 
+/// A file's name without its folders, as the picker shows it.
+fn file_label(path: &str) -> String {
+    path.rsplit(['/', '\\']).next().unwrap_or(path).to_owned()
+}
+
 /// Design 3, the app's default. The presets are compiled in and tested, so
 /// this cannot fail; should it ever, the bare ring, and failing that the
 /// empty placeholder, which does not solve and says so.
@@ -194,11 +199,31 @@ struct Layout {
     last_frame: Option<Instant>,
 }
 
+/// What the design shown was opened from: a preset or a file, by the name
+/// the picker shows, and its design then (the design is "modified" once it
+/// differs).
+struct Origin {
+    label: String,
+    design: Design,
+}
+
+impl Origin {
+    /// Preset `name`, or `design` where no preset is called so.
+    fn preset(name: &str, design: &Design) -> Origin {
+        Origin {
+            label: name.to_owned(),
+            design: preset(name).unwrap_or_else(|_| design.clone()),
+        }
+    }
+}
+
 /// The app: what is saved, the edit path (history, the edit under way,
 /// this frame's commands, the last refusal), what runs, how it is shown,
 /// and the last frame's layout.
 pub struct RingwingApp {
     saved: Saved,
+    /// What the design was opened from.
+    origin: Origin,
     history: History,
     /// The last refused edit, with its reason.
     message: Option<String>,
@@ -243,6 +268,7 @@ impl RingwingApp {
     /// the canvas pipeline was installed.
     pub fn with_saved(saved: Saved, wgpu: bool) -> RingwingApp {
         let mut app = RingwingApp {
+            origin: Origin::preset(&saved.preset, &saved.design),
             saved,
             history: History::default(),
             message: None,
@@ -301,6 +327,7 @@ impl RingwingApp {
         let old = std::mem::replace(&mut self.saved.design, saved.design.clone());
         match self.solve(design) {
             Ok(()) => {
+                self.origin = Origin::preset(&saved.preset, &saved.design);
                 self.saved = saved;
                 self.history = History::default();
                 self.message = None;
@@ -316,8 +343,12 @@ impl RingwingApp {
     pub fn open_preset(&mut self, name: &str) {
         match preset(name) {
             Ok(d) => {
-                if self.propose(d) {
+                if self.propose(d.clone()) {
                     self.saved.preset = name.to_owned();
+                    self.origin = Origin {
+                        label: name.to_owned(),
+                        design: d,
+                    };
                 }
             }
             Err(e) => self.message = Some(e.to_string()),
@@ -567,6 +598,15 @@ impl RingwingApp {
             Command::Propose(design) => {
                 self.propose(design);
             }
+            Command::OpenFile { name, design } => {
+                if self.propose(design.clone()) {
+                    self.notice = Some(format!("opened {name}"));
+                    self.origin = Origin {
+                        label: file_label(&name),
+                        design,
+                    };
+                }
+            }
             Command::BeginEdit => {
                 self.edit = Some(Edit {
                     start: self.saved.design.clone(),
@@ -653,6 +693,25 @@ impl RingwingApp {
             .checks
             .as_ref()
             .map(|(design, checks)| (checks, design == &self.saved.design))
+    }
+
+    /// The name of what the design was opened from, as the picker shows
+    /// it: a preset, or the file it was loaded from or saved to.
+    pub fn origin(&self) -> &str {
+        &self.origin.label
+    }
+
+    /// Whether the design differs from what it was opened from.
+    pub fn modified(&self) -> bool {
+        self.saved.design != self.origin.design
+    }
+
+    /// The design now is what `name` (a file it was saved to) holds.
+    fn saved_as(&mut self, name: &str) {
+        self.origin = Origin {
+            label: file_label(name),
+            design: self.saved.design.clone(),
+        };
     }
 
     /// What the last successful command has to say, if anything.

@@ -99,7 +99,15 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         // Every row shows the design as the frame began, even once an
         // earlier row's change has replaced the app's.
         let design = app.saved.design.clone();
-        ui.heading(&design.name);
+        if app.modified() {
+            ui.heading(format!("{} (modified)", design.name))
+                .on_hover_text(format!(
+                    "changed since {} was opened or saved",
+                    app.origin()
+                ));
+        } else {
+            ui.heading(&design.name);
+        }
         tune_ui(app, ui);
         for group in Group::ALL {
             egui::CollapsingHeader::new(group.title())

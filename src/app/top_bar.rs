@@ -14,7 +14,7 @@ pub fn top_bar_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
             ui.strong("ringwing");
             let mut chosen = None;
             egui::ComboBox::from_label("design")
-                .selected_text(app.saved.preset.clone())
+                .selected_text(app.origin().to_owned())
                 .show_ui(ui, |ui| {
                     for name in PRESET_NAMES {
                         let title = preset(name).map(|d| d.name).unwrap_or_default();

@@ -150,7 +150,7 @@ pub fn each_frame(app: &mut RingwingApp) {
         match text
             .and_then(|t| crate::design::Design::from_json(&t, &name).map_err(|e| e.to_string()))
         {
-            Ok(design) => app.commands.push(super::Command::Propose(design)),
+            Ok(design) => app.commands.push(super::Command::OpenFile { name, design }),
             Err(e) => app.message = Some(e),
         }
     }
