@@ -153,7 +153,12 @@ fn an_invalid_drag_is_refused_with_its_reason() {
     press_and_move(&mut harness, start, delta, 6);
     harness.run_steps(1);
     let message = harness.state().message().unwrap().to_owned();
-    assert!(message.contains("wings.0.ring_angle"), "{message}");
+    // One line, the angle in degrees as the handle's own label shows it.
+    assert!(
+        message.starts_with("wings.0.ring_angle = ") && message.contains("°: must lie"),
+        "{message}"
+    );
+    assert!(!message.contains('\n'), "{message}");
     // Said at the handle and in the status line.
     let shown = harness
         .query_all_by_label_contains("refused: wings.0.ring_angle")

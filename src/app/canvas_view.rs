@@ -382,11 +382,18 @@ fn draw_handle(
             Some(reason) => (format!("refused: {reason}"), palette.refused),
             None => (canvas::handle_value(&app.saved.design, handle), palette.ink),
         };
+        // One line, on the side of the handle with the room for it.
+        let (pivot, offset) = if screen.x > view.rect.center().x {
+            (egui::Align2::RIGHT_BOTTOM, egui::vec2(-12.0, -12.0))
+        } else {
+            (egui::Align2::LEFT_BOTTOM, egui::vec2(12.0, -12.0))
+        };
         egui::Area::new(egui::Id::unique("ringwing handle value"))
-            .fixed_pos(screen + egui::vec2(12.0, -28.0))
+            .fixed_pos(screen + offset)
+            .pivot(pivot)
             .interactable(false)
             .show(ui.ctx(), |ui| {
-                ui.colored_label(color, text);
+                ui.add(egui::Label::new(egui::RichText::new(text).color(color)).extend());
             });
     }
 }

@@ -18,6 +18,7 @@ mod files;
 mod history;
 mod parameters;
 mod recorder;
+mod refusal;
 mod results;
 mod theme;
 mod top_bar;
@@ -586,7 +587,7 @@ impl RingwingApp {
                 true
             }
             Err(e) => {
-                self.message = Some(e.to_string());
+                self.message = Some(refusal::refusal_text(&e));
                 false
             }
         }
@@ -615,7 +616,7 @@ impl RingwingApp {
             }
             Command::PreviewEdit(design) => {
                 self.notice = None;
-                let refused = self.solve(design).err().map(|e| e.to_string());
+                let refused = self.solve(design).err().map(|e| refusal::refusal_text(&e));
                 self.message.clone_from(&refused);
                 if let Some(edit) = self.edit.as_mut() {
                     edit.refused = refused;
