@@ -773,3 +773,35 @@ fn ctrl_y_redoes() {
     harness.run_steps(2);
     assert_eq!(harness.state().design(), &after);
 }
+
+/// Where things attach has fields of its own (the Positions section): a
+/// typed hinge angle in degrees and a typed strut lever in mm set exactly
+/// those values, each one undo step.
+#[test]
+fn positions_have_fields_in_degrees_and_millimetres() {
+    // Tall enough that the whole parameter panel shows without scrolling.
+    let mut harness = harness_sized("design3", [1280.0, 2400.0]);
+    let before = harness.state().design().clone();
+    harness.get_by_label("Positions").click();
+    harness.run_steps(2);
+    for (label, text) in [("wing 0 hinge", "75"), ("strut 0 to: wing 0", "6")] {
+        harness.get_by_label(label).click();
+        harness.run_steps(1);
+        harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        harness.get_by_label(label).type_text(text);
+        harness.key_press(egui::Key::Enter);
+        harness.run_steps(2);
+    }
+    let after = harness.state().design().clone();
+    assert!((after.wings[0].ring_angle - 75f64.to_radians()).abs() < 1e-12);
+    let ringwing::design::StrutEnd::Wing { position, .. } = after.struts[0].to else {
+        panic!("strut 0 ends on wing 0");
+    };
+    assert!((position - 6e-3).abs() < 1e-15, "{position}");
+    assert_eq!(after.wings[1], before.wings[1], "one value each");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &before, "two undo steps");
+}

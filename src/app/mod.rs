@@ -702,6 +702,11 @@ impl RingwingApp {
         &self.origin.label
     }
 
+    /// The design as it was opened or last saved.
+    pub fn origin_design(&self) -> &Design {
+        &self.origin.design
+    }
+
     /// Whether the design differs from what it was opened from.
     pub fn modified(&self) -> bool {
         self.saved.design != self.origin.design

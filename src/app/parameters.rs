@@ -6,7 +6,9 @@
 use eframe::egui;
 
 use super::{Command, RingwingApp};
-use crate::design::{Design, Group, Optional, PARAMETERS, Parameter, UnsetMeans, parameter};
+use crate::design::{
+    Design, Group, Optional, PARAMETERS, Parameter, StrutEnd, UnsetMeans, parameter,
+};
 
 /// Where an unticked "drive at the flapping mode" starts the drive frequency
 /// when no flapping frequency has been solved, Hz.
@@ -24,31 +26,59 @@ fn grid_id(group: Group) -> &'static str {
     }
 }
 
-/// One parameter's row, at `value_si`: its label and its value in display
-/// units (`scale` × SI). A typed value is proposed (one undo step); a
-/// dragged value is solved every frame and recorded as one undo step when
-/// the drag stops.
-fn parameter_ui(app: &mut RingwingApp, ui: &mut egui::Ui, parameter: &Parameter, value_si: f64) {
-    let label_response = ui.label(parameter.label).on_hover_text(parameter.tooltip);
-    let mut shown = value_si * parameter.scale;
+/// A value's field: what it is, how it is shown and how the design takes
+/// it.
+struct Field {
+    label: String,
+    tooltip: &'static str,
+    /// The display unit, and display units per SI unit.
+    unit: &'static str,
+    scale: f64,
+    /// Decimals shown, fixed so that a field reads alike before and after
+    /// a drag.
+    decimals: usize,
+}
+
+/// Decimals that show `reference` (display units) to five significant
+/// digits, at most six.
+fn decimals_for(reference: f64) -> usize {
+    if reference == 0.0 || !reference.is_finite() {
+        return 3;
+    }
+    (4 - reference.abs().log10().floor() as i32).clamp(0, 6) as usize
+}
+
+/// One field's row at `value_si`: its label and its value in display units.
+/// A typed value is proposed (one undo step); a dragged value is solved
+/// every frame and recorded as one undo step when the drag stops. `set`
+/// puts an SI value into a copy of the design.
+fn field_ui(
+    app: &mut RingwingApp,
+    ui: &mut egui::Ui,
+    field: &Field,
+    value_si: f64,
+    set: &dyn Fn(&mut Design, f64),
+) {
+    let label_response = ui.label(&field.label).on_hover_text(field.tooltip);
+    let mut shown = value_si * field.scale;
     let speed = (shown.abs() * 0.005).max(1e-4);
     let response = ui
         .add(
             egui::DragValue::new(&mut shown)
                 .speed(speed)
-                .max_decimals(4)
+                .fixed_decimals(field.decimals)
                 .update_while_editing(false)
-                .suffix(format!(" {}", parameter.unit)),
+                .suffix(format!(" {}", field.unit)),
         )
         .labelled_by(label_response.id)
-        .on_hover_text(parameter.tooltip);
+        .on_hover_text(field.tooltip);
     ui.end_row();
     if response.drag_started() {
         app.commands.push(Command::BeginEdit);
     }
     if response.changed() {
         let mut candidate = app.saved.design.clone();
-        (parameter.set)(&mut candidate, shown / parameter.scale);
+        set(&mut candidate, shown / field.scale);
         // While dragging a value: re-solve every frame, one undo step.
         app.commands
             .push(if response.dragged() || app.edit.is_some() {
@@ -59,6 +89,102 @@ fn parameter_ui(app: &mut RingwingApp, ui: &mut egui::Ui, parameter: &Parameter,
     }
     if response.drag_stopped() {
         app.commands.push(Command::EndEdit);
+    }
+}
+
+/// One parameter's row of the table, at `value_si`, its precision set by
+/// what the design was opened with.
+fn parameter_ui(app: &mut RingwingApp, ui: &mut egui::Ui, parameter: &Parameter, value_si: f64) {
+    let reference = (parameter.get)(app.origin_design()).unwrap_or(value_si) * parameter.scale;
+    let field = Field {
+        label: parameter.label.to_owned(),
+        tooltip: parameter.tooltip,
+        unit: parameter.unit,
+        scale: parameter.scale,
+        decimals: decimals_for(reference),
+    };
+    field_ui(app, ui, &field, value_si, &|d, v| (parameter.set)(d, v));
+}
+
+/// Where things attach, one field each: every wing's hinge on the ring
+/// (degrees from the horizontal through the ring's centre) and every strut
+/// end (on the ring in degrees, on a wing in mm from its root along the
+/// span), as the canvas's handles set them.
+fn positions_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
+    egui::CollapsingHeader::new("Positions")
+        .default_open(false)
+        .show(ui, |ui| {
+            egui::Grid::new("positions").num_columns(2).show(ui, |ui| {
+                for (i, mount) in design.wings.iter().enumerate() {
+                    let field = degrees(
+                        format!("wing {i} hinge"),
+                        "Where the wing's root sits on the ring",
+                    );
+                    field_ui(app, ui, &field, mount.ring_angle, &move |d, v| {
+                        if let Some(m) = d.wings.get_mut(i) {
+                            m.ring_angle = v;
+                        }
+                    });
+                }
+                for (k, strut) in design.struts.iter().enumerate() {
+                    for (end_name, end) in [("from", &strut.from), ("to", &strut.to)] {
+                        strut_end_ui(app, ui, (k, end_name), end);
+                    }
+                }
+            });
+        });
+}
+
+/// A field of a ring angle, in degrees.
+fn degrees(label: String, tooltip: &'static str) -> Field {
+    Field {
+        label,
+        tooltip,
+        unit: "°",
+        scale: 180.0 / std::f64::consts::PI,
+        decimals: 3,
+    }
+}
+
+/// The field of strut `k`'s end `end_name` ("from" or "to").
+fn strut_end_ui(
+    app: &mut RingwingApp,
+    ui: &mut egui::Ui,
+    (k, end_name): (usize, &'static str),
+    end: &StrutEnd,
+) {
+    fn end_of<'a>(d: &'a mut Design, k: usize, end_name: &str) -> Option<&'a mut StrutEnd> {
+        d.struts.get_mut(k).map(|s| match end_name {
+            "from" => &mut s.from,
+            _ => &mut s.to,
+        })
+    }
+    match *end {
+        StrutEnd::Ring { angle } => {
+            let field = degrees(
+                format!("strut {k} {end_name}: ring"),
+                "Where the strut's end sits on the ring",
+            );
+            field_ui(app, ui, &field, angle, &move |d, v| {
+                if let Some(StrutEnd::Ring { angle }) = end_of(d, k, end_name) {
+                    *angle = v;
+                }
+            });
+        }
+        StrutEnd::Wing { wing, position, .. } => {
+            let field = Field {
+                label: format!("strut {k} {end_name}: wing {wing}"),
+                tooltip: "The strut's lever: its end's distance from the wing's root along the span",
+                unit: "mm",
+                scale: 1e3,
+                decimals: 3,
+            };
+            field_ui(app, ui, &field, position, &move |d, v| {
+                if let Some(StrutEnd::Wing { position, .. }) = end_of(d, k, end_name) {
+                    *position = v;
+                }
+            });
+        }
     }
 }
 
@@ -127,6 +253,7 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                         });
                 });
         }
+        positions_ui(app, ui, &design);
     });
 }
 
