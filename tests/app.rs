@@ -805,3 +805,58 @@ fn positions_have_fields_in_degrees_and_millimetres() {
     harness.run_steps(2);
     assert_eq!(harness.state().design(), &before, "two undo steps");
 }
+
+/// Shift gives a tenth of the step: an arrow nudge of the ring radius moves
+/// it 0.025 mm, and a drag of it with Shift held follows a tenth of the
+/// pointer's motion, going on from where the handle was when Shift was
+/// pressed.
+#[test]
+fn shift_gives_a_tenth_of_the_step() {
+    let mut harness = harness("design3");
+    let r0 = harness.state().design().ring.radius;
+    let at = harness.state().handle_position(Handle::RingRadius).unwrap();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.drop_at(at);
+    harness.run_steps(1);
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowRight);
+    harness.run_steps(2);
+    let r1 = harness.state().design().ring.radius;
+    assert!((r1 - r0 - 0.025e-3).abs() < 1e-12, "{r0} -> {r1}");
+
+    // A plain drag of 20 points, then 20 more with Shift held.
+    let at = harness.state().handle_position(Handle::RingRadius).unwrap();
+    let step = egui::vec2(20.0, 0.0);
+    press_and_move(&mut harness, at, step, 4);
+    let plain = harness.state().design().ring.radius - r1;
+    harness.event(egui::Event::ModifiersChanged(egui::Modifiers::SHIFT));
+    for k in 1..=4 {
+        harness.hover_at(at + step + step * (k as f32 / 4.0));
+        harness.run_steps(1);
+    }
+    let fine = harness.state().design().ring.radius - r1 - plain;
+    harness.drop_at(at + step * 2.0);
+    harness.run_steps(2);
+    harness.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
+    assert!(plain > 0.0, "{plain}");
+    assert!(
+        (fine / plain - 0.1).abs() < 0.02,
+        "Shift: {fine} m for the same motion that gave {plain} m"
+    );
+}
+
+/// A click anywhere on a row of the mode table animates that mode: here on
+/// the flapping mode's frequency cell.
+#[test]
+fn a_whole_row_of_the_mode_table_selects_its_mode() {
+    let mut harness = harness_sized("design3", [1280.0, 2400.0]);
+    let lin = Linearised::new(&preset("design3").unwrap()).unwrap();
+    let flapping = lin.modal.flapping.unwrap();
+    let cell = format!("{:.3}", lin.modal.modes[flapping].frequency_hz);
+    assert_eq!(harness.state().animated_mode(), None);
+    harness.get_by_label(&cell).click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().animated_mode(), Some(flapping));
+}

@@ -247,8 +247,10 @@ fn handles_ui(
                 canvas::handle_sense(),
             )
             .on_hover_text(format!(
-                "{}: drag it, or click it and use the arrow keys",
-                handle.label()
+                "{} ({}): drag it, or click it and use the arrow keys; Shift for a tenth of \
+                 the step",
+                handle.label(),
+                canvas::handle_value(design, handle)
             ));
         let label = handle.label();
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Slider, true, label.clone()));
@@ -293,23 +295,35 @@ fn drag_handle(
             anchor: p,
             press,
             view: *view,
+            fine: false,
+            base: p,
+            last: p,
         });
         app.commands.push(Command::BeginEdit);
     }
     let active = app.drag.as_ref().is_some_and(|d| d.handle == handle);
-    let pointer = ui.input(|i| i.pointer.latest_pos());
+    let (pointer, fine) = ui.input(|i| (i.pointer.latest_pos(), i.modifiers.shift));
     if response.dragged()
         && active
-        && let (Some(pointer), Some(drag)) = (pointer, app.drag.as_ref())
+        && let (Some(pointer), Some(drag)) = (pointer, app.drag.as_mut())
     {
         let now = drag.view.to_world(pointer);
+        if fine != drag.fine {
+            // Shift pressed or released: go on from where the handle is.
+            drag.fine = fine;
+            drag.base = drag.last;
+            drag.press = now;
+        }
+        let gain = if fine { FINE_STEP } else { 1.0 };
         let to = [
-            drag.anchor[0] + now[0] - drag.press[0],
-            drag.anchor[1] + now[1] - drag.press[1],
+            drag.base[0] + gain * (now[0] - drag.press[0]),
+            drag.base[1] + gain * (now[1] - drag.press[1]),
         ];
+        drag.last = to;
+        let anchor = drag.anchor;
         // From the design the drag began on, which the edit keeps.
         let start = app.edit.as_ref().map_or(design, |e| &e.start);
-        let candidate = canvas::dragged(start, handle, drag.anchor, to, app.saved.symmetric);
+        let candidate = canvas::dragged(start, handle, anchor, to, app.saved.symmetric);
         app.commands.push(Command::PreviewEdit(candidate));
     }
     if response.drag_stopped() && app.drag.take().is_some() {
@@ -318,8 +332,13 @@ fn drag_handle(
     active
 }
 
+/// The part of the pointer's motion or of a nudge that a handle follows
+/// with Shift held.
+const FINE_STEP: f64 = 0.1;
+
 /// The arrow keys on the focused `handle` (widget `id`, at rest at `p`,
-/// m): each moves its target point by [`canvas::NUDGE`], one undo step.
+/// m): each moves its target point by [`canvas::NUDGE`] (a tenth of it
+/// with Shift), one undo step.
 fn nudge_handle(
     app: &mut RingwingApp,
     ui: &egui::Ui,
@@ -346,8 +365,16 @@ fn nudge_handle(
             (egui::Key::ArrowDown, [0.0, -step]),
         ]
         .into_iter()
-        .find(|(key, _)| i.consume_key(egui::Modifiers::NONE, *key))
-        .map(|(_, d)| d)
+        .find_map(|(key, d)| {
+            // Shift first: a pattern without it matches with it held too.
+            if i.consume_key(egui::Modifiers::SHIFT, key) {
+                Some(d.map(|x| x * FINE_STEP))
+            } else if i.consume_key(egui::Modifiers::NONE, key) {
+                Some(d)
+            } else {
+                None
+            }
+        })
     });
     if let Some(d) = nudge {
         let to = [p[0] + d[0], p[1] + d[1]];

@@ -125,6 +125,14 @@ struct Drag {
     /// The canvas view when the drag began (kept, so that a drag that
     /// changes the ring's size does not rescale under the pointer).
     view: crate::render::View,
+    /// Whether the handle moves a tenth of the pointer's motion (Shift
+    /// held); toggling it goes on from where the handle was asked to be.
+    fine: bool,
+    /// Where the pointer's motion since `press` starts from, m: the anchor,
+    /// or the point asked for when Shift was last pressed or released.
+    base: [f64; 2],
+    /// The point the last frame's pointer asked for, m.
+    last: [f64; 2],
 }
 
 /// An edit running over several frames (a handle or a value dragged).
@@ -511,6 +519,14 @@ impl RingwingApp {
     /// The message of the last refused edit.
     pub fn message(&self) -> Option<&str> {
         self.message.as_deref()
+    }
+
+    /// The mode animated, if one is (its index in the mode table).
+    pub fn animated_mode(&self) -> Option<usize> {
+        match self.view.motion {
+            Motion::Mode(i) => Some(i),
+            _ => None,
+        }
     }
 
     /// The canvas's zoom over the fitted view and the world point at its

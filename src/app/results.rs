@@ -433,20 +433,28 @@ fn mode_table_ui(
             }
             ui.end_row();
             for (i, row) in rows.iter().enumerate() {
-                if ui
-                    .selectable_label(motion == Motion::Mode(i), format!("{}", i + 1))
-                    .on_hover_text("Animate this mode shape")
-                    .clicked()
-                {
-                    chosen = Some(i);
-                }
-                ui.label(format!("{:.3}", row.frequency_hz));
-                ui.label(row.kind.name());
                 // Round-off shares print as 0, not −0.0.
                 let percent = |x: f64| format!("{:.1} %", 100.0 * x + 0.0);
-                ui.label(percent(row.actuator_participation));
+                let mut cells = vec![
+                    format!("{}", i + 1),
+                    format!("{:.3}", row.frequency_hz),
+                    row.kind.name().to_owned(),
+                    percent(row.actuator_participation),
+                ];
                 if let Some(w) = row.wing_rotation_share {
-                    ui.label(percent(if w.abs() < 5e-4 { 0.0 } else { w }));
+                    cells.push(percent(if w.abs() < 5e-4 { 0.0 } else { w }));
+                }
+                // Every cell of a row selects its mode, and the row shows
+                // selected whole.
+                let selected = motion == Motion::Mode(i);
+                for text in cells {
+                    if ui
+                        .selectable_label(selected, text)
+                        .on_hover_text("Animate this mode shape")
+                        .clicked()
+                    {
+                        chosen = Some(i);
+                    }
                 }
                 ui.end_row();
             }
