@@ -58,6 +58,17 @@ fn press_and_move(
     }
 }
 
+/// Clicks `handle`, which gives it keyboard focus.
+fn focus(harness: &mut Harness<'static, RingwingApp>, handle: Handle) {
+    let at = harness.state().handle_position(handle).unwrap();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.drop_at(at);
+    harness.run_steps(1);
+}
+
 /// Drags `handle` by `delta` points in a few pointer moves.
 fn drag(harness: &mut Harness<'static, RingwingApp>, handle: Handle, delta: egui::Vec2) {
     let start = harness.state().handle_position(handle).unwrap();
@@ -199,13 +210,7 @@ fn design3_snapshot() {
 fn arrow_keys_nudge_a_focused_handle() {
     let mut harness = harness("design3");
     let r0 = harness.state().design().ring.radius;
-    let at = harness.state().handle_position(Handle::RingRadius).unwrap();
-    harness.hover_at(at);
-    harness.run_steps(1);
-    harness.drag_at(at);
-    harness.run_steps(1);
-    harness.drop_at(at);
-    harness.run_steps(1);
+    focus(&mut harness, Handle::RingRadius);
     for _ in 0..2 {
         harness.key_press(egui::Key::ArrowRight);
         harness.run_steps(2);
@@ -814,13 +819,7 @@ fn positions_have_fields_in_degrees_and_millimetres() {
 fn shift_gives_a_tenth_of_the_step() {
     let mut harness = harness("design3");
     let r0 = harness.state().design().ring.radius;
-    let at = harness.state().handle_position(Handle::RingRadius).unwrap();
-    harness.hover_at(at);
-    harness.run_steps(1);
-    harness.drag_at(at);
-    harness.run_steps(1);
-    harness.drop_at(at);
-    harness.run_steps(1);
+    focus(&mut harness, Handle::RingRadius);
     harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowRight);
     harness.run_steps(2);
     let r1 = harness.state().design().ring.radius;
