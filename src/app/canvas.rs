@@ -364,20 +364,81 @@ pub fn structure(
     }
 }
 
-/// Draws a 10 mm scale bar in the lower left of `view`.
-pub fn scale_bar(painter: &egui::Painter, view: &View, palette: &Palette) {
-    let length = 0.01 * view.points_per_metre as f32;
+/// The scale bar at the canvas's lower left: the round length (1, 2 or 5
+/// times a power of ten, m) that spans 40 to 100 points at the view's
+/// scale, so that it follows a zoom.
+pub fn scale_bar(painter: &egui::Painter, view: &View, palette: &Palette) -> Rect {
+    let metres = bar_length(view.points_per_metre);
+    let length = (metres * view.points_per_metre) as f32;
     let a = view.rect.left_bottom() + egui::vec2(16.0, -16.0);
     let b = a + egui::vec2(length, 0.0);
     let stroke = Stroke::new(2.0, palette.ink);
     painter.line_segment([a, b], stroke);
     painter.line_segment([a, a - egui::vec2(0.0, 5.0)], stroke);
     painter.line_segment([b, b - egui::vec2(0.0, 5.0)], stroke);
-    painter.text(
+    let label = if metres >= 1e-3 {
+        format!("{:.0} mm", metres * 1e3)
+    } else {
+        format!("{:.0} µm", metres * 1e6)
+    };
+    let text = painter.text(
         a + egui::vec2(0.5 * length, -8.0),
         Align2::CENTER_BOTTOM,
-        "10 mm",
+        label,
         FontId::proportional(12.0),
+        palette.ink,
+    );
+    Rect::from_two_pos(a, b).union(text)
+}
+
+/// The round length (m) whose bar spans 40 to 100 points at
+/// `points_per_metre`.
+pub fn bar_length(points_per_metre: f64) -> f64 {
+    let at_least = 40.0 / points_per_metre.max(f64::MIN_POSITIVE);
+    let decade = 10f64.powf(at_least.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|k| k * decade)
+        .find(|&l| l >= at_least * (1.0 - 1e-9))
+        .unwrap_or(10.0 * decade)
+}
+
+/// The legend of the stress colours, right of `beside` (the scale bar): a
+/// bar from unstressed to the allowed stress, as a fraction of it.
+pub fn stress_legend(painter: &egui::Painter, beside: Rect, palette: &Palette) {
+    let width = 100.0;
+    let left = egui::pos2(beside.right() + 24.0, beside.bottom() - 8.0);
+    let steps = 20;
+    for k in 0..steps {
+        let x0 = left.x + width * k as f32 / steps as f32;
+        let x1 = left.x + width * (k + 1) as f32 / steps as f32;
+        let ratio = (f64::from(k) + 0.5) / f64::from(steps);
+        painter.rect_filled(
+            Rect::from_min_max(egui::pos2(x0, left.y - 6.0), egui::pos2(x1, left.y)),
+            0.0,
+            stress_color(ratio),
+        );
+    }
+    let font = FontId::proportional(12.0);
+    painter.text(
+        left + egui::vec2(0.0, -9.0),
+        Align2::LEFT_BOTTOM,
+        "0",
+        font.clone(),
+        palette.ink,
+    );
+    painter.text(
+        left + egui::vec2(width, -9.0),
+        Align2::RIGHT_BOTTOM,
+        "allowed",
+        font.clone(),
+        palette.ink,
+    );
+    painter.text(
+        left + egui::vec2(0.5 * width, -22.0),
+        Align2::CENTER_BOTTOM,
+        "bending stress",
+        font,
         palette.ink,
     );
 }
@@ -481,4 +542,26 @@ pub fn check_marks(
         marks.extend(found.into_iter().map(|m| (check.verdict, m)));
     }
     marks
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bar's length is round and spans 40 to 100 points at any zoom.
+    #[test]
+    fn the_scale_bar_follows_the_zoom() {
+        assert!((bar_length(4700.0) - 0.01).abs() < 1e-15);
+        for zoom in [0.25, 1.0, 3.0, 37.0, 400.0] {
+            let ppm = 4700.0 * zoom;
+            let l = bar_length(ppm);
+            let points = l * ppm;
+            assert!((40.0 - 1e-9..=100.0).contains(&points), "{zoom}: {points}");
+            let mantissa = l / 10f64.powf(l.log10().floor());
+            assert!(
+                [1.0, 2.0, 5.0].iter().any(|m| (mantissa - m).abs() < 1e-9),
+                "{l}"
+            );
+        }
+    }
 }

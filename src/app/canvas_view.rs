@@ -84,7 +84,10 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     }
     render::paint(&painter, &scene, &view, app.wgpu);
     check_marks_ui(app, &painter, &view, &palette, &design);
-    canvas::scale_bar(&painter, &view, &palette);
+    let bar = canvas::scale_bar(&painter, &view, &palette);
+    if fe_label.is_none() {
+        canvas::stress_legend(&painter, bar, &palette);
+    }
     let label = fe_label.unwrap_or_else(|| match app.view.motion {
         Motion::Forced => "forced response at the drive frequency".to_owned(),
         Motion::StartUp => "start-up transient, replayed".to_owned(),
