@@ -397,9 +397,24 @@ fn the_fe_switch_solves_the_beam_model_in_the_background() {
         harness.query_all_by_label(&format!("{f:.2}")).count() >= 1,
         "Table 1 row"
     );
-    // An edit makes the FE result stale until it is solved again.
+    // An edit makes the FE result stale until it is solved again: said so
+    // while the drag is under way.
     harness.get_by_label("symmetric").click();
     harness.run_steps(1);
+    let hinge = harness
+        .state()
+        .handle_position(Handle::WingRoot(0))
+        .unwrap();
+    let nudge = egui::vec2(-10.0, -8.0);
+    press_and_move(&mut harness, hinge, nudge, 3);
+    assert!(
+        harness
+            .query_by_label_contains("stale: of the design before this edit")
+            .is_some(),
+        "marked stale while dragging"
+    );
+    harness.drop_at(hinge + nudge);
+    harness.run_steps(2);
     drag(&mut harness, Handle::WingRoot(0), egui::vec2(-30.0, -20.0));
     let g = wait_for_fe(&mut harness);
     assert!((g - f).abs() > 1e-6, "re-solved: {f} -> {g}");

@@ -98,16 +98,20 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     } else {
         String::new()
     };
-    painter.text(
-        rect.left_top() + egui::vec2(8.0, 8.0),
-        Align2::LEFT_TOP,
-        format!(
-            "{label}{exaggeration}; slow motion ×{:.0}",
-            app.saved.slow_motion
-        ),
-        FontId::proportional(13.0),
-        palette.ink,
+    let caption = format!(
+        "{label}{exaggeration}; slow motion ×{:.0}",
+        app.saved.slow_motion
     );
+    // Wrapped to the canvas's width: the beam model's captions are long.
+    let galley = ui.fonts_mut(|f| {
+        f.layout(
+            caption,
+            FontId::proportional(13.0),
+            palette.ink,
+            (rect.width() - 16.0).max(80.0),
+        )
+    });
+    painter.galley(rect.left_top() + egui::vec2(8.0, 8.0), galley, palette.ink);
     let solve_ms = app
         .jobs
         .solved

@@ -154,6 +154,9 @@ struct ModelResults {
     /// Frequencies marked on the response plot: (name, Hz).
     marks: Vec<(&'static str, f64)>,
     modes: Vec<ModeSummary>,
+    /// Whether they are of a design before the one shown (the beam model
+    /// while an edit is under way, re-solved once it settles).
+    stale: bool,
 }
 
 impl ModelResults {
@@ -185,6 +188,7 @@ impl ModelResults {
                     .iter()
                     .map(ModeSummary::from)
                     .collect(),
+                stale: false,
             });
         }
         match &app.jobs.fe {
@@ -230,6 +234,7 @@ impl ModelResults {
                         .take(FE_MODES_SHOWN)
                         .map(ModeSummary::from)
                         .collect(),
+                    stale: app.fe_flapping_hz().is_none(),
                 })
             }
         }
@@ -260,6 +265,12 @@ fn model_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui, results: &ModelRes
         .on_hover_text(
             "The beam finite-element model's flapping frequency of this design, solved \
                  in the background once an edit settles, and how far the PRB model is from it",
+        );
+    }
+    if results.stale {
+        ui.colored_label(
+            Palette::for_visuals(ui.visuals()).refused,
+            "stale: of the design before this edit; the beam model is solved again once it settles",
         );
     }
     ui.label(&results.details);

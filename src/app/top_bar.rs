@@ -7,13 +7,20 @@ use super::theme::Palette;
 use super::{Command, RingwingApp};
 use crate::design::{PRESET_NAMES, preset};
 
+/// Width of the design picker, points.
+const PICKER_WIDTH: f32 = 120.0;
+
 /// Preset picker, history, symmetry, theme, files and the last message.
 pub fn top_bar_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     egui::Panel::top("top bar").show(ui, |ui| {
         ui.horizontal_wrapped(|ui| {
             ui.strong("ringwing");
             let mut chosen = None;
+            // A fixed width, so that a long file name does not move the
+            // bar's buttons.
             egui::ComboBox::from_label("design")
+                .width(PICKER_WIDTH)
+                .truncate()
                 .selected_text(app.origin().to_owned())
                 .show_ui(ui, |ui| {
                     for name in PRESET_NAMES {
