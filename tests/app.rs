@@ -475,8 +475,22 @@ fn save_and_load_at_the_typed_path() {
     });
     harness.run_steps(1);
     let file = path.file_name().unwrap().to_str().unwrap().to_owned();
+    let load_at = |h: &Harness<'static, RingwingApp>| {
+        h.state()
+            .controls()
+            .iter()
+            .find(|(name, _)| *name == "load")
+            .map(|(_, r)| *r)
+            .unwrap()
+    };
+    let before_save = load_at(&harness);
     harness.get_by_label("Save").click();
     harness.run_steps(2);
+    assert_eq!(
+        load_at(&harness),
+        before_save,
+        "the picker's long file name moves no button"
+    );
     let saved =
         ringwing::design::Design::from_json(&std::fs::read_to_string(&path).unwrap(), "").unwrap();
     assert_eq!(saved, design);

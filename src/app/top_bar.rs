@@ -16,25 +16,33 @@ pub fn top_bar_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.strong("ringwing");
             let mut chosen = None;
-            // A fixed width, so that a long file name does not move the
-            // bar's buttons.
-            egui::ComboBox::from_label("design")
-                .width(PICKER_WIDTH)
-                .truncate()
-                .selected_text(app.origin().to_owned())
-                .show_ui(ui, |ui| {
-                    for name in PRESET_NAMES {
-                        let title = preset(name).map(|d| d.name).unwrap_or_default();
-                        if ui
-                            .selectable_label(app.saved.preset == name, format!("{name}: {title}"))
-                            .clicked()
-                        {
-                            chosen = Some(name);
+            let label = ui.label("design");
+            // A fixed width (a long file name is cut short), so that the
+            // bar's buttons stay where they are.
+            ui.scope(|ui| {
+                ui.set_max_width(PICKER_WIDTH);
+                egui::ComboBox::from_id_salt("design picker")
+                    .width(PICKER_WIDTH)
+                    .truncate()
+                    .selected_text(app.origin().to_owned())
+                    .show_ui(ui, |ui| {
+                        for name in PRESET_NAMES {
+                            let title = preset(name).map(|d| d.name).unwrap_or_default();
+                            if ui
+                                .selectable_label(
+                                    app.saved.preset == name,
+                                    format!("{name}: {title}"),
+                                )
+                                .clicked()
+                            {
+                                chosen = Some(name);
+                            }
                         }
-                    }
-                })
-                .response
-                .on_hover_text("Open one of the shipped designs");
+                    })
+                    .response
+                    .labelled_by(label.id)
+                    .on_hover_text(format!("{}: open one of the shipped designs", app.origin()));
+            });
             if let Some(name) = chosen {
                 app.commands.push(Command::OpenPreset(name.to_owned()));
             }
