@@ -26,6 +26,16 @@ pub enum End {
     To,
 }
 
+impl End {
+    /// The end's key in a design file: `from` or `to`.
+    pub fn key(self) -> &'static str {
+        match self {
+            End::From => "from",
+            End::To => "to",
+        }
+    }
+}
+
 /// A draggable handle on the canvas.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Handle {
@@ -61,7 +71,8 @@ fn end_of(design: &Design, strut: usize, end: End) -> Option<&StrutEnd> {
     })
 }
 
-fn end_of_mut(design: &mut Design, strut: usize, end: End) -> Option<&mut StrutEnd> {
+/// Strut `strut`'s end `end` in `design`, to be changed.
+pub(super) fn end_of_mut(design: &mut Design, strut: usize, end: End) -> Option<&mut StrutEnd> {
     design.struts.get_mut(strut).map(|s| match end {
         End::From => &mut s.from,
         End::To => &mut s.to,

@@ -5,6 +5,7 @@
 
 use eframe::egui;
 
+use super::canvas::{End, end_of_mut};
 use super::{Command, RingwingApp};
 use crate::design::{
     Design, Group, Optional, PARAMETERS, Parameter, StrutEnd, UnsetMeans, parameter,
@@ -45,7 +46,15 @@ fn decimals_for(reference: f64) -> usize {
     if reference == 0.0 || !reference.is_finite() {
         return 3;
     }
-    (4 - reference.abs().log10().floor() as i32).clamp(0, 6) as usize
+    significant_decimals(reference).min(6)
+}
+
+/// Decimals that show `x` to five significant digits (0 for 0).
+pub(super) fn significant_decimals(x: f64) -> usize {
+    if x == 0.0 || !x.is_finite() {
+        return 0;
+    }
+    (4 - x.abs().log10().floor() as i32).max(0) as usize
 }
 
 /// One field's row at `value_si`: its label and its value in display units.
@@ -127,8 +136,8 @@ fn positions_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
                     });
                 }
                 for (k, strut) in design.struts.iter().enumerate() {
-                    for (end_name, end) in [("from", &strut.from), ("to", &strut.to)] {
-                        strut_end_ui(app, ui, (k, end_name), end);
+                    for (end, at) in [(End::From, &strut.from), (End::To, &strut.to)] {
+                        strut_end_ui(app, ui, (k, end), at);
                     }
                 }
             });
@@ -146,27 +155,17 @@ fn degrees(label: String, tooltip: &'static str) -> Field {
     }
 }
 
-/// The field of strut `k`'s end `end_name` ("from" or "to").
-fn strut_end_ui(
-    app: &mut RingwingApp,
-    ui: &mut egui::Ui,
-    (k, end_name): (usize, &'static str),
-    end: &StrutEnd,
-) {
-    fn end_of<'a>(d: &'a mut Design, k: usize, end_name: &str) -> Option<&'a mut StrutEnd> {
-        d.struts.get_mut(k).map(|s| match end_name {
-            "from" => &mut s.from,
-            _ => &mut s.to,
-        })
-    }
-    match *end {
+/// The field of strut `k`'s end `end`, which stands `at`.
+fn strut_end_ui(app: &mut RingwingApp, ui: &mut egui::Ui, (k, end): (usize, End), at: &StrutEnd) {
+    let end_name = end.key();
+    match *at {
         StrutEnd::Ring { angle } => {
             let field = degrees(
                 format!("strut {k} {end_name}: ring"),
                 "Where the strut's end sits on the ring",
             );
             field_ui(app, ui, &field, angle, &move |d, v| {
-                if let Some(StrutEnd::Ring { angle }) = end_of(d, k, end_name) {
+                if let Some(StrutEnd::Ring { angle }) = end_of_mut(d, k, end) {
                     *angle = v;
                 }
             });
@@ -180,7 +179,7 @@ fn strut_end_ui(
                 decimals: 3,
             };
             field_ui(app, ui, &field, position, &move |d, v| {
-                if let Some(StrutEnd::Wing { position, .. }) = end_of(d, k, end_name) {
+                if let Some(StrutEnd::Wing { position, .. }) = end_of_mut(d, k, end) {
                     *position = v;
                 }
             });

@@ -2,6 +2,7 @@
 //! panels and handles show (degrees, millimetres, the parameter table's
 //! units) rather than the SI value the library checked.
 
+use super::parameters::significant_decimals;
 use crate::design::parameter;
 use crate::error::Error;
 
@@ -34,12 +35,7 @@ fn shown_value(key: &str, v: f64) -> String {
 
 /// `x` to five significant digits, without trailing zeros.
 fn significant(x: f64) -> String {
-    let digits = if x == 0.0 {
-        0
-    } else {
-        (4 - x.abs().log10().floor() as i32).max(0)
-    };
-    let text = format!("{x:.*}", digits as usize);
+    let text = format!("{x:.*}", significant_decimals(x));
     if text.contains('.') {
         text.trim_end_matches('0').trim_end_matches('.').to_owned()
     } else {
