@@ -62,25 +62,23 @@ fn energy_is_conserved_over_a_hundred_periods() {
     assert!(drift < 1e-9, "constraint drift {drift} m");
 }
 
-/// The same in the attached-ring model. It has no joints (constraint drift
-/// 0), but it does not yet hold 10⁻⁴. The large motion pumps energy into
-/// the ring nodes' and the connectors' own stiff modes (kHz, far above what
-/// a step resolves), where ρ∞ = 0.95 damps it; with ρ∞ ≥ 0.99 those modes
-/// grow until Newton fails within 1.5 s. Checked here on the archived first
-/// version of Design 3, where the loss falls with the step: 9.4·10⁻⁴ over
-/// 100 periods at 96 steps a period, 4.1·10⁻⁴ at 192 (asserted below 2·10⁻³
-/// and 5·10⁻⁴). On Design 3, whose 10 µm flexures stiffen those modes
-/// further, it does not fall with the step (1.2·10⁻⁴ at 96 steps,
-/// 4.4·10⁻³ at 192): what issue 12's energy target still asks.
+/// The same in the attached-ring model (no joints, so no constraint
+/// drift), on Designs 2 to 4 at 192 steps per period: within 10⁻⁴
+/// (measured 3.3·10⁻⁵, 3.2·10⁻⁵ and 3.6·10⁻⁵). At 96 steps the energy's
+/// swing within a period is 1.3 to 1.4·10⁻⁴ while it ends the 100 periods
+/// within 7·10⁻⁵ of its start: the error falls as the step squared.
+/// Newton must converge far below the motion for this: with increments
+/// accepted at 10⁻⁷ (m, rad) the energy grew by 4.4·10⁻³ on Design 3 at
+/// 192 steps, and by 4·10⁻⁴ at 10⁻⁹.
 #[test]
-fn the_attached_model_loses_little_energy_over_a_hundred_periods() {
-    let mut d = preset("design3-v1").unwrap();
-    d.options.prb_model = PrbModel::Attached;
-    let (coarse, drift) = released_flapping(&d, 2 * TRANSIENT_STEPS_PER_PERIOD, 0.95);
-    assert!(coarse < 2e-3, "relative energy loss {coarse} at 96 steps");
-    assert!(drift < 1e-9, "constraint drift {drift} m");
-    let (fine, _) = released_flapping(&d, 4 * TRANSIENT_STEPS_PER_PERIOD, 0.95);
-    assert!(fine < 5e-4, "relative energy loss {fine} at 192 steps");
+fn the_attached_model_keeps_its_energy_over_a_hundred_periods() {
+    for name in ["design2", "design3", "design4"] {
+        let mut d = preset(name).unwrap();
+        d.options.prb_model = PrbModel::Attached;
+        let (worst, drift) = released_flapping(&d, 4 * TRANSIENT_STEPS_PER_PERIOD, 0.95);
+        assert!(worst < 1e-4, "{name}: relative energy drift {worst}");
+        assert!(drift < 1e-9, "{name}: constraint drift {drift} m");
+    }
 }
 
 /// The start-up transient of every preset keeps the joints closed.

@@ -107,14 +107,7 @@ fn design4_flapping_mode_is_not_the_lowest() {
 #[test]
 fn modal_frequency_response_equals_the_direct_solve() {
     use ringwing::analysis::{frequency_response, response_at};
-    for (name, model) in PRESET_NAMES
-        .iter()
-        .chain(&ARCHIVED_NAMES)
-        .flat_map(|n| [(n, PrbModel::TwoHalves), (n, PrbModel::Attached)])
-    {
-        let mut design = preset(name).unwrap();
-        design.options.prb_model = model;
-        let lin = Linearised::new(&design).unwrap();
+    for (name, model, lin) in every_preset_in_both_models() {
         let tolerance = match model {
             PrbModel::TwoHalves => 1e-7,
             PrbModel::Attached => 1e-5,
@@ -144,4 +137,99 @@ fn modal_frequency_response_equals_the_direct_solve() {
             }
         }
     }
+}
+
+/// The forced response the explorer animates (every coordinate's complex
+/// amplitude, from the modes by the Woodbury identity) equals the direct
+/// complex solve, on every preset in both PRB models: at the drive
+/// frequency, exactly at the flapping resonance (where a mode's D entry
+/// vanishes and is shifted into the low-rank term) and off it (the bare
+/// ring, undamped, has no solution at resonance in either); to 10⁻⁶ of
+/// the largest amplitude in the attached-ring model and 10⁻⁷ in the
+/// paper's (measured 2.1·10⁻⁸ at most).
+#[test]
+fn modal_forced_response_equals_the_direct_solve() {
+    use ringwing::prb::{harmonic_solution, modal_harmonic_solution};
+    for (name, model, lin) in every_preset_in_both_models() {
+        let tolerance = match model {
+            PrbModel::TwoHalves => 1e-7,
+            PrbModel::Attached => 1e-6,
+        };
+        let force = lin.force_amplitude();
+        let flapping = lin.flapping_hz().unwrap();
+        for f in [
+            lin.drive_hz().unwrap(),
+            flapping,
+            0.7 * flapping,
+            3.0 * flapping,
+        ] {
+            let modal = modal_harmonic_solution(&lin.linear, &lin.modal, force, f);
+            let undamped = lin.linear.damping.amax() == 0.0;
+            let (Ok(modal), Ok(direct)) = (modal, harmonic_solution(&lin.linear, force, f)) else {
+                // The bare ring has no damping: at its resonance there is no
+                // steady response (the direct LU may still return round-off).
+                assert!(undamped && f == flapping, "{name} ({model:?}) at {f} Hz");
+                continue;
+            };
+            let error = (&modal - &direct).camax();
+            assert!(
+                error <= tolerance * direct.camax(),
+                "{name} ({model:?}) at {f} Hz: {error:e} of {:e}",
+                direct.camax()
+            );
+        }
+    }
+}
+
+/// Next to a mode the modal solve's terms of order 1/(ω_i² − ω²) cancel to
+/// what the damping leaves. Within 10⁻⁸ of a mode it hands over to the
+/// direct solve; outside it agrees with the direct solve as across the
+/// sweep, here from 2·10⁻⁸ to 10⁻³ either side of every preset's flapping
+/// mode in both PRB models.
+#[test]
+fn modal_response_holds_next_to_resonance() {
+    use ringwing::prb::{ModalResponse, harmonic_outputs};
+    for (name, model, lin) in every_preset_in_both_models() {
+        if lin.linear.damping.amax() == 0.0 {
+            continue;
+        }
+        let tolerance = match model {
+            PrbModel::TwoHalves => 1e-7,
+            PrbModel::Attached => 1e-5,
+        };
+        let f = lin.flapping_hz().unwrap();
+        let force = lin.force_amplitude();
+        let solver = ModalResponse::new(&lin.linear, &lin.modal, 2.0 * f).unwrap();
+        for x in [2e-8, 1e-6, 1e-4, 1e-3]
+            .into_iter()
+            .flat_map(|e| [1.0 - e, 1.0 + e])
+        {
+            let modal = solver.at(force, x * f).unwrap();
+            let direct = harmonic_outputs(&lin.linear, force, x * f).unwrap();
+            let (a, b) = (modal.stroke, direct.stroke);
+            assert!(
+                (a - b).norm() <= tolerance * b.norm(),
+                "{name} ({model:?}) at {x} f: stroke {a} vs {b}"
+            );
+            if let (Some(a), Some(b)) = (modal.root, direct.root) {
+                assert!(
+                    (a - b).norm() <= tolerance * b.norm(),
+                    "{name} ({model:?}) at {x} f: root {a} vs {b}"
+                );
+            }
+        }
+    }
+}
+
+/// Every preset and archived design linearised in both PRB models.
+fn every_preset_in_both_models() -> impl Iterator<Item = (&'static str, PrbModel, Linearised)> {
+    PRESET_NAMES
+        .iter()
+        .chain(&ARCHIVED_NAMES)
+        .flat_map(|&n| [(n, PrbModel::TwoHalves), (n, PrbModel::Attached)])
+        .map(|(name, model)| {
+            let mut design = preset(name).unwrap();
+            design.options.prb_model = model;
+            (name, model, Linearised::new(&design).unwrap())
+        })
 }

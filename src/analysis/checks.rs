@@ -536,7 +536,6 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
     let lin = Linearised::new(&model)?;
     let mech = &lin.mechanism;
     let drive = lin.drive_hz()?;
-    let forced = lin.forced_response(drive)?;
     let rest = rest_configuration(mech);
     let pairs = clearance_pairs(design, mech);
     let at_rest = pose(mech, &rest);
@@ -545,27 +544,29 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
     // The steady cycle of the linear model: its stresses, forces and stroke
     // are linear in the motion, so each instant is taken at a small
     // multiple of it and scaled back (a large rotation superposed linearly
-    // would stretch the flexures).
-    let largest = forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
-    let scale = if largest > 0.0 {
-        ENERGY_PROBE_ROTATION / largest
-    } else {
-        1.0
-    };
+    // would stretch the flexures). An undamped resonance has none.
     let mut steady = Extremes::new(flexure_count, 0);
-    for k in 0..CYCLE_SAMPLES {
-        let phase = 2.0 * std::f64::consts::PI * k as f64 / CYCLE_SAMPLES as f64;
-        let (sin, cos) = phase.sin_cos();
-        let q = DVector::from_iterator(
-            rest.len(),
-            rest.iter()
-                .zip(forced.iter())
-                .map(|(r, z)| r + scale * (z.re * sin + z.im * cos)),
-        );
-        steady.add(mech, &[], &q, 1.0 / scale);
-    }
     if drives_an_undamped_resonance(&lin, drive) {
         steady.unbounded();
+    } else {
+        let forced = lin.forced_response(drive)?;
+        let largest = forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        let scale = if largest > 0.0 {
+            ENERGY_PROBE_ROTATION / largest
+        } else {
+            1.0
+        };
+        for k in 0..CYCLE_SAMPLES {
+            let phase = 2.0 * std::f64::consts::PI * k as f64 / CYCLE_SAMPLES as f64;
+            let (sin, cos) = phase.sin_cos();
+            let q = DVector::from_iterator(
+                rest.len(),
+                rest.iter()
+                    .zip(forced.iter())
+                    .map(|(r, z)| r + scale * (z.re * sin + z.im * cos)),
+            );
+            steady.add(mech, &[], &q, 1.0 / scale);
+        }
     }
     let mut start = Extremes::new(flexure_count, pairs.len());
     let mut run = PrbStartUp::new(&lin, START_UP_SECONDS, Some(drive))?;

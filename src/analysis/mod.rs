@@ -36,7 +36,8 @@ use crate::error::{Error, Result};
 use crate::mechanism::Mechanism;
 use crate::modes::ModeKind;
 use crate::prb::{
-    LinearModel, ModalAnalysis, Transient, TransientSettings, harmonic_solution, modal_analysis,
+    LinearModel, ModalAnalysis, Transient, TransientSettings, modal_analysis,
+    modal_harmonic_solution,
 };
 
 /// Duration of the start-up the app shows and the command line runs by
@@ -133,7 +134,12 @@ impl Linearised {
     /// complex amplitude Q (m, rad per body coordinate) with
     /// q(t) = q₀ + Im(Q e^{iωt}) under the force F₀ sin ωt.
     pub fn forced_response(&self, frequency_hz: f64) -> Result<DVector<Complex64>> {
-        let x = harmonic_solution(&self.linear, self.force_amplitude(), frequency_hz)?;
+        let x = modal_harmonic_solution(
+            &self.linear,
+            &self.modal,
+            self.force_amplitude(),
+            frequency_hz,
+        )?;
         Ok(self.linear.to_body_complex(&x))
     }
 }

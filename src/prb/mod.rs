@@ -19,6 +19,8 @@ pub use geometry::{
 pub use linalg::null_space;
 pub use linear::LinearModel;
 pub use modal::{ModalAnalysis, Mode, modal_analysis, static_response};
-pub use response::{Harmonic, ModalResponse, harmonic_outputs, harmonic_solution};
+pub use response::{
+    Harmonic, ModalResponse, harmonic_outputs, harmonic_solution, modal_harmonic_solution,
+};
 pub use system::System;
 pub use transient::{Transient, TransientSample, TransientSettings};

@@ -127,8 +127,9 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
     let k = lin.dof();
     let mut modes = Vec::with_capacity(k);
     let rigid = &lin.rigid;
-    // Rigid modes, mass-normalised: X (Xᵀ M X)^(-1/2) via Cholesky.
-    let elastic_basis = if rigid.ncols() > 0 {
+    // The elastic problem (Zᵀ M Z, Zᵀ K Z) and the basis Z, k × (k − rigid).
+    let (m_e, k_e, elastic_basis) = if rigid.ncols() > 0 {
+        // Rigid modes, mass-normalised: X (Xᵀ M X)^(-1/2) via Cholesky.
         let m_rr = rigid.tr_mul(&(&lin.mass * rigid));
         let l_inv = inverse_cholesky_factor(m_rr, "the rigid-body motions carry no mass")?;
         let normalised = rigid * l_inv.transpose();
@@ -148,16 +149,29 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
         // of M R's Householder QR. (A row-echelon null space pivots on the
         // first entry above its tolerance, which can be tiny beside the
         // others: its basis then has entries of 10¹¹ and the elastic
-        // frequencies came out with random errors of 10⁻⁴.)
+        // frequencies came out with random errors of 10⁻⁴.) Zᵀ A Z is the
+        // trailing block of Qᵀ A Q, which the three reflections give in
+        // O(k²) where the products with Z cost O(k³).
         let qr = (&lin.mass * rigid).qr();
+        let first = rigid.ncols();
+        let elastic = k - first;
+        let congruence = |a: &DMatrix<f64>| {
+            let mut b = a.clone();
+            qr.q_tr_mul(&mut b);
+            b.transpose_mut();
+            qr.q_tr_mul(&mut b);
+            b.view((first, first), (elastic, elastic)).into_owned()
+        };
         let mut q_transposed = DMatrix::identity(k, k);
         qr.q_tr_mul(&mut q_transposed);
-        q_transposed
-            .transpose()
-            .columns(rigid.ncols(), k - rigid.ncols())
-            .into_owned()
+        let basis = q_transposed.rows(first, elastic).transpose();
+        (congruence(&lin.mass), congruence(&lin.stiffness), basis)
     } else {
-        DMatrix::identity(k, k)
+        (
+            lin.mass.clone(),
+            lin.stiffness.clone(),
+            DMatrix::identity(k, k),
+        )
     };
     if elastic_basis.ncols() == 0 {
         return Ok(ModalAnalysis {
@@ -165,8 +179,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
             flapping: None,
         });
     }
-    let m_e = elastic_basis.tr_mul(&(&lin.mass * &elastic_basis));
-    let k_e = elastic_basis.tr_mul(&(&lin.stiffness * &elastic_basis));
+    let m_e = (&m_e + m_e.transpose()) * 0.5;
     let l_inv = inverse_cholesky_factor(m_e, "the mass matrix is not positive definite")?;
     let a = &l_inv * k_e * l_inv.transpose();
     let a = (&a + a.transpose()) * 0.5;
@@ -177,7 +190,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
     let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
     let largest = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
-    let to_reduced = elastic_basis * l_inv.transpose();
+    let shapes = elastic_basis * (l_inv.transpose() * &eig.eigenvectors);
     let wing_row = lin.wing_root_rows.first();
     let (mut stroke_total, mut rotation_total) = (0.0, 0.0);
     for &i in &order {
@@ -189,7 +202,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
                     .to_owned(),
             ));
         }
-        let x: DVector<f64> = &to_reduced * eig.eigenvectors.column(i);
+        let x: DVector<f64> = shapes.column(i).into_owned();
         let drive = x.dot(&lin.actuator);
         let stroke = drive * drive / lambda;
         let rotation = wing_row.map_or(0.0, |row| drive * x.dot(row) / lambda);

@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-use super::linalg::low_rank_factor;
+use super::linalg::{low_rank_factor, solve_small};
 use super::linear::LinearModel;
 use super::modal::ModalAnalysis;
 use crate::error::{Error, Result};
@@ -29,6 +29,12 @@ pub struct Harmonic {
 /// How far (in ω²) above the highest frequency asked for a mode must lie for
 /// [`ModalResponse`] to take it by its quasi-static series.
 const STIFF_RATIO: f64 = 100.0;
+
+/// Relative distance |ω_i² − ω²| / max(ω_i², ω²) to a mode within which
+/// [`ModalResponse::at`] declines: the Woodbury identity's terms of order
+/// 1/dᵢ cancel there, losing about ε / (ζ · |dᵢ| / ω_i²) of the response
+/// (10⁻⁷ at ζ = 0.02).
+const NEAR_RESONANCE: f64 = 1e-8;
 
 /// Terms of the series of a stiff mode's response: its remainder is below
 /// 100⁻⁴ = 10⁻⁸ of the stiff modes' part.
@@ -55,6 +61,96 @@ pub fn harmonic_solution(
             "the dynamic stiffness is singular at {frequency_hz} Hz (an undamped resonance)"
         ))
     })
+}
+
+/// [`harmonic_solution`] in the modal basis, for `lin`'s complete set of
+/// modes `modal`: with mass-normalised modes Φ and the damping's low rank
+/// (Φᵀ C_r Φ = U Uᵀ), X = Φ z where (D + iω U Uᵀ) z = Φᵀ f_r F₀, D = Λ − ω² I,
+/// by the Sherman–Morrison–Woodbury identity. A mode within 10⁻³ of ω² (a
+/// drive at resonance) would make D⁻¹ huge; its diagonal entry is shifted
+/// by s = max(ω_i², ω²) and the shift taken back as one more column of the
+/// low-rank term (D' + W S Wᵀ with W = [U, e_i], S = diag(iω I, −s)), so the
+/// capacitance (S⁻¹ + Wᵀ D'⁻¹ W) stays of the damping's conditioning. This
+/// costs O(k² r) instead of the direct solve's O(k³) complex LU. Falls back
+/// to the direct solve for an incomplete set of modes; fails where the
+/// direct solve would (an undamped resonance).
+pub fn modal_harmonic_solution(
+    lin: &LinearModel,
+    modal: &ModalAnalysis,
+    force: f64,
+    frequency_hz: f64,
+) -> Result<DVector<Complex64>> {
+    let k = lin.dof();
+    if modal.modes.len() != k || !(frequency_hz.is_finite() && frequency_hz > 0.0) {
+        return harmonic_solution(lin, force, frequency_hz);
+    }
+    let omega = 2.0 * PI * frequency_hz;
+    let w2 = omega * omega;
+    let phi = DMatrix::from_fn(k, k, |r, c| modal.modes[c].reduced_shape[r]);
+    let u = phi.tr_mul(&low_rank_factor(&lin.damping, 1e-12));
+    let g = phi.tr_mul(&lin.actuator) * force;
+    let mut near = Vec::new();
+    let d: Vec<f64> = modal
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            let lambda = (2.0 * PI * m.frequency_hz).powi(2);
+            let shift = lambda.max(w2);
+            if (lambda - w2).abs() < 1e-3 * shift {
+                near.push((i, shift));
+                lambda - w2 + shift
+            } else {
+                lambda - w2
+            }
+        })
+        .collect();
+    let r = u.ncols();
+    let p = r + near.len();
+    let w = |i: usize, c: usize| -> f64 {
+        if c < r {
+            u[(i, c)]
+        } else {
+            f64::from(u8::from(near[c - r].0 == i))
+        }
+    };
+    let zero = Complex64::new(0.0, 0.0);
+    let mut capacitance = DMatrix::from_element(p, p, zero);
+    let mut rhs = DVector::from_element(p, zero);
+    for a in 0..p {
+        capacitance[(a, a)] = if a < r {
+            Complex64::new(0.0, -1.0 / omega)
+        } else {
+            Complex64::new(-1.0 / near[a - r].1, 0.0)
+        };
+        for i in 0..k {
+            let wa = w(i, a) / d[i];
+            if wa == 0.0 {
+                continue;
+            }
+            rhs[a] += wa * g[i];
+            for b in 0..p {
+                capacitance[(a, b)] += wa * w(i, b);
+            }
+        }
+    }
+    // (nalgebra's LU of an empty matrix does not solve.)
+    let y = if p == 0 {
+        Some(rhs)
+    } else {
+        capacitance.lu().solve(&rhs)
+    };
+    let y = y.ok_or_else(|| {
+        Error::Solver(format!(
+            "the dynamic stiffness is singular at {frequency_hz} Hz (an undamped resonance)"
+        ))
+    })?;
+    let z = DVector::from_fn(k, |i, _| {
+        let coupling: Complex64 = (0..p).map(|a| y[a] * w(i, a)).sum();
+        (g[i] - coupling) / d[i]
+    });
+    let phi = phi.map(|v| Complex64::new(v, 0.0));
+    Ok(phi * z)
 }
 
 /// The outputs of the steady response at `frequency_hz` to the force
@@ -153,19 +249,16 @@ impl ModalResponse {
         let moments = DMatrix::from_fn(rows.len(), k, |row, i| rows[row][i]);
         let series_bound = (2.0 * PI * highest_hz).powi(2);
         let stiff = |l: f64| l >= STIFF_RATIO * series_bound;
-        let soft_columns: Vec<usize> = (0..k).filter(|&i| !stiff(eigenvalues[i])).collect();
+        let (soft_columns, stiff_columns): (Vec<usize>, Vec<usize>) =
+            (0..k).partition(|&i| !stiff(eigenvalues[i]));
         let soft = soft_columns.iter().map(|&i| eigenvalues[i]).collect();
-        let columns = soft_columns.len();
-        let truncated = DMatrix::from_fn(rows.len(), columns + SERIES_TERMS, |row, c| {
-            if c < columns {
-                return moments[(row, soft_columns[c])];
-            }
-            let n = (c - columns) as i32;
-            (0..k)
-                .filter(|&i| stiff(eigenvalues[i]))
-                .map(|i| moments[(row, i)] / eigenvalues[i].powi(n + 1))
-                .sum()
+        // The series' sums: the stiff modes' moments times their 1/ω_i^(2n+2).
+        let inverse_powers = DMatrix::from_fn(stiff_columns.len(), SERIES_TERMS, |j, n| {
+            eigenvalues[stiff_columns[j]].powi(-(n as i32 + 1))
         });
+        let series = moments.select_columns(&stiff_columns) * inverse_powers;
+        let mut truncated = moments.select_columns(&soft_columns);
+        truncated.extend(series.column_iter());
         Ok(ModalResponse {
             eigenvalues,
             soft,
@@ -186,18 +279,24 @@ impl ModalResponse {
     }
 
     /// The outputs at `frequency_hz` under the force amplitude `force` (N);
-    /// `None` where a mode's undamped resonance makes D singular.
+    /// `None` within [`NEAR_RESONANCE`] of a mode, where the direct solve does
+    /// better.
     pub fn at(&self, force: f64, frequency_hz: f64) -> Option<Harmonic> {
         let w2 = (2.0 * PI * frequency_hz).powi(2);
         let omega = w2.sqrt();
-        let scale = self.eigenvalues.iter().fold(w2, |a, &b| a.max(b));
         let (exact, moments) = if w2 <= self.series_bound {
             (&self.soft, &self.truncated)
         } else {
             (&self.eigenvalues, &self.moments)
         };
         let d: Vec<f64> = exact.iter().map(|l| l - w2).collect();
-        if d.iter().any(|v| v.abs() <= 1e-13 * scale) {
+        // Within NEAR_RESONANCE of a mode the terms of order 1/dᵢ cancel
+        // to what the damping leaves: the direct solve takes over there.
+        if exact
+            .iter()
+            .zip(&d)
+            .any(|(l, v)| v.abs() <= NEAR_RESONANCE * l.max(w2))
+        {
             return None;
         }
         let series = (0..moments.ncols() - d.len()).scan(1.0, |power, _| {
@@ -210,23 +309,24 @@ impl ModalResponse {
         let sums = moments * inverse;
         let r = self.rank;
         let triangle = r * (r + 1) / 2;
-        let y = if r > 0 {
-            let mut t = DMatrix::from_element(r, r, Complex64::new(0.0, 0.0));
-            let mut next = 0;
-            for a in 0..r {
-                t[(a, a)] = Complex64::new(sums[next], -1.0 / omega);
-                for b in a + 1..r {
-                    let s = Complex64::new(sums[next + b - a], 0.0);
-                    t[(a, b)] = s;
-                    t[(b, a)] = s;
-                }
-                next += r - a;
+        // The capacitance I/(iω) + Uᵀ D⁻¹ U (by rows) and its right-hand side.
+        let mut t = vec![Complex64::new(0.0, 0.0); r * r];
+        let mut next = 0;
+        for a in 0..r {
+            t[a * r + a] = Complex64::new(sums[next], -1.0 / omega);
+            for b in a + 1..r {
+                let s = Complex64::new(sums[next + b - a], 0.0);
+                t[a * r + b] = s;
+                t[b * r + a] = s;
             }
-            let rhs = DVector::from_fn(r, |a, _| Complex64::new(force * sums[triangle + a], 0.0));
-            t.lu().solve(&rhs)?
-        } else {
-            DVector::zeros(0)
-        };
+            next += r - a;
+        }
+        let mut y: Vec<Complex64> = (0..r)
+            .map(|a| Complex64::new(force * sums[triangle + a], 0.0))
+            .collect();
+        if !solve_small(&mut t, &mut y) {
+            return None;
+        }
         let output = |o: usize| -> Complex64 {
             let base = triangle + r + o * (r + 1);
             let coupling: Complex64 = (0..r).map(|a| y[a] * sums[base + 1 + a]).sum();

@@ -133,14 +133,17 @@ pub struct Transient {
 
 /// How many times a step that Newton cannot converge is halved.
 const MAX_HALVINGS: u32 = 4;
-/// Newton tolerance on position increments (m, rad).
-const INCREMENT_TOLERANCE: f64 = 1e-7;
+/// Newton tolerance on position increments (m, rad). Far below the motion:
+/// the error each accepted step keeps adds up over the steps, and at 10⁻⁷
+/// it made the energy of an undamped Design 3 grow by 4.4·10⁻³ over 100
+/// periods (tests/energy.rs holds 10⁻⁴).
+const INCREMENT_TOLERANCE: f64 = 1e-11;
 /// Newton tolerance on the constraints, m (ten times below the 1e-9 m the
 /// start-up must keep).
 const CONSTRAINT_TOLERANCE: f64 = 1e-10;
 /// Largest ratio of successive Newton increments before the iteration
 /// matrix is refreshed (modified Newton otherwise reuses it across steps).
-const SLOW_CONTRACTION: f64 = 0.9;
+const SLOW_CONTRACTION: f64 = 0.3;
 /// A step that needed more Newton iterations than this refreshes the
 /// iteration matrix for the next.
 const REFACTOR_AFTER: usize = 3;
