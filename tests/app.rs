@@ -888,3 +888,129 @@ fn a_whole_row_of_the_mode_table_selects_its_mode() {
     harness.run_steps(2);
     assert_eq!(harness.state().animated_mode(), Some(flapping));
 }
+
+/// A file dropped onto the window, as the native integration hands it over.
+#[derive(Debug)]
+struct Dropped(std::path::PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.0
+    }
+
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+/// A design JSON dropped onto the window opens (one undo step), and the
+/// picker names the file; a dropped file that is not a design says why and
+/// keeps the design. Ctrl+S saves at the typed path.
+#[test]
+fn a_dropped_design_file_opens_and_ctrl_s_saves() {
+    let mut harness = harness("design3");
+    let design = preset("design2").unwrap();
+    let dir = std::env::temp_dir();
+    let dropped = dir.join(format!("ringwing-dropped-{}.json", std::process::id()));
+    std::fs::write(&dropped, design.to_json()).unwrap();
+    harness
+        .input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(dropped.clone())));
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &design, "opened");
+    let file = dropped.file_name().unwrap().to_str().unwrap();
+    assert_eq!(harness.state().origin(), file, "named after the file");
+    assert_eq!(harness.state().message(), None);
+    let notes = dir.join(format!("ringwing-notes-{}.txt", std::process::id()));
+    std::fs::write(&notes, "the wing flexures").unwrap();
+    harness
+        .input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(notes.clone())));
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &design, "kept");
+    let message = harness.state().message().unwrap_or_default().to_owned();
+    assert!(message.contains("ringwing-notes-"), "{message}");
+    std::fs::remove_file(&notes).unwrap();
+    std::fs::remove_file(&dropped).unwrap();
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().design(),
+        &preset("design3").unwrap(),
+        "undo the drop"
+    );
+
+    let path = std::env::temp_dir().join(format!("ringwing-drop-{}.json", std::process::id()));
+    let design = harness.state().design().clone();
+    harness.state_mut().replace_saved(Saved {
+        design: design.clone(),
+        preset: "design3".to_owned(),
+        path: path.to_str().unwrap().to_owned(),
+        ..Saved::default()
+    });
+    harness.run_steps(1);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
+    harness.run_steps(2);
+    let saved =
+        ringwing::design::Design::from_json(&std::fs::read_to_string(&path).unwrap(), "").unwrap();
+    assert_eq!(saved, design);
+    std::fs::remove_file(&path).unwrap();
+}
+
+/// Pinning the design as the reference draws it under the design, adds its
+/// curves to the plots and lists the values an edit changed from it;
+/// clearing it ends the comparison. With an image snapshot of the compare
+/// view.
+#[test]
+fn compare_pins_a_reference_and_lists_what_differs() {
+    let mut harness = harness_sized("design3", [1100.0, 700.0]);
+    harness.state_mut().finish_start_up();
+    harness.run_steps(2);
+    harness.get_by_label("Pin as reference").click();
+    harness.run_steps(2);
+    let reference = harness.state().reference().unwrap();
+    assert_eq!(reference.label, "design3");
+    assert_eq!(&reference.design, harness.state().design());
+    assert!(
+        harness
+            .query_by_label("no value differs from the reference")
+            .is_some()
+    );
+    drag(&mut harness, Handle::WingRoot(0), egui::vec2(-6.0, -8.0));
+    harness.state_mut().finish_start_up();
+    harness.run_steps(2);
+    let changed =
+        ringwing::design::differences(&preset("design3").unwrap(), harness.state().design());
+    assert!(!changed.is_empty(), "the drag changed the design");
+    assert!(
+        changed.iter().all(|d| d.key.starts_with("wings.")),
+        "{changed:?}"
+    );
+    let heading = match changed.len() {
+        1 => "1 value differs from the reference".to_owned(),
+        n => format!("{n} values differ from the reference"),
+    };
+    assert!(harness.query_by_label(&heading).is_some(), "{heading}");
+    assert!(
+        harness
+            .query_by_label_contains("wings.0.ring_angle: reference 80.000°, now ")
+            .is_some(),
+        "the row names the hinge in degrees"
+    );
+    let timings = harness.state().timings_rect();
+    harness.mask(timings.expand(2.0));
+    harness.snapshot_options(
+        "design3_compare",
+        &egui_kittest::SnapshotOptions::new().threshold(2.0),
+    );
+    harness.get_by_label("Clear reference").click();
+    harness.run_steps(2);
+    assert!(harness.state().reference().is_none());
+    assert!(
+        harness
+            .query_by_label_contains("differs from the reference")
+            .is_none()
+    );
+}

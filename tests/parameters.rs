@@ -271,3 +271,28 @@ fn unknown_keys_say_what_is_there() {
     let e = design.with_override("wing.segments.x", "1").unwrap_err();
     assert!(e.to_string().contains("no keys below it"), "{e}");
 }
+
+/// `differences` names exactly the values an edit changed, with both
+/// values, and a wing one design has and the other lacks; a design does
+/// not differ from itself.
+#[test]
+fn differences_name_what_an_edit_changed() {
+    use ringwing::design::differences;
+    let three = preset("design3").unwrap();
+    assert!(differences(&three, &three).is_empty());
+    let mut edited = three.clone();
+    edited.ring.thickness = 1.5e-4;
+    edited.wings[0].ring_angle = 1.2;
+    let changed = differences(&three, &edited);
+    let keys: Vec<&str> = changed.iter().map(|d| d.key.as_str()).collect();
+    assert_eq!(keys, ["ring.thickness", "wings.0.ring_angle"]);
+    assert_eq!(changed[0].first, Some(Value::from(three.ring.thickness)));
+    assert_eq!(changed[0].second, Some(Value::from(1.5e-4)));
+    let two = preset("design2").unwrap();
+    assert!(
+        differences(&two, &three)
+            .iter()
+            .any(|d| d.key == "wings.2.ring_angle" && d.first.is_none() && d.second.is_some()),
+        "Design 3's third wing"
+    );
+}

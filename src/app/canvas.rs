@@ -300,17 +300,17 @@ pub fn fit_view(design: &Design, rect: Rect) -> View {
 
 /// The structure of `design` (its `mech`) in configuration `q` as a scene:
 /// ring, actuator, struts, wings, hinges, coloured by bending stress, or all
-/// in the ghost's colour where `ghost` is set. Where the parts are comes
+/// in `tint` where one is given (the rest shape's ghost, a reference). Where the parts are comes
 /// from [`crate::prb::pose`]; this only chooses widths and colours.
 pub fn structure(
     design: &Design,
     mech: &Mechanism,
     q: &DVector<f64>,
     palette: &Palette,
-    ghost: bool,
+    tint: Option<egui::Color32>,
     scene: &mut Scene,
 ) {
-    let tint = |c| if ghost { palette.ghost } else { c };
+    let tint = |c| tint.unwrap_or(c);
     let pose = crate::prb::pose(mech, q);
     // Ring: the n = 2 ellipse of the actuator's stroke, moved with R1 and R2.
     let r = design.ring.radius;

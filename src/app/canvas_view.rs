@@ -77,9 +77,20 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     } else if let Some(solved) = &app.jobs.solved {
         let mech = &solved.lin.mechanism;
         let rest = solved.lin.linear.system.rest().clone();
-        canvas::structure(&design, mech, &rest, &palette, true, &mut scene);
+        if let Some(reference) = app.reference() {
+            let (d, m, q) = reference.ghost();
+            canvas::structure(d, m, q, &palette, Some(palette.reference), &mut scene);
+        }
+        canvas::structure(
+            &design,
+            mech,
+            &rest,
+            &palette,
+            Some(palette.ghost),
+            &mut scene,
+        );
         if let Some(q) = app.shown_configuration() {
-            canvas::structure(&design, mech, &q, &palette, false, &mut scene);
+            canvas::structure(&design, mech, &q, &palette, None, &mut scene);
         }
     }
     render::paint(&painter, &scene, &view, app.wgpu);

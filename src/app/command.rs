@@ -74,4 +74,9 @@ pub enum Command {
         /// The flapping frequency wanted, Hz.
         target_hz: f64,
     },
+    /// Pin the design shown as the reference the canvas, the plots and the
+    /// list of differences compare with (not an edit).
+    PinReference,
+    /// Stop comparing.
+    ClearReference,
 }

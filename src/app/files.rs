@@ -1,6 +1,6 @@
 //! Files: save and load the design as JSON, export the plotted results as
 //! CSV; at a typed path natively, as downloads and a file picker in the
-//! browser.
+//! browser; a design JSON dropped onto the window opens in both.
 
 use eframe::egui;
 
@@ -9,6 +9,85 @@ use crate::analysis::StartUp as _;
 #[cfg(not(target_arch = "wasm32"))]
 use crate::design::Design;
 use crate::report::csv;
+
+/// The largest design file opened, bytes (a design JSON is a few kB).
+pub const MAX_DESIGN_FILE_BYTES: usize = 1_000_000;
+
+/// Opens the first design JSON dropped onto the window this frame as
+/// [`Command::OpenFile`]: natively read from its path (which Save and Load
+/// then use); in the browser read asynchronously and opened when it
+/// arrives, as a picked file is. A file that is not a design says why and
+/// the design is kept.
+pub fn open_dropped(app: &mut RingwingApp, ctx: &egui::Context) {
+    let Some(file) = ctx.input(|i| i.raw.dropped_files.first().cloned()) else {
+        return;
+    };
+    #[cfg(target_arch = "wasm32")]
+    {
+        app.message = super::web::read_dropped(app, file).err();
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let name = shown_path(&file.path().display().to_string());
+        let size = std::fs::metadata(file.path()).map_or(0, |m| m.len());
+        let opened = if size > MAX_DESIGN_FILE_BYTES as u64 {
+            Err(too_large(&name, size as f64))
+        } else {
+            file.bytes()
+                .map_err(|e| format!("cannot read {name}: {e}"))
+                .and_then(|bytes| design_text(&name, bytes))
+                .and_then(|text| Design::from_json(&text, &name).map_err(|e| e.to_string()))
+        };
+        match opened {
+            Ok(design) => {
+                if let Some(path) = file.path().to_str() {
+                    path.clone_into(&mut app.saved.path);
+                }
+                app.commands.push(Command::OpenFile { name, design });
+            }
+            Err(e) => app.message = Some(e),
+        }
+    }
+}
+
+/// A design file's `bytes` as text: refused when over
+/// [`MAX_DESIGN_FILE_BYTES`] or not UTF-8.
+pub fn design_text(name: &str, bytes: Vec<u8>) -> Result<String, String> {
+    if bytes.len() > MAX_DESIGN_FILE_BYTES {
+        return Err(too_large(name, bytes.len() as f64));
+    }
+    String::from_utf8(bytes).map_err(|_| format!("{name} is not text: a design file is JSON"))
+}
+
+/// The refusal of a file of `bytes` over [`MAX_DESIGN_FILE_BYTES`].
+pub fn too_large(name: &str, bytes: f64) -> String {
+    format!(
+        "{name} is {:.0} kB; a design file is at most {:.0} kB",
+        bytes / 1e3,
+        MAX_DESIGN_FILE_BYTES as f64 / 1e3
+    )
+}
+
+/// While files are dragged over the window: a veil over it saying what a
+/// drop does.
+pub fn drop_hint(ctx: &egui::Context) {
+    if ctx.input(|i| i.raw.hovered_files.is_empty()) {
+        return;
+    }
+    let painter = ctx.layer_painter(egui::LayerId::new(
+        egui::Order::Foreground,
+        egui::Id::unique("drop hint"),
+    ));
+    let screen = ctx.content_rect();
+    painter.rect_filled(screen, 0.0, egui::Color32::from_black_alpha(160));
+    painter.text(
+        screen.center(),
+        egui::Align2::CENTER_CENTER,
+        "drop a design JSON to open it",
+        egui::FontId::proportional(22.0),
+        egui::Color32::WHITE,
+    );
+}
 
 /// The file controls: (natively) the path, then Save, Load and Export CSV,
 /// which the frame's [`Command`]s carry to [`save`], [`load`] and

@@ -254,6 +254,33 @@ pub struct RingwingApp {
     /// The browser page around the app.
     #[cfg(target_arch = "wasm32")]
     page: Option<web::Page>,
+    /// The design pinned for comparison.
+    reference: Option<Reference>,
+}
+
+/// A design pinned for comparison, with what the views draw of it.
+pub struct Reference {
+    /// What the picker named the design when it was pinned.
+    pub label: String,
+    /// The design.
+    pub design: Design,
+    /// Its mechanism and rest configuration, for the canvas's ghost.
+    mechanism: crate::mechanism::Mechanism,
+    rest: DVector<f64>,
+    /// Its flapping frequency, Hz.
+    pub flapping_hz: Option<f64>,
+    /// Its frequency response.
+    response: crate::analysis::FrequencyResponse,
+    /// Its start-up's wing-root rotation, (s, rad) pairs: filled when its
+    /// run is complete.
+    start_up: Vec<[f64; 2]>,
+}
+
+impl Reference {
+    /// The design, mechanism and rest configuration the canvas draws.
+    fn ghost(&self) -> (&Design, &crate::mechanism::Mechanism, &DVector<f64>) {
+        (&self.design, &self.mechanism, &self.rest)
+    }
 }
 
 impl RingwingApp {
@@ -318,6 +345,7 @@ impl RingwingApp {
             wgpu,
             #[cfg(target_arch = "wasm32")]
             page: None,
+            reference: None,
         };
         let design = app.saved.design.clone();
         if let Err(e) = app.solve(design) {
@@ -668,6 +696,11 @@ impl RingwingApp {
             Command::Load => files::load(self),
             Command::ExportCsv => files::export_csv(self),
             Command::Tune { key, target_hz } => self.tune(key, target_hz),
+            Command::PinReference => self.pin_reference(),
+            Command::ClearReference => {
+                self.reference = None;
+                self.notice = Some("stopped comparing".to_owned());
+            }
             Command::RunChecks => {
                 let design = self.saved.design.clone();
                 let checks =
@@ -792,7 +825,49 @@ impl RingwingApp {
         if let Some(job) = self.jobs.start_up.as_mut() {
             // Never cancelled: a new design replaces the job instead.
             let _ = job.advance(Some(TRANSIENT_BUDGET), &|| false);
+            // A reference pinned before its start-up was done takes it once
+            // it is (while the design is still the reference's).
+            if let Some(reference) = self.reference.as_mut()
+                && reference.start_up.is_empty()
+                && job.done()
+                && reference.design == self.saved.design
+            {
+                reference.start_up = job.rotations();
+            }
         }
+    }
+
+    /// Pins the design shown as the reference, with its solved results.
+    fn pin_reference(&mut self) {
+        let Some(solved) = &self.jobs.solved else {
+            self.message = Some("nothing to pin: the design has not been solved".to_owned());
+            return;
+        };
+        let start_up = self
+            .jobs
+            .start_up
+            .as_ref()
+            .filter(|job| job.done())
+            .map(|job| job.rotations())
+            .unwrap_or_default();
+        self.reference = Some(Reference {
+            label: self.origin.label.clone(),
+            design: self.saved.design.clone(),
+            mechanism: solved.lin.mechanism.clone(),
+            rest: solved.lin.linear.system.rest().clone(),
+            flapping_hz: solved.lin.flapping_hz().ok(),
+            response: solved.analysis.response.clone(),
+            start_up,
+        });
+        self.notice = Some(format!(
+            "pinned {} as the reference: edit to compare",
+            self.origin.label
+        ));
+    }
+
+    /// The design pinned for comparison.
+    pub fn reference(&self) -> Option<&Reference> {
+        self.reference.as_ref()
     }
 
     /// The configuration the canvas shows now.
@@ -850,10 +925,16 @@ impl RingwingApp {
             egui::Key::Z,
         );
         let redo_y = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::Y);
+        let save = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::S);
+        let open = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::O);
         if ctx.input_mut(|i| i.consume_shortcut(&redo) || i.consume_shortcut(&redo_y)) {
             self.commands.push(Command::Redo);
         } else if ctx.input_mut(|i| i.consume_shortcut(&undo)) {
             self.commands.push(Command::Undo);
+        } else if ctx.input_mut(|i| i.consume_shortcut(&save)) {
+            self.commands.push(Command::Save);
+        } else if ctx.input_mut(|i| i.consume_shortcut(&open)) {
+            self.commands.push(Command::Load);
         }
     }
 }
@@ -870,6 +951,7 @@ impl eframe::App for RingwingApp {
         }
         self.layout.last_frame = Some(now);
         self.shortcuts(ctx);
+        files::open_dropped(self, ctx);
         #[cfg(target_arch = "wasm32")]
         web::each_frame(self);
         self.step_start_up();
@@ -900,6 +982,7 @@ impl eframe::App for RingwingApp {
             .default_size((0.33 * width).clamp(240.0, 420.0))
             .show(ui, |ui| results::results_ui(self, ui));
         egui::CentralPanel::default().show(ui, |ui| canvas_view::canvas_ui(self, ui));
+        files::drop_hint(ui.ctx());
         self.apply_commands();
     }
 

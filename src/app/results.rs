@@ -10,7 +10,7 @@ use super::fe_view::{self, FeState, ModelView, StartUpState};
 use super::theme::{self, Palette};
 use super::{Command, Motion, RingwingApp};
 use crate::analysis::{FrequencyResponse, ModeSummary, START_UP_SECONDS, StartUp as _, Verdict};
-use crate::design::PrbModel;
+use crate::design::{Difference, PrbModel, differences, parameter};
 use crate::report::{limit_text, value_text};
 
 /// The paper's Table 1: (preset, FE frequency Hz, test frequency Hz).
@@ -279,6 +279,8 @@ fn model_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui, results: &ModelRes
     }
     ui.separator();
     if results.model == ModelView::Prb {
+        compare_ui(app, ui);
+        ui.separator();
         motion_ui(app, ui);
         ui.separator();
     }
@@ -290,11 +292,16 @@ fn model_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui, results: &ModelRes
             ModelView::Prb => "wing-root rotation",
             ModelView::Fe => "wing-root rotation (FE)",
         };
+        let reference = app
+            .reference()
+            .filter(|_| results.model == ModelView::Prb)
+            .map(|r| &r.response);
         response_plot_ui(
             ui,
             &table_id(prefix, "frequency response"),
             line,
             response,
+            reference,
             &results.marks,
         );
     }
@@ -362,17 +369,118 @@ fn prb_start_up_ui(app: &RingwingApp, ui: &mut egui::Ui) {
     if let Some(e) = app.jobs.start_up.as_ref().and_then(|j| j.failure.as_ref()) {
         ui.colored_label(Palette::for_visuals(ui.visuals()).refused, e);
     }
+    let reference_color = Palette::for_visuals(ui.visuals()).reference;
     Plot::new("start-up")
         .height(160.0)
         .x_axis_label("time (s)")
         .y_axis_label("rotation (rad)")
         .allow_scroll(false)
         .show(ui, |plot| {
+            if let Some(reference) = app.reference().filter(|r| !r.start_up.is_empty()) {
+                plot.line(
+                    Line::new("reference", PlotPoints::from(reference.start_up.clone()))
+                        .color(reference_color),
+                );
+            }
             plot.line(Line::new("wing-root rotation", PlotPoints::from(samples)));
         });
     if let Some(job) = &app.jobs.start_up {
         ui.label(format!("at {:.2} Hz", job.run.drive_hz()));
     }
+}
+
+/// Pin the design as the reference or clear it; with one pinned, its name
+/// and flapping frequency and every value in which the design now differs
+/// from it, in the panel's units.
+fn compare_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    ui.horizontal_wrapped(|ui| {
+        let (name, label, hover, command) = match app.reference() {
+            None => (
+                "pin reference",
+                "Pin as reference",
+                "Keep this design to compare edits with: drawn under the design on the \
+                 canvas, its curves in the plots, and the values that differ listed here",
+                Command::PinReference,
+            ),
+            Some(_) => (
+                "clear reference",
+                "Clear reference",
+                "Stop comparing with the pinned design",
+                Command::ClearReference,
+            ),
+        };
+        let button = ui.button(label).on_hover_text(hover);
+        app.layout.controls.push((name, button.rect));
+        if button.clicked() {
+            app.commands.push(command);
+        }
+        if let Some(reference) = app.reference() {
+            let f = reference
+                .flapping_hz
+                .map_or_else(String::new, |f| format!(", flapping {f:.2} Hz"));
+            ui.colored_label(
+                Palette::for_visuals(ui.visuals()).reference,
+                format!("reference: {}{f}", reference.label),
+            );
+        }
+    });
+    let Some(reference) = app.reference() else {
+        return;
+    };
+    let changed: Vec<Difference> = differences(&reference.design, app.design())
+        .into_iter()
+        .filter(|d| d.key != "description")
+        .collect();
+    egui::CollapsingHeader::new(match changed.len() {
+        0 => "no value differs from the reference".to_owned(),
+        1 => "1 value differs from the reference".to_owned(),
+        n => format!("{n} values differ from the reference"),
+    })
+    .id_salt("differences")
+    .default_open(true)
+    .show(ui, |ui| {
+        for d in &changed {
+            ui.label(difference_text(d));
+        }
+    });
+}
+
+/// One difference as "key: reference X, now Y", numbers in the panel's unit
+/// (angles in degrees, positions in mm).
+fn difference_text(d: &Difference) -> String {
+    let shown = |v: &Option<serde_json::Value>| match v {
+        None => "none".to_owned(),
+        Some(serde_json::Value::Number(n)) => n
+            .as_f64()
+            .map_or_else(|| n.to_string(), |x| number_text(&d.key, x)),
+        Some(serde_json::Value::String(s)) => s.clone(),
+        Some(other) => other.to_string(),
+    };
+    format!(
+        "{}: reference {}, now {}",
+        d.key,
+        shown(&d.first),
+        shown(&d.second)
+    )
+}
+
+/// A value at `key` in its display unit: the parameter table's where it has
+/// the key, degrees for angles, mm for positions along a wing.
+fn number_text(key: &str, x: f64) -> String {
+    let last = key.rsplit('.').next().unwrap_or(key);
+    let (value, unit) = match parameter(key) {
+        Some(p) => (x * p.scale, p.unit),
+        None if last.contains("angle") => (x.to_degrees(), "°"),
+        None if matches!(last, "position" | "offset") => (x * 1e3, "mm"),
+        None => (x, ""),
+    };
+    let decimals = super::parameters::significant_decimals(value);
+    let space = if unit.is_empty() || unit == "°" {
+        ""
+    } else {
+        " "
+    };
+    format!("{value:.decimals$}{space}{unit}")
 }
 
 /// A frequency response's peak, quality factor and amplification, as
@@ -396,23 +504,33 @@ fn response_plot_ui(
     id: &str,
     line: &str,
     response: &FrequencyResponse,
+    reference: Option<&FrequencyResponse>,
     marks: &[(&str, f64)],
 ) {
-    let points: Vec<[f64; 2]> = response
-        .points
-        .iter()
-        .map(|p| [p.frequency_hz, p.wing_root_rotation_amplitude.to_degrees()])
-        .collect();
+    let points = |response: &FrequencyResponse| -> Vec<[f64; 2]> {
+        response
+            .points
+            .iter()
+            .map(|p| [p.frequency_hz, p.wing_root_rotation_amplitude.to_degrees()])
+            .collect()
+    };
     let mut plot = Plot::new(id)
         .height(160.0)
         .x_axis_label("frequency (Hz)")
         .y_axis_label("rotation (deg)")
         .allow_scroll(false);
-    if !marks.is_empty() {
+    if !marks.is_empty() || reference.is_some() {
         plot = plot.legend(Legend::default());
     }
+    let palette = Palette::for_visuals(ui.visuals());
     plot.show(ui, |plot| {
-        plot.line(Line::new(line, PlotPoints::from(points)));
+        if let Some(reference) = reference {
+            plot.line(
+                Line::new("reference", PlotPoints::from(points(reference)))
+                    .color(palette.reference),
+            );
+        }
+        plot.line(Line::new(line, PlotPoints::from(points(response))));
         for &(name, f) in marks {
             plot.vline(VLine::new(name, f));
         }

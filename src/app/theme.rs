@@ -9,6 +9,8 @@ pub struct Palette {
     pub background: Color32,
     /// Undeformed geometry.
     pub ghost: Color32,
+    /// A pinned reference design, drawn under the current one.
+    pub reference: Color32,
     /// Wings.
     pub wing: Color32,
     /// Struts.
@@ -32,6 +34,7 @@ impl Palette {
             Palette {
                 background: Color32::from_rgb(24, 26, 30),
                 ghost: Color32::from_rgba_unmultiplied(160, 160, 170, 70),
+                reference: Color32::from_rgba_unmultiplied(200, 120, 255, 150),
                 wing: Color32::from_rgb(110, 190, 240),
                 strut: Color32::from_rgb(200, 200, 200),
                 actuator: Color32::from_rgb(120, 120, 130),
@@ -44,6 +47,7 @@ impl Palette {
             Palette {
                 background: Color32::from_rgb(248, 248, 246),
                 ghost: Color32::from_rgba_unmultiplied(90, 90, 100, 60),
+                reference: Color32::from_rgba_unmultiplied(140, 60, 200, 150),
                 wing: Color32::from_rgb(30, 110, 190),
                 strut: Color32::from_rgb(70, 70, 70),
                 actuator: Color32::from_rgb(150, 150, 160),

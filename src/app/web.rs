@@ -269,8 +269,29 @@ pub fn download(name: &str, text: &str, mime: &str) -> Result<(), String> {
         .map_err(|e| fail("timer", e))
 }
 
-/// The largest design file the picker reads, bytes (a design is a few kB).
-const MAX_DESIGN_FILE_BYTES: f64 = 1e6;
+/// Reads a design JSON dropped onto the page; its text arrives in a later
+/// frame, and is opened as a picked file is.
+pub fn read_dropped(app: &mut RingwingApp, file: egui::DroppedFileHandle) -> Result<(), String> {
+    let Some(page) = app.page.as_ref() else {
+        return Err("no page".to_owned());
+    };
+    let inbox = Rc::clone(&page.inbox);
+    let ctx = page.ctx.clone();
+    wasm_bindgen_futures::spawn_local(async move {
+        let name = file.path().file_name().map_or_else(
+            || "the dropped file".to_owned(),
+            |n| n.to_string_lossy().into_owned(),
+        );
+        let text = file
+            .bytes_async()
+            .await
+            .map_err(|e| format!("cannot read {name}: {e}"))
+            .and_then(|bytes| super::files::design_text(&name, bytes));
+        *inbox.borrow_mut() = Some((name, text));
+        ctx.request_repaint();
+    });
+    Ok(())
+}
 
 /// Opens the browser's file picker for a design JSON; the file's text
 /// arrives in a later frame.
@@ -294,15 +315,10 @@ pub fn pick_design(app: &mut RingwingApp) -> Result<(), String> {
         let Some(file) = picker.files().and_then(|f| f.get(0)) else {
             return;
         };
-        if file.size() > MAX_DESIGN_FILE_BYTES {
+        if file.size() > super::files::MAX_DESIGN_FILE_BYTES as f64 {
             *inbox.borrow_mut() = Some((
                 file.name(),
-                Err(format!(
-                    "{} is {:.0} kB; a design file is at most {:.0} kB",
-                    file.name(),
-                    file.size() / 1e3,
-                    MAX_DESIGN_FILE_BYTES / 1e3
-                )),
+                Err(super::files::too_large(&file.name(), file.size())),
             ));
             ctx.request_repaint();
             return;

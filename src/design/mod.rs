@@ -313,6 +313,103 @@ pub struct Design {
     pub options: ModelOptions,
 }
 
+/// One value in which two designs differ: its dotted key as in the
+/// design's JSON (`ring.thickness`, `wings.0.ring_angle`) and its value in
+/// each, SI as stored (`None` where one design has no such entry: a wing
+/// the other lacks).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Difference {
+    /// The dotted key.
+    pub key: String,
+    /// The value in the first design.
+    pub first: Option<serde_json::Value>,
+    /// The value in the second design.
+    pub second: Option<serde_json::Value>,
+}
+
+/// Every value in which `first` and `second` differ, in the order of the
+/// design's JSON: what an edit changed, or how a design differs from a
+/// pinned reference. Numbers within 10⁻¹² relative count as equal (a value
+/// typed back to what it was).
+pub fn differences(first: &Design, second: &Design) -> Vec<Difference> {
+    fn walk(
+        key: &str,
+        a: Option<&serde_json::Value>,
+        b: Option<&serde_json::Value>,
+        out: &mut Vec<Difference>,
+    ) {
+        use serde_json::Value;
+        let join = |k: &str| {
+            if key.is_empty() {
+                k.to_owned()
+            } else {
+                format!("{key}.{k}")
+            }
+        };
+        match (a, b) {
+            (Some(Value::Object(x)), Some(Value::Object(y))) => {
+                for (k, v) in x {
+                    walk(&join(k), Some(v), y.get(k), out);
+                }
+                for (k, v) in y.iter().filter(|(k, _)| !x.contains_key(*k)) {
+                    walk(&join(k), None, Some(v), out);
+                }
+            }
+            (Some(Value::Array(x)), Some(Value::Array(y))) => {
+                for i in 0..x.len().max(y.len()) {
+                    walk(&join(&i.to_string()), x.get(i), y.get(i), out);
+                }
+            }
+            // An entry only one design has: its leaves, each against none.
+            (Some(Value::Object(x)), None) => {
+                for (k, v) in x {
+                    walk(&join(k), Some(v), None, out);
+                }
+            }
+            (None, Some(Value::Object(y))) => {
+                for (k, v) in y {
+                    walk(&join(k), None, Some(v), out);
+                }
+            }
+            (Some(Value::Array(x)), None) => {
+                for (i, v) in x.iter().enumerate() {
+                    walk(&join(&i.to_string()), Some(v), None, out);
+                }
+            }
+            (None, Some(Value::Array(y))) => {
+                for (i, v) in y.iter().enumerate() {
+                    walk(&join(&i.to_string()), None, Some(v), out);
+                }
+            }
+            (Some(Value::Number(x)), Some(Value::Number(y))) => {
+                let (x, y) = (
+                    x.as_f64().unwrap_or(f64::NAN),
+                    y.as_f64().unwrap_or(f64::NAN),
+                );
+                if (x - y).abs() > 1e-12 * x.abs().max(y.abs()) {
+                    out.push(Difference {
+                        key: key.to_owned(),
+                        first: a.cloned(),
+                        second: b.cloned(),
+                    });
+                }
+            }
+            _ if a == b => {}
+            _ => out.push(Difference {
+                key: key.to_owned(),
+                first: a.cloned(),
+                second: b.cloned(),
+            }),
+        }
+    }
+    let (a, b) = (serde_json::to_value(first), serde_json::to_value(second));
+    let mut out = Vec::new();
+    if let (Ok(a), Ok(b)) = (a, b) {
+        walk("", Some(&a), Some(&b), &mut out);
+    }
+    out
+}
+
 impl Design {
     /// Parses and validates a design document. `source_name` names the origin
     /// (a file path) in error messages.

@@ -279,8 +279,8 @@ impl ModalResponse {
     }
 
     /// The outputs at `frequency_hz` under the force amplitude `force` (N);
-    /// `None` within [`NEAR_RESONANCE`] of a mode, where the direct solve does
-    /// better.
+    /// `None` within [`NEAR_RESONANCE`] of a mode where there is damping (the
+    /// direct solve does better there), or at an undamped mode.
     pub fn at(&self, force: f64, frequency_hz: f64) -> Option<Harmonic> {
         let w2 = (2.0 * PI * frequency_hz).powi(2);
         let omega = w2.sqrt();
@@ -292,10 +292,12 @@ impl ModalResponse {
         let d: Vec<f64> = exact.iter().map(|l| l - w2).collect();
         // Within NEAR_RESONANCE of a mode the terms of order 1/dᵢ cancel
         // to what the damping leaves: the direct solve takes over there.
+        // Without damping zᵢ = gᵢ/dᵢ is exact, up to dᵢ = 0.
+        let near = if self.rank > 0 { NEAR_RESONANCE } else { 0.0 };
         if exact
             .iter()
             .zip(&d)
-            .any(|(l, v)| v.abs() <= NEAR_RESONANCE * l.max(w2))
+            .any(|(l, v)| v.abs() <= near * l.max(w2))
         {
             return None;
         }
