@@ -1014,3 +1014,108 @@ fn compare_pins_a_reference_and_lists_what_differs() {
             .is_none()
     );
 }
+
+/// Hovering a part shows what it is and its stress or force: a point on
+/// the ring at 45° (where its n = 2 stroke moves it least) shows the ring's
+/// bending stress with the peak the steady-cycle check rates; the middle
+/// of strut 0 (where strut 2 crosses it) shows a strut's axial force, now
+/// and over the cycle; nothing is inspected away from the structure.
+#[test]
+fn hovering_a_part_inspects_it() {
+    use ringwing::analysis::{CheckSettings, Rule, design_checks};
+    let mut harness = harness("design3");
+    let design = harness.state().design().clone();
+    let r = design.ring.radius;
+    let at45 = harness
+        .state()
+        .to_screen([
+            r * std::f64::consts::FRAC_1_SQRT_2,
+            r * std::f64::consts::FRAC_1_SQRT_2,
+        ])
+        .unwrap();
+    harness.hover_at(at45);
+    harness.run_steps(2);
+    let text = harness.state().inspection().unwrap_or_default().to_owned();
+    let checks = design_checks(&design, CheckSettings::default()).unwrap();
+    let ring = checks
+        .checks
+        .iter()
+        .find(|c| c.rule == Rule::RingStressSteady)
+        .unwrap()
+        .value;
+    assert!(text.starts_with("ring\n"), "{text}");
+    assert!(
+        text.contains(&format!("{:.0} MPa peak over the steady cycle", ring / 1e6)),
+        "{text}"
+    );
+    assert!(text.contains("allowed 600 MPa"), "{text}");
+    let strut = harness.state().to_screen([0.009341, 0.0007]).unwrap();
+    harness.hover_at(strut);
+    harness.run_steps(2);
+    let text = harness.state().inspection().unwrap_or_default().to_owned();
+    // Struts 0 and 2 cross there, in planes of their own.
+    assert!(
+        text.starts_with("strut 0\naxial force: ") || text.starts_with("strut 2\naxial force: "),
+        "{text}"
+    );
+    assert!(text.contains("mN now ("), "{text}");
+    assert!(text.contains("mN peak over the steady cycle"), "{text}");
+    // Between the actuator and strut 0, 4 mm from each.
+    let empty = harness.state().to_screen([0.0045, 0.5 * r]).unwrap();
+    harness.hover_at(empty);
+    harness.run_steps(2);
+    assert_eq!(harness.state().inspection(), None);
+}
+
+/// Where handles overlap (the canvas zoomed out until they do), Tab on the
+/// focused handle moves the focus to the next handle under the pointer and
+/// Shift+Tab back; the focused handle is drawn apart with its name and
+/// value.
+#[test]
+fn tab_cycles_the_handles_under_the_pointer() {
+    let mut harness = harness("design3");
+    let root = harness
+        .state()
+        .handle_position(Handle::WingRoot(0))
+        .unwrap();
+    harness.hover_at(root);
+    harness.run_steps(1);
+    harness.event(egui::Event::Zoom(0.3));
+    harness.run_steps(2);
+    focus(&mut harness, Handle::WingRoot(0));
+    assert_eq!(harness.state().focused_handle(), Some(Handle::WingRoot(0)));
+    let label = format!("{}: ", Handle::WingRoot(0).label());
+    assert!(
+        harness.query_by_label_contains(&label).is_some(),
+        "the focused handle's name and value"
+    );
+    let at = harness
+        .state()
+        .handle_position(Handle::WingRoot(0))
+        .unwrap();
+    let mut seen = vec![Handle::WingRoot(0)];
+    for _ in 0..6 {
+        harness.key_press(egui::Key::Tab);
+        harness.run_steps(2);
+        let now = harness.state().focused_handle().unwrap();
+        if now == Handle::WingRoot(0) {
+            break;
+        }
+        let p = harness.state().handle_position(now).unwrap();
+        assert!(p.distance(at) <= 24.0, "{now:?} is under the pointer");
+        seen.push(now);
+    }
+    assert!(seen.len() >= 2, "Tab moved the focus: {seen:?}");
+    assert_eq!(
+        harness.state().focused_handle(),
+        Some(Handle::WingRoot(0)),
+        "the cycle came back: {seen:?}"
+    );
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::Tab);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().focused_handle(),
+        seen.last().copied(),
+        "Shift+Tab goes back"
+    );
+}

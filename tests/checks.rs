@@ -357,3 +357,42 @@ fn an_undamped_drive_at_resonance_has_no_steady_cycle() {
 fn first(checks: &DesignChecks, rule: Rule) -> &Check {
     checks.checks.iter().find(|c| c.rule == rule).unwrap()
 }
+
+/// The steady cycle the explorer shows for a hovered part is the one the
+/// checks rate: per flexure and for the ring the same peaks as the
+/// steady-cycle checks (10⁻⁹), and wing 0's root amplitude that of the
+/// direct frequency response at the drive frequency (10⁻⁶).
+#[test]
+fn the_inspected_steady_cycle_is_the_checks_and_the_sweeps() {
+    use ringwing::analysis::{Linearised, response_at, steady_cycle};
+    use ringwing::design::{FlexureModel, PrbModel};
+    for name in ["design2", "design3", "design4"] {
+        let mut design = preset(name).unwrap();
+        design.options.prb_model = PrbModel::Attached;
+        design.options.flexures = FlexureModel::Beam;
+        let lin = Linearised::new(&design).unwrap();
+        let drive = lin.drive_hz().unwrap();
+        let cycle = steady_cycle(&lin, drive).unwrap().unwrap();
+        let checks = design_checks(&design, CheckSettings::default()).unwrap();
+        let rated: Vec<f64> = checks
+            .checks
+            .iter()
+            .filter(|c| c.rule == Rule::FlexureStressSteady)
+            .map(|c| c.value)
+            .collect();
+        assert_eq!(rated.len(), cycle.flexure_stress.len(), "{name}");
+        for (a, b) in cycle.flexure_stress.iter().zip(&rated) {
+            assert!((a - b).abs() <= 1e-9 * b, "{name}: {a} vs {b}");
+        }
+        let ring = first(&checks, Rule::RingStressSteady).value;
+        assert!((cycle.ring_stress - ring).abs() <= 1e-9 * ring, "{name}");
+        let swept = response_at(&lin.linear, lin.force_amplitude(), drive)
+            .unwrap()
+            .wing_root_rotation_amplitude;
+        assert!(
+            (cycle.wing_rotation[0] - swept).abs() <= 1e-6 * swept,
+            "{name}: {} vs {swept}",
+            cycle.wing_rotation[0]
+        );
+    }
+}

@@ -39,7 +39,9 @@ use super::{Linearised, PrbStartUp, START_UP_SECONDS, StartUp};
 use crate::design::{Design, FlexureModel, PrbModel, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
 use crate::mechanism::{BodyRole, Mechanism};
-use crate::prb::{pose, rest_configuration, ring_peak_moment, strain_energies};
+use crate::prb::{
+    Pose, modal_harmonic_solution, pose, rest_configuration, ring_peak_moment, strain_energies,
+};
 
 /// The vehicle's mass target of the paper's micro air vehicle, kg.
 pub const DEFAULT_MASS_TARGET: f64 = 0.004;
@@ -366,6 +368,114 @@ fn drives_an_undamped_resonance(lin: &Linearised, drive_hz: f64) -> bool {
 /// to count as at resonance.
 const UNDAMPED_RESONANCE: f64 = 1e-6;
 
+/// The instants of the linear model's steady cycle at `drive_hz`, each at a
+/// small multiple of the motion, with the gain that scales what is
+/// evaluated there back to the true motion (stresses, forces and the
+/// stroke are linear in it; a large rotation superposed linearly would
+/// stretch the flexures). `None` at an undamped resonance, which has no
+/// steady cycle.
+fn steady_configurations(
+    lin: &Linearised,
+    drive_hz: f64,
+) -> Result<Option<(Vec<DVector<f64>>, f64)>> {
+    if drives_an_undamped_resonance(lin, drive_hz) {
+        return Ok(None);
+    }
+    let forced = lin.forced_response(drive_hz)?;
+    let rest = rest_configuration(&lin.mechanism);
+    let largest = forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let scale = if largest > 0.0 {
+        ENERGY_PROBE_ROTATION / largest
+    } else {
+        1.0
+    };
+    let configurations = (0..CYCLE_SAMPLES)
+        .map(|k| {
+            let phase = 2.0 * std::f64::consts::PI * k as f64 / CYCLE_SAMPLES as f64;
+            let (sin, cos) = phase.sin_cos();
+            DVector::from_iterator(
+                rest.len(),
+                rest.iter()
+                    .zip(forced.iter())
+                    .map(|(r, z)| r + scale * (z.re * sin + z.im * cos)),
+            )
+        })
+        .collect();
+    Ok(Some((configurations, 1.0 / scale)))
+}
+
+/// The linear model's steady cycle at the drive frequency, part by part:
+/// what the explorer shows for a part the pointer is over.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyCycle {
+    /// Per flexure, in the order of [`crate::prb::pose`]'s flexures: its
+    /// peak bending stress over the cycle, Pa.
+    pub flexure_stress: Vec<f64>,
+    /// Per flexure: its largest axial force over the cycle, N (a beam
+    /// connector's; 0 for a pin, whose force is a constraint's).
+    pub flexure_force: Vec<f64>,
+    /// The ring's peak bending stress over the cycle, Pa (0 without a
+    /// ring): from its arcs' end moments in the attached-ring model, from
+    /// the stroke (Roark) in the paper's.
+    pub ring_stress: f64,
+    /// Per wing: its root rotation's amplitude, rad.
+    pub wing_rotation: Vec<f64>,
+}
+
+/// The ring's peak bending stress in configuration `q` (its `pose`), Pa:
+/// from its arcs' end moments in the attached-ring model, from the stroke
+/// (Roark) in the paper's; `None` without a ring.
+pub fn ring_bending_stress(mech: &Mechanism, q: &DVector<f64>, pose: &Pose) -> Option<f64> {
+    let ring = mech.ring.as_ref()?;
+    let stress = ring_peak_moment(mech, q)
+        .map_or_else(|| ring.stress(pose.stroke), |m| m / ring.section_modulus);
+    Some(stress.abs())
+}
+
+/// The steady cycle of `lin` (in its own PRB model) at `drive_hz`; `None`
+/// at an undamped resonance, which has none.
+pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycle>> {
+    let Some((configurations, gain)) = steady_configurations(lin, drive_hz)? else {
+        return Ok(None);
+    };
+    let mech = &lin.mechanism;
+    let flexures = pose(mech, &rest_configuration(mech)).flexures.len();
+    let mut cycle = SteadyCycle {
+        flexure_stress: vec![0.0; flexures],
+        flexure_force: vec![0.0; flexures],
+        ring_stress: 0.0,
+        wing_rotation: Vec::new(),
+    };
+    for q in &configurations {
+        let p = pose(mech, q);
+        for ((s, f), flexure) in cycle
+            .flexure_stress
+            .iter_mut()
+            .zip(&mut cycle.flexure_force)
+            .zip(&p.flexures)
+        {
+            *s = s.max(gain * flexure.stress);
+            *f = f.max(gain * flexure.axial_force.abs());
+        }
+        let ring = ring_bending_stress(mech, q, &p).unwrap_or(0.0);
+        cycle.ring_stress = cycle.ring_stress.max(gain * ring);
+    }
+    let x = modal_harmonic_solution(&lin.linear, &lin.modal, lin.force_amplitude(), drive_hz)?;
+    cycle.wing_rotation = lin
+        .linear
+        .wing_root_rows
+        .iter()
+        .map(|row| {
+            row.iter()
+                .zip(x.iter())
+                .map(|(r, x)| x * *r)
+                .sum::<num_complex::Complex64>()
+                .norm()
+        })
+        .collect();
+    Ok(Some(cycle))
+}
+
 /// A pair of parts whose clearance is checked: the members of each (their
 /// indices in a pose's members) and the sum of their radii.
 struct Pair {
@@ -541,32 +651,15 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
     let at_rest = pose(mech, &rest);
     let flexure_count = at_rest.flexures.len();
 
-    // The steady cycle of the linear model: its stresses, forces and stroke
-    // are linear in the motion, so each instant is taken at a small
-    // multiple of it and scaled back (a large rotation superposed linearly
-    // would stretch the flexures). An undamped resonance has none.
+    // The steady cycle of the linear model (none at an undamped resonance).
     let mut steady = Extremes::new(flexure_count, 0);
-    if drives_an_undamped_resonance(&lin, drive) {
-        steady.unbounded();
-    } else {
-        let forced = lin.forced_response(drive)?;
-        let largest = forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        let scale = if largest > 0.0 {
-            ENERGY_PROBE_ROTATION / largest
-        } else {
-            1.0
-        };
-        for k in 0..CYCLE_SAMPLES {
-            let phase = 2.0 * std::f64::consts::PI * k as f64 / CYCLE_SAMPLES as f64;
-            let (sin, cos) = phase.sin_cos();
-            let q = DVector::from_iterator(
-                rest.len(),
-                rest.iter()
-                    .zip(forced.iter())
-                    .map(|(r, z)| r + scale * (z.re * sin + z.im * cos)),
-            );
-            steady.add(mech, &[], &q, 1.0 / scale);
+    match steady_configurations(&lin, drive)? {
+        Some((configurations, gain)) => {
+            for q in &configurations {
+                steady.add(mech, &[], q, gain);
+            }
         }
+        None => steady.unbounded(),
     }
     let mut start = Extremes::new(flexure_count, pairs.len());
     let mut run = PrbStartUp::new(&lin, START_UP_SECONDS, Some(drive))?;

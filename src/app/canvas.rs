@@ -13,6 +13,7 @@ use eframe::egui::{self, Align2, FontId, Pos2, Rect, Sense, Stroke};
 use nalgebra::DVector;
 
 use super::theme::{self, Palette, stress_color};
+use crate::analysis::segment_distance;
 use crate::design::{Design, StrutEnd};
 use crate::mechanism::{BodyRole, Mechanism};
 use crate::render::{Disc, Scene, Segment, View};
@@ -573,6 +574,185 @@ mod tests {
                 [1.0, 2.0, 5.0].iter().any(|m| (mantissa - m).abs() < 1e-9),
                 "{l}"
             );
+        }
+    }
+}
+
+/// A part of the structure the pointer can be over, by its index in a
+/// [`crate::prb::Pose`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PartAt {
+    /// A flexure hinge, by its index in the pose's flexures.
+    Flexure(usize),
+    /// A wing segment or a strut, by its index in the pose's members.
+    Member(usize),
+    /// The ring.
+    Ring,
+}
+
+/// The part of `pose` nearest `point` (m) within `tolerance` (m): a flexure
+/// first (short, at the attachment points), then a wing or a strut, then
+/// the ring (of `radius`, m, about the pose's ring centre).
+pub fn part_at(
+    pose: &crate::prb::Pose,
+    radius: Option<f64>,
+    point: [f64; 2],
+    tolerance: f64,
+) -> Option<PartAt> {
+    let near = |ends: [[f64; 2]; 2]| segment_distance(ends, [point, point]);
+    let nearest = |distances: &mut dyn Iterator<Item = (usize, f64)>| {
+        distances
+            .filter(|(_, d)| *d <= tolerance)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
+    };
+    let flexure = nearest(&mut pose.flexures.iter().map(|f| near(f.ends)).enumerate());
+    let member = || nearest(&mut pose.members.iter().map(|m| near(m.ends)).enumerate());
+    let on_ring = || {
+        radius.is_some_and(|r| {
+            let c = pose.ring_centre;
+            ((point[0] - c[0]).hypot(point[1] - c[1]) - r).abs() <= tolerance
+        })
+    };
+    flexure
+        .map(PartAt::Flexure)
+        .or_else(|| member().map(PartAt::Member))
+        .or_else(|| on_ring().then_some(PartAt::Ring))
+}
+
+/// The instant an inspection reads: a configuration, its pose, and the
+/// gain that scales what is evaluated there to the motion shown (1 for a
+/// state of the nonlinear start-up; for the linear forced response the
+/// configuration is a small multiple of it, since a large rotation
+/// superposed linearly would stretch the flexures).
+#[derive(Debug, Clone, Copy)]
+pub struct Instant<'a> {
+    /// The configuration (x, y, φ per body; m, rad).
+    pub q: &'a DVector<f64>,
+    /// Its pose.
+    pub pose: &'a crate::prb::Pose<'a>,
+    /// The gain to the motion shown.
+    pub gain: f64,
+}
+
+/// What the inspection of `part` says: what it is and, at the instant
+/// shown (`now`; none for a mode, whose amplitude is arbitrary) and over
+/// the steady `cycle` at the drive frequency, its bending stress against
+/// the allowed stress (flexures, the ring), a strut's axial force, a
+/// wing's rotation. `drawn` is the pose the part was found in.
+pub fn inspection_text(
+    mech: &Mechanism,
+    part: PartAt,
+    drawn: &crate::prb::Pose,
+    now: Option<Instant>,
+    cycle: Option<&crate::analysis::SteadyCycle>,
+) -> String {
+    let mpa = |pa: f64| format!("{:.0} MPa", pa / 1e6);
+    let mn = |n: f64| format!("{:.1} mN", n * 1e3);
+    let over_cycle = |value: Option<String>| {
+        value.map_or_else(
+            || "no steady cycle (undamped at resonance)".to_owned(),
+            |v| format!("{v} peak over the steady cycle"),
+        )
+    };
+    match part {
+        PartAt::Flexure(i) => {
+            let Some(f) = drawn.flexures.get(i) else {
+                return String::new();
+            };
+            let mut text = format!(
+                "{} (flexure)\nbending stress: {}{}; allowed {}",
+                f.name,
+                now.and_then(|n| n.pose.flexures.get(i).map(|g| n.gain * g.stress))
+                    .map_or_else(String::new, |g| format!("{} now, ", mpa(g))),
+                over_cycle(cycle.and_then(|c| c.flexure_stress.get(i)).map(|&s| mpa(s))),
+                mpa(f.rating.allowed_stress)
+            );
+            if let Some(&peak) = cycle.and_then(|c| c.flexure_force.get(i))
+                && peak > 0.0
+            {
+                text += &format!("\naxial force: {} peak", mn(peak));
+            }
+            text
+        }
+        PartAt::Member(m) => {
+            let Some(member) = drawn.members.get(m) else {
+                return String::new();
+            };
+            if let Some(w) = member.role.wing() {
+                // The member's own body: the m-th body with ends.
+                let body = mech
+                    .bodies
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, b)| b.ends.is_some())
+                    .nth(m)
+                    .map(|(b, _)| b);
+                let turned = now
+                    .zip(body)
+                    .and_then(|(n, b)| n.q.get(3 * b + 2).map(|r| n.gain * r))
+                    .map_or_else(String::new, |r| format!("{:.1}° now, ", r.to_degrees()));
+                format!(
+                    "wing {w}\nrotation: {turned}root {}",
+                    over_cycle(
+                        cycle
+                            .and_then(|c| c.wing_rotation.get(w))
+                            .map(|r| format!("±{:.1}°", r.to_degrees()))
+                    )
+                )
+            } else if let Some(s) = member.role.strut() {
+                let prefix = format!("strut {s} ");
+                let ends: Vec<usize> = drawn
+                    .flexures
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, f)| f.name.starts_with(&prefix))
+                    .map(|(i, _)| i)
+                    .collect();
+                let peak = cycle.map(|c| {
+                    ends.iter()
+                        .filter_map(|&i| c.flexure_force.get(i))
+                        .fold(0.0, |a: f64, &b| a.max(b))
+                });
+                if peak == Some(0.0) {
+                    return format!(
+                        "strut {s}\naxial force: carried by pin joints, whose force the \
+                         paper's model does not report"
+                    );
+                }
+                let force_now = now.map(|n| {
+                    n.gain
+                        * ends
+                            .iter()
+                            .filter_map(|&i| n.pose.flexures.get(i))
+                            .map(|f| f.axial_force)
+                            .fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a })
+                });
+                format!(
+                    "strut {s}\naxial force: {}{}",
+                    force_now.map_or_else(String::new, |f| format!(
+                        "{} now ({}), ",
+                        mn(f.abs()),
+                        if f < 0.0 { "compression" } else { "tension" }
+                    )),
+                    over_cycle(peak.map(mn))
+                )
+            } else {
+                String::new()
+            }
+        }
+        PartAt::Ring => {
+            let allowed = mech.ring.as_ref().map_or(0.0, |r| r.allowed_stress);
+            let stress_now = now
+                .and_then(|n| {
+                    crate::analysis::ring_bending_stress(mech, n.q, n.pose).map(|s| n.gain * s)
+                })
+                .map_or_else(String::new, |s| format!("{} now, ", mpa(s)));
+            format!(
+                "ring\nbending stress: {stress_now}{}; allowed {}",
+                over_cycle(cycle.map(|c| mpa(c.ring_stress))),
+                mpa(allowed)
+            )
         }
     }
 }

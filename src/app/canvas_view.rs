@@ -21,6 +21,7 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     painter.rect_filled(rect, 0.0, palette.background);
     let design = app.saved.design.clone();
     let view = zoom_and_pan(app, ui, &design, rect);
+    app.layout.view = Some(view);
     let mut scene = Scene::default();
     let fe = app
         .fe_flapping_hz()
@@ -141,7 +142,96 @@ pub fn canvas_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         palette.ink,
     );
     handles_ui(app, ui, &view, &palette, &design);
+    inspect_ui(app, ui, &view);
 }
+
+/// Hovering a part of the PRB structure (not a handle, not while dragging):
+/// a note beside the pointer says what it is and, at the instant shown and
+/// over the steady cycle, its bending stress against the allowed stress, a
+/// strut's force or a wing's rotation ([`canvas::inspection_text`]).
+fn inspect_ui(app: &mut RingwingApp, ui: &egui::Ui, view: &render::View) {
+    app.layout.inspection = None;
+    if app.drag.is_some() || app.view.model_view != ModelView::Prb {
+        return;
+    }
+    let Some(pointer) = ui.input(|i| i.pointer.hover_pos()) else {
+        return;
+    };
+    let over_handle = app
+        .layout
+        .handle_positions
+        .iter()
+        .any(|(_, p)| p.distance(pointer) <= theme::HANDLE_RADIUS + 2.0);
+    if !view.rect.contains(pointer) || over_handle {
+        return;
+    }
+    let Some(solved) = app.jobs.solved.as_ref() else {
+        return;
+    };
+    let mech = &solved.lin.mechanism;
+    let rest = solved.lin.linear.system.rest();
+    let shown = app.shown_configuration().unwrap_or_else(|| rest.clone());
+    let drawn = crate::prb::pose(mech, &shown);
+    let tolerance = f64::from(INSPECT_REACH) / view.points_per_metre;
+    let Some(part) = canvas::part_at(
+        &drawn,
+        mech.ring.as_ref().map(|_| app.saved.design.ring.radius),
+        view.to_world(pointer),
+        tolerance,
+    ) else {
+        return;
+    };
+    // The instant shown at true scale (a mode's amplitude is arbitrary):
+    // the forced response, which is linear, evaluated at a small multiple.
+    let now = match app.view.motion {
+        Motion::Mode(_) => None,
+        motion => {
+            let motion_shown = (&shown - rest) / app.view.exaggeration.max(1e-9);
+            let largest = motion_shown.amax();
+            Some(if motion == Motion::Forced && largest > 0.0 {
+                let probe = 1e-6 / largest;
+                (rest + motion_shown * probe, 1.0 / probe)
+            } else {
+                (rest + motion_shown, 1.0)
+            })
+        }
+    };
+    let now_pose = now.as_ref().map(|(q, _)| crate::prb::pose(mech, q));
+    let cycle = solved.cycle.get_or_init(|| {
+        crate::analysis::steady_cycle(&solved.lin, solved.analysis.drive_hz)
+            .ok()
+            .flatten()
+    });
+    let text = canvas::inspection_text(
+        mech,
+        part,
+        &drawn,
+        now.as_ref()
+            .zip(now_pose.as_ref())
+            .map(|((q, gain), pose)| canvas::Instant {
+                q,
+                pose,
+                gain: *gain,
+            }),
+        cycle.as_ref(),
+    );
+    if text.is_empty() {
+        return;
+    }
+    egui::Area::new(egui::Id::unique("ringwing inspection"))
+        .fixed_pos(pointer + egui::vec2(14.0, 14.0))
+        .interactable(false)
+        .order(egui::Order::Tooltip)
+        .show(ui.ctx(), |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.label(&text);
+            });
+        });
+    app.layout.inspection = Some(text);
+}
+
+/// How near a part the pointer must be for its inspection, points.
+const INSPECT_REACH: f32 = 5.0;
 
 /// How much one point of wheel scrolling zooms (e-fold per 500 points).
 const WHEEL_ZOOM: f64 = 0.002;
@@ -244,10 +334,12 @@ fn handles_ui(
     design: &Design,
 ) {
     app.layout.handle_positions.clear();
+    app.layout.focused_handle = None;
     let handles: Vec<(Handle, [f64; 2], egui::Pos2)> = canvas::handles(design)
         .into_iter()
         .map(|(h, p)| (h, p, view.to_screen(p)))
         .collect();
+    let mut focused_draw = None;
     for (i, &(handle, p, screen)) in handles.iter().enumerate() {
         let nearest = handles
             .iter()
@@ -257,7 +349,7 @@ fn handles_ui(
             .fold(f32::INFINITY, f32::min);
         let reach = (0.5 * nearest).clamp(2.0, 1.5 * theme::HANDLE_RADIUS);
         app.layout.handle_positions.push((handle, screen));
-        let id = egui::Id::unique(("ringwing handle", format!("{handle:?}")));
+        let id = handle_id(handle);
         let response = ui
             .interact(
                 canvas::handle_rect(screen, reach),
@@ -266,7 +358,7 @@ fn handles_ui(
             )
             .on_hover_text(format!(
                 "{} ({}): drag it, or click it and use the arrow keys; Shift for a tenth of \
-                 the step",
+                 the step; Tab for the next handle under the pointer",
                 handle.label(),
                 canvas::handle_value(design, handle)
             ));
@@ -278,18 +370,87 @@ fn handles_ui(
         }
         let focused = response.has_focus();
         if focused {
-            nudge_handle(app, ui, id, design, (handle, p));
+            app.layout.focused_handle = Some(handle);
+            let under = handles_under(ui, &handles, i, &mut app.layout.tab_anchor);
+            nudge_handle(app, ui, id, design, (handle, p), under.len() > 1);
+            if let Some(next) = tab_target(ui, &under, i) {
+                ui.memory_mut(|m| m.request_focus(handle_id(handles[next].0)));
+            }
+            // Drawn last, over the handles it may overlap.
+            focused_draw = Some((handle, screen, active));
+        } else {
+            draw_handle(app, ui, view, palette, (handle, screen), false, active);
         }
-        draw_handle(
-            app,
-            ui,
-            view,
-            palette,
-            (handle, screen),
-            active || focused,
-            active,
-        );
     }
+    if let Some((handle, screen, active)) = focused_draw {
+        draw_handle(app, ui, view, palette, (handle, screen), true, active);
+    }
+}
+
+/// The widget id of `handle`'s circle.
+fn handle_id(handle: Handle) -> egui::Id {
+    egui::Id::unique(("ringwing handle", format!("{handle:?}")))
+}
+
+/// The handles under the pointer while handle `i` has focus: those within
+/// two handle radii of the pointer, nearest first, by their index in
+/// `handles`. The pointer's place is kept in `anchor` (the focused
+/// handle's where the pointer is more than three radii from it or gone),
+/// so that every handle of the list finds the same list: the cycle is
+/// stable.
+fn handles_under(
+    ui: &egui::Ui,
+    handles: &[(Handle, [f64; 2], egui::Pos2)],
+    i: usize,
+    anchor: &mut Option<egui::Pos2>,
+) -> Vec<usize> {
+    let reach = 2.0 * theme::HANDLE_RADIUS;
+    let own = handles[i].2;
+    let near = |p: &egui::Pos2| p.distance(own) <= 1.5 * reach;
+    if let Some(pointer) = ui.input(|input| input.pointer.hover_pos()).filter(near) {
+        *anchor = Some(pointer);
+    }
+    let centre = *anchor.get_or_insert(own);
+    let centre = if near(&centre) {
+        centre
+    } else {
+        *anchor = Some(own);
+        own
+    };
+    let mut under: Vec<(usize, f32)> = handles
+        .iter()
+        .enumerate()
+        .map(|(j, h)| (j, h.2.distance(centre)))
+        .filter(|(_, d)| *d <= reach)
+        .collect();
+    under.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+    under.into_iter().map(|(j, _)| j).collect()
+}
+
+/// Tab (Shift+Tab: backwards) on the focused handle `i`: the next of the
+/// handles `under` the pointer, in a cycle.
+fn tab_target(ui: &egui::Ui, under: &[usize], i: usize) -> Option<usize> {
+    let at = under.iter().position(|&j| j == i)?;
+    let n = under.len();
+    if n < 2 {
+        return None;
+    }
+    let backwards = ui.input_mut(|input| {
+        if input.consume_key(egui::Modifiers::SHIFT, egui::Key::Tab) {
+            Some(true)
+        } else if input.consume_key(egui::Modifiers::NONE, egui::Key::Tab) {
+            Some(false)
+        } else {
+            None
+        }
+    })?;
+    Some(
+        under[if backwards {
+            (at + n - 1) % n
+        } else {
+            (at + 1) % n
+        }],
+    )
 }
 
 /// A drag of `handle` (at rest at `p`, m): begins an edit, previews the
@@ -356,13 +517,16 @@ const FINE_STEP: f64 = 0.1;
 
 /// The arrow keys on the focused `handle` (widget `id`, at rest at `p`,
 /// m): each moves its target point by [`canvas::NUDGE`] (a tenth of it
-/// with Shift), one undo step.
+/// with Shift), one undo step. With `tab` the handle keeps the Tab key
+/// (to cycle through the handles under the pointer) from egui's focus
+/// order.
 fn nudge_handle(
     app: &mut RingwingApp,
     ui: &egui::Ui,
     id: egui::Id,
     design: &Design,
     (handle, p): (Handle, [f64; 2]),
+    tab: bool,
 ) {
     ui.memory_mut(|m| {
         m.set_focus_lock_filter(
@@ -370,6 +534,7 @@ fn nudge_handle(
             egui::EventFilter {
                 horizontal_arrows: true,
                 vertical_arrows: true,
+                tab,
                 ..Default::default()
             },
         );
@@ -401,31 +566,42 @@ fn nudge_handle(
     }
 }
 
-/// `handle`'s circle at `screen`, highlighted where `lit`; while it is
-/// dragged (`active`) its value, or why the drag is refused, beside it.
+/// `handle`'s circle at `screen`; the `focused` one drawn apart (filled,
+/// a wider ring) with its name and value beside it; while it is dragged
+/// (`active`) its value, or why the drag is refused.
 fn draw_handle(
     app: &RingwingApp,
     ui: &egui::Ui,
     view: &render::View,
     palette: &Palette,
     (handle, screen): (Handle, egui::Pos2),
-    lit: bool,
+    focused: bool,
     active: bool,
 ) {
-    let color = if lit {
-        palette.handle_active
+    let painter = ui.painter_at(view.rect);
+    if focused || active {
+        painter.circle_filled(
+            screen,
+            theme::HANDLE_RADIUS,
+            palette.handle_active.gamma_multiply(0.35),
+        );
+    }
+    let (color, width) = if focused || active {
+        (palette.handle_active, 3.0)
     } else {
-        palette.handle
+        (palette.handle, 2.0)
     };
-    ui.painter_at(view.rect).circle_stroke(
+    painter.circle_stroke(
         screen,
         theme::HANDLE_RADIUS,
-        egui::Stroke::new(2.0, color),
+        egui::Stroke::new(width, color),
     );
-    if active {
+    if focused || active {
+        let value = canvas::handle_value(&app.saved.design, handle);
         let (text, color) = match app.edit.as_ref().and_then(|e| e.refused.clone()) {
-            Some(reason) => (format!("refused: {reason}"), palette.refused),
-            None => (canvas::handle_value(&app.saved.design, handle), palette.ink),
+            Some(reason) if active => (format!("refused: {reason}"), palette.refused),
+            _ if active => (value, palette.ink),
+            _ => (format!("{}: {value}", handle.label()), palette.ink),
         };
         // One line, on the side of the handle with the room for it.
         let (pivot, offset) = if screen.x > view.rect.center().x {

@@ -108,6 +108,9 @@ pub struct Solved {
     pub forced: DVector<Complex64>,
     /// Time the solve took.
     pub solve_time: Duration,
+    /// The steady cycle part by part, worked out when a part is first
+    /// inspected (`None` inside: an undamped resonance, or it failed).
+    pub cycle: std::cell::OnceCell<Option<crate::analysis::SteadyCycle>>,
 }
 
 /// Wall-clock budget per frame for stepping the transient.
@@ -206,6 +209,15 @@ struct Layout {
     controls: Vec<(&'static str, egui::Rect)>,
     frame_time: Duration,
     last_frame: Option<Instant>,
+    /// What the hovered part's inspection says this frame.
+    inspection: Option<String>,
+    /// The canvas's view in the last frame.
+    view: Option<crate::render::View>,
+    /// The handle with keyboard focus in the last frame.
+    focused_handle: Option<Handle>,
+    /// Where the handles Tab cycles through are gathered (the pointer's
+    /// last place near the focused handle).
+    tab_anchor: Option<Pos2>,
 }
 
 /// What the design shown was opened from: a preset or a file, by the name
@@ -341,6 +353,10 @@ impl RingwingApp {
                 controls: Vec::new(),
                 frame_time: Duration::ZERO,
                 last_frame: None,
+                inspection: None,
+                view: None,
+                focused_handle: None,
+                tab_anchor: None,
             },
             wgpu,
             #[cfg(target_arch = "wasm32")]
@@ -601,6 +617,7 @@ impl RingwingApp {
             analysis: resolved.analysis,
             forced: resolved.forced,
             solve_time,
+            cycle: std::cell::OnceCell::new(),
         });
         self.saved.design = design;
         if let Motion::Mode(i) = self.view.motion
@@ -863,6 +880,22 @@ impl RingwingApp {
             "pinned {} as the reference: edit to compare",
             self.origin.label
         ));
+    }
+
+    /// The handle with keyboard focus in the last frame.
+    pub fn focused_handle(&self) -> Option<Handle> {
+        self.layout.focused_handle
+    }
+
+    /// Where the world point `p` (m) was on screen in the last frame.
+    pub fn to_screen(&self, p: [f64; 2]) -> Option<Pos2> {
+        self.layout.view.map(|v| v.to_screen(p))
+    }
+
+    /// What the inspection of the part under the pointer says, if the
+    /// pointer is over one.
+    pub fn inspection(&self) -> Option<&str> {
+        self.layout.inspection.as_deref()
     }
 
     /// The design pinned for comparison.
