@@ -943,14 +943,7 @@ fn a_dropped_design_file_opens_and_ctrl_s_saves() {
     );
 
     let path = std::env::temp_dir().join(format!("ringwing-drop-{}.json", std::process::id()));
-    let design = harness.state().design().clone();
-    harness.state_mut().replace_saved(Saved {
-        design: design.clone(),
-        preset: "design3".to_owned(),
-        path: path.to_str().unwrap().to_owned(),
-        ..Saved::default()
-    });
-    harness.run_steps(1);
+    let design = at_path(&mut harness, &path);
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::S);
     harness.run_steps(2);
     let saved =
@@ -1118,4 +1111,96 @@ fn tab_cycles_the_handles_under_the_pointer() {
         seen.last().copied(),
         "Shift+Tab goes back"
     );
+}
+
+/// A design's name and description are edited under "About this design"
+/// (one undo step each), so that a design saved from a preset says what it
+/// is; the heading follows the name.
+#[test]
+fn the_design_is_named_and_described_in_the_panel() {
+    let mut harness = harness_sized("design3", [1280.0, 2400.0]);
+    let before = harness.state().design().clone();
+    harness.get_by_label("About this design").click();
+    harness.run_steps(2);
+    for (label, text) in [
+        ("name", "Stiffer Design 3"),
+        ("description", "Design 3 with a thicker ring."),
+    ] {
+        harness.get_by_label(label).click();
+        harness.run_steps(1);
+        harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        harness.get_by_label(label).type_text(text);
+        harness.run_steps(1);
+        // Focus leaves the field (Escape): the edit is proposed.
+        harness.key_press(egui::Key::Escape);
+        harness.run_steps(2);
+    }
+    let after = harness.state().design().clone();
+    assert_eq!(after.name, "Stiffer Design 3");
+    assert_eq!(after.description, "Design 3 with a thicker ring.");
+    assert!(
+        harness
+            .query_by_label("Stiffer Design 3 (modified)")
+            .is_some(),
+        "the heading follows the name"
+    );
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design().name, "Stiffer Design 3");
+    assert_eq!(harness.state().design().description, before.description);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &before, "two undo steps");
+}
+
+/// Export SVG writes the structure to scale beside the typed path: an SVG
+/// document in millimetres (its width between the ring's diameter and the
+/// wings' span plus margins), lines for the parts, the scale bar, and the
+/// notice with the path.
+#[test]
+fn export_svg_writes_the_structure_to_scale() {
+    let path = std::env::temp_dir().join(format!("ringwing-svg-{}.json", std::process::id()));
+    let mut harness = harness("design3");
+    let design = at_path(&mut harness, &path);
+    harness.get_by_label("Export SVG").click();
+    harness.run_steps(2);
+    let svg_path = path.with_extension("svg");
+    let text = std::fs::read_to_string(&svg_path).unwrap();
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(
+        notice.starts_with("exported ") && notice.ends_with(".svg"),
+        "{notice}"
+    );
+    assert!(text.starts_with("<svg "), "{text}");
+    let width: f64 = text
+        .split("width=\"")
+        .nth(1)
+        .and_then(|w| w.split("mm\"").next())
+        .and_then(|w| w.parse().ok())
+        .unwrap();
+    let span = 2.0 * (design.ring.radius + design.wing.span) * 1e3;
+    assert!(
+        width > 2.0 * design.ring.radius * 1e3 && width < 1.3 * span,
+        "{width} mm wide"
+    );
+    assert!(text.matches("<line ").count() > 50, "the parts");
+    assert!(text.contains(" mm</text>"), "the scale bar");
+    std::fs::remove_file(&svg_path).unwrap();
+}
+
+/// Types `path` as the file path of `harness`'s design (Design 3), which it
+/// returns.
+fn at_path(
+    harness: &mut Harness<'static, RingwingApp>,
+    path: &std::path::Path,
+) -> ringwing::design::Design {
+    let design = harness.state().design().clone();
+    harness.state_mut().replace_saved(Saved {
+        design: design.clone(),
+        preset: "design3".to_owned(),
+        path: path.to_str().unwrap().to_owned(),
+        ..Saved::default()
+    });
+    harness.run_steps(2);
+    design
 }

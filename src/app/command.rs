@@ -63,6 +63,8 @@ pub enum Command {
     Load,
     /// Export the plotted frequency response and start-up as CSV.
     ExportCsv,
+    /// Export the structure to scale as SVG.
+    ExportSvg,
     /// Run the design checks on the design shown.
     RunChecks,
     /// Set the parameter at `key` (a row of the parameter table) to the

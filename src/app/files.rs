@@ -4,10 +4,15 @@
 
 use eframe::egui;
 
+use num_complex::Complex64;
+
+use super::canvas;
+use super::theme::Palette;
 use super::{Command, RingwingApp};
 use crate::analysis::StartUp as _;
 #[cfg(not(target_arch = "wasm32"))]
 use crate::design::Design;
+use crate::render::{self, Scene};
 use crate::report::csv;
 
 /// The largest design file opened, bytes (a design JSON is a few kB).
@@ -117,6 +122,13 @@ pub fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         ("save", "Save", save, Command::Save),
         ("load", load.0, load.1, Command::Load),
         ("export csv", "Export CSV", export, Command::ExportCsv),
+        (
+            "export svg",
+            "Export SVG",
+            "The structure to scale as SVG, at rest and at the forced response's largest \
+             amplitude, with its scale bar",
+            Command::ExportSvg,
+        ),
     ] {
         let button = ui.button(label).on_hover_text(tooltip);
         app.layout.controls.push((name, button.rect));
@@ -187,6 +199,77 @@ pub fn export_csv(app: &mut RingwingApp) {
     if app.message.is_none() {
         app.notice = Some(format!("exported {}", written.join(" and ")));
     }
+}
+
+/// Writes the canvas's picture as SVG beside the typed path; the message
+/// says why not.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn export_svg(app: &mut RingwingApp) {
+    let Some(text) = picture(app) else {
+        app.message = Some("nothing to export: the design has not been solved".to_owned());
+        return;
+    };
+    let stem = app
+        .saved
+        .path
+        .strip_suffix(".json")
+        .unwrap_or(&app.saved.path);
+    let path = format!("{stem}.svg");
+    match std::fs::write(&path, text) {
+        Ok(()) => app.notice = Some(format!("exported {}", shown_path(&path))),
+        Err(e) => app.message = Some(format!("cannot write {path}: {e}")),
+    }
+}
+
+/// Downloads the canvas's picture as SVG; the message says why not.
+#[cfg(target_arch = "wasm32")]
+pub fn export_svg(app: &mut RingwingApp) {
+    let Some(text) = picture(app) else {
+        app.message = Some("nothing to export: the design has not been solved".to_owned());
+        return;
+    };
+    let name = format!("{}.svg", stem(app));
+    app.message = super::web::download(&name, &text, "image/svg+xml").err();
+    if app.message.is_none() {
+        app.notice = Some(format!("downloaded {name}"));
+    }
+}
+
+/// The picture for a report: the structure to scale at rest (the ghost)
+/// and at the instant of the forced response's largest displacement, in
+/// the light theme's colours, with a scale bar; line widths as on the
+/// canvas.
+fn picture(app: &RingwingApp) -> Option<String> {
+    let solved = app.jobs.solved.as_ref()?;
+    let design = &app.saved.design;
+    let mech = &solved.lin.mechanism;
+    let rest = solved.lin.linear.system.rest();
+    let palette = Palette::for_visuals(&egui::Visuals::light());
+    let mut scene = Scene::default();
+    canvas::structure(
+        design,
+        mech,
+        rest,
+        &palette,
+        Some(palette.ghost),
+        &mut scene,
+    );
+    let at = |k: usize| {
+        let phase = 2.0 * std::f64::consts::PI * k as f64 / 72.0;
+        let e = Complex64::new(phase.cos(), phase.sin());
+        solved.forced.map(|z| (z * e).im)
+    };
+    let largest = (0..72)
+        .map(at)
+        .max_by(|a, b| a.amax().total_cmp(&b.amax()))?;
+    canvas::structure(design, mech, &(rest + largest), &palette, None, &mut scene);
+    let points_per_metre = app.layout.view.map_or(4000.0, |v| v.points_per_metre);
+    Some(render::svg(
+        &scene,
+        points_per_metre,
+        canvas::bar_length(points_per_metre),
+        &design.name,
+    ))
 }
 
 /// The stem of the browser's download names.

@@ -712,6 +712,7 @@ impl RingwingApp {
             Command::Save => files::save(self),
             Command::Load => files::load(self),
             Command::ExportCsv => files::export_csv(self),
+            Command::ExportSvg => files::export_svg(self),
             Command::Tune { key, target_hz } => self.tune(key, target_hz),
             Command::PinReference => self.pin_reference(),
             Command::ClearReference => {

@@ -233,6 +233,7 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         } else {
             ui.heading(&design.name);
         }
+        about_ui(app, ui, &design);
         tune_ui(app, ui);
         for group in Group::ALL {
             egui::CollapsingHeader::new(group.title())
@@ -254,6 +255,55 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         }
         positions_ui(app, ui, &design);
     });
+}
+
+/// The design's own name and description, as saved in its file: each an
+/// edit (one undo step) when its field loses focus, so that a design saved
+/// from a preset need not keep the preset's.
+fn about_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
+    egui::CollapsingHeader::new("About this design")
+        .id_salt("about")
+        .show(ui, |ui| {
+            text_field(app, ui, "name", &design.name, false, |d, t| d.name = t);
+            text_field(app, ui, "description", &design.description, true, |d, t| {
+                d.description = t
+            });
+        });
+}
+
+/// A text field for `value` under `label`: the text typed is kept while
+/// the field has focus and proposed through `set` when it loses it.
+fn text_field(
+    app: &mut RingwingApp,
+    ui: &mut egui::Ui,
+    label: &str,
+    value: &str,
+    multiline: bool,
+    set: fn(&mut Design, String),
+) {
+    let id = egui::Id::unique(("ringwing about", label));
+    let mut text = ui
+        .data_mut(|d| d.get_temp::<String>(id))
+        .unwrap_or_else(|| value.to_owned());
+    let title = ui.label(label);
+    let edit = if multiline {
+        egui::TextEdit::multiline(&mut text).desired_rows(4)
+    } else {
+        egui::TextEdit::singleline(&mut text)
+    };
+    let response = ui
+        .add(edit.desired_width(f32::INFINITY))
+        .labelled_by(title.id);
+    if response.has_focus() {
+        ui.data_mut(|d| d.insert_temp(id, text));
+    } else {
+        ui.data_mut(|d| d.remove::<String>(id));
+        if response.lost_focus() && text != value {
+            let mut candidate = app.saved.design.clone();
+            set(&mut candidate, text);
+            app.commands.push(Command::Propose(candidate));
+        }
+    }
 }
 
 /// The Tune row: the parameter to vary, the flapping frequency wanted (Hz)

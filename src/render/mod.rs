@@ -6,6 +6,10 @@
 //! nothing of rings, wings or the solver. Where no wgpu device is available
 //! (a GL backend) the same scene is drawn with egui's painter.
 
+mod svg;
+
+pub use svg::svg;
+
 use eframe::egui::{self, Color32, Pos2, Rect};
 use eframe::egui_wgpu::{self, wgpu};
 
