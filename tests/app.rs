@@ -193,15 +193,18 @@ fn an_invalid_drag_is_refused_with_its_reason() {
 #[test]
 fn design3_snapshot() {
     let mut harness = harness_sized("design3", [1100.0, 700.0]);
+    settled_snapshot(&mut harness, "design3");
+}
+
+/// An image snapshot `name` once the start-up and the live FE check are
+/// done (the timings, which vary, masked).
+fn settled_snapshot(harness: &mut Harness<'static, RingwingApp>, name: &str) {
     harness.state_mut().finish_start_up();
-    wait_until(&mut harness, 1000, "the FE check", RingwingApp::fe_check_hz);
+    wait_until(harness, 1000, "the FE check", RingwingApp::fe_check_hz);
     harness.run_steps(3);
     let timings = harness.state().timings_rect();
     harness.mask(timings.expand(2.0));
-    harness.snapshot_options(
-        "design3",
-        &egui_kittest::SnapshotOptions::new().threshold(2.0),
-    );
+    harness.snapshot_options(name, &egui_kittest::SnapshotOptions::new().threshold(2.0));
 }
 
 /// A clicked handle takes keyboard focus; the arrow keys nudge it by
@@ -750,6 +753,7 @@ fn the_canvas_zooms_about_the_pointer_pans_and_fits() {
         zoomed.distance(expected) < 0.5,
         "zoomed about the pointer: {zoomed:?}, expected {expected:?}"
     );
+    settled_snapshot(&mut harness, "design3_zoomed");
     let delta = egui::vec2(30.0, -20.0);
     press_and_move(&mut harness, centre, delta, 4);
     harness.drop_at(centre + delta);

@@ -21,10 +21,11 @@ thread_local! {
 /// `fe_flapping_frequency_hz` and `fe_solve_seconds` (once the FE view has
 /// solved the design's modes), `fe_largest_rotation_rad` and
 /// `fe_start_up_seconds` (once its start-up has run),
-/// `message`, `fragment`, `frames`, `backend`, `handles` (each `{label, x, y}`) and
-/// `symmetric`, and `controls` (`symmetric`, `save`, `load`, `export csv`,
-/// `model prb`, `model fe`, each `{x, y}`); positions in CSS pixels from the canvas's top
-/// left corner.
+/// `message`, `fragment`, `frames`, `backend`, `handles` (each `{label, x, y}`),
+/// `symmetric`, `controls` (the named buttons: `symmetric`, `save`, `load`,
+/// `export csv`, `model prb`, `model fe`, `pin reference`, …, each `{x, y}`)
+/// and `reference` (the pinned design's name, or null); positions in CSS
+/// pixels from the canvas's top left corner.
 pub fn state_json() -> String {
     STATE.with(|s| s.borrow().clone())
 }
@@ -235,6 +236,7 @@ pub fn each_frame(app: &mut RingwingApp) {
         "handles": handles,
         "symmetric": app.saved.symmetric,
         "controls": controls,
+        "reference": app.reference.as_ref().map(|r| r.label.clone()),
     });
     STATE.with(|s| *s.borrow_mut() = state.to_string());
 }

@@ -1,7 +1,6 @@
 //! Small dense linear algebra the solver needs beyond nalgebra.
 
 use nalgebra::DMatrix;
-use num_complex::Complex64;
 
 /// A basis of the null space of `a` (m × n), the rank of `a`, and the free
 /// columns (the coordinates chosen as independent: row f of the basis is the
@@ -102,56 +101,6 @@ pub fn low_rank_factor(a: &DMatrix<f64>, rel_tol: f64) -> DMatrix<f64> {
     DMatrix::from_fn(n, columns.len(), |i, c| columns[c][i])
 }
 
-/// Solves the small complex system A y = b in place (A: n × n by rows in
-/// `a`, overwritten; b in `b`, becomes y) by Gaussian elimination with
-/// partial pivoting; `false` when a pivot vanishes. For the r × r
-/// capacitance that the modal frequency response solves at every
-/// frequency (r, the damping's rank, is a few): nalgebra's generic LU
-/// allocates and pivots through views, and cost more there than the rest
-/// of the point.
-pub fn solve_small(a: &mut [Complex64], b: &mut [Complex64]) -> bool {
-    let n = b.len();
-    if a.len() != n * n {
-        return false;
-    }
-    for col in 0..n {
-        let Some(pivot) = (col..n).max_by(|&i, &j| {
-            a[i * n + col]
-                .norm_sqr()
-                .total_cmp(&a[j * n + col].norm_sqr())
-        }) else {
-            return false;
-        };
-        let p = a[pivot * n + col];
-        if p.norm_sqr() == 0.0 || !p.is_finite() {
-            return false;
-        }
-        if pivot != col {
-            for c in 0..n {
-                a.swap(pivot * n + c, col * n + c);
-            }
-            b.swap(pivot, col);
-        }
-        for row in col + 1..n {
-            let factor = a[row * n + col] / p;
-            if factor == Complex64::new(0.0, 0.0) {
-                continue;
-            }
-            for c in col..n {
-                let upper = a[col * n + c];
-                a[row * n + c] -= factor * upper;
-            }
-            let upper = b[col];
-            b[row] -= factor * upper;
-        }
-    }
-    for row in (0..n).rev() {
-        let known: Complex64 = (row + 1..n).map(|c| a[row * n + c] * b[c]).sum();
-        b[row] = (b[row] - known) / a[row * n + row];
-    }
-    true
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -181,29 +130,5 @@ mod tests {
         assert_eq!(l.ncols(), 3);
         assert!((&l * l.transpose() - &a).amax() < 1e-12 * a.amax());
         assert_eq!(low_rank_factor(&DMatrix::zeros(4, 4), 1e-12).ncols(), 0);
-    }
-
-    #[test]
-    fn small_complex_solve_matches_nalgebra() {
-        let n = 6;
-        let m = DMatrix::from_fn(n, n, |r, c| {
-            Complex64::new(
-                ((r * 5 + c * 3) % 7) as f64 - 3.0,
-                if r == c { -0.5 } else { 0.1 * (r + c) as f64 },
-            )
-        });
-        let rhs = nalgebra::DVector::from_fn(n, |r, _| Complex64::new(r as f64 - 2.0, 1.0));
-        let expected = m.clone().lu().solve(&rhs).unwrap();
-        let mut a: Vec<Complex64> = (0..n * n).map(|i| m[(i / n, i % n)]).collect();
-        let mut b: Vec<Complex64> = rhs.iter().copied().collect();
-        assert!(solve_small(&mut a, &mut b));
-        for (y, e) in b.iter().zip(expected.iter()) {
-            assert!((y - e).norm() < 1e-12 * e.norm().max(1.0));
-        }
-        let mut singular = vec![Complex64::new(1.0, 0.0); 4];
-        assert!(!solve_small(
-            &mut singular,
-            &mut [Complex64::new(1.0, 0.0); 2]
-        ));
     }
 }

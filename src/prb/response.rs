@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-use super::linalg::{low_rank_factor, solve_small};
+use super::linalg::low_rank_factor;
 use super::linear::LinearModel;
 use super::modal::ModalAnalysis;
 use crate::error::{Error, Result};
@@ -311,24 +311,24 @@ impl ModalResponse {
         let sums = moments * inverse;
         let r = self.rank;
         let triangle = r * (r + 1) / 2;
-        // The capacitance I/(iω) + Uᵀ D⁻¹ U (by rows) and its right-hand side.
-        let mut t = vec![Complex64::new(0.0, 0.0); r * r];
-        let mut next = 0;
-        for a in 0..r {
-            t[a * r + a] = Complex64::new(sums[next], -1.0 / omega);
-            for b in a + 1..r {
-                let s = Complex64::new(sums[next + b - a], 0.0);
-                t[a * r + b] = s;
-                t[b * r + a] = s;
+        let y = if r > 0 {
+            // The capacitance I/(iω) + Uᵀ D⁻¹ U and its right-hand side.
+            let mut t = DMatrix::from_element(r, r, Complex64::new(0.0, 0.0));
+            let mut next = 0;
+            for a in 0..r {
+                t[(a, a)] = Complex64::new(sums[next], -1.0 / omega);
+                for b in a + 1..r {
+                    let s = Complex64::new(sums[next + b - a], 0.0);
+                    t[(a, b)] = s;
+                    t[(b, a)] = s;
+                }
+                next += r - a;
             }
-            next += r - a;
-        }
-        let mut y: Vec<Complex64> = (0..r)
-            .map(|a| Complex64::new(force * sums[triangle + a], 0.0))
-            .collect();
-        if !solve_small(&mut t, &mut y) {
-            return None;
-        }
+            let rhs = DVector::from_fn(r, |a, _| Complex64::new(force * sums[triangle + a], 0.0));
+            t.lu().solve(&rhs)?
+        } else {
+            DVector::zeros(0)
+        };
         let output = |o: usize| -> Complex64 {
             let base = triangle + r + o * (r + 1);
             let coupling: Complex64 = (0..r).map(|a| y[a] * sums[base + 1 + a]).sum();

@@ -312,6 +312,54 @@ const f3 = cliFlapping("design3");
   s = await frames(page);
   check(Math.abs(s.flapping_frequency_hz - dragged.flapping_frequency_hz) < 1e-9, "Ctrl+Z undoes the load");
 
+  // A design file dropped onto the page opens; Ctrl+Z undoes it.
+  const droppedDesign = { ...edited, ring: { ...edited.ring, thickness: 0.00015 } };
+  const droppedPath = path.join(scratch, "dropped.json");
+  fs.writeFileSync(droppedPath, JSON.stringify(droppedDesign));
+  await page.evaluate((text) => {
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([text], "dropped.json", { type: "application/json" }));
+    const canvas = document.querySelector("canvas");
+    for (const type of ["dragenter", "dragover", "drop"]) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    }
+  }, JSON.stringify(droppedDesign));
+  s = await frames(page, 8);
+  const droppedHz = cliFlapping(droppedPath);
+  check(
+    nativeAgrees(s.flapping_frequency_hz, droppedHz) && s.message === null,
+    `a dropped design file opens (${s.flapping_frequency_hz.toFixed(6)} Hz, command line ${droppedHz.toFixed(6)} Hz; message ${s.message})`,
+  );
+  await page.keyboard.press("Control+Z");
+  s = await frames(page);
+  check(Math.abs(s.flapping_frequency_hz - dragged.flapping_frequency_hz) < 1e-9, "Ctrl+Z undoes the drop");
+
+  // The wheel zooms about the pointer; F fits again.
+  {
+    const before = s.handles.find((h) => h.label === "wing 0 hinge handle");
+    const box = structureBox(s);
+    const centre = { x: box.x + box.w / 2, y: box.y + box.h / 2 };
+    await page.mouse.move(centre.x, centre.y);
+    await page.mouse.wheel(0, -300);
+    s = await frames(page, 6);
+    const after = s.handles.find((h) => h.label === "wing 0 hinge handle");
+    const ratio = Math.hypot(after.x - centre.x, after.y - centre.y) / Math.hypot(before.x - centre.x, before.y - centre.y);
+    check(ratio > 1.2, `the wheel zooms the canvas about the pointer (a handle ${ratio.toFixed(2)} times as far from it)`);
+    await page.keyboard.press("f");
+    s = await frames(page, 4);
+    const fitted = s.handles.find((h) => h.label === "wing 0 hinge handle");
+    check(Math.hypot(fitted.x - before.x, fitted.y - before.y) < 1, "F fits the structure again");
+  }
+
+  // Compare: pin the design as the reference, then clear it.
+  await page.mouse.click(s.controls["pin reference"].x, s.controls["pin reference"].y);
+  s = await frames(page, 4);
+  check(typeof s.reference === "string", `Pin as reference pins the design (reference ${s.reference})`);
+  await page.screenshot({ path: path.join(shots, "web-compare.png") });
+  await page.mouse.click(s.controls["clear reference"].x, s.controls["clear reference"].y);
+  s = await frames(page, 4);
+  check(s.reference === null, "Clear reference ends the comparison");
+
   // Reopened without a fragment, local storage brings the design back (the
   // app writes it there every second).
   await page.waitForTimeout(1500);
