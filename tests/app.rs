@@ -996,12 +996,7 @@ fn compare_pins_a_reference_and_lists_what_differs() {
             .is_some(),
         "the row names the hinge in degrees"
     );
-    let timings = harness.state().timings_rect();
-    harness.mask(timings.expand(2.0));
-    harness.snapshot_options(
-        "design3_compare",
-        &egui_kittest::SnapshotOptions::new().threshold(2.0),
-    );
+    settled_snapshot(&mut harness, "design3_compare");
     harness.get_by_label("Clear reference").click();
     harness.run_steps(2);
     assert!(harness.state().reference().is_none());

@@ -368,27 +368,39 @@ fn drives_an_undamped_resonance(lin: &Linearised, drive_hz: f64) -> bool {
 /// to count as at resonance.
 const UNDAMPED_RESONANCE: f64 = 1e-6;
 
-/// The instants of the linear model's steady cycle at `drive_hz`, each at a
-/// small multiple of the motion, with the gain that scales what is
-/// evaluated there back to the true motion (stresses, forces and the
-/// stroke are linear in it; a large rotation superposed linearly would
-/// stretch the flexures). `None` at an undamped resonance, which has no
-/// steady cycle.
-fn steady_configurations(
-    lin: &Linearised,
-    drive_hz: f64,
-) -> Result<Option<(Vec<DVector<f64>>, f64)>> {
-    if drives_an_undamped_resonance(lin, drive_hz) {
-        return Ok(None);
-    }
-    let forced = lin.forced_response(drive_hz)?;
-    let rest = rest_configuration(&lin.mechanism);
-    let largest = forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
-    let scale = if largest > 0.0 {
+/// The scale that brings a linear motion whose largest coordinate is
+/// `largest` (m or rad) down to [`ENERGY_PROBE_ROTATION`], where what is
+/// evaluated (stresses, forces, the stroke) is the linear model's; 1 for
+/// no motion. Divide what is evaluated there by it.
+pub fn probe_scale(largest: f64) -> f64 {
+    if largest > 0.0 {
         ENERGY_PROBE_ROTATION / largest
     } else {
         1.0
-    };
+    }
+}
+
+/// The instants of the linear model's steady cycle.
+struct SteadyInstants {
+    /// Each instant at a small multiple of the motion ([`probe_scale`]: a
+    /// large rotation superposed linearly would stretch the flexures).
+    configurations: Vec<DVector<f64>>,
+    /// The gain that scales what is evaluated there back to the motion.
+    gain: f64,
+    /// The response's complex amplitude in independent coordinates.
+    amplitude: DVector<num_complex::Complex64>,
+}
+
+/// The instants of the steady cycle at `drive_hz`; `None` at an undamped
+/// resonance, which has no steady cycle.
+fn steady_configurations(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyInstants>> {
+    if drives_an_undamped_resonance(lin, drive_hz) {
+        return Ok(None);
+    }
+    let x = modal_harmonic_solution(&lin.linear, &lin.modal, lin.force_amplitude(), drive_hz)?;
+    let forced = lin.linear.to_body_complex(&x);
+    let rest = rest_configuration(&lin.mechanism);
+    let scale = probe_scale(forced.iter().map(|z| z.norm()).fold(0.0, f64::max));
     let configurations = (0..CYCLE_SAMPLES)
         .map(|k| {
             let phase = 2.0 * std::f64::consts::PI * k as f64 / CYCLE_SAMPLES as f64;
@@ -401,7 +413,11 @@ fn steady_configurations(
             )
         })
         .collect();
-    Ok(Some((configurations, 1.0 / scale)))
+    Ok(Some(SteadyInstants {
+        configurations,
+        gain: 1.0 / scale,
+        amplitude: x,
+    }))
 }
 
 /// The linear model's steady cycle at the drive frequency, part by part:
@@ -435,7 +451,12 @@ pub fn ring_bending_stress(mech: &Mechanism, q: &DVector<f64>, pose: &Pose) -> O
 /// The steady cycle of `lin` (in its own PRB model) at `drive_hz`; `None`
 /// at an undamped resonance, which has none.
 pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycle>> {
-    let Some((configurations, gain)) = steady_configurations(lin, drive_hz)? else {
+    let Some(SteadyInstants {
+        configurations,
+        gain,
+        amplitude: x,
+    }) = steady_configurations(lin, drive_hz)?
+    else {
         return Ok(None);
     };
     let mech = &lin.mechanism;
@@ -460,7 +481,6 @@ pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycl
         let ring = ring_bending_stress(mech, q, &p).unwrap_or(0.0);
         cycle.ring_stress = cycle.ring_stress.max(gain * ring);
     }
-    let x = modal_harmonic_solution(&lin.linear, &lin.modal, lin.force_amplitude(), drive_hz)?;
     cycle.wing_rotation = lin
         .linear
         .wing_root_rows
@@ -634,7 +654,7 @@ pub fn ring_energy_share(lin: &Linearised) -> Result<f64> {
             "the flapping mode does not move".to_owned(),
         ));
     }
-    let q = rest_configuration(&lin.mechanism) + &mode.shape * (ENERGY_PROBE_ROTATION / largest);
+    let q = rest_configuration(&lin.mechanism) + &mode.shape * probe_scale(largest);
     let energies = strain_energies(&lin.mechanism, &q);
     Ok(energies.ring / energies.total())
 }
@@ -654,9 +674,9 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
     // The steady cycle of the linear model (none at an undamped resonance).
     let mut steady = Extremes::new(flexure_count, 0);
     match steady_configurations(&lin, drive)? {
-        Some((configurations, gain)) => {
-            for q in &configurations {
-                steady.add(mech, &[], q, gain);
+        Some(instants) => {
+            for q in &instants.configurations {
+                steady.add(mech, &[], q, instants.gain);
             }
         }
         None => steady.unbounded(),

@@ -13,7 +13,8 @@ pub use checks::{
     BUCKLING_MARGIN, Bound, CLAMPED_PINNED_LENGTH_FACTOR, CLEARANCE_CAUTION, Check, CheckSettings,
     DEFAULT_MASS_TARGET, DesignChecks, LEVER_CAUTION, Part, RING_ENERGY_SHARE, RING_STROKE_CAUTION,
     RING_STROKE_LIMIT, Rule, STRESS_CAUTION, SteadyCycle, Verdict, clamped_pinned_buckling_load,
-    design_checks, ring_bending_stress, ring_energy_share, segment_distance, steady_cycle,
+    design_checks, probe_scale, ring_bending_stress, ring_energy_share, segment_distance,
+    steady_cycle,
 };
 pub use energy::{EnergyBalance, energy_balance};
 pub use fe::{

@@ -680,17 +680,9 @@ pub fn inspection_text(
                 return String::new();
             };
             if let Some(w) = member.role.wing() {
-                // The member's own body: the m-th body with ends.
-                let body = mech
-                    .bodies
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, b)| b.ends.is_some())
-                    .nth(m)
-                    .map(|(b, _)| b);
+                let b = member.body;
                 let turned = now
-                    .zip(body)
-                    .and_then(|(n, b)| n.q.get(3 * b + 2).map(|r| n.gain * r))
+                    .and_then(|n| n.q.get(3 * b + 2).map(|r| n.gain * r))
                     .map_or_else(String::new, |r| format!("{:.1}° now, ", r.to_degrees()));
                 format!(
                     "wing {w}\nrotation: {turned}root {}",

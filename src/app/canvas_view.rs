@@ -187,13 +187,12 @@ fn inspect_ui(app: &mut RingwingApp, ui: &egui::Ui, view: &render::View) {
         Motion::Mode(_) => None,
         motion => {
             let motion_shown = (&shown - rest) / app.view.exaggeration.max(1e-9);
-            let largest = motion_shown.amax();
-            Some(if motion == Motion::Forced && largest > 0.0 {
-                let probe = 1e-6 / largest;
-                (rest + motion_shown * probe, 1.0 / probe)
+            let scale = if motion == Motion::Forced {
+                crate::analysis::probe_scale(motion_shown.amax())
             } else {
-                (rest + motion_shown, 1.0)
-            })
+                1.0
+            };
+            Some((rest + motion_shown * scale, 1.0 / scale))
         }
     };
     let now_pose = now.as_ref().map(|(q, _)| crate::prb::pose(mech, q));
@@ -407,16 +406,12 @@ fn handles_under(
     let reach = 2.0 * theme::HANDLE_RADIUS;
     let own = handles[i].2;
     let near = |p: &egui::Pos2| p.distance(own) <= 1.5 * reach;
-    if let Some(pointer) = ui.input(|input| input.pointer.hover_pos()).filter(near) {
-        *anchor = Some(pointer);
-    }
-    let centre = *anchor.get_or_insert(own);
-    let centre = if near(&centre) {
-        centre
-    } else {
-        *anchor = Some(own);
-        own
+    let pointer = ui.input(|input| input.pointer.hover_pos()).filter(near);
+    let centre = match pointer.or(*anchor) {
+        Some(p) if near(&p) => p,
+        _ => own,
     };
+    *anchor = Some(centre);
     let mut under: Vec<(usize, f32)> = handles
         .iter()
         .enumerate()
@@ -579,14 +574,15 @@ fn draw_handle(
     active: bool,
 ) {
     let painter = ui.painter_at(view.rect);
-    if focused || active {
+    let lit = focused || active;
+    if lit {
         painter.circle_filled(
             screen,
             theme::HANDLE_RADIUS,
             palette.handle_active.gamma_multiply(0.35),
         );
     }
-    let (color, width) = if focused || active {
+    let (color, width) = if lit {
         (palette.handle_active, 3.0)
     } else {
         (palette.handle, 2.0)
@@ -596,7 +592,7 @@ fn draw_handle(
         theme::HANDLE_RADIUS,
         egui::Stroke::new(width, color),
     );
-    if focused || active {
+    if lit {
         let value = canvas::handle_value(&app.saved.design, handle);
         let (text, color) = match app.edit.as_ref().and_then(|e| e.refused.clone()) {
             Some(reason) if active => (format!("refused: {reason}"), palette.refused),

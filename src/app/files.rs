@@ -18,11 +18,10 @@ use crate::report::csv;
 /// The largest design file opened, bytes (a design JSON is a few kB).
 pub const MAX_DESIGN_FILE_BYTES: usize = 1_000_000;
 
-/// Opens the first design JSON dropped onto the window this frame as
-/// [`Command::OpenFile`]: natively read from its path (which Save and Load
-/// then use); in the browser read asynchronously and opened when it
-/// arrives, as a picked file is. A file that is not a design says why and
-/// the design is kept.
+/// Opens the first design JSON dropped onto the window this frame:
+/// natively by [`load`] from its path (which Save and Load then use); in
+/// the browser read asynchronously and opened when it arrives, as a picked
+/// file is. A file that is not a design says why and the design is kept.
 pub fn open_dropped(app: &mut RingwingApp, ctx: &egui::Context) {
     let Some(file) = ctx.input(|i| i.raw.dropped_files.first().cloned()) else {
         return;
@@ -31,26 +30,19 @@ pub fn open_dropped(app: &mut RingwingApp, ctx: &egui::Context) {
     {
         app.message = super::web::read_dropped(app, file).err();
     }
+    // Natively: the dropped file's path becomes the typed one, and Load
+    // opens it as it opens a typed path.
     #[cfg(not(target_arch = "wasm32"))]
-    {
-        let name = shown_path(&file.path().display().to_string());
-        let size = std::fs::metadata(file.path()).map_or(0, |m| m.len());
-        let opened = if size > MAX_DESIGN_FILE_BYTES as u64 {
-            Err(too_large(&name, size as f64))
-        } else {
-            file.bytes()
-                .map_err(|e| format!("cannot read {name}: {e}"))
-                .and_then(|bytes| design_text(&name, bytes))
-                .and_then(|text| Design::from_json(&text, &name).map_err(|e| e.to_string()))
-        };
-        match opened {
-            Ok(design) => {
-                if let Some(path) = file.path().to_str() {
-                    path.clone_into(&mut app.saved.path);
-                }
-                app.commands.push(Command::OpenFile { name, design });
-            }
-            Err(e) => app.message = Some(e),
+    match file.path().to_str() {
+        Some(path) => {
+            path.clone_into(&mut app.saved.path);
+            app.commands.push(Command::Load);
+        }
+        None => {
+            app.message = Some(format!(
+                "cannot open {}: its path is not UTF-8",
+                file.path().display()
+            ));
         }
     }
 }
@@ -161,30 +153,41 @@ fn shown_path(path: &str) -> String {
     std::path::absolute(path).map_or_else(|_| path.to_owned(), |p| p.display().to_string())
 }
 
-/// Proposes the design JSON at the typed path; the message says why not.
+/// Proposes the design JSON at the typed path; the message says why not
+/// (a file over [`MAX_DESIGN_FILE_BYTES`] or not text is refused unread or
+/// unparsed, as in the browser).
 #[cfg(not(target_arch = "wasm32"))]
 pub fn load(app: &mut RingwingApp) {
-    match std::fs::read_to_string(&app.saved.path) {
-        Ok(text) => match Design::from_json(&text, &app.saved.path) {
-            Ok(design) => app.apply(Command::OpenFile {
-                name: shown_path(&app.saved.path),
-                design,
-            }),
-            Err(e) => app.message = Some(e.to_string()),
-        },
-        Err(e) => app.message = Some(format!("cannot read {}: {e}", app.saved.path)),
+    let path = app.saved.path.clone();
+    let size = std::fs::metadata(&path).map_or(0, |m| m.len());
+    let opened = if size > MAX_DESIGN_FILE_BYTES as u64 {
+        Err(too_large(&path, size as f64))
+    } else {
+        std::fs::read(&path)
+            .map_err(|e| format!("cannot read {path}: {e}"))
+            .and_then(|bytes| design_text(&path, bytes))
+            .and_then(|text| Design::from_json(&text, &path).map_err(|e| e.to_string()))
+    };
+    match opened {
+        Ok(design) => app.apply(Command::OpenFile {
+            name: shown_path(&path),
+            design,
+        }),
+        Err(e) => app.message = Some(e),
     }
+}
+
+/// The typed path without its `.json`: what exports are named after.
+#[cfg(not(target_arch = "wasm32"))]
+fn typed_stem(app: &RingwingApp) -> String {
+    let path = &app.saved.path;
+    path.strip_suffix(".json").unwrap_or(path).to_owned()
 }
 
 /// Writes the CSV files beside the typed path; the message says why not.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn export_csv(app: &mut RingwingApp) {
-    let stem = app
-        .saved
-        .path
-        .strip_suffix(".json")
-        .unwrap_or(&app.saved.path)
-        .to_owned();
+    let stem = typed_stem(app);
     let mut written = Vec::new();
     app.message = csv_files(app).into_iter().find_map(|(name, text)| {
         let path = format!("{stem}.{name}.csv");
@@ -209,12 +212,7 @@ pub fn export_svg(app: &mut RingwingApp) {
         app.message = Some("nothing to export: the design has not been solved".to_owned());
         return;
     };
-    let stem = app
-        .saved
-        .path
-        .strip_suffix(".json")
-        .unwrap_or(&app.saved.path);
-    let path = format!("{stem}.svg");
+    let path = format!("{}.svg", typed_stem(app));
     match std::fs::write(&path, text) {
         Ok(()) => app.notice = Some(format!("exported {}", shown_path(&path))),
         Err(e) => app.message = Some(format!("cannot write {path}: {e}")),

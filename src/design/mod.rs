@@ -330,76 +330,65 @@ pub struct Difference {
 /// Every value in which `first` and `second` differ, in the order of the
 /// design's JSON: what an edit changed, or how a design differs from a
 /// pinned reference. Numbers within 10⁻¹² relative count as equal (a value
-/// typed back to what it was).
+/// typed back to what it was); an entry only one design has (a wing the
+/// other lacks) is listed leaf by leaf against none. (A link's fragment
+/// needs something else: the keys that rebuild a design exactly, an array
+/// whose length changed given whole; see `fragment::to_fragment`.)
 pub fn differences(first: &Design, second: &Design) -> Vec<Difference> {
-    fn walk(
-        key: &str,
-        a: Option<&serde_json::Value>,
-        b: Option<&serde_json::Value>,
-        out: &mut Vec<Difference>,
-    ) {
-        use serde_json::Value;
-        let join = |k: &str| {
-            if key.is_empty() {
-                k.to_owned()
-            } else {
-                format!("{key}.{k}")
-            }
-        };
-        match (a, b) {
-            (Some(Value::Object(x)), Some(Value::Object(y))) => {
-                for (k, v) in x {
-                    walk(&join(k), Some(v), y.get(k), out);
+    use serde_json::Value;
+    /// An object's or array's entries by key, in order; `None` for a leaf.
+    fn entries(v: &Value) -> Option<Vec<(String, &Value)>> {
+        match v {
+            Value::Object(m) => Some(m.iter().map(|(k, v)| (k.clone(), v)).collect()),
+            Value::Array(a) => Some(
+                a.iter()
+                    .enumerate()
+                    .map(|(i, v)| (i.to_string(), v))
+                    .collect(),
+            ),
+            _ => None,
+        }
+    }
+    /// The entry at `k` in `list`.
+    fn find<'v>(list: &[(String, &'v Value)], k: &str) -> Option<&'v Value> {
+        list.iter().find(|(j, _)| j == k).map(|&(_, v)| v)
+    }
+    fn walk(key: &str, a: Option<&Value>, b: Option<&Value>, out: &mut Vec<Difference>) {
+        let (ea, eb) = (a.and_then(entries), b.and_then(entries));
+        let branches = (ea.is_some() || a.is_none()) && (eb.is_some() || b.is_none());
+        if branches {
+            let (ea, eb) = (ea.unwrap_or_default(), eb.unwrap_or_default());
+            let join = |k: &str| {
+                if key.is_empty() {
+                    k.to_owned()
+                } else {
+                    format!("{key}.{k}")
                 }
-                for (k, v) in y.iter().filter(|(k, _)| !x.contains_key(*k)) {
-                    walk(&join(k), None, Some(v), out);
-                }
+            };
+            for (k, v) in &ea {
+                walk(&join(k), Some(v), find(&eb, k), out);
             }
-            (Some(Value::Array(x)), Some(Value::Array(y))) => {
-                for i in 0..x.len().max(y.len()) {
-                    walk(&join(&i.to_string()), x.get(i), y.get(i), out);
-                }
+            for (k, v) in eb.iter().filter(|(k, _)| find(&ea, k).is_none()) {
+                walk(&join(k), None, Some(v), out);
             }
-            // An entry only one design has: its leaves, each against none.
-            (Some(Value::Object(x)), None) => {
-                for (k, v) in x {
-                    walk(&join(k), Some(v), None, out);
-                }
-            }
-            (None, Some(Value::Object(y))) => {
-                for (k, v) in y {
-                    walk(&join(k), None, Some(v), out);
-                }
-            }
-            (Some(Value::Array(x)), None) => {
-                for (i, v) in x.iter().enumerate() {
-                    walk(&join(&i.to_string()), Some(v), None, out);
-                }
-            }
-            (None, Some(Value::Array(y))) => {
-                for (i, v) in y.iter().enumerate() {
-                    walk(&join(&i.to_string()), None, Some(v), out);
-                }
-            }
+            return;
+        }
+        let same = match (a, b) {
             (Some(Value::Number(x)), Some(Value::Number(y))) => {
                 let (x, y) = (
                     x.as_f64().unwrap_or(f64::NAN),
                     y.as_f64().unwrap_or(f64::NAN),
                 );
-                if (x - y).abs() > 1e-12 * x.abs().max(y.abs()) {
-                    out.push(Difference {
-                        key: key.to_owned(),
-                        first: a.cloned(),
-                        second: b.cloned(),
-                    });
-                }
+                (x - y).abs() <= 1e-12 * x.abs().max(y.abs())
             }
-            _ if a == b => {}
-            _ => out.push(Difference {
+            _ => a == b,
+        };
+        if !same {
+            out.push(Difference {
                 key: key.to_owned(),
                 first: a.cloned(),
                 second: b.cloned(),
-            }),
+            });
         }
     }
     let (a, b) = (serde_json::to_value(first), serde_json::to_value(second));

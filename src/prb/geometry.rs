@@ -45,6 +45,8 @@ pub fn rest_configuration(mech: &Mechanism) -> DVector<f64> {
 /// its proximal joint to the next segment's joint or the tip) or a strut.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Member {
+    /// Its body's index in the mechanism.
+    pub body: usize,
     /// What the body is.
     pub role: BodyRole,
     /// Its two ends in the world, m.
@@ -126,6 +128,7 @@ pub fn pose<'a>(mech: &'a Mechanism, q: &DVector<f64>) -> Pose<'a> {
         .filter_map(|(b, body)| {
             let [p0, p1] = body.ends?;
             Some(Member {
+                body: b,
                 role: body.role,
                 ends: [world_point(mech, q, b, p0), world_point(mech, q, b, p1)],
             })

@@ -143,6 +143,9 @@ const INCREMENT_TOLERANCE: f64 = 1e-11;
 const CONSTRAINT_TOLERANCE: f64 = 1e-10;
 /// Largest ratio of successive Newton increments before the iteration
 /// matrix is refreshed (modified Newton otherwise reuses it across steps).
+/// At the tight [`INCREMENT_TOLERANCE`] a refresh pays sooner than many
+/// slowly contracting iterations: 0.3 ran Design 3's start-up about 10 %
+/// faster than 0.9.
 const SLOW_CONTRACTION: f64 = 0.3;
 /// A step that needed more Newton iterations than this refreshes the
 /// iteration matrix for the next.
