@@ -9,7 +9,7 @@ use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use ringwing::analysis::{Linearised, StartUp};
-use ringwing::app::{Handle, RingwingApp, Saved};
+use ringwing::app::{Handle, Purpose, RingwingApp, Saved};
 use ringwing::design::{PRESET_NAMES, preset};
 
 fn harness(name: &str) -> Harness<'static, RingwingApp> {
@@ -462,8 +462,8 @@ fn design3_fe_snapshot() {
     harness.snapshot_options("design3_fe_peak", &options);
 }
 
-/// Save writes the design as JSON at the typed path, and Load proposes it
-/// back (one undo step), through the frame's commands.
+/// The File menu's Save writes the design as JSON at the typed path, and
+/// its Load proposes it back (one undo step), through the frame's commands.
 #[test]
 fn save_and_load_at_the_typed_path() {
     let path = std::env::temp_dir().join(format!("ringwing-app-{}.json", std::process::id()));
@@ -478,19 +478,18 @@ fn save_and_load_at_the_typed_path() {
     });
     harness.run_steps(1);
     let file = path.file_name().unwrap().to_str().unwrap().to_owned();
-    let load_at = |h: &Harness<'static, RingwingApp>| {
+    let menu_at = |h: &Harness<'static, RingwingApp>| {
         h.state()
             .controls()
             .iter()
-            .find(|(name, _)| *name == "load")
+            .find(|(name, _)| *name == "file menu")
             .map(|(_, r)| *r)
             .unwrap()
     };
-    let before_save = load_at(&harness);
-    harness.get_by_label("Save").click();
-    harness.run_steps(2);
+    let before_save = menu_at(&harness);
+    file_menu(&mut harness, "Save Ctrl+S");
     assert_eq!(
-        load_at(&harness),
+        menu_at(&harness),
         before_save,
         "the picker's long file name moves no button"
     );
@@ -507,8 +506,7 @@ fn save_and_load_at_the_typed_path() {
     harness.run_steps(2);
     assert_ne!(harness.state().design(), &design);
     assert_eq!(harness.state().origin(), "design2");
-    harness.get_by_label("Load").click();
-    harness.run_steps(2);
+    file_menu(&mut harness, "Load");
     assert_eq!(harness.state().design(), &design, "loaded");
     assert_eq!(harness.state().message(), None);
     let notice = harness.state().notice().unwrap_or_default().to_owned();
@@ -540,7 +538,9 @@ fn save_and_load_at_the_typed_path() {
         &preset("design2").unwrap(),
         "undo the load"
     );
-    harness.get_by_label("Export CSV").click();
+    harness
+        .state_mut()
+        .answer_dialog(Purpose::ExportCsv, Some(path.with_extension("csv")));
     harness.run_steps(2);
     let notice = harness.state().notice().unwrap_or_default().to_owned();
     assert!(notice.starts_with("exported "), "{notice}");
@@ -1152,6 +1152,100 @@ fn the_design_is_named_and_described_in_the_panel() {
     assert_eq!(harness.state().design(), &before, "two undo steps");
 }
 
+/// A file dialog's answers: Save As writes there and Save then keeps
+/// writing there; Open opens the file picked; both put the file first in
+/// Open Recent, whose entry opens it again; a cancelled dialog and a file
+/// that cannot be read keep the design; Export PNG writes the canvas as it
+/// is drawn.
+#[test]
+fn file_dialogs_save_as_open_recent_and_export_png() {
+    let folder = std::env::temp_dir().join(format!("ringwing-dialogs-{}", std::process::id()));
+    std::fs::create_dir_all(&folder).unwrap();
+    let path = folder.join("tuned.json");
+    let mut harness = harness("design3");
+    let design = harness.state().design().clone();
+    harness
+        .state_mut()
+        .answer_dialog(Purpose::SaveAs, Some(path.clone()));
+    harness.run_steps(2);
+    let saved = ringwing::design::Design::from_json(&std::fs::read_to_string(&path).unwrap(), "");
+    assert_eq!(saved.unwrap(), design);
+    let absolute = path.to_str().unwrap().to_owned();
+    assert_eq!(
+        harness.state().recent_files(),
+        std::slice::from_ref(&absolute)
+    );
+    assert_eq!(harness.state().origin(), "tuned.json");
+
+    harness.state_mut().open_preset("design2");
+    harness.run_steps(2);
+    harness.state_mut().answer_dialog(Purpose::Open, None);
+    harness.run_steps(2);
+    assert_eq!(harness.state().notice(), Some("no file chosen"));
+    assert_eq!(harness.state().design(), &preset("design2").unwrap());
+    let missing = folder.join("missing.json");
+    harness
+        .state_mut()
+        .answer_dialog(Purpose::Open, Some(missing.clone()));
+    harness.run_steps(2);
+    let message = harness.state().message().unwrap_or_default().to_owned();
+    assert!(message.starts_with("cannot read "), "{message}");
+    assert_eq!(harness.state().design(), &preset("design2").unwrap());
+    assert_eq!(
+        harness.state().recent_files(),
+        std::slice::from_ref(&absolute)
+    );
+
+    harness
+        .state_mut()
+        .answer_dialog(Purpose::Open, Some(path.clone()));
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &design, "opened");
+    harness.state_mut().open_preset("design4");
+    harness.run_steps(2);
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("Open Recent").hover();
+    harness.run_steps(2);
+    harness.get_by_label("tuned.json").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &design, "opened from Open Recent");
+    assert_eq!(harness.state().origin(), "tuned.json");
+
+    let png_path = folder.join("canvas.png");
+    harness
+        .state_mut()
+        .answer_dialog(Purpose::ExportPng, Some(png_path.clone()));
+    harness.run_steps(3);
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert!(
+        notice.starts_with("exported ") && notice.ends_with("canvas.png"),
+        "{notice}"
+    );
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(&png_path).unwrap(),
+    ));
+    let mut reader = decoder.read_info().unwrap();
+    let mut pixels = vec![0; reader.output_buffer_size().unwrap()];
+    let frame = reader.next_frame(&mut pixels).unwrap();
+    let canvas = harness.state().canvas_rect().unwrap();
+    assert_eq!(
+        (frame.width, frame.height),
+        (
+            canvas.width().round() as u32,
+            canvas.height().round() as u32
+        ),
+        "the canvas's size (one pixel a point)"
+    );
+    let first = &pixels[..4];
+    let drawn = pixels.chunks(4).filter(|p| *p != first).count();
+    assert!(
+        drawn > 2000,
+        "the structure drawn over the background: {drawn} pixels"
+    );
+    std::fs::remove_dir_all(&folder).unwrap();
+}
+
 /// Export SVG writes the structure to scale beside the typed path: an SVG
 /// document in millimetres (its width between the ring's diameter and the
 /// wings' span plus margins), lines for the parts, the scale bar, and the
@@ -1161,9 +1255,11 @@ fn export_svg_writes_the_structure_to_scale() {
     let path = std::env::temp_dir().join(format!("ringwing-svg-{}.json", std::process::id()));
     let mut harness = harness("design3");
     let design = at_path(&mut harness, &path);
-    harness.get_by_label("Export SVG").click();
-    harness.run_steps(2);
     let svg_path = path.with_extension("svg");
+    harness
+        .state_mut()
+        .answer_dialog(Purpose::ExportSvg, Some(svg_path.clone()));
+    harness.run_steps(2);
     let text = std::fs::read_to_string(&svg_path).unwrap();
     let notice = harness.state().notice().unwrap_or_default().to_owned();
     assert!(
@@ -1185,6 +1281,14 @@ fn export_svg_writes_the_structure_to_scale() {
     assert!(text.matches("<line ").count() > 50, "the parts");
     assert!(text.contains(" mm</text>"), "the scale bar");
     std::fs::remove_file(&svg_path).unwrap();
+}
+
+/// Opens the File menu and clicks its entry `label`.
+fn file_menu(harness: &mut Harness<'static, RingwingApp>, label: &str) {
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label(label).click();
+    harness.run_steps(2);
 }
 
 /// Types `path` as the file path of `harness`'s design (Design 3), which it

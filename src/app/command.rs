@@ -61,10 +61,13 @@ pub enum Command {
     /// Load a design JSON (natively from the typed path; in the browser from
     /// the file picker).
     Load,
-    /// Export the plotted frequency response and start-up as CSV.
-    ExportCsv,
-    /// Export the structure to scale as SVG.
-    ExportSvg,
+    /// Open the file dialog for `Purpose` (natively, at the frame's end;
+    /// its answer is carried out when it comes), or in the browser do what
+    /// it is for at once: a download, or the file picker.
+    OpenDialog(Purpose),
+    /// Load the design JSON at this path, one of the recent files
+    /// (natively).
+    OpenRecent(String),
     /// Run the design checks on the design shown.
     RunChecks,
     /// Set the parameter at `key` (a row of the parameter table) to the
@@ -81,4 +84,20 @@ pub enum Command {
     PinReference,
     /// Stop comparing.
     ClearReference,
+}
+
+/// What a file dialog is for (natively; in the browser the export is a
+/// download and Open the file picker).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Purpose {
+    /// Open the design JSON picked.
+    Open,
+    /// Save the design as JSON there (and keep saving there).
+    SaveAs,
+    /// Write the plotted results as CSV, named after the path.
+    ExportCsv,
+    /// Write the structure to scale as SVG there.
+    ExportSvg,
+    /// Write the canvas as PNG there (natively only).
+    ExportPng,
 }

@@ -6,7 +6,11 @@ use eframe::egui;
 
 use num_complex::Complex64;
 
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::{Arc, Mutex};
+
 use super::canvas;
+use super::command::Purpose;
 use super::theme::Palette;
 use super::{Command, RingwingApp};
 use crate::analysis::StartUp as _;
@@ -86,40 +90,127 @@ pub fn drop_hint(ctx: &egui::Context) {
     );
 }
 
-/// The file controls: (natively) the path, then Save, Load and Export CSV,
-/// which the frame's [`Command`]s carry to [`save`], [`load`] and
-/// [`export_csv`].
+/// The file controls, which the frame's [`Command`]s carry out. Natively a
+/// File menu: Open…, Save, Save As…, the recent files, the typed path with
+/// its Load, and the exports, each through a file dialog. In the browser,
+/// buttons: downloads and the file picker.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let label = ui.label("file");
-        ui.add(egui::TextEdit::singleline(&mut app.saved.path).desired_width(140.0))
-            .labelled_by(label.id)
-            .on_hover_text("Path of the design JSON to save or load; CSV exports go beside it");
-    }
-    let (save, load, export) = if cfg!(target_arch = "wasm32") {
-        (
-            "Download the design as JSON (SI units)",
-            ("Load…", "Open a design JSON from a file"),
-            "Download the plotted frequency response and start-up transient as CSV",
-        )
-    } else {
-        (
-            "Save the design as JSON (SI units)",
-            ("Load", "Load a design JSON"),
-            "Write the plotted frequency response and start-up transient as CSV",
-        )
+    let menu = ui
+        .menu_button("File", |ui| file_menu(app, ui))
+        .response
+        .on_hover_text("Open, save and export the design");
+    app.layout.controls.push(("file menu", menu.rect));
+}
+
+/// The File menu's entries (natively).
+#[cfg(not(target_arch = "wasm32"))]
+fn file_menu(app: &mut RingwingApp, ui: &mut egui::Ui) {
+    let item = |ui: &mut egui::Ui, label: &str, shortcut: &str, tooltip: &str| {
+        ui.add(egui::Button::new(label).shortcut_text(shortcut))
+            .on_hover_text(tooltip)
+            .clicked()
     };
+    if item(ui, "Open…", "Ctrl+O", "Open a design JSON") {
+        app.commands.push(Command::OpenDialog(Purpose::Open));
+    }
+    if item(
+        ui,
+        "Save",
+        "Ctrl+S",
+        "Save the design as JSON (SI units) at the path below",
+    ) {
+        app.commands.push(Command::Save);
+    }
+    if item(
+        ui,
+        "Save As…",
+        "Ctrl+Shift+S",
+        "Save the design as JSON in a file chosen, and keep saving there",
+    ) {
+        app.commands.push(Command::OpenDialog(Purpose::SaveAs));
+    }
+    ui.add_enabled_ui(!app.saved.recent.is_empty(), |ui| {
+        ui.menu_button("Open Recent", |ui| {
+            for path in &app.saved.recent {
+                if ui
+                    .button(super::file_label(path))
+                    .on_hover_text(path.as_str())
+                    .clicked()
+                {
+                    app.commands.push(Command::OpenRecent(path.clone()));
+                }
+            }
+        })
+    });
+    ui.separator();
+    ui.horizontal(|ui| {
+        let label = ui.label("path");
+        ui.add(egui::TextEdit::singleline(&mut app.saved.path).desired_width(180.0))
+            .labelled_by(label.id)
+            .on_hover_text("Where Save writes and Load reads the design JSON");
+        if ui
+            .button("Load")
+            .on_hover_text("Load the design JSON at the typed path")
+            .clicked()
+        {
+            app.commands.push(Command::Load);
+        }
+    });
+    ui.separator();
+    for (label, tooltip, purpose) in [
+        (
+            "Export CSV…",
+            "The plotted frequency response and start-up transient as CSV",
+            Purpose::ExportCsv,
+        ),
+        (
+            "Export SVG…",
+            "The structure to scale as SVG, at rest and at the forced response's largest \
+             amplitude, with its scale bar",
+            Purpose::ExportSvg,
+        ),
+        (
+            "Export PNG…",
+            "The canvas as it is drawn, as a PNG picture",
+            Purpose::ExportPng,
+        ),
+    ] {
+        if item(ui, label, "", tooltip) {
+            app.commands.push(Command::OpenDialog(purpose));
+        }
+    }
+}
+
+/// The file controls in the browser: Save, Load… and the exports as
+/// buttons (downloads and the file picker).
+#[cfg(target_arch = "wasm32")]
+pub fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     for (name, label, tooltip, command) in [
-        ("save", "Save", save, Command::Save),
-        ("load", load.0, load.1, Command::Load),
-        ("export csv", "Export CSV", export, Command::ExportCsv),
+        (
+            "save",
+            "Save",
+            "Download the design as JSON (SI units)",
+            Command::Save,
+        ),
+        (
+            "load",
+            "Load…",
+            "Open a design JSON from a file",
+            Command::Load,
+        ),
+        (
+            "export csv",
+            "Export CSV",
+            "Download the plotted frequency response and start-up transient as CSV",
+            Command::OpenDialog(Purpose::ExportCsv),
+        ),
         (
             "export svg",
             "Export SVG",
             "The structure to scale as SVG, at rest and at the forced response's largest \
              amplitude, with its scale bar",
-            Command::ExportSvg,
+            Command::OpenDialog(Purpose::ExportSvg),
         ),
     ] {
         let button = ui.button(label).on_hover_text(tooltip);
@@ -129,6 +220,157 @@ pub fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         }
     }
 }
+
+/// What the file commands leave for the frame's end and later frames
+/// (natively): a dialog to open or open, and the canvas's PNG on its way.
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Default)]
+pub struct FileJobs {
+    /// The dialog asked for this frame.
+    request: Option<Purpose>,
+    /// The dialog open.
+    dialog: super::dialogs::Dialog,
+    /// Where the canvas's PNG goes, once asked for this frame.
+    png_requested: Option<String>,
+    /// Where it goes, and the screenshot when it arrives.
+    png_waiting: Option<(String, ScreenshotSlot)>,
+}
+
+/// Where a screenshot's callback leaves the frame's picture.
+#[cfg(not(target_arch = "wasm32"))]
+type ScreenshotSlot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
+
+/// Asks for `purpose`'s dialog at the frame's end ([`start_requests`]); in
+/// the browser, where the download is the dialog, the export runs now.
+pub fn request(app: &mut RingwingApp, purpose: Purpose) {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        app.files.request = Some(purpose);
+    }
+    #[cfg(target_arch = "wasm32")]
+    match purpose {
+        Purpose::Open => load(app),
+        Purpose::SaveAs => save(app),
+        Purpose::ExportCsv => export_csv(app),
+        Purpose::ExportSvg => export_svg(app),
+        // Not offered in the browser: eframe's screenshot of the WebGL2
+        // canvas never arrived in headless Chromium.
+        Purpose::ExportPng => {
+            app.message = Some("the browser cannot export the canvas as PNG: use SVG".to_owned());
+        }
+    }
+}
+
+/// At the frame's end (natively): opens the dialog asked for (proposing
+/// the typed path's folder and name), and asks for the frame's screenshot
+/// when the canvas's PNG is.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn start_requests(app: &mut RingwingApp, ctx: &egui::Context) {
+    if let Some(purpose) = app.files.request.take() {
+        let typed = std::path::absolute(&app.saved.path)
+            .unwrap_or_else(|_| std::path::PathBuf::from(&app.saved.path));
+        let folder = typed
+            .parent()
+            .map(std::path::Path::to_path_buf)
+            .unwrap_or_default();
+        let stem = typed
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("design")
+            .to_owned();
+        let file_name = format!("{stem}.{}", purpose.filter().1);
+        app.files.dialog.open(ctx, purpose, folder, file_name);
+    }
+    if let Some(target) = app.files.png_requested.take() {
+        let slot = Arc::new(Mutex::new(None));
+        let filled = Arc::clone(&slot);
+        let repaint = ctx.clone();
+        ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
+            egui::ScreenshotCallback::new(move |image| {
+                if let Ok(mut slot) = filled.lock() {
+                    *slot = Some(image);
+                }
+                repaint.request_repaint();
+            }),
+        ));
+        app.files.png_waiting = Some((target, slot));
+    }
+}
+
+/// At the frame's start (natively): carries out a dialog's answer, and
+/// writes the canvas's PNG once its screenshot has arrived.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn receive(app: &mut RingwingApp, ctx: &egui::Context) {
+    if let Some((purpose, path)) = app.files.dialog.answer() {
+        app.answer_dialog(purpose, path);
+    }
+    let arrived = app
+        .files
+        .png_waiting
+        .as_ref()
+        .and_then(|(_, slot)| slot.lock().ok().and_then(|mut image| image.take()));
+    let (Some(image), Some((target, _))) = (arrived, app.files.png_waiting.take()) else {
+        return;
+    };
+    let Some(view) = app.layout.view else {
+        app.message = Some("nothing to export: the canvas has not been drawn".to_owned());
+        return;
+    };
+    let canvas = image.region(&view.rect, Some(ctx.pixels_per_point()));
+    match png_bytes(&canvas) {
+        Ok(bytes) => write_png(app, &target, &bytes),
+        Err(e) => app.message = Some(format!("cannot encode the canvas as PNG: {e}")),
+    }
+}
+
+/// `image` encoded as an 8-bit RGBA PNG.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn png_bytes(image: &egui::ColorImage) -> Result<Vec<u8>, png::EncodingError> {
+    let [width, height] = image.size;
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, width as u32, height as u32);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header()?;
+    let data: Vec<u8> = image
+        .pixels
+        .iter()
+        .flat_map(|c| c.to_srgba_unmultiplied())
+        .collect();
+    writer.write_image_data(&data)?;
+    writer.finish()?;
+    Ok(bytes)
+}
+
+/// Writes the canvas's PNG at `path`, and says so; the message says why
+/// not.
+#[cfg(not(target_arch = "wasm32"))]
+fn write_png(app: &mut RingwingApp, path: &str, bytes: &[u8]) {
+    match std::fs::write(path, bytes) {
+        Ok(()) => app.notice = Some(format!("exported {}", shown_path(path))),
+        Err(e) => app.message = Some(format!("cannot write {path}: {e}")),
+    }
+}
+
+/// Asks for the canvas's PNG at `path` (natively, a dialog's answer).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn export_png(app: &mut RingwingApp, path: &str) {
+    app.files.png_requested = Some(path.to_owned());
+}
+
+/// Remembers `path` (made absolute) as the most recent file, at most
+/// [`RECENT_FILES`] of them.
+#[cfg(not(target_arch = "wasm32"))]
+fn remember(app: &mut RingwingApp, path: &str) {
+    let path = shown_path(path);
+    app.saved.recent.retain(|p| *p != path);
+    app.saved.recent.insert(0, path);
+    app.saved.recent.truncate(RECENT_FILES);
+}
+
+/// How many recent files the File menu lists.
+#[cfg(not(target_arch = "wasm32"))]
+pub const RECENT_FILES: usize = 8;
 
 /// Saves the design as JSON at the typed path, and says so; the message
 /// says why not.
@@ -141,6 +383,7 @@ pub fn save(app: &mut RingwingApp) {
             app.message = None;
             app.notice = Some(format!("saved the design to {}", shown_path(&path)));
             app.saved_as(&path);
+            remember(app, &path);
         }
         Err(e) => app.message = Some(format!("cannot write {path}: {e}")),
     }
@@ -169,25 +412,25 @@ pub fn load(app: &mut RingwingApp) {
             .and_then(|text| Design::from_json(&text, &path).map_err(|e| e.to_string()))
     };
     match opened {
-        Ok(design) => app.apply(Command::OpenFile {
-            name: shown_path(&path),
-            design,
-        }),
+        Ok(design) => {
+            app.apply(Command::OpenFile {
+                name: shown_path(&path),
+                design,
+            });
+            if app.message.is_none() {
+                remember(app, &path);
+            }
+        }
         Err(e) => app.message = Some(e),
     }
 }
 
-/// The typed path without its `.json`: what exports are named after.
+/// Writes the CSV files named after `path` (`STEM.frequency-response.csv`
+/// and `STEM.start-up.csv`, for `STEM.csv` or `STEM`); the message says
+/// why not.
 #[cfg(not(target_arch = "wasm32"))]
-fn typed_stem(app: &RingwingApp) -> String {
-    let path = &app.saved.path;
-    path.strip_suffix(".json").unwrap_or(path).to_owned()
-}
-
-/// Writes the CSV files beside the typed path; the message says why not.
-#[cfg(not(target_arch = "wasm32"))]
-pub fn export_csv(app: &mut RingwingApp) {
-    let stem = typed_stem(app);
+pub fn export_csv(app: &mut RingwingApp, path: &str) {
+    let stem = path.strip_suffix(".csv").unwrap_or(path);
     let mut written = Vec::new();
     app.message = csv_files(app).into_iter().find_map(|(name, text)| {
         let path = format!("{stem}.{name}.csv");
@@ -204,17 +447,15 @@ pub fn export_csv(app: &mut RingwingApp) {
     }
 }
 
-/// Writes the canvas's picture as SVG beside the typed path; the message
-/// says why not.
+/// Writes the canvas's picture as SVG at `path`; the message says why not.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn export_svg(app: &mut RingwingApp) {
+pub fn export_svg(app: &mut RingwingApp, path: &str) {
     let Some(text) = picture(app) else {
         app.message = Some("nothing to export: the design has not been solved".to_owned());
         return;
     };
-    let path = format!("{}.svg", typed_stem(app));
-    match std::fs::write(&path, text) {
-        Ok(()) => app.notice = Some(format!("exported {}", shown_path(&path))),
+    match std::fs::write(path, text) {
+        Ok(()) => app.notice = Some(format!("exported {}", shown_path(path))),
         Err(e) => app.message = Some(format!("cannot write {path}: {e}")),
     }
 }
@@ -227,7 +468,7 @@ pub fn export_svg(app: &mut RingwingApp) {
         return;
     };
     let name = format!("{}.svg", stem(app));
-    app.message = super::web::download(&name, &text, "image/svg+xml").err();
+    app.message = super::web::download(&name, text.as_bytes(), "image/svg+xml").err();
     if app.message.is_none() {
         app.notice = Some(format!("downloaded {name}"));
     }
@@ -281,7 +522,7 @@ fn stem(app: &RingwingApp) -> String {
 pub fn save(app: &mut RingwingApp) {
     let text = app.saved.design.to_json() + "\n";
     let name = format!("{}.json", stem(app));
-    app.message = super::web::download(&name, &text, "application/json").err();
+    app.message = super::web::download(&name, text.as_bytes(), "application/json").err();
     if app.message.is_none() {
         app.notice = Some(format!("downloaded the design as {name}"));
         app.saved_as(&name);
@@ -301,7 +542,7 @@ pub fn export_csv(app: &mut RingwingApp) {
     let mut names = Vec::new();
     app.message = csv_files(app).into_iter().find_map(|(name, text)| {
         let file = format!("{stem}.{name}.csv");
-        let failed = super::web::download(&file, &text, "text/csv").err();
+        let failed = super::web::download(&file, text.as_bytes(), "text/csv").err();
         names.push(file);
         failed
     });

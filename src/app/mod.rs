@@ -12,6 +12,8 @@
 mod canvas;
 mod canvas_view;
 mod command;
+#[cfg(not(target_arch = "wasm32"))]
+mod dialogs;
 mod fe_check;
 mod fe_view;
 mod files;
@@ -26,7 +28,7 @@ mod top_bar;
 pub mod web;
 
 pub use canvas::{End, Handle};
-pub use command::Command;
+pub use command::{Command, Purpose};
 pub use fe_view::ModelView;
 
 use std::time::Duration;
@@ -68,8 +70,11 @@ pub struct Saved {
     pub symmetric: bool,
     /// Slow-motion factor: simulated time runs this many times slower.
     pub slow_motion: f64,
-    /// Path for saving and loading designs and exporting CSV.
+    /// Path where Save writes and Load reads the design (natively).
     pub path: String,
+    /// The files last saved or opened, most recent first, absolute paths
+    /// (natively).
+    pub recent: Vec<String>,
 }
 
 impl Default for Saved {
@@ -80,6 +85,7 @@ impl Default for Saved {
             symmetric: true,
             slow_motion: 50.0,
             path: "design.json".to_owned(),
+            recent: Vec::new(),
         }
     }
 }
@@ -268,6 +274,9 @@ pub struct RingwingApp {
     page: Option<web::Page>,
     /// The design pinned for comparison.
     reference: Option<Reference>,
+    /// The file dialog and the PNG export under way (natively).
+    #[cfg(not(target_arch = "wasm32"))]
+    files: files::FileJobs,
 }
 
 /// A design pinned for comparison, with what the views draw of it.
@@ -362,6 +371,8 @@ impl RingwingApp {
             #[cfg(target_arch = "wasm32")]
             page: None,
             reference: None,
+            #[cfg(not(target_arch = "wasm32"))]
+            files: files::FileJobs::default(),
         };
         let design = app.saved.design.clone();
         if let Err(e) = app.solve(design) {
@@ -553,9 +564,10 @@ impl RingwingApp {
         self.current_fe_check()?.result()?.as_ref().ok().copied()
     }
 
-    /// Where the named controls (`symmetric`, `save`, `load`, `export csv`,
-    /// `model prb`, `model paper`, `model fe`, `tune`, `check`) were drawn in the
-    /// last frame.
+    /// Where the named controls (`symmetric`, natively `file menu`, in the
+    /// browser `save`, `load`, `export csv`, `export svg` and `export png`,
+    /// then `model prb`, `model paper`, `model fe`, `tune`, `check`) were
+    /// drawn in the last frame.
     pub fn controls(&self) -> &[(&'static str, egui::Rect)] {
         &self.layout.controls
     }
@@ -571,6 +583,16 @@ impl RingwingApp {
             Motion::Mode(i) => Some(i),
             _ => None,
         }
+    }
+
+    /// Where the canvas was drawn in the last frame, points.
+    pub fn canvas_rect(&self) -> Option<egui::Rect> {
+        self.layout.view.map(|v| v.rect)
+    }
+
+    /// The recent files the File menu lists, most recent first.
+    pub fn recent_files(&self) -> &[String] {
+        &self.saved.recent
     }
 
     /// The canvas's zoom over the fitted view and the world point at its
@@ -711,8 +733,11 @@ impl RingwingApp {
             Command::SetPlaying(playing) => self.view.playing = playing,
             Command::Save => files::save(self),
             Command::Load => files::load(self),
-            Command::ExportCsv => files::export_csv(self),
-            Command::ExportSvg => files::export_svg(self),
+            Command::OpenDialog(purpose) => files::request(self, purpose),
+            Command::OpenRecent(path) => {
+                self.saved.path = path;
+                files::load(self);
+            }
             Command::Tune { key, target_hz } => self.tune(key, target_hz),
             Command::PinReference => self.pin_reference(),
             Command::ClearReference => {
@@ -785,6 +810,36 @@ impl RingwingApp {
             label: file_label(name),
             design: self.saved.design.clone(),
         };
+    }
+
+    /// Carries out a file dialog's answer: `path` for `purpose`, or
+    /// nothing when it was cancelled (or no dialog could be shown).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn answer_dialog(&mut self, purpose: Purpose, path: Option<std::path::PathBuf>) {
+        let Some(path) = path else {
+            self.notice = Some("no file chosen".to_owned());
+            return;
+        };
+        let Some(path) = path.to_str().map(str::to_owned) else {
+            self.message = Some(format!(
+                "cannot use {}: its path is not UTF-8",
+                path.display()
+            ));
+            return;
+        };
+        match purpose {
+            Purpose::Open => {
+                self.saved.path = path;
+                files::load(self);
+            }
+            Purpose::SaveAs => {
+                self.saved.path = path;
+                files::save(self);
+            }
+            Purpose::ExportCsv => files::export_csv(self, &path),
+            Purpose::ExportSvg => files::export_svg(self, &path),
+            Purpose::ExportPng => files::export_png(self, &path),
+        }
     }
 
     /// What the last successful command has to say, if anything.
@@ -960,15 +1015,21 @@ impl RingwingApp {
         );
         let redo_y = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::Y);
         let save = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::S);
+        let save_as = egui::KeyboardShortcut::new(
+            egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+            egui::Key::S,
+        );
         let open = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::O);
         if ctx.input_mut(|i| i.consume_shortcut(&redo) || i.consume_shortcut(&redo_y)) {
             self.commands.push(Command::Redo);
         } else if ctx.input_mut(|i| i.consume_shortcut(&undo)) {
             self.commands.push(Command::Undo);
+        } else if ctx.input_mut(|i| i.consume_shortcut(&save_as)) {
+            self.commands.push(Command::OpenDialog(Purpose::SaveAs));
         } else if ctx.input_mut(|i| i.consume_shortcut(&save)) {
             self.commands.push(Command::Save);
         } else if ctx.input_mut(|i| i.consume_shortcut(&open)) {
-            self.commands.push(Command::Load);
+            self.commands.push(Command::OpenDialog(Purpose::Open));
         }
     }
 }
@@ -985,6 +1046,8 @@ impl eframe::App for RingwingApp {
         }
         self.layout.last_frame = Some(now);
         self.shortcuts(ctx);
+        #[cfg(not(target_arch = "wasm32"))]
+        files::receive(self, ctx);
         files::open_dropped(self, ctx);
         #[cfg(target_arch = "wasm32")]
         web::each_frame(self);
@@ -1018,6 +1081,8 @@ impl eframe::App for RingwingApp {
         egui::CentralPanel::default().show(ui, |ui| canvas_view::canvas_ui(self, ui));
         files::drop_hint(ui.ctx());
         self.apply_commands();
+        #[cfg(not(target_arch = "wasm32"))]
+        files::start_requests(self, ui.ctx());
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

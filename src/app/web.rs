@@ -230,6 +230,7 @@ pub fn each_frame(app: &mut RingwingApp) {
         "fe_largest_rotation_rad": fe_rotation,
         "fe_start_up_seconds": fe_start_up_seconds,
         "message": app.message,
+        "notice": app.notice,
         "fragment": fragment,
         "frames": page.frames,
         "backend": page.backend,
@@ -241,13 +242,13 @@ pub fn each_frame(app: &mut RingwingApp) {
     STATE.with(|s| *s.borrow_mut() = state.to_string());
 }
 
-/// Offers `text` as a download named `name`.
-pub fn download(name: &str, text: &str, mime: &str) -> Result<(), String> {
+/// Offers `bytes` as a download named `name`, of type `mime`.
+pub fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
     let fail = |what: &str, e: JsValue| format!("cannot offer {name} for download: {what} {e:?}");
-    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
         .map_err(|e| fail("blob", e))?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| fail("url", e))?;
     let anchor = document()
