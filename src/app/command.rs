@@ -98,6 +98,7 @@ pub enum Purpose {
     ExportCsv,
     /// Write the structure to scale as SVG there.
     ExportSvg,
-    /// Write the canvas as PNG there (natively only).
+    /// Write the canvas as PNG there (in the browser: the SVG picture drawn
+    /// as PNG).
     ExportPng,
 }

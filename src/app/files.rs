@@ -212,6 +212,12 @@ pub fn files_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
              amplitude, with its scale bar",
             Command::OpenDialog(Purpose::ExportSvg),
         ),
+        (
+            "export png",
+            "Export PNG",
+            "The structure to scale as for Export SVG, drawn as a PNG picture",
+            Command::OpenDialog(Purpose::ExportPng),
+        ),
     ] {
         let button = ui.button(label).on_hover_text(tooltip);
         app.layout.controls.push((name, button.rect));
@@ -253,11 +259,7 @@ pub fn request(app: &mut RingwingApp, purpose: Purpose) {
         Purpose::SaveAs => save(app),
         Purpose::ExportCsv => export_csv(app),
         Purpose::ExportSvg => export_svg(app),
-        // Not offered in the browser: eframe's screenshot of the WebGL2
-        // canvas never arrived in headless Chromium.
-        Purpose::ExportPng => {
-            app.message = Some("the browser cannot export the canvas as PNG: use SVG".to_owned());
-        }
+        Purpose::ExportPng => export_png(app),
     }
 }
 
@@ -471,6 +473,21 @@ pub fn export_svg(app: &mut RingwingApp) {
     app.message = super::web::download(&name, text.as_bytes(), "image/svg+xml").err();
     if app.message.is_none() {
         app.notice = Some(format!("downloaded {name}"));
+    }
+}
+
+/// Downloads the picture for a report ([`picture`]) as PNG, drawn by the
+/// browser from its SVG; the message says why not.
+#[cfg(target_arch = "wasm32")]
+fn export_png(app: &mut RingwingApp) {
+    let Some(text) = picture(app) else {
+        app.message = Some("nothing to export: the design has not been solved".to_owned());
+        return;
+    };
+    let name = format!("{}.png", stem(app));
+    app.message = super::web::download_svg_as_png(&name, &text).err();
+    if app.message.is_none() {
+        app.notice = Some(format!("downloading {name}"));
     }
 }
 

@@ -244,13 +244,18 @@ pub fn each_frame(app: &mut RingwingApp) {
 
 /// Offers `bytes` as a download named `name`, of type `mime`.
 pub fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
-    let fail = |what: &str, e: JsValue| format!("cannot offer {name} for download: {what} {e:?}");
     let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
-        .map_err(|e| fail("blob", e))?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| fail("url", e))?;
+        .map_err(|e| format!("cannot offer {name} for download: blob {e:?}"))?;
+    download_blob(name, &blob)
+}
+
+/// Offers `blob` as a download named `name`.
+fn download_blob(name: &str, blob: &web_sys::Blob) -> Result<(), String> {
+    let fail = |what: &str, e: JsValue| format!("cannot offer {name} for download: {what} {e:?}");
+    let url = web_sys::Url::create_object_url_with_blob(blob).map_err(|e| fail("url", e))?;
     let anchor = document()
         .ok_or("the page has no document")?
         .create_element("a")
@@ -270,6 +275,75 @@ pub fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
         .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000)
         .map(|_| ())
         .map_err(|e| fail("timer", e))
+}
+
+/// Pixels per CSS pixel of the PNG drawn from an SVG picture: its
+/// millimetres at 4 × 96 dots an inch.
+const PNG_SCALE: u32 = 4;
+
+/// Offers the SVG document `svg` drawn as a PNG, named `name`: the browser
+/// decodes the picture, draws it on a white canvas of its own at
+/// [`PNG_SCALE`] times its size and encodes that; the download follows
+/// when it is ready. What fails after the picture was handed over fails
+/// silently (no download).
+pub fn download_svg_as_png(name: &str, svg: &str) -> Result<(), String> {
+    let fail = |what: &str, e: JsValue| format!("cannot draw {name}: {what} {e:?}");
+    let document = document().ok_or("the page has no document")?;
+    let parts = js_sys::Array::of1(&JsValue::from_str(svg));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type("image/svg+xml");
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+        .map_err(|e| fail("blob", e))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| fail("url", e))?;
+    let image = web_sys::HtmlImageElement::new().map_err(|e| fail("image", e))?;
+    let canvas = document
+        .create_element("canvas")
+        .map_err(|e| fail("canvas", e))?
+        .dyn_into::<web_sys::HtmlCanvasElement>()
+        .map_err(|_| format!("cannot draw {name}"))?;
+    let name = name.to_owned();
+    let decoded = image.clone();
+    let source = url.clone();
+    let on_load = Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&source);
+        let (width, height) = (
+            decoded.natural_width() * PNG_SCALE,
+            decoded.natural_height() * PNG_SCALE,
+        );
+        canvas.set_width(width);
+        canvas.set_height(height);
+        let Some(context) = canvas
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+        else {
+            return;
+        };
+        context.set_fill_style_str("white");
+        context.fill_rect(0.0, 0.0, f64::from(width), f64::from(height));
+        if context
+            .draw_image_with_html_image_element_and_dw_and_dh(
+                &decoded,
+                0.0,
+                0.0,
+                f64::from(width),
+                f64::from(height),
+            )
+            .is_err()
+        {
+            return;
+        }
+        let on_blob = Closure::once_into_js(move |png: Option<web_sys::Blob>| {
+            if let Some(png) = png {
+                let _ = download_blob(&name, &png);
+            }
+        });
+        let _ = canvas.to_blob(on_blob.unchecked_ref());
+    });
+    image.set_onload(Some(on_load.unchecked_ref()));
+    image.set_src(&url);
+    Ok(())
 }
 
 /// Reads a design JSON dropped onto the page; its text arrives in a later

@@ -273,6 +273,25 @@ const f3 = cliFlapping("design3");
     `Save downloads ${download.suggestedFilename()}, which the command line solves to the shown frequency (${savedHz.toFixed(6)} Hz, page ${dragged.flapping_frequency_hz.toFixed(6)} Hz)`,
   );
 
+  // Export PNG downloads the structure to scale drawn as a PNG (its
+  // signature), at four pixels to the SVG's CSS pixel (its header's width:
+  // the SVG's width in mm at 96 dpi, times four).
+  const [picture] = await Promise.all([
+    page.waitForEvent("download"),
+    page.mouse.click(dragged.controls["export png"].x, dragged.controls["export png"].y),
+  ]);
+  const picturePath = path.join(scratch, picture.suggestedFilename());
+  await picture.saveAs(picturePath);
+  const png = fs.readFileSync(picturePath);
+  const pngWidth = png.length > 24 ? png.readUInt32BE(16) : 0;
+  const pngHeight = png.length > 24 ? png.readUInt32BE(20) : 0;
+  check(
+    png.subarray(0, 8).equals(Buffer.from([137, 80, 78, 71, 13, 10, 26, 10])) &&
+      pngWidth > 4 * 96 * (50 / 25.4) &&
+      pngHeight > 4 * 96 * (50 / 25.4),
+    `Export PNG downloads ${picture.suggestedFilename()}, a ${pngWidth} x ${pngHeight} PNG of the structure (over 50 mm each way at 384 dpi)`,
+  );
+
   // Load opens a design from the file picker; a malformed file is refused.
   const edited = JSON.parse(fs.readFileSync(savedPath, "utf8"));
   edited.ring.thickness = 0.00017;
