@@ -699,3 +699,38 @@ fn set_reaches_the_beam_model() {
         "peak {peak} Hz, flapping {flapping} Hz"
     );
 }
+
+/// `sensitivity --json` ranks the parameters by the flapping frequency's
+/// derivative and gives the library's numbers, with `--set` applied; the
+/// beam model gives the frequency's derivatives only; a bad model is one
+/// line.
+#[test]
+fn sensitivity_ranks_the_parameters() {
+    let v = json(&[
+        "sensitivity",
+        "design3",
+        "--set",
+        "ring.thickness=0.00017",
+        "--json",
+    ]);
+    let design = overridden("design3", &[("ring.thickness", "0.00017")]);
+    let study =
+        ringwing::analysis::sensitivity(&design, ringwing::analysis::StudyModel::Prb).unwrap();
+    let rows = v["parameters"].as_array().unwrap();
+    assert_eq!(rows.len(), study.rows.len());
+    let flapping: Vec<f64> = rows.iter().map(|r| num(r, "flapping").abs()).collect();
+    assert!(flapping.windows(2).all(|w| w[0] >= w[1]), "{flapping:?}");
+    assert_eq!(rows[0]["key"], study.rows[0].parameter.key);
+    assert_eq!(num(&rows[0], "flapping"), study.rows[0].flapping);
+    assert_eq!(
+        num(&v, "flapping_frequency_hz"),
+        study.at.flapping_hz,
+        "at the overridden design"
+    );
+    let fe = json(&["sensitivity", "ring", "--model", "fe", "--json"]);
+    let rows = fe["parameters"].as_array().unwrap();
+    assert!(rows.iter().all(|r| r["amplitude"].is_null()));
+    assert_eq!(fe["model"], "fe");
+    let err = bad(&["sensitivity", "design3", "--model", "cfd"]);
+    assert!(err.contains("cfd"), "{err}");
+}

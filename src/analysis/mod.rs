@@ -6,6 +6,7 @@ mod checks;
 mod energy;
 mod fe;
 mod response;
+mod sensitivity;
 mod start_up;
 mod tune;
 
@@ -24,6 +25,9 @@ pub use fe::{
 pub use response::{
     FrequencyResponse, Peak, ResponsePoint, ellipse_semi_major_axis, frequency_response,
     response_at, response_point, sweep,
+};
+pub use sensitivity::{
+    Quantities, RELATIVE_STEP, Sensitivity, SensitivityStudy, StudyModel, quantities, sensitivity,
 };
 pub use start_up::{PrbStartUp, Progress, StartUp, StartUpSample};
 pub use tune::{TUNE_TOLERANCE_HZ, Tuning, tune};

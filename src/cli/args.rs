@@ -262,6 +262,21 @@ pub enum Command {
         #[command(flatten)]
         models: ModelArgs,
     },
+    /// Which parameters matter most: the normalised derivatives
+    /// ∂ ln y / ∂ ln p of the flapping frequency, the steady wing amplitude
+    /// and the peak flexure stress for every positive parameter, ranked.
+    Sensitivity {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+        /// The model and the beam model's mesh (the beam model gives the
+        /// flapping frequency's derivatives only).
+        #[command(flatten)]
+        models: ModelArgs,
+    },
     /// Write the beam finite-element model as a CalculiX / Abaqus input deck
     /// (B31 beams, in-plane constraints, a *FREQUENCY step).
     ExportInp {

@@ -211,6 +211,14 @@ pub fn run(command: &Command) -> Result<String> {
             let (chosen, model) = load_in(design, models)?;
             report::tune(&chosen, vary, *target_hz, model)?.write(json_or_text(*json))
         }
+        Command::Sensitivity {
+            design,
+            json,
+            models,
+        } => {
+            let (chosen, model) = load_in(design, models)?;
+            report::sensitivity(&chosen, model)?.write(json_or_text(*json))
+        }
         Command::ExportInp {
             design,
             output,

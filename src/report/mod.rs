@@ -2,7 +2,7 @@
 //!
 //! One function per subcommand computes its report: [`presets`], [`preset`],
 //! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`], [`tune`],
-//! [`check`] and [`deck`]. A report holds SI values and no formatting. The [`Report`]
+//! [`check`], [`sensitivity`] and [`deck`]. A report holds SI values and no formatting. The [`Report`]
 //! trait writes it as text (mm, g, degrees and Hz, for reading), as CSV or
 //! as JSON (SI, frequencies in Hz, named `_hz`). Each CSV column is defined
 //! once, in [`csv`], and the app's export selects from the same columns.
@@ -18,6 +18,7 @@ mod energy;
 mod mechanism;
 mod modal;
 mod presets;
+mod sensitivity;
 mod sweep;
 mod transient;
 mod tune;
@@ -28,6 +29,7 @@ pub use energy::{EnergyReport, energy};
 pub use mechanism::{MechanismReport, mechanism};
 pub use modal::{MeshSize, ModalReport, modal};
 pub use presets::{PresetEntry, PresetReport, PresetsReport, preset, presets};
+pub use sensitivity::{SensitivityReport, sensitivity};
 pub use sweep::{SweepRange, SweepReport, sweep};
 pub use transient::{
     DeformedBeam, DeformedShape, StartUpRequest, TransientModel, TransientReport, transient,
