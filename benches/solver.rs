@@ -4,13 +4,17 @@
 //! default attached-ring PRB model and in the paper's two-halves one; the beam
 //! finite-element modal
 //! analysis of Design 3 at the default mesh and the beam model's 0.5 s
-//! start-up of Design 1. Run with `cargo bench`; README
-//! records the medians.
+//! start-up of Design 1; the studies on Design 3: its sensitivity and a
+//! 40 × 40 PRB map of its flapping frequency. Run with `cargo bench`;
+//! README records the medians.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ringwing::analysis::{StartUp, analyze, fe_modal_analysis, fe_start_up, resolve, start_up};
+use ringwing::analysis::{
+    Axis, MapQuantity, StartUp, StudyModel, analyze, design_map, fe_modal_analysis, fe_start_up,
+    resolve, sensitivity, start_up,
+};
 use ringwing::design::{Design, PRESET_NAMES, PrbModel, preset};
 use ringwing::fe::MeshDensity;
 
@@ -105,12 +109,46 @@ fn fe_transient(c: &mut Criterion) {
     group.finish();
 }
 
+/// The studies on Design 3: `sensitivity` (two solves of each of its
+/// parameters) and a 40 × 40 map of the flapping frequency over the ring's
+/// and the wing flexures' thickness, in parallel over the cores.
+fn studies(c: &mut Criterion) {
+    let Ok(design) = preset("design3") else {
+        return;
+    };
+    let mut group = c.benchmark_group("studies");
+    group.sample_size(10);
+    group.bench_function("sensitivity/design3", |b| {
+        b.iter(|| sensitivity(black_box(&design), StudyModel::Prb).map(|s| s.rows.len()))
+    });
+    let axis = |key: &str, from: f64, to: f64| Axis {
+        key: key.to_owned(),
+        from,
+        to,
+        points: 40,
+    };
+    group.bench_function("map/design3_40x40", |b| {
+        b.iter(|| {
+            design_map(
+                black_box(&design),
+                axis("ring.thickness", 1.2e-4, 2.0e-4),
+                axis("wing_hinge.thickness", 8e-6, 1.2e-5),
+                MapQuantity::FlappingHz,
+                StudyModel::Prb,
+            )
+            .map(|m| m.values.len())
+        })
+    });
+    group.finish();
+}
+
 criterion_group!(
     benches,
     resolve_analyses,
     per_change,
     transient,
     fe_modal,
-    fe_transient
+    fe_transient,
+    studies
 );
 criterion_main!(benches);

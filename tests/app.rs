@@ -1307,3 +1307,68 @@ fn at_path(
     harness.run_steps(2);
     design
 }
+
+/// The Sensitivity section studies the design across frames once opened:
+/// its rows are the library's `sensitivity` of the design shown, number for
+/// number, each bar names its key, and after an edit the study follows the
+/// new design.
+#[test]
+fn the_sensitivity_chart_is_the_librarys_study() {
+    use ringwing::analysis::{StudyModel, sensitivity};
+    let mut harness = harness("design3");
+    harness.get_by_label("Sensitivity").click();
+    let rows_of = |app: &RingwingApp| {
+        app.sensitivity_rows().map(|rows| {
+            rows.iter()
+                .map(|r| (r.parameter.key, r.flapping, r.peak_stress))
+                .collect::<Vec<_>>()
+        })
+    };
+    wait_until(&mut harness, 500, "the study", |app| {
+        app.sensitivity_rows().map(|r| r.len() as f64)
+    });
+    let expected = sensitivity(harness.state().design(), StudyModel::Prb).unwrap();
+    let found = rows_of(harness.state()).unwrap();
+    assert_eq!(
+        found,
+        expected
+            .rows
+            .iter()
+            .map(|r| (r.parameter.key, r.flapping, r.peak_stress))
+            .collect::<Vec<_>>()
+    );
+    harness.run_steps(2);
+    assert!(
+        harness
+            .query_by_label(expected.rows[0].parameter.key)
+            .is_some(),
+        "the largest bar names {}",
+        expected.rows[0].parameter.key
+    );
+    harness.get_by_label("stress").click();
+    harness.run_steps(2);
+    let by_stress = expected
+        .rows
+        .iter()
+        .max_by(|a, b| {
+            a.peak_stress
+                .unwrap()
+                .abs()
+                .total_cmp(&b.peak_stress.unwrap().abs())
+        })
+        .unwrap();
+    assert!(harness.query_by_label(by_stress.parameter.key).is_some());
+    drag(&mut harness, Handle::WingRoot(0), egui::vec2(-6.0, -8.0));
+    wait_until(
+        &mut harness,
+        500,
+        "the study of the dragged design",
+        |app| app.sensitivity_rows().map(|r| r.len() as f64),
+    );
+    let dragged = sensitivity(harness.state().design(), StudyModel::Prb).unwrap();
+    assert_eq!(
+        rows_of(harness.state()).unwrap()[0].1,
+        dragged.rows[0].flapping,
+        "the study follows the edit"
+    );
+}

@@ -734,3 +734,96 @@ fn sensitivity_ranks_the_parameters() {
     let err = bad(&["sensitivity", "design3", "--model", "cfd"]);
     assert!(err.contains("cfd"), "{err}");
 }
+
+/// `map --json`: every cell equals a single `modal --set` run of its two
+/// values, to the bit; the amplitude map equals the library's quantities;
+/// a refused cell is null with the reason kept; a bad axis or the beam
+/// model's amplitude is one line naming the option.
+#[test]
+fn map_cells_equal_single_modal_runs() {
+    let v = json(&[
+        "map",
+        "design3",
+        "--x",
+        "ring.thickness:0.00014:0.00018:3",
+        "--y",
+        "wing_hinge.length:0.0008:0.0012:2",
+        "--json",
+    ]);
+    let xs = v["x"]["values"].as_array().unwrap();
+    let ys = v["y"]["values"].as_array().unwrap();
+    assert_eq!((xs.len(), ys.len()), (3, 2));
+    for (j, y) in ys.iter().enumerate() {
+        for (i, x) in xs.iter().enumerate() {
+            let single = json(&[
+                "modal",
+                "design3",
+                "--set",
+                &format!("ring.thickness={x}"),
+                "--set",
+                &format!("wing_hinge.length={y}"),
+                "--json",
+            ]);
+            assert_eq!(
+                v["values"][j][i], single["flapping_frequency_hz"],
+                "cell ({i}, {j})"
+            );
+        }
+    }
+    let amplitude = json(&[
+        "map",
+        "design3",
+        "--x",
+        "ring.thickness:0.00014:0.00018:2",
+        "--y",
+        "actuator.mass:0.001:0.002:2",
+        "--quantity",
+        "amplitude",
+        "--json",
+    ]);
+    let design = overridden(
+        "design3",
+        &[("ring.thickness", "0.00018"), ("actuator.mass", "0.002")],
+    );
+    let q = ringwing::analysis::quantities(&design, ringwing::analysis::StudyModel::Prb).unwrap();
+    assert_eq!(amplitude["values"][1][1].as_f64(), q.amplitude_rad);
+    let refused = json(&[
+        "map",
+        "design3",
+        "--x",
+        "ring.thickness:-0.0001:0.00016:2",
+        "--y",
+        "actuator.mass:0.001:0.002:2",
+        "--json",
+    ]);
+    assert!(refused["values"][0][0].is_null());
+    assert!(refused["values"][0][1].is_number());
+    assert!(
+        refused["first_refusal"]
+            .as_str()
+            .unwrap()
+            .contains("ring.thickness")
+    );
+    let err = bad(&[
+        "map",
+        "design3",
+        "--x",
+        "ring.thickness:1",
+        "--y",
+        "ring.radius:0.01:0.02:3",
+    ]);
+    assert!(err.contains("x") && err.contains("KEY:FROM:TO:N"), "{err}");
+    let err = bad(&[
+        "map",
+        "design3",
+        "--x",
+        "ring.thickness:0.0001:0.0002:2",
+        "--y",
+        "ring.radius:0.02:0.03:2",
+        "--quantity",
+        "amplitude",
+        "--model",
+        "fe",
+    ]);
+    assert!(err.contains("PRB"), "{err}");
+}

@@ -5,6 +5,7 @@
 mod checks;
 mod energy;
 mod fe;
+mod map;
 mod response;
 mod sensitivity;
 mod start_up;
@@ -22,12 +23,14 @@ pub use fe::{
     FE_MODES, FE_START_UP_ALPHA, FE_STEPS_PER_PERIOD, FeModalAnalysis, FeMode, FeSnapshot,
     FeStartUp, fe_frequency_response, fe_modal_analysis, fe_start_up,
 };
+pub use map::{Axis, DesignMap, MAX_CELLS, MapQuantity, design_map};
 pub use response::{
     FrequencyResponse, Peak, ResponsePoint, ellipse_semi_major_axis, frequency_response,
     response_at, response_point, sweep,
 };
 pub use sensitivity::{
-    Quantities, RELATIVE_STEP, Sensitivity, SensitivityStudy, StudyModel, quantities, sensitivity,
+    Quantities, RELATIVE_STEP, Sensitivity, SensitivityStudy, StudyModel, parameter_sensitivity,
+    quantities, rank, sensitivity,
 };
 pub use start_up::{PrbStartUp, Progress, StartUp, StartUpSample};
 pub use tune::{TUNE_TOLERANCE_HZ, Tuning, tune};

@@ -105,64 +105,81 @@ pub struct SensitivityStudy {
 
 /// The normalised derivatives of `design`'s [`Quantities`] in `model` with
 /// respect to every parameter of the table that is set and positive (a
-/// logarithm needs a positive value), by central differences at
-/// p (1 ± [`RELATIVE_STEP`]); where one side is not a valid design, by the
-/// one-sided difference. A parameter neither side of which is valid is
-/// refused, naming it.
+/// logarithm needs a positive value), each by [`parameter_sensitivity`].
 pub fn sensitivity(design: &Design, model: StudyModel) -> Result<SensitivityStudy> {
     let at = quantities(design, model)?;
     let mut rows = Vec::new();
     let mut unused = Vec::new();
     for parameter in PARAMETERS {
-        let Some(value) = (parameter.get)(design) else {
-            continue;
-        };
-        if !(value > 0.0 && value.is_finite()) {
-            continue;
-        }
-        let solve = |factor: f64| -> Option<Quantities> {
-            let mut changed = design.clone();
-            (parameter.set)(&mut changed, value * factor);
-            changed.validate().ok()?;
-            quantities(&changed, model).ok()
-        };
-        let (up, down) = (solve(1.0 + RELATIVE_STEP), solve(1.0 - RELATIVE_STEP));
-        let (hi, lo, span) = match (up, down) {
-            (Some(u), Some(d)) => (
-                u,
-                d,
-                (1.0 + RELATIVE_STEP).ln() - (1.0 - RELATIVE_STEP).ln(),
-            ),
-            (Some(u), None) => (u, at, (1.0 + RELATIVE_STEP).ln()),
-            (None, Some(d)) => (at, d, -(1.0 - RELATIVE_STEP).ln()),
-            (None, None) => {
-                return Err(Error::invalid(
-                    parameter.key,
-                    value,
-                    format!(
-                        "cannot be varied by ±{RELATIVE_STEP} of itself: neither side is a valid \
-                         design"
-                    ),
-                ));
-            }
-        };
-        let derivative = |a: Option<f64>, b: Option<f64>| match (a, b) {
-            (Some(a), Some(b)) if a > 0.0 && b > 0.0 => Some((a.ln() - b.ln()) / span),
-            _ => None,
-        };
-        let row = Sensitivity {
-            parameter,
-            value,
-            flapping: derivative(Some(hi.flapping_hz), Some(lo.flapping_hz)).unwrap_or(0.0),
-            amplitude: derivative(hi.amplitude_rad, lo.amplitude_rad),
-            peak_stress: derivative(hi.peak_flexure_stress, lo.peak_flexure_stress),
-        };
-        if row.largest() == 0.0 {
-            unused.push(parameter.key);
-        } else {
-            rows.push(row);
+        match parameter_sensitivity(design, &at, parameter, model)? {
+            Some(row) if row.largest() == 0.0 => unused.push(parameter.key),
+            Some(row) => rows.push(row),
+            None => {}
         }
     }
-    rows.sort_by(|a, b| b.flapping.abs().total_cmp(&a.flapping.abs()));
+    rank(&mut rows);
     Ok(SensitivityStudy { at, rows, unused })
+}
+
+/// Orders `rows` by the magnitude of the flapping frequency's derivative,
+/// largest first.
+pub fn rank(rows: &mut [Sensitivity]) {
+    rows.sort_by(|a, b| b.flapping.abs().total_cmp(&a.flapping.abs()));
+}
+
+/// The normalised derivatives of `design`'s quantities (`at`, in `model`)
+/// with respect to `parameter`, by central differences at
+/// p (1 ± [`RELATIVE_STEP`]); where one side is not a valid design, by the
+/// one-sided difference. `None` where the design leaves it unset or it is
+/// not positive; refused, naming it, where neither side is valid. A
+/// parameter the design does not depend on has every derivative 0.
+pub fn parameter_sensitivity(
+    design: &Design,
+    at: &Quantities,
+    parameter: &'static Parameter,
+    model: StudyModel,
+) -> Result<Option<Sensitivity>> {
+    let Some(value) = (parameter.get)(design) else {
+        return Ok(None);
+    };
+    if !(value > 0.0 && value.is_finite()) {
+        return Ok(None);
+    }
+    let solve = |factor: f64| -> Option<Quantities> {
+        let mut changed = design.clone();
+        (parameter.set)(&mut changed, value * factor);
+        changed.validate().ok()?;
+        quantities(&changed, model).ok()
+    };
+    let (up, down) = (solve(1.0 + RELATIVE_STEP), solve(1.0 - RELATIVE_STEP));
+    let (hi, lo, span) = match (up, down) {
+        (Some(u), Some(d)) => (
+            u,
+            d,
+            (1.0 + RELATIVE_STEP).ln() - (1.0 - RELATIVE_STEP).ln(),
+        ),
+        (Some(u), None) => (u, *at, (1.0 + RELATIVE_STEP).ln()),
+        (None, Some(d)) => (*at, d, -(1.0 - RELATIVE_STEP).ln()),
+        (None, None) => {
+            return Err(Error::invalid(
+                parameter.key,
+                value,
+                format!(
+                    "cannot be varied by ±{RELATIVE_STEP} of itself: neither side is a valid \
+                     design"
+                ),
+            ));
+        }
+    };
+    let derivative = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) if a > 0.0 && b > 0.0 => Some((a.ln() - b.ln()) / span),
+        _ => None,
+    };
+    Ok(Some(Sensitivity {
+        parameter,
+        value,
+        flapping: derivative(Some(hi.flapping_hz), Some(lo.flapping_hz)).unwrap_or(0.0),
+        amplitude: derivative(hi.amplitude_rad, lo.amplitude_rad),
+        peak_stress: derivative(hi.peak_flexure_stress, lo.peak_flexure_stress),
+    }))
 }

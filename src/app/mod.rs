@@ -22,6 +22,7 @@ mod parameters;
 mod recorder;
 mod refusal;
 mod results;
+mod sensitivity_view;
 mod theme;
 mod top_bar;
 #[cfg(target_arch = "wasm32")]
@@ -274,6 +275,8 @@ pub struct RingwingApp {
     page: Option<web::Page>,
     /// The design pinned for comparison.
     reference: Option<Reference>,
+    /// The sensitivity chart and its study.
+    sensitivity: sensitivity_view::SensitivityView,
     /// The file dialog and the PNG export under way (natively).
     #[cfg(not(target_arch = "wasm32"))]
     files: files::FileJobs,
@@ -371,6 +374,7 @@ impl RingwingApp {
             #[cfg(target_arch = "wasm32")]
             page: None,
             reference: None,
+            sensitivity: sensitivity_view::SensitivityView::default(),
             #[cfg(not(target_arch = "wasm32"))]
             files: files::FileJobs::default(),
         };
@@ -588,6 +592,15 @@ impl RingwingApp {
     /// Where the canvas was drawn in the last frame, points.
     pub fn canvas_rect(&self) -> Option<egui::Rect> {
         self.layout.view.map(|v| v.rect)
+    }
+
+    /// The sensitivity chart's rows (ranked by the flapping frequency's
+    /// derivative), once its study of the design shown is done.
+    pub fn sensitivity_rows(&self) -> Option<&[crate::analysis::Sensitivity]> {
+        self.sensitivity
+            .finished()
+            .filter(|j| j.is_of(&self.saved.design))
+            .map(sensitivity_view::SensitivityJob::rows)
     }
 
     /// The recent files the File menu lists, most recent first.

@@ -100,6 +100,19 @@ impl ModelArgs {
     }
 }
 
+/// What a map's cells hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum MapQuantityArg {
+    /// The flapping eigenfrequency, Hz.
+    #[value(name = "flapping_hz", alias = "flapping-hz")]
+    FlappingHz,
+    /// The steady wing amplitude at the drive frequency, rad.
+    Amplitude,
+    /// The peak flexure stress over that cycle, Pa.
+    #[value(name = "peak_stress", alias = "peak-stress")]
+    PeakStress,
+}
+
 /// Output format of tabular results.
 #[derive(Debug, Args)]
 #[group(multiple = false)]
@@ -274,6 +287,29 @@ pub enum Command {
         json: bool,
         /// The model and the beam model's mesh (the beam model gives the
         /// flapping frequency's derivatives only).
+        #[command(flatten)]
+        models: ModelArgs,
+    },
+    /// A design-space map: one quantity over a grid of two parameters, each
+    /// cell the design with both `--set`.
+    Map {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// The horizontal axis: KEY:FROM:TO:N (SI values).
+        #[arg(long, value_name = "KEY:FROM:TO:N", allow_hyphen_values = true)]
+        x: String,
+        /// The vertical axis: KEY:FROM:TO:N (SI values).
+        #[arg(long, value_name = "KEY:FROM:TO:N", allow_hyphen_values = true)]
+        y: String,
+        /// What the cells hold.
+        #[arg(long, value_enum, default_value = "flapping-hz")]
+        quantity: MapQuantityArg,
+        /// Output format.
+        #[command(flatten)]
+        format: TableFormat,
+        /// The model and the beam model's mesh (the beam model maps the
+        /// flapping frequency only).
         #[command(flatten)]
         models: ModelArgs,
     },

@@ -13,9 +13,9 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-pub use args::{Cli, Command, DesignArgs, MeshArgs, Model, ModelArgs, TableFormat};
+pub use args::{Cli, Command, DesignArgs, MapQuantityArg, MeshArgs, Model, ModelArgs, TableFormat};
 
-use crate::analysis::CheckSettings;
+use crate::analysis::{Axis, CheckSettings, MapQuantity};
 use crate::design::{Design, PRESET_NAMES, PrbModel, is_named_design, preset};
 use crate::error::{Error, Result};
 use crate::report::{self, Format, Report, StartUpRequest, SweepRange, TransientModel};
@@ -218,6 +218,29 @@ pub fn run(command: &Command) -> Result<String> {
         } => {
             let (chosen, model) = load_in(design, models)?;
             report::sensitivity(&chosen, model)?.write(json_or_text(*json))
+        }
+        Command::Map {
+            design,
+            x,
+            y,
+            quantity,
+            format,
+            models,
+        } => {
+            let (chosen, model) = load_in(design, models)?;
+            let quantity = match quantity {
+                MapQuantityArg::FlappingHz => MapQuantity::FlappingHz,
+                MapQuantityArg::Amplitude => MapQuantity::Amplitude,
+                MapQuantityArg::PeakStress => MapQuantity::PeakStress,
+            };
+            report::map(
+                &chosen,
+                Axis::parse("x", x)?,
+                Axis::parse("y", y)?,
+                quantity,
+                model,
+            )?
+            .write(format.format())
         }
         Command::ExportInp {
             design,

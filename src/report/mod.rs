@@ -2,7 +2,7 @@
 //!
 //! One function per subcommand computes its report: [`presets`], [`preset`],
 //! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`], [`tune`],
-//! [`check`], [`sensitivity`] and [`deck`]. A report holds SI values and no formatting. The [`Report`]
+//! [`check`], [`sensitivity`], [`map`] and [`deck`]. A report holds SI values and no formatting. The [`Report`]
 //! trait writes it as text (mm, g, degrees and Hz, for reading), as CSV or
 //! as JSON (SI, frequencies in Hz, named `_hz`). Each CSV column is defined
 //! once, in [`csv`], and the app's export selects from the same columns.
@@ -15,6 +15,7 @@ mod check;
 pub mod csv;
 mod deck;
 mod energy;
+mod map;
 mod mechanism;
 mod modal;
 mod presets;
@@ -26,6 +27,7 @@ mod tune;
 pub use check::{CheckReport, check, limit_text, value_text};
 pub use deck::{DeckReport, deck};
 pub use energy::{EnergyReport, energy};
+pub use map::{MapReport, map};
 pub use mechanism::{MechanismReport, mechanism};
 pub use modal::{MeshSize, ModalReport, modal};
 pub use presets::{PresetEntry, PresetReport, PresetsReport, preset, presets};

@@ -73,7 +73,7 @@ impl Report for SensitivityReport {
         let _ = writeln!(out, "\nranked by the flapping frequency's derivative:");
         let _ = writeln!(
             out,
-            "{:<34} {:>14}  {:>9}  {:>9}  {:>11}",
+            "{:<34} {:>17}  {:>9}  {:>9}  {:>11}",
             "parameter", "value", "flapping", "amplitude", "peak stress"
         );
         for row in &self.study.rows {
@@ -85,7 +85,7 @@ impl Report for SensitivityReport {
             };
             let _ = writeln!(
                 out,
-                "{:<34} {:>14}  {:>9}  {:>9}  {:>11}",
+                "{:<34} {:>17}  {:>9}  {:>9}  {:>11}",
                 p.key,
                 value,
                 signed(Some(row.flapping)),
