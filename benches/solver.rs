@@ -4,16 +4,17 @@
 //! default attached-ring PRB model and in the paper's two-halves one; the beam
 //! finite-element modal
 //! analysis of Design 3 at the default mesh and the beam model's 0.5 s
-//! start-up of Design 1; the studies on Design 3: its sensitivity and a
-//! 40 × 40 PRB map of its flapping frequency. Run with `cargo bench`;
+//! start-up of Design 1; the studies on Design 3: its sensitivity, a
+//! 40 × 40 PRB map of its flapping frequency and a 1000-sample tolerance
+//! study. Run with `cargo bench`;
 //! README records the medians.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ringwing::analysis::{
-    Axis, MapQuantity, StartUp, StudyModel, analyze, design_map, fe_modal_analysis, fe_start_up,
-    resolve, sensitivity, start_up,
+    Axis, MapQuantity, StartUp, StudyModel, analyze, default_tolerances, design_map,
+    fe_modal_analysis, fe_start_up, resolve, sensitivity, start_up, tolerance_study,
 };
 use ringwing::design::{Design, PRESET_NAMES, PrbModel, preset};
 use ringwing::fe::MeshDensity;
@@ -110,8 +111,9 @@ fn fe_transient(c: &mut Criterion) {
 }
 
 /// The studies on Design 3: `sensitivity` (two solves of each of its
-/// parameters) and a 40 × 40 map of the flapping frequency over the ring's
-/// and the wing flexures' thickness, in parallel over the cores.
+/// parameters), a 40 × 40 map of the flapping frequency over the ring's
+/// and the wing flexures' thickness, and 1000 samples of the default
+/// tolerances, the last two in parallel over the cores.
 fn studies(c: &mut Criterion) {
     let Ok(design) = preset("design3") else {
         return;
@@ -137,6 +139,12 @@ fn studies(c: &mut Criterion) {
                 StudyModel::Prb,
             )
             .map(|m| m.values.len())
+        })
+    });
+    group.bench_function("tolerance/design3_1000", |b| {
+        b.iter(|| {
+            tolerance_study(black_box(&design), &default_tolerances(), 1000, 1, &|| {})
+                .map(|s| s.samples.len())
         })
     });
     group.finish();

@@ -659,6 +659,28 @@ pub fn ring_energy_share(lin: &Linearised) -> Result<f64> {
     Ok(energies.ring / energies.total())
 }
 
+/// Whether every flexure and the ring stay within their allowed stress
+/// over `lin`'s steady cycle at its drive frequency, as the steady rules of
+/// [`design_checks`] judge them; an undamped resonance, which has no steady
+/// cycle, is not.
+pub fn steady_stresses_within_allowed(lin: &Linearised) -> Result<bool> {
+    let Some(cycle) = steady_cycle(lin, lin.drive_hz()?)? else {
+        return Ok(false);
+    };
+    let mech = &lin.mechanism;
+    let at_rest = pose(mech, &rest_configuration(mech));
+    let flexures = at_rest
+        .flexures
+        .iter()
+        .zip(&cycle.flexure_stress)
+        .all(|(f, stress)| *stress <= f.rating.allowed_stress);
+    let ring = mech
+        .ring
+        .as_ref()
+        .is_none_or(|r| cycle.ring_stress <= r.allowed_stress);
+    Ok(flexures && ring)
+}
+
 /// Every check of `design` at its drive frequency and force (see the
 /// module's documentation).
 pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignChecks> {

@@ -9,6 +9,7 @@ mod map;
 mod response;
 mod sensitivity;
 mod start_up;
+mod tolerance;
 mod tune;
 
 pub use checks::{
@@ -16,7 +17,7 @@ pub use checks::{
     DEFAULT_MASS_TARGET, DesignChecks, LEVER_CAUTION, Part, RING_ENERGY_SHARE, RING_STROKE_CAUTION,
     RING_STROKE_LIMIT, Rule, STRESS_CAUTION, SteadyCycle, Verdict, clamped_pinned_buckling_load,
     design_checks, probe_scale, ring_bending_stress, ring_energy_share, segment_distance,
-    steady_cycle,
+    steady_cycle, steady_stresses_within_allowed,
 };
 pub use energy::{EnergyBalance, energy_balance};
 pub use fe::{
@@ -33,6 +34,10 @@ pub use sensitivity::{
     quantities, rank, sensitivity,
 };
 pub use start_up::{PrbStartUp, Progress, StartUp, StartUpSample};
+pub use tolerance::{
+    Distribution, FrequencyStatistics, HISTOGRAM_BINS, MAX_SAMPLES, Sample, Tolerance,
+    ToleranceStudy, default_tolerances, expand, parse_tolerances, tolerance_study,
+};
 pub use tune::{TUNE_TOLERANCE_HZ, Tuning, tune};
 
 use nalgebra::DVector;

@@ -313,6 +313,27 @@ pub enum Command {
         #[command(flatten)]
         models: ModelArgs,
     },
+    /// Manufacturing tolerances: the flapping frequency's distribution over
+    /// designs drawn about this one, and the shares refused or overstressed
+    /// (PRB model, in parallel; the same for a seed whatever the threads).
+    Tolerance {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// How many designs to draw.
+        #[arg(long, value_name = "N", default_value_t = 1000)]
+        samples: usize,
+        /// The random seed.
+        #[arg(long, value_name = "S", default_value_t = 1)]
+        seed: u64,
+        /// A JSON array of {"key", "distribution": "normal"|"uniform",
+        /// "spread", "relative"} (default: hand-made parts' tolerances).
+        #[arg(long, value_name = "FILE.json")]
+        spec: Option<std::path::PathBuf>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Write the beam finite-element model as a CalculiX / Abaqus input deck
     /// (B31 beams, in-plane constraints, a *FREQUENCY step).
     ExportInp {

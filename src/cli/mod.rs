@@ -242,12 +242,52 @@ pub fn run(command: &Command) -> Result<String> {
             )?
             .write(format.format())
         }
+        Command::Tolerance {
+            design,
+            samples,
+            seed,
+            spec,
+            json,
+        } => tolerance(design, *samples, *seed, spec.as_deref(), *json),
         Command::ExportInp {
             design,
             output,
             mesh,
         } => export_inp(design, mesh, output),
     }
+}
+
+/// `tolerance`: the study of `design` under the tolerances of `spec` (the
+/// defaults without one), with a progress bar on a terminal natively.
+fn tolerance(
+    design: &DesignArgs,
+    samples: usize,
+    seed: u64,
+    spec: Option<&Path>,
+    json: bool,
+) -> Result<String> {
+    let design = load_design(design)?;
+    let tolerances = match spec {
+        Some(path) => {
+            let name = path.display().to_string();
+            let text = std::fs::read_to_string(path).map_err(|e| Error::Malformed {
+                source_name: name.clone(),
+                message: format!("cannot read the tolerance spec ({e})"),
+            })?;
+            crate::analysis::parse_tolerances(&text, &name)?
+        }
+        None => crate::analysis::default_tolerances(),
+    };
+    #[cfg(not(target_arch = "wasm32"))]
+    let report = {
+        let bar = indicatif::ProgressBar::new(samples as u64);
+        let report = report::tolerance(&design, &tolerances, samples, seed, &|| bar.inc(1));
+        bar.finish_and_clear();
+        report?
+    };
+    #[cfg(target_arch = "wasm32")]
+    let report = report::tolerance(&design, &tolerances, samples, seed, &|| {})?;
+    report.write(json_or_text(json))
 }
 
 /// `export-inp`: writes `design`'s beam model as a deck to `output`.

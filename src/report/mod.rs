@@ -2,7 +2,7 @@
 //!
 //! One function per subcommand computes its report: [`presets`], [`preset`],
 //! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`], [`tune`],
-//! [`check`], [`sensitivity`], [`map`] and [`deck`]. A report holds SI values and no formatting. The [`Report`]
+//! [`check`], [`sensitivity`], [`map`], [`tolerance`] and [`deck`]. A report holds SI values and no formatting. The [`Report`]
 //! trait writes it as text (mm, g, degrees and Hz, for reading), as CSV or
 //! as JSON (SI, frequencies in Hz, named `_hz`). Each CSV column is defined
 //! once, in [`csv`], and the app's export selects from the same columns.
@@ -21,6 +21,7 @@ mod modal;
 mod presets;
 mod sensitivity;
 mod sweep;
+mod tolerance;
 mod transient;
 mod tune;
 
@@ -33,6 +34,7 @@ pub use modal::{MeshSize, ModalReport, modal};
 pub use presets::{PresetEntry, PresetReport, PresetsReport, preset, presets};
 pub use sensitivity::{SensitivityReport, sensitivity};
 pub use sweep::{SweepRange, SweepReport, sweep};
+pub use tolerance::{ToleranceReport, tolerance};
 pub use transient::{
     DeformedBeam, DeformedShape, StartUpRequest, TransientModel, TransientReport, transient,
 };

@@ -204,12 +204,15 @@ const f3 = cliFlapping("design3");
   );
 
   // The FE switch solves the beam model in the browser, stage by stage.
+  // Its 0.5 s start-up took 15 to 44 s in this VM's runs on one day and
+  // over 60 s in another (its speed varies by up to 2x): four minutes
+  // leave room without hiding a hang.
   const f3fe = cliFlapping("design3", [], "fe");
   await page.mouse.click(s.controls["model fe"].x, s.controls["model fe"].y);
   await page.waitForFunction(
     () => JSON.parse(window.wasmBindings.ringwing_state()).fe_largest_rotation_rad !== null,
     null,
-    { timeout: 60000 },
+    { timeout: 240000 },
   );
   s = await frames(page);
   check(
