@@ -1372,3 +1372,75 @@ fn the_sensitivity_chart_is_the_librarys_study() {
         "the study follows the edit"
     );
 }
+
+/// The Design-space map section maps the PRB flapping frequency over two
+/// parameters, ±30 % about the design: its cells are the library's
+/// `design_map` of the same axes, number for number; a click moves the
+/// design to the values under the pointer (one undo step), and the map,
+/// whose axes those are, stays.
+#[test]
+fn the_design_space_map_is_the_librarys_and_a_click_moves_the_design() {
+    use ringwing::analysis::{MapQuantity, StudyModel, design_map};
+    let mut harness = harness("design3");
+    let design = harness.state().design().clone();
+    harness.get_by_label("Design-space map").click();
+    wait_until(&mut harness, 5000, "the map", |app| {
+        app.design_map().map(|m| m.2.len() as f64)
+    });
+    let (x, y, cells) = {
+        let (x, y, cells) = harness.state().design_map().unwrap();
+        (x.clone(), y.clone(), cells.to_vec())
+    };
+    assert_eq!(
+        (x.key.as_str(), y.key.as_str()),
+        ("ring.thickness", "wing_hinge.thickness")
+    );
+    let value = |key: &str| design.number_at(key).unwrap().unwrap();
+    assert!(
+        (x.from - 0.7 * value(&x.key)).abs() < 1e-15 && (x.to - 1.3 * value(&x.key)).abs() < 1e-15
+    );
+    let expected = design_map(
+        &design,
+        x.clone(),
+        y.clone(),
+        MapQuantity::FlappingHz,
+        StudyModel::Prb,
+    )
+    .unwrap();
+    assert_eq!(
+        cells.iter().map(|c| c.flapping_hz).collect::<Vec<_>>(),
+        expected.values
+    );
+    let rect = harness
+        .state()
+        .controls()
+        .iter()
+        .find(|(n, _)| *n == "design map")
+        .map(|(_, r)| *r)
+        .unwrap();
+    let at = egui::pos2(
+        rect.left() + 0.25 * rect.width(),
+        rect.bottom() - 0.75 * rect.height(),
+    );
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.drop_at(at);
+    harness.run_steps(2);
+    let moved = harness.state().design().clone();
+    let near = |found: f64, axis: &ringwing::analysis::Axis, t: f64| {
+        let wanted = axis.from + t * (axis.to - axis.from);
+        assert!(
+            (found - wanted).abs() < 1e-6 * wanted,
+            "{}: {found} against {wanted}",
+            axis.key
+        );
+    };
+    near(moved.ring.thickness, &x, 0.25);
+    near(moved.wing_hinge.thickness, &y, 0.75);
+    assert!(harness.state().design_map().is_some(), "the map stays");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &design, "one undo step");
+}

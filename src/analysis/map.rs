@@ -5,7 +5,7 @@
 use crate::design::Design;
 use crate::error::{Error, Result};
 
-use super::{Linearised, StudyModel, fe_flapping_hz, quantities};
+use super::{Linearised, StudyModel, fe_flapping_hz, quantities, steady_stresses_within_allowed};
 
 /// The most cells a map solves.
 pub const MAX_CELLS: usize = 250_000;
@@ -168,4 +168,35 @@ pub fn design_map(
         values: solved.into_iter().map(|c| c.ok().flatten()).collect(),
         first_refusal,
     })
+}
+
+/// One cell of the explorer's map: the PRB flapping frequency, Hz (`None`:
+/// the design is refused), and whether its steady-cycle stresses stay
+/// within the allowed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapCell {
+    /// The flapping frequency, Hz; `None` where the design is refused.
+    pub flapping_hz: Option<f64>,
+    /// Whether every flexure and the ring stay within their allowed stress
+    /// over the steady cycle.
+    pub within_allowed: bool,
+}
+
+/// The cell of `design` with `x` and `y` set through the `--set` path.
+pub fn map_cell(design: &Design, (x_key, x): (&str, f64), (y_key, y): (&str, f64)) -> MapCell {
+    let (x, y) = (x.to_string(), y.to_string());
+    let solved = design
+        .with_overrides(&[(x_key, x.as_str()), (y_key, y.as_str())])
+        .and_then(|changed| Linearised::new(&changed))
+        .and_then(|lin| Ok((lin.flapping_hz()?, steady_stresses_within_allowed(&lin)?)));
+    match solved {
+        Ok((flapping_hz, within_allowed)) => MapCell {
+            flapping_hz: Some(flapping_hz),
+            within_allowed,
+        },
+        Err(_) => MapCell {
+            flapping_hz: None,
+            within_allowed: false,
+        },
+    }
 }

@@ -24,7 +24,7 @@ pub use fe::{
     FE_MODES, FE_START_UP_ALPHA, FE_STEPS_PER_PERIOD, FeModalAnalysis, FeMode, FeSnapshot,
     FeStartUp, fe_frequency_response, fe_modal_analysis, fe_start_up,
 };
-pub use map::{Axis, DesignMap, MAX_CELLS, MapQuantity, design_map};
+pub use map::{Axis, DesignMap, MAX_CELLS, MapCell, MapQuantity, design_map, map_cell};
 pub use response::{
     FrequencyResponse, Peak, ResponsePoint, ellipse_semi_major_axis, frequency_response,
     response_at, response_point, sweep,

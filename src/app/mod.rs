@@ -18,6 +18,7 @@ mod fe_check;
 mod fe_view;
 mod files;
 mod history;
+mod map_view;
 mod parameters;
 mod recorder;
 mod refusal;
@@ -277,6 +278,8 @@ pub struct RingwingApp {
     reference: Option<Reference>,
     /// The sensitivity chart and its study.
     sensitivity: sensitivity_view::SensitivityView,
+    /// The design-space map and its cells.
+    map: map_view::MapView,
     /// The file dialog and the PNG export under way (natively).
     #[cfg(not(target_arch = "wasm32"))]
     files: files::FileJobs,
@@ -375,6 +378,7 @@ impl RingwingApp {
             page: None,
             reference: None,
             sensitivity: sensitivity_view::SensitivityView::default(),
+            map: map_view::MapView::default(),
             #[cfg(not(target_arch = "wasm32"))]
             files: files::FileJobs::default(),
         };
@@ -601,6 +605,20 @@ impl RingwingApp {
             .finished()
             .filter(|j| j.is_of(&self.saved.design))
             .map(sensitivity_view::SensitivityJob::rows)
+    }
+
+    /// The design-space map, once every cell is solved: its axes and cells
+    /// (row by row, x fastest).
+    pub fn design_map(
+        &self,
+    ) -> Option<(
+        &crate::analysis::Axis,
+        &crate::analysis::Axis,
+        &[crate::analysis::MapCell],
+    )> {
+        let job = self.map.finished()?;
+        let (x, y) = job.axes();
+        Some((x, y, job.cells()))
     }
 
     /// The recent files the File menu lists, most recent first.
