@@ -678,6 +678,11 @@ fn press_control(harness: &mut Harness<'static, RingwingApp>, name: &str) {
         .find(|(n, _)| *n == name)
         .map(|(_, rect)| rect.center())
         .unwrap_or_else(|| panic!("no control {name}"));
+    click_at(harness, at);
+}
+
+/// Presses and releases the pointer at `at`, a frame each, then runs two.
+fn click_at(harness: &mut Harness<'static, RingwingApp>, at: egui::Pos2) {
     harness.hover_at(at);
     harness.run_steps(1);
     harness.drag_at(at);
@@ -1422,12 +1427,7 @@ fn the_design_space_map_is_the_librarys_and_a_click_moves_the_design() {
         rect.left() + 0.25 * rect.width(),
         rect.bottom() - 0.75 * rect.height(),
     );
-    harness.hover_at(at);
-    harness.run_steps(1);
-    harness.drag_at(at);
-    harness.run_steps(1);
-    harness.drop_at(at);
-    harness.run_steps(2);
+    click_at(&mut harness, at);
     let moved = harness.state().design().clone();
     let near = |found: f64, axis: &ringwing::analysis::Axis, t: f64| {
         let wanted = axis.from + t * (axis.to - axis.from);
