@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Takes docs/screenshot.png: the native app on Design 3 in a real window under
-# Xvfb (software rendering through Mesa). Installs Xvfb, Mesa and ImageMagick
-# when missing. Run from anywhere: bash scripts/screenshot.sh
+# Xvfb (software rendering through Mesa); then opens the Sensitivity and
+# Design-space map sections with xdotool and takes docs/studies.png. Installs
+# Xvfb, Mesa, ImageMagick and xdotool when missing. Run from anywhere: bash scripts/screenshot.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need=()
 for p in xvfb xauth mesa-vulkan-drivers libvulkan1 libgl1-mesa-dri libegl1 libegl-mesa0 imagemagick \
-         libx11-xcb1 libxcursor1 libxi6 libxkbcommon-x11-0 libfontconfig1; do
+         libx11-xcb1 libxcursor1 libxi6 libxkbcommon-x11-0 libfontconfig1 xdotool; do
     dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
 done
 if [ ${#need[@]} -gt 0 ]; then
@@ -30,3 +31,13 @@ app=$!
 sleep 8
 import -display "$display" -window root docs/screenshot.png
 echo "wrote docs/screenshot.png"
+# The section headers' places in the 1280 x 800 window on Design 3: the map's
+# first (opening the sensitivity above it would move it), then the
+# sensitivity's; both solve across frames.
+DISPLAY="$display" xdotool mousemove 80 238 click 1
+sleep 1
+DISPLAY="$display" xdotool mousemove 60 215 click 1
+DISPLAY="$display" xdotool mousemove 640 790
+sleep 100
+import -display "$display" -window root docs/studies.png
+echo "wrote docs/studies.png"
