@@ -82,16 +82,22 @@ pub struct DesignMap {
     pub first_refusal: Option<String>,
 }
 
+/// `design` with the keys of `x` and `y` set to their values through the
+/// `--set` path (validated).
+fn with_both(design: &Design, (x_key, x): (&str, f64), (y_key, y): (&str, f64)) -> Result<Design> {
+    let (x, y) = (x.to_string(), y.to_string());
+    design.with_overrides(&[(x_key, x.as_str()), (y_key, y.as_str())])
+}
+
 /// The quantity at one cell: `design` with `x` and `y` set.
 fn cell(
     design: &Design,
-    (x_key, x): (&str, f64),
-    (y_key, y): (&str, f64),
+    x: (&str, f64),
+    y: (&str, f64),
     quantity: MapQuantity,
     model: StudyModel,
 ) -> Result<Option<f64>> {
-    let (x, y) = (x.to_string(), y.to_string());
-    let changed = design.with_overrides(&[(x_key, x.as_str()), (y_key, y.as_str())])?;
+    let changed = with_both(design, x, y)?;
     match (quantity, model) {
         (MapQuantity::FlappingHz, StudyModel::Prb) => {
             Linearised::new(&changed)?.flapping_hz().map(Some)
@@ -183,10 +189,8 @@ pub struct MapCell {
 }
 
 /// The cell of `design` with `x` and `y` set through the `--set` path.
-pub fn map_cell(design: &Design, (x_key, x): (&str, f64), (y_key, y): (&str, f64)) -> MapCell {
-    let (x, y) = (x.to_string(), y.to_string());
-    let solved = design
-        .with_overrides(&[(x_key, x.as_str()), (y_key, y.as_str())])
+pub fn map_cell(design: &Design, x: (&str, f64), y: (&str, f64)) -> MapCell {
+    let solved = with_both(design, x, y)
         .and_then(|changed| Linearised::new(&changed))
         .and_then(|lin| Ok((lin.flapping_hz()?, steady_stresses_within_allowed(&lin)?)));
     match solved {

@@ -17,13 +17,13 @@ use super::{Linearised, fe_flapping_hz, steady_cycle};
 /// error goes as h² (10⁻⁸), the eigensolver's rounding as 10⁻¹² / h.
 pub const RELATIVE_STEP: f64 = 1e-4;
 
-/// Which model a study solves.
+/// Which model of a design is solved (the reports' `report::Model`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StudyModel {
-    /// The design's PRB model: frequency, amplitude and stress.
+    /// The pseudo-rigid-body multibody model the design names.
     Prb,
-    /// The beam model at this mesh: the flapping frequency only (its
-    /// steady cycle is not computed).
+    /// The beam finite-element model, meshed at this density (the studies
+    /// read only its flapping frequency: its steady cycle is not computed).
     Fe(MeshDensity),
 }
 
@@ -79,13 +79,20 @@ pub struct Sensitivity {
 }
 
 impl Sensitivity {
-    /// The largest of its derivatives in magnitude: what ranks it.
+    /// The largest of its derivatives in magnitude.
     pub fn largest(&self) -> f64 {
         [Some(self.flapping), self.amplitude, self.peak_stress]
             .into_iter()
             .flatten()
             .map(f64::abs)
             .fold(0.0, f64::max)
+    }
+
+    /// Whether the design depends on the parameter at all: some
+    /// derivative is not zero (a wing's section on a design without wings
+    /// has every one zero).
+    pub fn depended_on(&self) -> bool {
+        self.largest() > 0.0
     }
 }
 
@@ -112,8 +119,8 @@ pub fn sensitivity(design: &Design, model: StudyModel) -> Result<SensitivityStud
     let mut unused = Vec::new();
     for parameter in PARAMETERS {
         match parameter_sensitivity(design, &at, parameter, model)? {
-            Some(row) if row.largest() == 0.0 => unused.push(parameter.key),
-            Some(row) => rows.push(row),
+            Some(row) if row.depended_on() => rows.push(row),
+            Some(_) => unused.push(parameter.key),
             None => {}
         }
     }

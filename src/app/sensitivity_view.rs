@@ -90,7 +90,7 @@ impl SensitivityJob {
         while !self.done() && start.elapsed() < budget {
             match parameter_sensitivity(&self.design, &at, &PARAMETERS[self.next], StudyModel::Prb)
             {
-                Ok(Some(row)) if row.largest() > 0.0 => self.rows.push(row),
+                Ok(Some(row)) if row.depended_on() => self.rows.push(row),
                 Ok(_) => {}
                 Err(e) => {
                     self.failed = Some(e.to_string());

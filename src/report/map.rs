@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use serde_json::json;
 
-use crate::analysis::{Axis, DesignMap, MapQuantity, StudyModel, design_map};
+use crate::analysis::{Axis, DesignMap, MapQuantity, design_map};
 use crate::design::Design;
 use crate::error::Result;
 
@@ -30,13 +30,13 @@ pub fn map(
     quantity: MapQuantity,
     model: Model,
 ) -> Result<MapReport> {
-    let (study, name) = match model {
-        Model::Prb => (StudyModel::Prb, "prb"),
-        Model::Fe(density) => (StudyModel::Fe(density), "fe"),
+    let name = match model {
+        Model::Prb => "prb",
+        Model::Fe(_) => "fe",
     };
     Ok(MapReport {
         design: design.name.clone(),
-        map: design_map(design, x, y, quantity, study)?,
+        map: design_map(design, x, y, quantity, model)?,
         model: name,
     })
 }

@@ -41,16 +41,9 @@ pub use transient::{
 pub use tune::{TuneReport, tune};
 
 use crate::error::{Error, Result};
-use crate::fe::MeshDensity;
 
-/// Which model of a design a report analyses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Model {
-    /// The pseudo-rigid-body multibody model.
-    Prb,
-    /// The beam finite-element model, meshed at this density.
-    Fe(MeshDensity),
-}
+/// Which model of a design a report analyses: the analyses' own choice.
+pub use crate::analysis::StudyModel as Model;
 
 /// The formats a report is written in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -115,4 +108,13 @@ fn json_text(value: &impl serde::Serialize) -> Result<String> {
     serde_json::to_string_pretty(value)
         .map(|s| s + "\n")
         .map_err(|e| Error::Solver(format!("cannot write JSON: {e}")))
+}
+
+/// The name of `design`'s PRB model, as the reports write it: `attached`
+/// or `paper`.
+fn prb_model_name(design: &crate::design::Design) -> &'static str {
+    match design.options.prb_model {
+        crate::design::PrbModel::Attached => "attached",
+        crate::design::PrbModel::TwoHalves => "paper",
+    }
 }

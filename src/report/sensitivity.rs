@@ -6,11 +6,11 @@ use std::fmt::Write as _;
 
 use serde_json::json;
 
-use crate::analysis::{RELATIVE_STEP, SensitivityStudy, StudyModel, sensitivity as study};
-use crate::design::{Design, PrbModel};
+use crate::analysis::{RELATIVE_STEP, SensitivityStudy, sensitivity as study};
+use crate::design::Design;
 use crate::error::Result;
 
-use super::{Model, Report, json_text};
+use super::{Model, Report, json_text, prb_model_name};
 
 /// A design's sensitivities and the model they were found in.
 #[derive(Debug, Clone)]
@@ -27,19 +27,13 @@ pub struct SensitivityReport {
 
 /// The sensitivities of `design` in `model` ([`crate::analysis::sensitivity`]).
 pub fn sensitivity(design: &Design, model: Model) -> Result<SensitivityReport> {
-    let (study_model, name, prb_model) = match model {
-        Model::Prb => {
-            let prb = match design.options.prb_model {
-                PrbModel::Attached => "attached",
-                PrbModel::TwoHalves => "paper",
-            };
-            (StudyModel::Prb, "prb", Some(prb))
-        }
-        Model::Fe(density) => (StudyModel::Fe(density), "fe", None),
+    let (name, prb_model) = match model {
+        Model::Prb => ("prb", Some(prb_model_name(design))),
+        Model::Fe(_) => ("fe", None),
     };
     Ok(SensitivityReport {
         design: design.name.clone(),
-        study: study(design, study_model)?,
+        study: study(design, model)?,
         model: name,
         prb_model,
     })

@@ -4,10 +4,10 @@
 use serde_json::json;
 
 use crate::analysis::{Tuning, fe_flapping_hz, prb_flapping_hz, tune as tune_design};
-use crate::design::{Design, PrbModel, parameter};
+use crate::design::{Design, parameter};
 use crate::error::Result;
 
-use super::{Model, Report, json_text};
+use super::{Model, Report, json_text, prb_model_name};
 
 /// A tuned parameter and the model it was tuned in.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,12 +25,8 @@ pub struct TuneReport {
 pub fn tune(design: &Design, key: &str, target_hz: f64, model: Model) -> Result<TuneReport> {
     let (tuning, model, prb_model) = match model {
         Model::Prb => {
-            let prb = match design.options.prb_model {
-                PrbModel::Attached => "attached",
-                PrbModel::TwoHalves => "paper",
-            };
             let tuning = tune_design(design, key, target_hz, &prb_flapping_hz)?;
-            (tuning, "prb", Some(prb))
+            (tuning, "prb", Some(prb_model_name(design)))
         }
         Model::Fe(density) => {
             let solve = move |d: &Design| fe_flapping_hz(d, density);
