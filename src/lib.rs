@@ -25,6 +25,7 @@
 //! Millimetres, grams and degrees appear only in the command line's text
 //! output.
 
+pub mod aero;
 pub mod analysis;
 #[cfg(feature = "app")]
 pub mod app;

@@ -10,7 +10,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use ringwing::analysis::{Linearised, StartUp};
 use ringwing::app::{Handle, Purpose, RingwingApp, Saved};
-use ringwing::design::{PRESET_NAMES, preset};
+use ringwing::design::{DragModel, PRESET_NAMES, preset};
 
 fn harness(name: &str) -> Harness<'static, RingwingApp> {
     harness_sized(name, [1280.0, 800.0])
@@ -1443,4 +1443,47 @@ fn the_design_space_map_is_the_librarys_and_a_click_moves_the_design() {
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run_steps(2);
     assert_eq!(harness.state().design(), &design, "one undo step");
+}
+
+/// The aero group's drag model switch makes the design's drag
+/// quasi-steady (one undo step), and the results header's lift line is the
+/// library's `lift_and_power` of the design shown, under either drag.
+#[test]
+fn the_drag_model_switch_and_the_lift_line_are_the_librarys() {
+    use ringwing::analysis::lift_and_power;
+    // Tall enough that the aero group shows without scrolling.
+    let mut harness = harness_sized("design3", [1280.0, 2400.0]);
+    let before = harness.state().design().clone();
+    let line = |design: &ringwing::design::Design| {
+        let lin = Linearised::new(design).unwrap();
+        let l = lift_and_power(design, &lin).unwrap().unwrap();
+        format!(
+            "lift {:.2} mN = {:.2} × weight ({:.1} mN)",
+            1e3 * l.lift,
+            l.lift_to_weight(),
+            1e3 * l.weight
+        )
+    };
+    harness.run_steps(2);
+    assert!(
+        harness.query_by_label_contains(&line(&before)).is_some(),
+        "{}",
+        line(&before)
+    );
+    harness.get_by_label("quasi-steady").click();
+    harness.run_steps(3);
+    let after = harness.state().design().clone();
+    assert_eq!(after.aerodynamics.model, DragModel::QuasiSteady);
+    let mut expected = before.clone();
+    expected.aerodynamics.model = DragModel::QuasiSteady;
+    assert_eq!(after, expected, "the drag model only");
+    assert!(
+        harness.query_by_label_contains(&line(&after)).is_some(),
+        "{}",
+        line(&after)
+    );
+    assert_ne!(line(&after), line(&before));
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &before, "one undo step");
 }

@@ -787,6 +787,43 @@ fn map_cells_equal_single_modal_runs() {
     );
     let q = ringwing::analysis::quantities(&design, ringwing::analysis::StudyModel::Prb).unwrap();
     assert_eq!(amplitude["values"][1][1].as_f64(), q.amplitude_rad);
+    // The lift and check maps: each cell as `lift --set` and `check --set`
+    // report it (the number of checks that fail).
+    for (quantity, force) in [("lift", "0.054"), ("check", "0.08")] {
+        let map = json(&[
+            "map",
+            "design3",
+            "--x",
+            "ring.thickness:0.00014:0.00018:2",
+            "--y",
+            &format!("actuator.force_amplitude:0.03:{force}:2"),
+            "--quantity",
+            quantity,
+            "--json",
+        ]);
+        let set = [
+            "--set",
+            "ring.thickness=0.00018",
+            "--set",
+            &format!("actuator.force_amplitude={force}"),
+            "--json",
+        ];
+        let single = json(&[&[quantity, "design3"], &set[..]].concat());
+        let expected = match quantity {
+            "lift" => single["lift"].clone(),
+            _ => {
+                let failing = single["checks"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .filter(|c| c["verdict"] == "fail")
+                    .count();
+                assert!(failing > 0, "the stronger drive overstresses a part");
+                serde_json::json!(failing as f64)
+            }
+        };
+        assert_eq!(map["values"][1][1], expected, "{quantity}");
+    }
     let refused = json(&[
         "map",
         "design3",

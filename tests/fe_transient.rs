@@ -40,6 +40,7 @@ fn cantilever() -> (FeDynamics, f64) {
         FeDynamics {
             mass,
             dampers: Vec::new(),
+            drag: Vec::new(),
             load: FeLoad::Dead(DVector::zeros(n)),
             force_amplitude: 0.0,
             drive_hz: 0.0,
@@ -267,8 +268,13 @@ fn every_preset_starts_up_in_the_beam_model() {
 }
 
 /// The start-up of Designs 2 to 4 in the beam model with the trapezoidal
-/// rule (HHT's α = 0, no numerical damping of its own): kinetic plus strain
-/// energy plus the drag's dissipation equals the actuator's work within
+/// rule (HHT's α = 0, no numerical damping of its own), and of Design 3
+/// under the quadratic quasi-steady drag at 0.01 N (its wings turning about
+/// as far as the preset's; measured 0.9·10⁻⁴ there, 1.3·10⁻³ at the
+/// preset's force, where they turn twice as far and the strain energy's
+/// trapezoid errs as the viscous drive's does at twice its force): kinetic
+/// plus strain energy plus
+/// the drag's dissipation equals the actuator's work within
 /// 5·10⁻⁴ of the work at every step past the first period (measured
 /// 0.6·10⁻⁴ to 1.8·10⁻⁴). The step's kinetic, work and dissipation terms
 /// are exact for the rule; what remains is its trapezoid on the
@@ -280,8 +286,14 @@ fn the_trapezoidal_start_up_balances_its_energy() {
     use ringwing::design::preset;
     use ringwing::fe::MeshDensity;
 
-    for name in ["design2", "design3", "design4"] {
-        let d = preset(name).unwrap();
+    let mut quasi_steady = preset("design3").unwrap();
+    quasi_steady.aerodynamics.model = ringwing::design::DragModel::QuasiSteady;
+    quasi_steady.actuator.force_amplitude = 0.01;
+    let designs = ["design2", "design3", "design4"]
+        .map(|name| (name, preset(name).unwrap()))
+        .into_iter()
+        .chain([("design3, quasi-steady drag", quasi_steady)]);
+    for (name, d) in designs {
         let fe = fe_modal_analysis(&d, MeshDensity::default()).unwrap();
         let mut run = FeStartUp::with_alpha(&fe, &d, 0.2, None, 0.0).unwrap();
         while !run.advance(64).unwrap().finished {}

@@ -234,6 +234,7 @@ fn damper_on_a_hinged_body_is_a_rotational_damper_c_r_squared() {
             body: 0,
             point: [r * angle.cos(), r * angle.sin()],
             coefficient: c,
+            quadratic: 0.0,
         });
         let lin = LinearModel::new(&mech).unwrap();
         assert_eq!(lin.dof(), 1);

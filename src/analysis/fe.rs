@@ -48,6 +48,11 @@ pub struct FeModalAnalysis {
     pub modes: Vec<FeMode>,
     /// Index of the flapping mode in `modes`.
     pub flapping: Option<usize>,
+    /// Where the model's drag is quadratic (`model.drag`), the viscous
+    /// dampers of its equivalent linearisation at the drive frequency that
+    /// the frequency response adds to `model.dampers`: (degree of freedom,
+    /// N s/m).
+    pub equivalent_dampers: Vec<(usize, f64)>,
 }
 
 impl FeModalAnalysis {
@@ -141,11 +146,127 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
     if let Some(i) = flapping {
         modes[i].kind = ModeKind::Flapping;
     }
-    Ok(FeModalAnalysis {
+    let mut fe = FeModalAnalysis {
         model,
         modes,
         flapping,
+        equivalent_dampers: Vec::new(),
+    };
+    if !fe.model.drag.is_empty() {
+        let drive = match design.actuator.drive_frequency_hz {
+            Some(f) => Some(f),
+            None => fe.flapping_frequency_hz(),
+        };
+        if let Some(drive) = drive {
+            fe.equivalent_dampers = linearise_drag(&fe, drive, design.ring.radius)?;
+        }
+    }
+    Ok(fe)
+}
+
+/// The modes the modal superposition keeps for frequencies up to `to_hz`:
+/// every mode found up to ten times it, at least [`LEAST_RESPONSE_MODES`].
+fn kept_modes(fe: &FeModalAnalysis, to_hz: f64) -> usize {
+    fe.modes
+        .iter()
+        .position(|m| m.frequency_hz > 10.0 * to_hz.abs())
+        .unwrap_or(fe.modes.len())
+        .max(LEAST_RESPONSE_MODES)
+        .min(fe.modes.len())
+}
+
+/// Φᵀ C Φ on the first `keep` modes for viscous dampers (degree of
+/// freedom, N s/m).
+fn modal_damping(modes: &[FeMode], dampers: &[(usize, f64)]) -> DMatrix<f64> {
+    let keep = modes.len();
+    DMatrix::from_fn(keep, keep, |i, j| {
+        dampers
+            .iter()
+            .map(|&(dof, c)| c * modes[i].shape[dof] * modes[j].shape[dof])
+            .sum::<f64>()
     })
+}
+
+/// The modal amplitudes q of the steady response to the actuator's F₀ sin ωt
+/// at `frequency_hz`: (Ω² − ω² + iω Φᵀ C Φ) q = Φᵀ f F₀.
+fn modal_response(
+    fe: &FeModalAnalysis,
+    modes: &[FeMode],
+    damping: &DMatrix<f64>,
+    frequency_hz: f64,
+) -> Result<DVector<Complex64>> {
+    let keep = modes.len();
+    let [top, bottom] = fe.model.actuator;
+    let w = 2.0 * PI * frequency_hz;
+    let a = DMatrix::from_fn(keep, keep, |i, j| {
+        let diagonal = if i == j {
+            (2.0 * PI * modes[i].frequency_hz).powi(2) - w * w
+        } else {
+            0.0
+        };
+        Complex64::new(diagonal, w * damping[(i, j)])
+    });
+    let force = fe.model.force_amplitude;
+    let rhs = DVector::from_fn(keep, |i, _| {
+        let s = &modes[i].shape;
+        Complex64::new(force * (s[3 * top + 1] - s[3 * bottom + 1]), 0.0)
+    });
+    a.lu().solve(&rhs).ok_or_else(|| {
+        Error::Solver(format!(
+            "undamped FE resonance at {frequency_hz} Hz: the response is unbounded"
+        ))
+    })
+}
+
+/// The beam model's equivalent linearisation of its quadratic drag at
+/// `drive_hz`, as the PRB model's (`analysis::aero`): each drag node's
+/// viscous c = (8/(3π)) κ V at its velocity amplitude V in the response to
+/// that damping, by [`crate::aero::linearise`]. `radius` (m) sets the
+/// start.
+fn linearise_drag(fe: &FeModalAnalysis, drive_hz: f64, radius: f64) -> Result<Vec<(usize, f64)>> {
+    let model = &fe.model;
+    let modes = &fe.modes[..kept_modes(fe, drive_hz)];
+    let omega = 2.0 * PI * drive_hz;
+    let as_dampers = |c: &[f64]| -> Vec<(usize, f64)> {
+        model
+            .drag
+            .iter()
+            .zip(c)
+            .flat_map(|(&(node, _), &c)| [(3 * node, c), (3 * node + 1, c)])
+            .collect()
+    };
+    if model.force_amplitude == 0.0 {
+        return Ok(as_dampers(&vec![0.0; model.drag.len()]));
+    }
+    let start = model
+        .drag
+        .iter()
+        .map(|&(_, k)| crate::aero::equivalent_viscous(k, omega * radius))
+        .collect();
+    let base = modal_damping(modes, &model.dampers);
+    let c = crate::aero::linearise(start, |c| {
+        let damping = &base + modal_damping(modes, &as_dampers(c));
+        let q = modal_response(fe, modes, &damping, drive_hz)?;
+        let amplitude = |dof: usize| -> f64 {
+            modes
+                .iter()
+                .zip(q.iter())
+                .map(|(m, q)| q * m.shape[dof])
+                .sum::<Complex64>()
+                .norm()
+        };
+        Ok::<_, Error>(
+            model
+                .drag
+                .iter()
+                .map(|&(node, k)| {
+                    let velocity = omega * amplitude(3 * node).hypot(amplitude(3 * node + 1));
+                    crate::aero::equivalent_viscous(k, velocity)
+                })
+                .collect(),
+        )
+    })?;
+    Ok(as_dampers(&c))
 }
 
 /// Wing 0's (spar node, ring node, tip node): its root rotation is the spar
@@ -176,6 +297,7 @@ const LEAST_RESPONSE_MODES: usize = 30;
 /// `points` frequencies from `from_hz` to `to_hz`, by modal superposition:
 /// (Ω² − ω² + iω Φᵀ C Φ) q = Φᵀ f F₀ on the modes found up to ten times
 /// `to_hz` (at least 30), with the drag dampers of [`crate::fe::mesh`]
+/// (and a quadratic drag's equivalent ones, `equivalent_dampers`)
 /// coupling them.
 /// Wing 0's root rotation is its spar's first node's rotation relative to
 /// its ring node (for a clamped wing: the spar's slope at its first node
@@ -188,28 +310,13 @@ pub fn fe_frequency_response(
     points: usize,
 ) -> Result<FrequencyResponse> {
     let model = &fe.model;
-    let keep = fe
-        .modes
-        .iter()
-        .position(|m| m.frequency_hz > 10.0 * to_hz.abs())
-        .unwrap_or(fe.modes.len())
-        .max(LEAST_RESPONSE_MODES)
-        .min(fe.modes.len());
+    let keep = kept_modes(fe, to_hz);
     let modes = &fe.modes[..keep];
-    let omega2: Vec<f64> = modes
-        .iter()
-        .map(|m| (2.0 * PI * m.frequency_hz).powi(2))
-        .collect();
     let row = |dof: usize| DVector::from_fn(keep, |i, _| modes[i].shape[dof]);
     let [top, bottom] = model.actuator;
     let force_row = &row(3 * top + 1) - &row(3 * bottom + 1);
-    let damping = DMatrix::from_fn(keep, keep, |i, j| {
-        model
-            .dampers
-            .iter()
-            .map(|&(dof, c)| c * modes[i].shape[dof] * modes[j].shape[dof])
-            .sum::<f64>()
-    });
+    let damping =
+        modal_damping(modes, &model.dampers) + modal_damping(modes, &fe.equivalent_dampers);
     // Wing 0's root rotation and its tip's x and y.
     let wing = wing_root(model).map(|(spar, ring, tip)| {
         (
@@ -218,19 +325,8 @@ pub fn fe_frequency_response(
             row(3 * tip + 1),
         )
     });
-    let force = model.force_amplitude;
     let eval = |frequency_hz: f64| -> Result<ResponsePoint> {
-        let w = 2.0 * PI * frequency_hz;
-        let a = DMatrix::from_fn(keep, keep, |i, j| {
-            let diagonal = if i == j { omega2[i] - w * w } else { 0.0 };
-            Complex64::new(diagonal, w * damping[(i, j)])
-        });
-        let rhs = DVector::from_fn(keep, |i, _| Complex64::new(force * force_row[i], 0.0));
-        let q = a.lu().solve(&rhs).ok_or_else(|| {
-            Error::Solver(format!(
-                "undamped FE resonance at {frequency_hz} Hz: the response is unbounded"
-            ))
-        })?;
+        let q = modal_response(fe, modes, &damping, frequency_hz)?;
         let dot =
             |r: &DVector<f64>| -> Complex64 { r.iter().zip(q.iter()).map(|(a, b)| b * *a).sum() };
         let (rotation, tip) = match &wing {
@@ -338,6 +434,7 @@ impl FeStartUp {
             frame: model.frame.clone(),
             mass,
             dampers: model.dampers.clone(),
+            drag: model.drag.clone(),
             load: crate::fe::FeLoad::Pair(model.actuator),
             force_amplitude: model.force_amplitude,
             drive_hz: drive,

@@ -5,7 +5,10 @@
 use crate::design::Design;
 use crate::error::{Error, Result};
 
-use super::{Linearised, StudyModel, fe_flapping_hz, quantities, steady_stresses_within_allowed};
+use super::{
+    CheckSettings, Linearised, StudyModel, Verdict, design_checks, fe_flapping_hz, lift_and_power,
+    quantities, steady_stresses_within_allowed,
+};
 
 /// The most cells a map solves.
 pub const MAX_CELLS: usize = 250_000;
@@ -63,6 +66,31 @@ pub enum MapQuantity {
     Amplitude,
     /// The peak flexure stress over that cycle, Pa (PRB model).
     PeakStress,
+    /// All wings' quasi-steady cycle-averaged lift in that cycle, N (PRB
+    /// model).
+    Lift,
+    /// How many design checks fail (0: a design that passes them all;
+    /// [`design_checks`] with the default settings, PRB model).
+    Check,
+}
+
+impl MapQuantity {
+    /// Its name, as `--quantity` takes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            MapQuantity::FlappingHz => "flapping_hz",
+            MapQuantity::Amplitude => "amplitude",
+            MapQuantity::PeakStress => "peak_stress",
+            MapQuantity::Lift => "lift",
+            MapQuantity::Check => "check",
+        }
+    }
+
+    /// Whether the quantity comes from the PRB model's steady cycle or
+    /// checks, which the beam model does not compute.
+    fn needs_prb(self) -> bool {
+        !matches!(self, MapQuantity::FlappingHz)
+    }
 }
 
 /// A map: `values[j * x.points + i]` is the quantity at the `i`th value of
@@ -109,6 +137,13 @@ fn cell(
         (MapQuantity::PeakStress, _) => {
             Ok(quantities(&changed, StudyModel::Prb)?.peak_flexure_stress)
         }
+        (MapQuantity::Lift, _) => {
+            Ok(lift_and_power(&changed, &Linearised::new(&changed)?)?.map(|l| l.lift))
+        }
+        (MapQuantity::Check, _) => {
+            let checks = design_checks(&changed, CheckSettings::default())?;
+            Ok(Some(checks.count(Verdict::Fail) as f64))
+        }
     }
 }
 
@@ -134,13 +169,11 @@ pub fn design_map(
     if x.key == y.key {
         return Err(Error::invalid("y", &y.key, "must differ from --x's key"));
     }
-    if matches!(quantity, MapQuantity::Amplitude | MapQuantity::PeakStress)
-        && matches!(model, StudyModel::Fe(_))
-    {
+    if quantity.needs_prb() && matches!(model, StudyModel::Fe(_)) {
         return Err(Error::invalid(
             "quantity",
-            "amplitude/peak_stress",
-            "needs the PRB model: the beam model's steady cycle is not computed",
+            quantity.name(),
+            "needs the PRB model: the beam model's steady cycle and checks are not computed",
         ));
     }
     let cells = x.points.saturating_mul(y.points);

@@ -2,6 +2,7 @@
 //! start-up and its energy balance. Each function takes a [`Design`] (or its
 //! [`Mechanism`]) and returns plain data.
 
+mod aero;
 mod checks;
 mod energy;
 mod fe;
@@ -12,6 +13,7 @@ mod start_up;
 mod tolerance;
 mod tune;
 
+pub use aero::{LiftAndPower, WingAerodynamics, lift_and_power, lift_and_power_in};
 pub use checks::{
     BUCKLING_MARGIN, Bound, CLAMPED_PINNED_LENGTH_FACTOR, CLEARANCE_CAUTION, Check, CheckSettings,
     DEFAULT_MASS_TARGET, DesignChecks, LEVER_CAUTION, Part, RING_ENERGY_SHARE, RING_STROKE_CAUTION,
@@ -83,19 +85,28 @@ pub struct Linearised {
     pub linear: LinearModel,
     /// Its modes.
     pub modal: ModalAnalysis,
+    /// Where a damper is quadratic (the quasi-steady drag), the viscous
+    /// coefficients of the equivalent linearisation at the drive frequency
+    /// that `linear`'s damping holds, N s/m per damper.
+    pub equivalent_damping: Option<Vec<f64>>,
 }
 
 impl Linearised {
-    /// Builds and linearises `design`, and finds its modes.
+    /// Builds and linearises `design`, and finds its modes. A quadratic
+    /// drag enters the linear model as the viscous damping that takes the
+    /// same energy per cycle in the steady cycle at the drive frequency.
     pub fn new(design: &Design) -> Result<Linearised> {
         let mechanism = Mechanism::from_design(design)?;
         let linear = LinearModel::new(&mechanism)?;
         let modal = modal_analysis(&linear)?;
-        Ok(Linearised {
+        let mut lin = Linearised {
             mechanism,
             linear,
             modal,
-        })
+            equivalent_damping: None,
+        };
+        lin.equivalent_damping = aero::linearise_drag(&mut lin)?;
+        Ok(lin)
     }
 
     /// The flapping frequency, Hz.

@@ -196,11 +196,7 @@ fn inspect_ui(app: &mut RingwingApp, ui: &egui::Ui, view: &render::View) {
         }
     };
     let now_pose = now.as_ref().map(|(q, _)| crate::prb::pose(mech, q));
-    let cycle = solved.cycle.get_or_init(|| {
-        crate::analysis::steady_cycle(&solved.lin, solved.analysis.drive_hz)
-            .ok()
-            .flatten()
-    });
+    let cycle = solved.steady_cycle();
     let text = canvas::inspection_text(
         mech,
         part,
@@ -212,7 +208,7 @@ fn inspect_ui(app: &mut RingwingApp, ui: &egui::Ui, view: &render::View) {
                 pose,
                 gain: *gain,
             }),
-        cycle.as_ref(),
+        cycle,
     );
     if text.is_empty() {
         return;

@@ -119,6 +119,23 @@ pub struct Solved {
     /// The steady cycle part by part, worked out when a part is first
     /// inspected (`None` inside: an undamped resonance, or it failed).
     pub cycle: std::cell::OnceCell<Option<crate::analysis::SteadyCycle>>,
+    /// The wings' quasi-steady lift and power in that cycle, worked out
+    /// when first shown (`None` inside: no steady cycle, or it failed).
+    pub lift: std::cell::OnceCell<Option<crate::analysis::LiftAndPower>>,
+}
+
+impl Solved {
+    /// The steady cycle, worked out on first use (`None`: an undamped
+    /// resonance, or it failed).
+    pub fn steady_cycle(&self) -> Option<&crate::analysis::SteadyCycle> {
+        self.cycle
+            .get_or_init(|| {
+                crate::analysis::steady_cycle(&self.lin, self.analysis.drive_hz)
+                    .ok()
+                    .flatten()
+            })
+            .as_ref()
+    }
 }
 
 /// Wall-clock budget per frame for stepping the transient.
@@ -671,6 +688,7 @@ impl RingwingApp {
             forced: resolved.forced,
             solve_time,
             cycle: std::cell::OnceCell::new(),
+            lift: std::cell::OnceCell::new(),
         });
         self.saved.design = design;
         if let Motion::Mode(i) = self.view.motion

@@ -8,7 +8,7 @@ use eframe::egui;
 use super::canvas::{End, end_of_mut};
 use super::{Command, RingwingApp};
 use crate::design::{
-    Design, Group, Optional, PARAMETERS, Parameter, StrutEnd, UnsetMeans, parameter,
+    Design, DragModel, Group, Optional, PARAMETERS, Parameter, StrutEnd, UnsetMeans, parameter,
 };
 
 /// Where an unticked "drive at the flapping mode" starts the drive frequency
@@ -252,11 +252,52 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                                     parameter_ui(app, ui, parameter, value);
                                 }
                             }
+                            if group == Group::Aerodynamics {
+                                drag_model_ui(app, ui, &design);
+                            }
                         });
                 });
         }
         positions_ui(app, ui, &design);
     });
+}
+
+/// The drag the wings feel: the paper's viscous damper or the quasi-steady
+/// blade-element drag (one undo step).
+fn drag_model_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
+    ui.label("drag model").on_hover_text(
+        "Which drag acts on the wings in every analysis; the lift and power are \
+         quasi-steady either way",
+    );
+    ui.horizontal(|ui| {
+        for (model, label, hover) in [
+            (
+                DragModel::Viscous,
+                "viscous",
+                "The paper's viscous damper c at each wing's centre of pressure",
+            ),
+            (
+                DragModel::QuasiSteady,
+                "quasi-steady",
+                "Translational drag of Sane & Dickinson (2001) on a rectangular wing at the \
+                 angle of attack: a quadratic damper in the start-up, its equivalent linear \
+                 damping at the steady amplitude in the linear analyses",
+            ),
+        ] {
+            let selected = design.aerodynamics.model == model;
+            if ui
+                .selectable_label(selected, label)
+                .on_hover_text(hover)
+                .clicked()
+                && !selected
+            {
+                let mut candidate = design.clone();
+                candidate.aerodynamics.model = model;
+                app.commands.push(Command::Propose(candidate));
+            }
+        }
+    });
+    ui.end_row();
 }
 
 /// The design's own name and description, as saved in its file: each an

@@ -274,6 +274,9 @@ fn model_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui, results: &ModelRes
         );
     }
     ui.label(&results.details);
+    if results.model == ModelView::Prb {
+        lift_ui(app, ui);
+    }
     if let Some(response) = &results.response {
         response_summary_ui(ui, response);
     }
@@ -313,6 +316,45 @@ fn model_results_ui(app: &mut RingwingApp, ui: &mut egui::Ui, results: &ModelRes
     ui.label(modes_label);
     if let Some(i) = mode_table_ui(ui, table, &results.modes, app.view.motion) {
         app.commands.push(Command::SetMotion(Motion::Mode(i)));
+    }
+}
+
+/// The wings' quasi-steady lift against the vehicle's weight and the
+/// aerodynamic power against the actuator's, in the PRB model's steady
+/// cycle (mN, mW).
+fn lift_ui(app: &RingwingApp, ui: &mut egui::Ui) {
+    let Some(solved) = &app.jobs.solved else {
+        return;
+    };
+    let lift = solved.lift.get_or_init(|| {
+        solved.steady_cycle().and_then(|cycle| {
+            crate::analysis::lift_and_power_in(&app.saved.design, &solved.lin, cycle).ok()
+        })
+    });
+    if let Some(l) = lift {
+        let color = if l.lift_to_weight() >= 1.0 {
+            ui.visuals().text_color()
+        } else {
+            Palette::for_visuals(ui.visuals()).refused
+        };
+        ui.colored_label(
+            color,
+            format!(
+                "lift {:.2} mN = {:.2} × weight ({:.1} mN); aero {:.2} mW, actuator {:.2} mW",
+                1e3 * l.lift,
+                l.lift_to_weight(),
+                1e3 * l.weight,
+                1e3 * l.aerodynamic_power,
+                1e3 * l.actuator_power
+            ),
+        )
+        .on_hover_text(format!(
+            "Quasi-steady (Sane & Dickinson) at {:.0}° angle of attack, C_L {:.2}: the \
+             cycle-averaged lift ¼ρC_L I₂Φ₀²ω² of all wings at their steady amplitude, and the \
+             blade-element drag power, beside the actuator's mean power in the same cycle",
+            l.angle_of_attack.to_degrees(),
+            l.lift_coefficient
+        ));
     }
 }
 

@@ -111,6 +111,10 @@ pub enum MapQuantityArg {
     /// The peak flexure stress over that cycle, Pa.
     #[value(name = "peak_stress", alias = "peak-stress")]
     PeakStress,
+    /// All wings' quasi-steady mean lift in that cycle, N.
+    Lift,
+    /// How many design checks fail (0: it passes them all).
+    Check,
 }
 
 /// Output format of tabular results.
@@ -230,6 +234,16 @@ pub enum Command {
     },
     /// Energy balance of a steady cycle (the paper's Eq. 2).
     Energy {
+        /// The design and its overrides.
+        #[command(flatten)]
+        design: DesignArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The wings' quasi-steady lift and power in the steady cycle, against
+    /// the vehicle's weight and the actuator's power.
+    Lift {
         /// The design and its overrides.
         #[command(flatten)]
         design: DesignArgs,

@@ -184,6 +184,9 @@ pub fn run(command: &Command) -> Result<String> {
         Command::Energy { design, json } => {
             report::energy(&load_design(design)?)?.write(json_or_text(*json))
         }
+        Command::Lift { design, json } => {
+            report::lift(&load_design(design)?)?.write(json_or_text(*json))
+        }
         Command::Check {
             design,
             json,
@@ -232,6 +235,8 @@ pub fn run(command: &Command) -> Result<String> {
                 MapQuantityArg::FlappingHz => MapQuantity::FlappingHz,
                 MapQuantityArg::Amplitude => MapQuantity::Amplitude,
                 MapQuantityArg::PeakStress => MapQuantity::PeakStress,
+                MapQuantityArg::Lift => MapQuantity::Lift,
+                MapQuantityArg::Check => MapQuantity::Check,
             };
             report::map(
                 &chosen,

@@ -24,6 +24,7 @@ pub use presets::{ARCHIVED_NAMES, PRESET_NAMES, is_named_design, preset};
 
 use serde::{Deserialize, Serialize};
 
+use crate::aero::QuasiSteadyWing;
 use crate::error::{Error, Result};
 
 /// The schema version this build reads and writes.
@@ -225,13 +226,49 @@ pub struct Actuator {
     pub waveform: Waveform,
 }
 
-/// Aerodynamic loss, modelled as the paper does: viscous drag at each wing's
-/// centre of pressure.
+/// Aerodynamic loss: the paper's viscous drag at each wing's centre of
+/// pressure, or the quasi-steady blade-element drag of a rectangular wing
+/// (`crate::aero`). Either way the analyses report the quasi-steady lift
+/// and power of the wings' steady stroke.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Aerodynamics {
-    /// Viscous damping coefficient c at each wing's centre of pressure, N s/m.
+    /// Viscous damping coefficient c at each wing's centre of pressure, N s/m
+    /// (the drag of [`DragModel::Viscous`]).
     pub damping_coefficient: f64,
+    /// Which drag acts on the wings.
+    #[serde(default)]
+    pub model: DragModel,
+    /// The wings' angle of attack in each half-stroke, held constant (the
+    /// wing's pitch is not modelled), rad; 45° when absent.
+    #[serde(default = "default_angle_of_attack")]
+    pub angle_of_attack: f64,
+    /// Air density, kg/m³; sea level when absent.
+    #[serde(default = "default_air_density")]
+    pub air_density: f64,
+}
+
+fn default_angle_of_attack() -> f64 {
+    std::f64::consts::FRAC_PI_4
+}
+
+fn default_air_density() -> f64 {
+    crate::aero::SEA_LEVEL_AIR_DENSITY
+}
+
+/// The drag on the wings.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DragModel {
+    /// The paper's viscous damper c at each wing's centre of pressure (the
+    /// default, so that the paper's results stay reproducible).
+    #[default]
+    Viscous,
+    /// Quasi-steady translational drag (Sane & Dickinson 2001): the
+    /// blade-element torque k Φ̇|Φ̇| about the wing root, as a quadratic
+    /// damper at the centre of pressure; the linear analyses use the
+    /// equivalent viscous damping at the steady amplitude.
+    QuasiSteady,
 }
 
 /// Modelling choices that are not geometry.
@@ -400,6 +437,32 @@ pub fn differences(first: &Design, second: &Design) -> Vec<Difference> {
 }
 
 impl Design {
+    /// The quasi-steady aerodynamics of the design's rectangular wing
+    /// (`wing.span` × `wing.chord` from its ring point) at its angle of
+    /// attack.
+    pub fn quasi_steady_wing(&self) -> QuasiSteadyWing {
+        let aero = &self.aerodynamics;
+        QuasiSteadyWing::rectangular(
+            self.wing.span,
+            self.wing.chord,
+            aero.angle_of_attack,
+            aero.air_density,
+        )
+    }
+
+    /// A wing's drag damper at `cp` (m from its ring point along the span):
+    /// (viscous c in N s/m, quadratic κ in N s²/m²). The paper's viscous
+    /// drag is the design's c; the quasi-steady drag of a rectangular wing
+    /// turning about its ring point is κ = ½ ρ C_D I₃ / r_cp³, so that the
+    /// damper's torque about the root is the blade element's k Φ̇|Φ̇|.
+    pub fn wing_drag(&self, cp: f64) -> (f64, f64) {
+        let aero = &self.aerodynamics;
+        match aero.model {
+            DragModel::Viscous => (aero.damping_coefficient, 0.0),
+            DragModel::QuasiSteady => (0.0, self.quasi_steady_wing().point_drag_coefficient(cp)),
+        }
+    }
+
     /// Parses and validates a design document. `source_name` names the origin
     /// (a file path) in error messages.
     pub fn from_json(text: &str, source_name: &str) -> Result<Design> {

@@ -473,4 +473,34 @@ pub static PARAMETERS: &[Parameter] = &[
         range: ValidRange::non_negative("≥ 0"),
         field: aerodynamics.damping_coefficient,
     },
+    row! {
+        key: "aerodynamics.angle_of_attack",
+        group: Aerodynamics,
+        label: "angle of attack",
+        tooltip: "The wings' angle of attack in each half-stroke, for the quasi-steady lift and drag",
+        si_unit: "rad",
+        unit: "°",
+        scale: 180.0 / std::f64::consts::PI,
+        range: ValidRange {
+            max: std::f64::consts::FRAC_PI_2,
+            max_inclusive: true,
+            ..ValidRange::positive("> 0, at most 90°")
+        },
+        field: aerodynamics.angle_of_attack,
+    },
+    row! {
+        key: "aerodynamics.air_density",
+        group: Aerodynamics,
+        label: "air density",
+        tooltip: "Density of the air the wings move in",
+        si_unit: "kg/m³",
+        unit: "kg/m³",
+        scale: 1.0,
+        range: ValidRange {
+            max: 10.0,
+            max_inclusive: true,
+            ..ValidRange::positive("> 0, at most 10 kg/m³")
+        },
+        field: aerodynamics.air_density,
+    },
 ];

@@ -11,6 +11,9 @@ pub const MAX_SEGMENTS: u32 = 64;
 /// where the ring's halves R1 and R2 meet, as an angle (rad): 2°.
 pub const MIN_EQUATOR_ANGLE: f64 = 2.0 * std::f64::consts::PI / 180.0;
 
+/// The densest air a design may fly in, kg/m³ (eight atmospheres).
+const MAX_AIR_DENSITY: f64 = 10.0;
+
 fn positive(key: &str, value: f64) -> Result<()> {
     if !value.is_finite() {
         return Err(Error::invalid(key, value, "must be a finite number"));
@@ -163,10 +166,24 @@ pub fn validate(design: &Design) -> Result<()> {
     if let Some(f) = act.drive_frequency_hz {
         positive("actuator.drive_frequency_hz", f)?;
     }
-    non_negative(
-        "aerodynamics.damping_coefficient",
-        design.aerodynamics.damping_coefficient,
-    )?;
+    let aero = &design.aerodynamics;
+    non_negative("aerodynamics.damping_coefficient", aero.damping_coefficient)?;
+    positive("aerodynamics.angle_of_attack", aero.angle_of_attack)?;
+    if aero.angle_of_attack > std::f64::consts::FRAC_PI_2 {
+        return Err(Error::invalid(
+            "aerodynamics.angle_of_attack",
+            aero.angle_of_attack,
+            "must be between 0 and 90° (π/2 rad)",
+        ));
+    }
+    positive("aerodynamics.air_density", aero.air_density)?;
+    if aero.air_density > MAX_AIR_DENSITY {
+        return Err(Error::invalid(
+            "aerodynamics.air_density",
+            aero.air_density,
+            format!("must be at most {MAX_AIR_DENSITY} kg/m³ (a gas, not a liquid)"),
+        ));
+    }
 
     if design.wings.len() > MAX_PARTS {
         return Err(Error::invalid(

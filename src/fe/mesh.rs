@@ -163,6 +163,9 @@ pub struct FeModel {
     /// Aerodynamic drag as viscous dampers on single degrees of freedom:
     /// (degree of freedom, coefficient in N s/m or N m s/rad).
     pub dampers: Vec<(usize, f64)>,
+    /// Quadratic drag −κ |v| v on a node's velocity: (node, κ in N s²/m²),
+    /// the quasi-steady drag ([`Design::wing_drag`]).
+    pub drag: Vec<(usize, f64)>,
 }
 
 /// A beam of the model with its ends where a displacement puts them.
@@ -312,13 +315,17 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
     ];
     let mut wings = Vec::new();
     let mut dampers = Vec::new();
+    let mut drag = Vec::new();
     // Per wing: (position along the span m, node) of its stations.
     let mut stations: Vec<Vec<(f64, usize)>> = Vec::new();
     for i in 0..design.wings.len() {
         let (nodes, list) = mesh_wing(&mut b, design, density, &sections, &angles, i)?;
-        let c = design.aerodynamics.damping_coefficient;
+        let (c, quadratic) = design.wing_drag(wing_centre_of_pressure(design, i));
         dampers.push((3 * nodes.centre_of_pressure, c));
         dampers.push((3 * nodes.centre_of_pressure + 1, c));
+        if quadratic > 0.0 {
+            drag.push((nodes.centre_of_pressure, quadratic));
+        }
         wings.push(nodes);
         stations.push(list);
     }
@@ -340,6 +347,7 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
         force_amplitude: design.actuator.force_amplitude,
         wings,
         dampers,
+        drag,
     })
 }
 

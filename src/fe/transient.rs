@@ -30,6 +30,9 @@ pub struct FeDynamics {
     pub mass: DVector<f64>,
     /// Viscous dampers: (degree of freedom, N s/m or N m s/rad).
     pub dampers: Vec<(usize, f64)>,
+    /// Quadratic drag −κ |v| v on a node's translation: (node, κ in
+    /// N s²/m²).
+    pub drag: Vec<(usize, f64)>,
     /// How the external force of amplitude F₀ acts.
     pub load: FeLoad,
     /// Force amplitude F₀, N.
@@ -94,8 +97,8 @@ pub struct FeTransient {
     /// displacement increment times the mean of the force at the step's
     /// two ends.
     actuator_work: f64,
-    /// Energy the viscous dampers have dissipated since the start, J: over
-    /// each step, its displacement increment times the mean damping force.
+    /// Energy the dampers have dissipated since the start, J: over each
+    /// step, its displacement increment times the mean damping force.
     dissipated: f64,
     free: Vec<bool>,
     length_scale: f64,
@@ -188,14 +191,31 @@ impl FeTransient {
         };
         // Consistent initial acceleration: M a = f_ext − C v − f_int.
         let f = t.external(0.0, &t.u);
+        let f_d = t.damping_forces(&t.v);
         for i in 0..n {
             t.a[i] = if t.free[i] {
-                (f[i] - t.damping[i] * t.v[i] - t.f_int[i]) / t.dynamics.mass[i]
+                (f[i] - f_d[i] - t.f_int[i]) / t.dynamics.mass[i]
             } else {
                 0.0
             };
         }
         Ok(t)
+    }
+
+    /// The dampers' forces at velocities `v`: c v on each viscous degree of
+    /// freedom plus κ |v| v on each node with quadratic drag (N; they act
+    /// against the motion).
+    fn damping_forces(&self, v: &DVector<f64>) -> DVector<f64> {
+        let mut f = self.damping.component_mul(v);
+        for &(node, kappa) in &self.dynamics.drag {
+            let (x, y) = (3 * node, 3 * node + 1);
+            if y < v.len() {
+                let speed = v[x].hypot(v[y]);
+                f[x] += kappa * speed * v[x];
+                f[y] += kappa * speed * v[y];
+            }
+        }
+        f
     }
 
     /// The external force at `time` (s) on the frame displaced by `u`.
@@ -239,6 +259,16 @@ impl FeTransient {
             .enumerate()
         {
             j.add_diagonal(d, m / (b * h * h) + (1.0 + al) * g / (b * h) * c);
+        }
+        // A quadratic damper's tangent κ (|v| I + v vᵀ/|v|), by its trace's
+        // share on each translation at the step's start.
+        for &(node, kappa) in &self.dynamics.drag {
+            let (x, y) = (3 * node, 3 * node + 1);
+            if y < self.v.len() {
+                let c = 1.5 * kappa * self.v[x].hypot(self.v[y]);
+                j.add_diagonal(x, (1.0 + al) * g / (b * h) * c);
+                j.add_diagonal(y, (1.0 + al) * g / (b * h) * c);
+            }
         }
         let held: Vec<bool> = self.free.iter().map(|f| !f).collect();
         j.hold(&held, 1.0);
@@ -335,18 +365,19 @@ impl FeTransient {
         if stale || self.last_iterations > REFACTOR_AFTER {
             self.factor(&u, h)?;
         }
+        let f_d_old = self.damping_forces(&self.v);
         let mut previous = f64::INFINITY;
         for iteration in 1..=MAX_ITERATIONS {
             let f_int = self.dynamics.frame.internal_forces(&u);
             let f_alpha = self.external(t1, &u) * (1.0 + al) - &f_old;
             let (a, v) = self.newmark(&u, h);
+            let f_d = self.damping_forces(&v);
             let mut r = DVector::zeros(n);
             for i in 0..n {
                 if !self.free[i] {
                     continue;
                 }
-                r[i] = -(self.dynamics.mass[i] * a[i]
-                    + self.damping[i] * ((1.0 + al) * v[i] - al * self.v[i])
+                r[i] = -(self.dynamics.mass[i] * a[i] + (1.0 + al) * f_d[i] - al * f_d_old[i]
                     + (1.0 + al) * f_int[i]
                     - al * self.f_int[i]
                     - f_alpha[i]);
@@ -386,9 +417,7 @@ impl FeTransient {
                 let du = &u - &self.u;
                 let external_new = self.external(t1, &u);
                 self.actuator_work += 0.5 * du.dot(&(&external_old + &external_new));
-                self.dissipated += (0..n)
-                    .map(|i| 0.5 * du[i] * self.damping[i] * (self.v[i] + v_new[i]))
-                    .sum::<f64>();
+                self.dissipated += 0.5 * du.dot(&(&f_d_old + self.damping_forces(&v_new)));
                 self.f_int = self.dynamics.frame.internal_forces(&u);
                 self.u = u;
                 self.v = v_new;

@@ -234,11 +234,13 @@ impl Mechanism {
         }
         let cp = (w.centre_of_pressure_fraction * w.span).max(start);
         let cp_segment = (((cp - start) / h) as usize).min(n - 1);
+        let (coefficient, quadratic) = design.wing_drag(cp);
         self.dampers.push(Damper {
             name: format!("wing {i} aerodynamic drag"),
             body: segments[cp_segment],
             point: along(cp),
-            coefficient: design.aerodynamics.damping_coefficient,
+            coefficient,
+            quadratic,
         });
         self.wings.push(WingProbe {
             name: format!("wing {i}"),
@@ -307,7 +309,8 @@ impl Mechanism {
 ///   joints between segments have EI/h (h = span/segments): the PRB chain
 ///   whose frequencies converge to the cantilever's as h → 0.
 /// - Each strut is a rigid rod with a strut flexure (a pin) at each end.
-/// - Drag is a viscous damper at each wing's centre of pressure.
+/// - Drag is a damper at each wing's centre of pressure, viscous or
+///   quadratic ([`Design::wing_drag`]).
 /// - The actuator pushes (0, R) on R1 and (0, −R) on R2 apart.
 fn two_halves(design: &Design) -> Result<Mechanism> {
     let ring = &design.ring;
@@ -468,8 +471,8 @@ fn strut_ends(
 /// - A strut's flexures run from each end along the strut for their length,
 ///   the rigid rod between them; an end on a wing sits on the wing's
 ///   segment there (validation keeps it past the wing's flexure).
-/// - Drag is a viscous damper at each wing's centre of pressure (not inside
-///   its flexure); the actuator pushes its two ring nodes apart.
+/// - Drag is a damper at each wing's centre of pressure (not inside its
+///   flexure), viscous or quadratic ([`Design::wing_drag`]); the actuator pushes its two ring nodes apart.
 fn attached(design: &Design) -> Result<Mechanism> {
     let ring = &design.ring;
     let r = ring.radius;

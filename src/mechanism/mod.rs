@@ -186,8 +186,11 @@ pub struct Damper {
     pub body: usize,
     /// Attachment point at rest, m.
     pub point: [f64; 2],
-    /// Damping coefficient c, N s/m.
+    /// Viscous damping coefficient c, N s/m.
     pub coefficient: f64,
+    /// Quadratic drag coefficient κ, N s²/m²: the force is
+    /// −(c + κ |v|) v at the point's velocity v.
+    pub quadratic: f64,
 }
 
 /// An equal and opposite force pair along the line through two points:

@@ -27,8 +27,11 @@ pub struct LinearModel {
     pub mass: DMatrix<f64>,
     /// K_r (k × k).
     pub stiffness: DMatrix<f64>,
-    /// C_r (k × k).
+    /// C_r (k × k): the dampers' viscous coefficients, or what
+    /// [`LinearModel::set_damper_coefficients`] put there.
     pub damping: DMatrix<f64>,
+    /// Per damper: the rows of x giving its point's x and y displacement (m).
+    pub damper_rows: Vec<[DVector<f64>; 2]>,
     /// f_r: the reduced generalised force of a unit actuator force (k).
     pub actuator: DVector<f64>,
     /// Per wing: the row of x giving the wing-root rotation (rad).
@@ -107,6 +110,12 @@ impl LinearModel {
         let wing_root_rows = (0..wings)
             .map(|w| project_row(system.wing_root_row(w)))
             .collect();
+        let damper_rows = (0..mech.dampers.len())
+            .map(|d| {
+                let [rx, ry] = system.damper_rows(&q0, d);
+                [project_row(rx), project_row(ry)]
+            })
+            .collect();
         let wing_tip_rows = (0..wings)
             .map(|w| {
                 let [rx, ry] = system.wing_tip_rows(&q0, w);
@@ -139,7 +148,30 @@ impl LinearModel {
             actuator,
             wing_root_rows,
             wing_tip_rows,
+            damper_rows,
         })
+    }
+
+    /// Replaces the damping by the dampers' with viscous coefficients
+    /// `coefficients` (N s/m, one per damper): C_r = Σ cᵢ (rₓrₓᵀ + r_y r_yᵀ),
+    /// the linear model of drag that is not viscous (an equivalent
+    /// linearisation). Fails when the count is not the dampers'.
+    pub fn set_damper_coefficients(&mut self, coefficients: &[f64]) -> Result<()> {
+        if coefficients.len() != self.damper_rows.len() {
+            return Err(Error::Mechanism(format!(
+                "{} damper coefficients for {} dampers",
+                coefficients.len(),
+                self.damper_rows.len()
+            )));
+        }
+        let k = self.dof();
+        let mut damping = DMatrix::zeros(k, k);
+        for (c, [rx, ry]) in coefficients.iter().zip(&self.damper_rows) {
+            damping.ger(*c, rx, rx, 1.0);
+            damping.ger(*c, ry, ry, 1.0);
+        }
+        self.damping = damping;
+        Ok(())
     }
 
     /// A motion in body coordinates, N x, from one in independent

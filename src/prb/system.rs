@@ -23,6 +23,14 @@ struct Attach {
 }
 
 impl Attach {
+    /// The ground's origin.
+    fn ground() -> Attach {
+        Attach {
+            body: None,
+            s: [0.0, 0.0],
+        }
+    }
+
     fn new(mech: &Mechanism, body: Option<usize>, point: [f64; 2]) -> Attach {
         match body.and_then(|b| mech.bodies.get(b).map(|body| (b, body))) {
             Some((b, body)) => Attach {
@@ -177,6 +185,15 @@ struct MassBlock {
 struct DamperEq {
     at: Attach,
     c: f64,
+    /// Quadratic drag κ, N s²/m².
+    kappa: f64,
+}
+
+impl DamperEq {
+    /// The damper's coefficient at point velocity `vp`: c + κ |v|, N s/m.
+    fn coefficient_at(&self, vp: [f64; 2]) -> f64 {
+        self.c + self.kappa * vp[0].hypot(vp[1])
+    }
 }
 
 struct ActuatorEq {
@@ -258,6 +275,7 @@ impl System {
             .map(|d| DamperEq {
                 at: Attach::new(mech, Some(d.body), d.point),
                 c: d.coefficient,
+                kappa: d.quadratic,
             })
             .collect();
         let actuator = mech.actuator.as_ref().map(|a| ActuatorEq {
@@ -668,15 +686,39 @@ impl System {
 
     /// Rows (x, y) of the tip-point Jacobian of wing `wing` at q.
     pub fn wing_tip_rows(&self, q: &DVector<f64>, wing: usize) -> [DVector<f64>; 2] {
+        match self.probes.get(wing) {
+            Some((_, _, tip)) => self.point_rows(q, tip),
+            None => self.point_rows(q, &Attach::ground()),
+        }
+    }
+
+    /// Rows (x, y) of the point Jacobian of damper `damper` at q (zero rows
+    /// for a damper it does not have).
+    pub fn damper_rows(&self, q: &DVector<f64>, damper: usize) -> [DVector<f64>; 2] {
+        match self.dampers.get(damper) {
+            Some(d) => self.point_rows(q, &d.at),
+            None => self.point_rows(q, &Attach::ground()),
+        }
+    }
+
+    /// The viscous coefficient of each damper, N s/m.
+    pub fn damper_coefficients(&self) -> Vec<f64> {
+        self.dampers.iter().map(|d| d.c).collect()
+    }
+
+    /// The quadratic drag coefficient κ of each damper, N s²/m².
+    pub fn damper_quadratic_coefficients(&self) -> Vec<f64> {
+        self.dampers.iter().map(|d| d.kappa).collect()
+    }
+
+    fn point_rows(&self, q: &DVector<f64>, at: &Attach) -> [DVector<f64>; 2] {
         let pose = Pose::new(q);
         let mut rows = [
             DVector::zeros(self.coordinates()),
             DVector::zeros(self.coordinates()),
         ];
-        if let Some((_, _, tip)) = self.probes.get(wing)
-            && let Some(b) = tip.body
-        {
-            let (_, a_s) = tip.place(&pose);
+        if let Some(b) = at.body {
+            let (_, a_s) = at.place(&pose);
             let jac = point_jacobian(a_s);
             for r in 0..2 {
                 for c in 0..3 {
@@ -751,14 +793,14 @@ impl System {
         0.5 * mv.dot(v)
     }
 
-    /// Power dissipated by the dampers, q̇ᵀ C q̇ = Σ c |v_p|², W.
+    /// Power dissipated by the dampers, Σ (c + κ |v_p|) |v_p|², W.
     pub fn dissipated_power(&self, q: &DVector<f64>, v: &DVector<f64>) -> f64 {
         let pose = Pose::new(q);
         self.dampers
             .iter()
             .map(|d| {
                 let vp = d.at.velocity(&pose, v);
-                d.c * (vp[0] * vp[0] + vp[1] * vp[1])
+                d.coefficient_at(vp) * (vp[0] * vp[0] + vp[1] * vp[1])
             })
             .sum()
     }
@@ -813,7 +855,8 @@ impl System {
         for d in &self.dampers {
             let vp = d.at.velocity(pose, v);
             let (_, a_s) = d.at.place(pose);
-            add_point_force(out, &d.at, a_s, [-d.c * vp[0], -d.c * vp[1]]);
+            let c = d.coefficient_at(vp);
+            add_point_force(out, &d.at, a_s, [-c * vp[0], -c * vp[1]]);
         }
         if let Some(act) = &self.actuator {
             let f = self.actuator_force(t, drive_hz);
@@ -834,7 +877,8 @@ impl System {
         }
     }
 
-    /// Tangent stiffness K_t = −∂Q/∂q + ∂(Φ_qᵀ λ)/∂q and damping C = −∂Q/∂q̇.
+    /// Tangent stiffness K_t = −∂Q/∂q + ∂(Φ_qᵀ λ)/∂q and damping C = −∂Q/∂q̇
+    /// at rest velocity (a quadratic damper's κ adds nothing there).
     ///
     /// Springs, bushings and beam connectors are exact: a bushing contributes
     /// Jᵀ K J and its geometric stiffness (the ring's internal forces on the

@@ -47,12 +47,14 @@ fn quantity(q: MapQuantity) -> (&'static str, f64, &'static str) {
         MapQuantity::FlappingHz => ("flapping_hz", 1.0, "Hz"),
         MapQuantity::Amplitude => ("amplitude_rad", 180.0 / std::f64::consts::PI, "°"),
         MapQuantity::PeakStress => ("peak_stress_pa", 1e-6, "MPa"),
+        MapQuantity::Lift => ("lift_n", 1e3, "mN"),
+        MapQuantity::Check => ("failing_checks", 1.0, "checks"),
     }
 }
 
 impl Report for MapReport {
     /// A grid: the x values across, a row per y value, the cells in Hz,
-    /// degrees or MPa ("—" where the design is refused).
+    /// degrees, MPa, mN or failing checks ("—" where the design is refused).
     fn to_text(&self) -> String {
         let m = &self.map;
         let (name, factor, unit) = quantity(m.quantity);

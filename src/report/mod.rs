@@ -1,7 +1,7 @@
 //! What each subcommand reports, as plain data, and how a report is written.
 //!
 //! One function per subcommand computes its report: [`presets`], [`preset`],
-//! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`], [`tune`],
+//! [`mechanism`], [`modal`], [`sweep`], [`transient`], [`energy`], [`lift`], [`tune`],
 //! [`check`], [`sensitivity`], [`map`], [`tolerance`] and [`deck`]. A report holds SI values and no formatting. The [`Report`]
 //! trait writes it as text (mm, g, degrees and Hz, for reading), as CSV or
 //! as JSON (SI, frequencies in Hz, named `_hz`). Each CSV column is defined
@@ -15,6 +15,7 @@ mod check;
 pub mod csv;
 mod deck;
 mod energy;
+mod lift;
 mod map;
 mod mechanism;
 mod modal;
@@ -28,6 +29,7 @@ mod tune;
 pub use check::{CheckReport, check, limit_text, value_text};
 pub use deck::{DeckReport, deck};
 pub use energy::{EnergyReport, energy};
+pub use lift::{LiftReport, lift};
 pub use map::{MapReport, map};
 pub use mechanism::{MechanismReport, mechanism};
 pub use modal::{MeshSize, ModalReport, modal};

@@ -39,6 +39,7 @@ pub fn mass_spring_damper(m: f64, k: f64, c: f64, f0: f64) -> Mechanism {
         body: 0,
         point: [0.0, 0.0],
         coefficient: c,
+        quadratic: 0.0,
     });
     mech.actuator = Some(ForcePair {
         body_a: 0,
