@@ -1487,3 +1487,29 @@ fn the_drag_model_switch_and_the_lift_line_are_the_librarys() {
     harness.run_steps(2);
     assert_eq!(harness.state().design(), &before, "one undo step");
 }
+
+/// The actuator group's waveform switch makes the drive a pulling solenoid
+/// (one undo step), and the results header then names its mean pull and
+/// its harmonics as the command line's `drive_text` words them.
+#[test]
+fn the_waveform_switch_shows_what_the_solenoid_excites() {
+    let mut harness = harness_sized("design3", [1280.0, 2400.0]);
+    let before = harness.state().design().clone();
+    harness.get_by_label("pulling").click();
+    harness.run_steps(3);
+    let after = harness.state().design().clone();
+    let mut expected = before.clone();
+    expected.actuator.waveform = ringwing::design::Waveform::Pulling;
+    assert_eq!(after, expected, "the waveform only");
+    let drive = Linearised::new(&after).unwrap().drive_hz().unwrap();
+    let text = ringwing::report::drive_text(
+        &after.actuator.signal(),
+        after.actuator.force_amplitude,
+        Some(drive),
+    );
+    assert!(text.contains("mean pull 27.00 mN"), "{text}");
+    assert!(harness.query_by_label_contains(&text).is_some(), "{text}");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert_eq!(harness.state().design(), &before, "one undo step");
+}

@@ -41,6 +41,7 @@ fn cantilever() -> (FeDynamics, f64) {
             mass,
             dampers: Vec::new(),
             drag: Vec::new(),
+            signal: ringwing::design::Actuator::default().signal(),
             load: FeLoad::Dead(DVector::zeros(n)),
             force_amplitude: 0.0,
             drive_hz: 0.0,

@@ -206,7 +206,7 @@ fn modal_response(
         };
         Complex64::new(diagonal, w * damping[(i, j)])
     });
-    let force = fe.model.force_amplitude;
+    let force = fe.model.force_amplitude * fe.model.signal.fundamental().abs();
     let rhs = DVector::from_fn(keep, |i, _| {
         let s = &modes[i].shape;
         Complex64::new(force * (s[3 * top + 1] - s[3 * bottom + 1]), 0.0)
@@ -235,7 +235,7 @@ fn linearise_drag(fe: &FeModalAnalysis, drive_hz: f64, radius: f64) -> Result<Ve
             .flat_map(|(&(node, _), &c)| [(3 * node, c), (3 * node + 1, c)])
             .collect()
     };
-    if model.force_amplitude == 0.0 {
+    if model.force_amplitude * model.signal.fundamental() == 0.0 {
         return Ok(as_dampers(&vec![0.0; model.drag.len()]));
     }
     let start = model
@@ -370,6 +370,7 @@ pub struct FeStartUp {
     step: f64,
     drive_hz: f64,
     force_amplitude: f64,
+    signal: crate::design::DriveSignal,
     actuator: [usize; 2],
     /// Rest distance of the actuator's points, m.
     rest_gap: f64,
@@ -437,6 +438,7 @@ impl FeStartUp {
             drag: model.drag.clone(),
             load: crate::fe::FeLoad::Pair(model.actuator),
             force_amplitude: model.force_amplitude,
+            signal: model.signal,
             drive_hz: drive,
             fixed: Vec::new(),
         };
@@ -454,6 +456,7 @@ impl FeStartUp {
             step,
             drive_hz: drive,
             force_amplitude: model.force_amplitude,
+            signal: model.signal,
             actuator: model.actuator,
             rest_gap,
             root: wing_root(model),
@@ -480,7 +483,7 @@ impl FeStartUp {
             time: t,
             wing_root_rotation: rotation,
             stroke: dx.hypot(dy) - self.rest_gap,
-            force: self.force_amplitude * (2.0 * PI * self.drive_hz * t).sin(),
+            force: self.force_amplitude * self.signal.unit_force(2.0 * PI * self.drive_hz * t),
             energy: self.run.energy(),
             actuator_work: self.run.actuator_work(),
             dissipated: self.run.dissipated_energy(),

@@ -125,12 +125,15 @@ impl Linearised {
         }
     }
 
-    /// The design's actuator force amplitude, N.
+    /// The amplitude of the actuator force's harmonic at the drive
+    /// frequency, N: F₀ for the paper's sine, |2b/(1 + b)²| F₀ for a pulling
+    /// solenoid (its mean and its second harmonic act in the start-up only;
+    /// the linear analyses see this harmonic, to within its phase).
     pub fn force_amplitude(&self) -> f64 {
         self.mechanism
             .actuator
             .as_ref()
-            .map_or(0.0, |a| a.force_amplitude)
+            .map_or(0.0, |a| a.force_amplitude * a.signal.fundamental().abs())
     }
 }
 

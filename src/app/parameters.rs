@@ -8,7 +8,8 @@ use eframe::egui;
 use super::canvas::{End, end_of_mut};
 use super::{Command, RingwingApp};
 use crate::design::{
-    Design, DragModel, Group, Optional, PARAMETERS, Parameter, StrutEnd, UnsetMeans, parameter,
+    Design, DragModel, Group, Optional, PARAMETERS, Parameter, StrutEnd, UnsetMeans, Waveform,
+    parameter,
 };
 
 /// Where an unticked "drive at the flapping mode" starts the drive frequency
@@ -252,8 +253,10 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
                                     parameter_ui(app, ui, parameter, value);
                                 }
                             }
-                            if group == Group::Aerodynamics {
-                                drag_model_ui(app, ui, &design);
+                            match group {
+                                Group::Actuator => waveform_ui(app, ui, &design),
+                                Group::Aerodynamics => drag_model_ui(app, ui, &design),
+                                _ => {}
                             }
                         });
                 });
@@ -262,15 +265,79 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
     });
 }
 
+/// The actuator's waveform: the paper's sine or a solenoid that only pulls
+/// (one undo step).
+fn waveform_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
+    choice_ui(
+        app,
+        ui,
+        design,
+        (
+            "waveform",
+            "The actuator force's waveform over a drive period",
+        ),
+        &[
+            (
+                Waveform::Sine,
+                "sine",
+                "The paper's force pair F₀ sin 2πft, pushing and pulling",
+            ),
+            (
+                Waveform::Pulling,
+                "pulling",
+                "A solenoid, which only pulls: F ∝ i² with i = I₀ + I₁ sin 2πft, F₀ the peak \
+                 pull; without a bias it pulls at twice the current's frequency",
+            ),
+        ],
+        |d| d.actuator.waveform,
+        |d, w| d.actuator.waveform = w,
+    );
+}
+
+/// A row of mutually exclusive choices for one of the design's settings
+/// (`label` with its hover text; each choice with its label and hover
+/// text); a click proposes the design with it (one undo step).
+fn choice_ui<T: Copy + PartialEq>(
+    app: &mut RingwingApp,
+    ui: &mut egui::Ui,
+    design: &Design,
+    (label, hover): (&str, &str),
+    choices: &[(T, &str, &str)],
+    get: impl Fn(&Design) -> T,
+    set: impl Fn(&mut Design, T),
+) {
+    ui.label(label).on_hover_text(hover);
+    ui.horizontal(|ui| {
+        for &(value, text, hover) in choices {
+            let selected = get(design) == value;
+            if ui
+                .selectable_label(selected, text)
+                .on_hover_text(hover)
+                .clicked()
+                && !selected
+            {
+                let mut candidate = design.clone();
+                set(&mut candidate, value);
+                app.commands.push(Command::Propose(candidate));
+            }
+        }
+    });
+    ui.end_row();
+}
+
 /// The drag the wings feel: the paper's viscous damper or the quasi-steady
 /// blade-element drag (one undo step).
 fn drag_model_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
-    ui.label("drag model").on_hover_text(
-        "Which drag acts on the wings in every analysis; the lift and power are \
-         quasi-steady either way",
-    );
-    ui.horizontal(|ui| {
-        for (model, label, hover) in [
+    choice_ui(
+        app,
+        ui,
+        design,
+        (
+            "drag model",
+            "Which drag acts on the wings in every analysis; the lift and power are \
+             quasi-steady either way",
+        ),
+        &[
             (
                 DragModel::Viscous,
                 "viscous",
@@ -283,21 +350,10 @@ fn drag_model_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
                  angle of attack: a quadratic damper in the start-up, its equivalent linear \
                  damping at the steady amplitude in the linear analyses",
             ),
-        ] {
-            let selected = design.aerodynamics.model == model;
-            if ui
-                .selectable_label(selected, label)
-                .on_hover_text(hover)
-                .clicked()
-                && !selected
-            {
-                let mut candidate = design.clone();
-                candidate.aerodynamics.model = model;
-                app.commands.push(Command::Propose(candidate));
-            }
-        }
-    });
-    ui.end_row();
+        ],
+        |d| d.aerodynamics.model,
+        |d, m| d.aerodynamics.model = m,
+    );
 }
 
 /// The design's own name and description, as saved in its file: each an

@@ -178,7 +178,18 @@ impl ModelResults {
                 model: ModelView::Prb,
                 flapping_hz: app.jobs.shown_flapping_hz.unwrap_or(0.0),
                 solve_time: solved.solve_time,
-                details: format!("drive frequency {:.2} Hz", solved.analysis.drive_hz),
+                details: match &solved.lin.mechanism.actuator {
+                    Some(a) if a.signal.waveform == crate::design::Waveform::Pulling => format!(
+                        "drive frequency {:.2} Hz: {}",
+                        solved.analysis.drive_hz,
+                        crate::report::drive_text(
+                            &a.signal,
+                            a.force_amplitude,
+                            Some(solved.analysis.drive_hz)
+                        )
+                    ),
+                    _ => format!("drive frequency {:.2} Hz", solved.analysis.drive_hz),
+                },
                 response: Some(response.clone()),
                 marks,
                 modes: solved

@@ -207,9 +207,68 @@ pub struct StrutMount {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Waveform {
-    /// F(t) = F₀ sin(2π f t).
+    /// The paper's force pair F(t) = F₀ sin(2π f t), pushing and pulling.
     #[default]
     Sine,
+    /// A solenoid, which only pulls: F = ½ i² dL/dx with the current
+    /// i = I₀ + I₁ sin(2π f t), so F(t) = −F₀ (b + sin 2πft)² / (1 + b)²
+    /// with the bias b = I₀/I₁ (`Actuator::current_bias`) and F₀ the peak
+    /// pull (physics.md §12).
+    Pulling,
+}
+
+/// What the actuator's force is over a drive period, as a fraction of F₀:
+/// its waveform and bias.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DriveSignal {
+    /// The waveform.
+    pub waveform: Waveform,
+    /// The current's bias b = I₀/I₁ of a pulling solenoid (unused by the
+    /// sine).
+    pub bias: f64,
+}
+
+impl DriveSignal {
+    /// F/F₀ at drive phase `phase` = 2π f t (rad), positive pushing the
+    /// actuator's points apart: sin φ, or −(b + sin φ)² / (1 + b)².
+    pub fn unit_force(&self, phase: f64) -> f64 {
+        match self.waveform {
+            Waveform::Sine => phase.sin(),
+            Waveform::Pulling => {
+                let b = self.bias;
+                -(b + phase.sin()).powi(2) / (1.0 + b).powi(2)
+            }
+        }
+    }
+
+    /// The mean of F/F₀ over a period: 0, or −(b² + ½) / (1 + b)².
+    pub fn mean(&self) -> f64 {
+        match self.waveform {
+            Waveform::Sine => 0.0,
+            Waveform::Pulling => {
+                let b = self.bias;
+                -(b * b + 0.5) / (1.0 + b).powi(2)
+            }
+        }
+    }
+
+    /// The coefficient of sin φ in F/F₀ (the fundamental at the drive
+    /// frequency): 1, or −2b / (1 + b)².
+    pub fn fundamental(&self) -> f64 {
+        match self.waveform {
+            Waveform::Sine => 1.0,
+            Waveform::Pulling => -2.0 * self.bias / (1.0 + self.bias).powi(2),
+        }
+    }
+
+    /// The coefficient of cos 2φ in F/F₀ (the second harmonic, at twice the
+    /// drive frequency): 0, or ½ / (1 + b)². No other harmonic is present.
+    pub fn second_harmonic(&self) -> f64 {
+        match self.waveform {
+            Waveform::Sine => 0.0,
+            Waveform::Pulling => 0.5 / (1.0 + self.bias).powi(2),
+        }
+    }
 }
 
 /// The solenoid across the ring's diameter (along y).
@@ -218,12 +277,28 @@ pub enum Waveform {
 pub struct Actuator {
     /// Total actuator mass, kg; half is lumped on R1, half on R2.
     pub mass: f64,
-    /// Force amplitude F₀ of the equal and opposite force pair, N.
+    /// Force amplitude F₀ of the equal and opposite force pair (a pulling
+    /// solenoid's peak pull), N.
     pub force_amplitude: f64,
-    /// Drive frequency, Hz; `null` drives at the flapping eigenfrequency.
+    /// Drive frequency (a solenoid's current's), Hz; `null` drives at the
+    /// flapping eigenfrequency.
     pub drive_frequency_hz: Option<f64>,
     /// Waveform.
     pub waveform: Waveform,
+    /// A pulling solenoid's current bias b = I₀/I₁ (0: no bias, pulling at
+    /// twice the current's frequency); 0 when absent.
+    #[serde(default)]
+    pub current_bias: f64,
+}
+
+impl Actuator {
+    /// The drive's waveform and bias.
+    pub fn signal(&self) -> DriveSignal {
+        DriveSignal {
+            waveform: self.waveform,
+            bias: self.current_bias,
+        }
+    }
 }
 
 /// Aerodynamic loss: the paper's viscous drag at each wing's centre of

@@ -461,6 +461,21 @@ pub static PARAMETERS: &[Parameter] = &[
             clear: |d| d.actuator.drive_frequency_hz = None,
         }),
     },
+    row! {
+        key: "actuator.current_bias",
+        group: Actuator,
+        label: "current bias",
+        tooltip: "A pulling solenoid's bias current I₀ as a share of its alternating current I₁ (0: it pulls at twice the current's frequency)",
+        si_unit: "",
+        unit: "of I₁",
+        scale: 1.0,
+        range: ValidRange {
+            max: 1000.0,
+            max_inclusive: true,
+            ..ValidRange::non_negative("≥ 0, at most 1000")
+        },
+        field: actuator.current_bias,
+    },
     // Aerodynamics
     row! {
         key: "aerodynamics.damping_coefficient",

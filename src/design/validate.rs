@@ -11,6 +11,10 @@ pub const MAX_SEGMENTS: u32 = 64;
 /// where the ring's halves R1 and R2 meet, as an angle (rad): 2°.
 pub const MIN_EQUATOR_ANGLE: f64 = 2.0 * std::f64::consts::PI / 180.0;
 
+/// The largest bias I₀/I₁ of a pulling solenoid's current (beyond it the
+/// drive is a steady pull with a ripple).
+const MAX_CURRENT_BIAS: f64 = 1000.0;
+
 /// The densest air a design may fly in, kg/m³ (eight atmospheres).
 const MAX_AIR_DENSITY: f64 = 10.0;
 
@@ -165,6 +169,14 @@ pub fn validate(design: &Design) -> Result<()> {
     non_negative("actuator.force_amplitude", act.force_amplitude)?;
     if let Some(f) = act.drive_frequency_hz {
         positive("actuator.drive_frequency_hz", f)?;
+    }
+    non_negative("actuator.current_bias", act.current_bias)?;
+    if act.current_bias > MAX_CURRENT_BIAS {
+        return Err(Error::invalid(
+            "actuator.current_bias",
+            act.current_bias,
+            format!("must be at most {MAX_CURRENT_BIAS} (I₀/I₁)"),
+        ));
     }
     let aero = &design.aerodynamics;
     non_negative("aerodynamics.damping_coefficient", aero.damping_coefficient)?;

@@ -26,7 +26,7 @@
 use std::f64::consts::PI;
 
 use super::{Beam, Frame, Section};
-use crate::design::{Design, FlexureHinge, Rod, StrutEnd, WingRoot};
+use crate::design::{Design, DriveSignal, FlexureHinge, Rod, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
 
 /// How finely a design is meshed.
@@ -158,6 +158,8 @@ pub struct FeModel {
     pub actuator: [usize; 2],
     /// Actuator force amplitude, N.
     pub force_amplitude: f64,
+    /// The actuator force's waveform.
+    pub signal: DriveSignal,
     /// Per wing of the design.
     pub wings: Vec<WingNodes>,
     /// Aerodynamic drag as viscous dampers on single degrees of freedom:
@@ -345,6 +347,7 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
         point_masses,
         actuator,
         force_amplitude: design.actuator.force_amplitude,
+        signal: design.actuator.signal(),
         wings,
         dampers,
         drag,

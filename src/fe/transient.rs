@@ -19,6 +19,7 @@ use std::sync::Arc;
 use nalgebra::DVector;
 
 use super::{Factor, Frame, Sparsity};
+use crate::design::DriveSignal;
 use crate::error::{Error, Result};
 
 /// A frame's dynamics.
@@ -37,6 +38,8 @@ pub struct FeDynamics {
     pub load: FeLoad,
     /// Force amplitude F₀, N.
     pub force_amplitude: f64,
+    /// The force's waveform: F(t) = F₀ s(2π f t).
+    pub signal: DriveSignal,
     /// Drive frequency, Hz.
     pub drive_hz: f64,
     /// Degrees of freedom held at zero.
@@ -65,7 +68,7 @@ const MAX_LOCAL_TURN: f64 = 0.5;
 /// (down to 1/64 of the step).
 const MAX_HALVINGS: u32 = 6;
 
-/// Where the external force F₀ sin 2πft acts.
+/// Where the external force F₀ s(2πft) acts.
 #[derive(Debug, Clone)]
 pub enum FeLoad {
     /// On every degree of freedom by this pattern (N per N, N m per N),
@@ -221,7 +224,9 @@ impl FeTransient {
     /// The external force at `time` (s) on the frame displaced by `u`.
     fn external(&self, time: f64, u: &DVector<f64>) -> DVector<f64> {
         let d = &self.dynamics;
-        let force = d.force_amplitude * (2.0 * std::f64::consts::PI * d.drive_hz * time).sin();
+        let force = d.force_amplitude
+            * d.signal
+                .unit_force(2.0 * std::f64::consts::PI * d.drive_hz * time);
         match &d.load {
             FeLoad::Dead(pattern) => pattern * force,
             &FeLoad::Pair([a, b]) => {

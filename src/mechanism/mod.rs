@@ -14,6 +14,8 @@ mod ring;
 
 use serde::Serialize;
 
+pub use crate::design::DriveSignal;
+
 /// A planar rigid body.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Body {
@@ -194,7 +196,8 @@ pub struct Damper {
 }
 
 /// An equal and opposite force pair along the line through two points:
-/// F(t) = F₀ sin(2π f t), positive pushing the points apart.
+/// F(t) = F₀ s(2π f t) with s the drive's [`DriveSignal::unit_force`]
+/// (sin for the paper's drive), positive pushing the points apart.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ForcePair {
     /// First body.
@@ -207,6 +210,8 @@ pub struct ForcePair {
     pub point_b: [f64; 2],
     /// Force amplitude F₀, N.
     pub force_amplitude: f64,
+    /// Its waveform.
+    pub signal: DriveSignal,
 }
 
 /// A node of the ring super-element.

@@ -68,9 +68,14 @@ impl LinearModel {
                  {rank} independent): a strut cannot close its loop or lines up with a hinge"
             )));
         }
-        // Constraint forces at rest: Φ_qᵀ λ₀ = Q(q₀, 0, 0), zero without gravity.
+        // Constraint forces at rest: Φ_qᵀ λ₀ = Q(q₀, 0, 0) less the drive's
+        // force at t = 0 (a biased solenoid's is not zero), zero without
+        // gravity.
         let mut q_rest = DVector::zeros(n);
         system.forces(&q0, &DVector::zeros(n), 0.0, 0.0, &mut q_rest);
+        let mut f_act = DVector::zeros(n);
+        system.actuator_vector(&q0, &mut f_act);
+        q_rest.axpy(-system.actuator_force(0.0, 0.0), &f_act, 1.0);
         // Forces below round-off of the largest spring force count as zero.
         let force_scale = k_scale(&system, &q0) * 1e-12;
         let lambda0 = if q_rest.amax() <= force_scale {
@@ -103,8 +108,6 @@ impl LinearModel {
         let mass = project(system.mass_matrix().clone());
         let stiffness = project(k_full);
         let damping = project(c_full);
-        let mut f_act = DVector::zeros(n);
-        system.actuator_vector(&q0, &mut f_act);
         let actuator = project_row(f_act);
         let wings = mech.wings.len();
         let wing_root_rows = (0..wings)

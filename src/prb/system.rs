@@ -200,6 +200,7 @@ struct ActuatorEq {
     a: Attach,
     b: Attach,
     amplitude: f64,
+    signal: crate::mechanism::DriveSignal,
     rest_length: f64,
 }
 
@@ -282,6 +283,7 @@ impl System {
             a: Attach::new(mech, Some(a.body_a), a.point_a),
             b: Attach::new(mech, a.body_b, a.point_b),
             amplitude: a.force_amplitude,
+            signal: a.signal,
             rest_length: (a.point_a[0] - a.point_b[0]).hypot(a.point_a[1] - a.point_b[1]),
         });
         let probes = mech
@@ -605,10 +607,12 @@ impl System {
         cols
     }
 
-    /// The actuator force F(t), N.
+    /// The actuator force F(t) = F₀ s(2π f t), N (its waveform's s).
     pub fn actuator_force(&self, t: f64, frequency_hz: f64) -> f64 {
         self.actuator.as_ref().map_or(0.0, |a| {
-            a.amplitude * (2.0 * std::f64::consts::PI * frequency_hz * t).sin()
+            a.amplitude
+                * a.signal
+                    .unit_force(2.0 * std::f64::consts::PI * frequency_hz * t)
         })
     }
 

@@ -158,6 +158,11 @@ fn force_elements(out: &mut String, mech: &Mechanism) {
             located(&name(a.body_b), a.point_b),
             a.force_amplitude
         );
+        let _ = writeln!(
+            out,
+            "drive: {}",
+            super::drive_text(&a.signal, a.force_amplitude, mech.drive_frequency_hz)
+        );
     }
 }
 

@@ -120,3 +120,34 @@ fn prb_model_name(design: &crate::design::Design) -> &'static str {
         crate::design::PrbModel::TwoHalves => "paper",
     }
 }
+
+/// The actuator's drive in words, forces in mN: the sine's amplitude, or a
+/// pulling solenoid's mean pull and its two harmonics (at the drive
+/// frequency `drive_hz` and twice it; "f" and "2f" where it is not known
+/// yet), so that a designer sees what it excites.
+pub fn drive_text(
+    signal: &crate::design::DriveSignal,
+    force_amplitude: f64,
+    drive_hz: Option<f64>,
+) -> String {
+    let at = |multiple: f64| match drive_hz {
+        Some(f) => format!("{:.2} Hz", multiple * f),
+        None if multiple == 1.0 => "f".to_owned(),
+        None => "2f".to_owned(),
+    };
+    let mn = |share: f64| 1e3 * force_amplitude * share.abs();
+    match signal.waveform {
+        crate::design::Waveform::Sine => {
+            format!("sine, {:.2} mN at {}", mn(1.0), at(1.0))
+        }
+        crate::design::Waveform::Pulling => format!(
+            "pulling solenoid (bias {:.2}): mean pull {:.2} mN, {:.2} mN at {}, {:.2} mN at {}",
+            signal.bias,
+            mn(signal.mean()),
+            mn(signal.fundamental()),
+            at(1.0),
+            mn(signal.second_harmonic()),
+            at(2.0)
+        ),
+    }
+}

@@ -47,6 +47,7 @@ pub fn mass_spring_damper(m: f64, k: f64, c: f64, f0: f64) -> Mechanism {
         body_b: None,
         point_b: [0.0, -1.0],
         force_amplitude: f0,
+        signal: ringwing::design::Actuator::default().signal(),
     });
     mech
 }
