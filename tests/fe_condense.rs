@@ -27,7 +27,7 @@ fn section() -> Section {
 /// freedom of the nodes at 0°, 90°, 180° and 270° (all three each).
 fn ring_matrices() -> (DMatrix<f64>, DMatrix<f64>, Vec<usize>) {
     let frame = ring(R, ELEMENTS, section());
-    let rest = frame.rest_matrices(&[]).unwrap();
+    let rest = frame.rest_matrices(&[], &[]).unwrap();
     let nodes = [0, ELEMENTS / 4, ELEMENTS / 2, 3 * ELEMENTS / 4];
     let boundary = nodes
         .iter()

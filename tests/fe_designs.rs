@@ -244,7 +244,10 @@ fn the_fe_frequency_response_matches_the_direct_solve() {
         let f0 = fe.flapping_frequency_hz().unwrap();
         let model = &fe.model;
         let n = model.frame.dof();
-        let rest = model.frame.rest_matrices(&model.point_masses).unwrap();
+        let rest = model
+            .frame
+            .rest_matrices(&model.point_masses, &model.springs)
+            .unwrap();
         let (k, m) = (rest.stiffness.to_dense(), rest.mass.to_dense());
         let mut c = DMatrix::<f64>::zeros(n, n);
         for &(dof, coefficient) in &model.dampers {

@@ -13,7 +13,7 @@ use ringwing::fe::{MeshDensity, Sparsity, SymmetricMatrix, mesh};
 /// Design 3's tangent stiffness K and consistent mass M at rest.
 fn design3() -> (SymmetricMatrix, SymmetricMatrix) {
     let model = mesh(&preset("design3").unwrap(), MeshDensity::default()).unwrap();
-    let rest = model.frame.rest_matrices(&[]).unwrap();
+    let rest = model.frame.rest_matrices(&[], &[]).unwrap();
     (rest.stiffness, rest.mass)
 }
 

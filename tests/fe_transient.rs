@@ -41,6 +41,7 @@ fn cantilever() -> (FeDynamics, f64) {
             mass,
             dampers: Vec::new(),
             drag: Vec::new(),
+            springs: Vec::new(),
             signal: ringwing::design::Actuator::default().signal(),
             load: FeLoad::Dead(DVector::zeros(n)),
             force_amplitude: 0.0,
@@ -273,8 +274,9 @@ fn every_preset_starts_up_in_the_beam_model() {
 /// under the quadratic quasi-steady drag at 0.01 N (its wings turning about
 /// as far as the preset's; measured 0.9·10⁻⁴ there, 1.3·10⁻³ at the
 /// preset's force, where they turn twice as far and the strain energy's
-/// trapezoid errs as the viscous drive's does at twice its force): kinetic
-/// plus strain energy plus
+/// trapezoid errs as the viscous drive's does at twice its force), and on a
+/// test rig (its springs' energy counted with the beams'): kinetic plus
+/// strain energy plus
 /// the drag's dissipation equals the actuator's work within
 /// 5·10⁻⁴ of the work at every step past the first period (measured
 /// 0.6·10⁻⁴ to 1.8·10⁻⁴). The step's kinetic, work and dissipation terms
@@ -290,10 +292,14 @@ fn the_trapezoidal_start_up_balances_its_energy() {
     let mut quasi_steady = preset("design3").unwrap();
     quasi_steady.aerodynamics.model = ringwing::design::DragModel::QuasiSteady;
     quasi_steady.actuator.force_amplitude = 0.01;
+    let mut on_a_rig = preset("design3").unwrap();
+    on_a_rig.suspension.stiffness = 50.0;
+    on_a_rig.suspension.mass = 5e-4;
     let designs = ["design2", "design3", "design4"]
         .map(|name| (name, preset(name).unwrap()))
         .into_iter()
-        .chain([("design3, quasi-steady drag", quasi_steady)]);
+        .chain([("design3, quasi-steady drag", quasi_steady)])
+        .chain([("design3 on a test rig", on_a_rig)]);
     for (name, d) in designs {
         let fe = fe_modal_analysis(&d, MeshDensity::default()).unwrap();
         let mut run = FeStartUp::with_alpha(&fe, &d, 0.2, None, 0.0).unwrap();

@@ -64,8 +64,28 @@ impl FeModalAnalysis {
     }
 }
 
-/// Rigid-body modes of a free planar frame: two translations and a rotation.
-const RIGID_MODES: usize = 3;
+/// The rigid-body modes a planar frame keeps on `model`'s springs to the
+/// ground: two translations and a rotation in free flight, the rotation
+/// about the one point held where every spring holds the same point, none
+/// where springs hold two points: 3 less the rank of the springs'
+/// stiffness on the rigid motions, Σ k [[1, 0, −y], [0, 1, x], [−y, x, x² + y²]].
+fn rigid_modes(model: &FeModel) -> usize {
+    if model.springs.is_empty() {
+        return 3;
+    }
+    let mut s = nalgebra::Matrix3::<f64>::zeros();
+    for &(node, k) in &model.springs {
+        let [x, y] = model.frame.nodes[node];
+        s += nalgebra::Matrix3::new(1.0, 0.0, -y, 0.0, 1.0, x, -y, x, x * x + y * y) * k;
+    }
+    let scale = s.trace();
+    let eigen = s.symmetric_eigen();
+    eigen
+        .eigenvalues
+        .iter()
+        .filter(|l| l.abs() <= 1e-10 * scale)
+        .count()
+}
 
 /// Modes the FE modal analysis finds: the lowest 60 (three of them rigid),
 /// or all of a smaller model's.
@@ -73,7 +93,8 @@ pub const FE_MODES: usize = 60;
 
 /// Meshes `design` at `density` and finds its [`FE_MODES`] lowest modes
 /// (sparse, [`crate::fe::lowest_modes`]). A free planar frame has exactly
-/// three rigid-body modes, its three lowest. The flapping mode is the
+/// three rigid-body modes, its three lowest; a test rig leaves it fewer
+/// ([`rigid_modes`]). The flapping mode is the
 /// elastic mode that carries the largest share of wing 0's static root
 /// rotation under the actuator, (φᵀf)(φ_θ)/ω² of θ = (K⁺f)_θ, or for a
 /// design without wings (or whose wing the actuator does not turn
@@ -88,15 +109,20 @@ pub const FE_MODES: usize = 60;
 /// with the mode number, from winning.
 pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModalAnalysis> {
     let model = mesh(design, density)?;
-    let rest = model.frame.rest_matrices(&model.point_masses)?;
+    let rest = model
+        .frame
+        .rest_matrices(&model.point_masses, &model.springs)?;
     let (frequencies, shapes) = rest.modes(FE_MODES)?;
     let mut actuator = DVector::zeros(model.frame.dof());
     let [top, bottom] = model.actuator;
     actuator[3 * top + 1] += 1.0;
     actuator[3 * bottom + 1] -= 1.0;
-    // K⁺f from a static solve with one node held: the pair is in
-    // equilibrium, so the held node takes no reaction.
-    let deflection = rest.deflection(&actuator, &[0, 1, 2])?;
+    // K⁺f from a static solve with one node held (none on a rig that holds
+    // the frame): the pair is in equilibrium, so in free flight the held
+    // node takes no reaction.
+    let rigid_count = rigid_modes(&model);
+    let held: &[usize] = if rigid_count == 0 { &[] } else { &[0, 1, 2] };
+    let deflection = rest.deflection(&actuator, held)?;
     let static_stroke = actuator.dot(&deflection);
     let root = wing_root(&model).map(|(spar, ring, _)| (3 * spar + 2, 3 * ring + 2));
     let static_rotation = root.map_or(0.0, |(s, r)| deflection[s] - deflection[r]);
@@ -105,7 +131,7 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
         .enumerate()
         .map(|(i, &f)| {
             let shape = shapes.column(i).into_owned();
-            let rigid = i < RIGID_MODES || f <= 0.0;
+            let rigid = i < rigid_count || f <= 0.0;
             let (stroke, rotation) = if rigid {
                 (0.0, 0.0)
             } else {
@@ -115,8 +141,8 @@ pub fn fe_modal_analysis(design: &Design, density: MeshDensity) -> Result<FeModa
                 (drive * drive / w2, drive * turn / w2)
             };
             FeMode {
-                frequency_hz: if i < RIGID_MODES { 0.0 } else { f },
-                kind: if i < RIGID_MODES {
+                frequency_hz: if i < rigid_count { 0.0 } else { f },
+                kind: if i < rigid_count {
                     ModeKind::Rigid
                 } else {
                     ModeKind::Other
@@ -436,6 +462,7 @@ impl FeStartUp {
             mass,
             dampers: model.dampers.clone(),
             drag: model.drag.clone(),
+            springs: model.spring_dofs(),
             load: crate::fe::FeLoad::Pair(model.actuator),
             force_amplitude: model.force_amplitude,
             signal: model.signal,

@@ -25,6 +25,7 @@ fn grid_id(group: Group) -> &'static str {
         Group::Struts => "struts",
         Group::Actuator => "actuator",
         Group::Aerodynamics => "aero",
+        Group::TestRig => "test rig",
     }
 }
 

@@ -421,8 +421,57 @@ pub struct Design {
     pub actuator: Actuator,
     /// Aerodynamic damping.
     pub aerodynamics: Aerodynamics,
+    /// The laboratory suspension the design hangs from on the test bench;
+    /// none (free flight) when absent.
+    #[serde(default)]
+    pub suspension: Suspension,
     /// Modelling options.
     pub options: ModelOptions,
+}
+
+/// A test rig: at each of its points on the ring, a spring to the ground
+/// (the same stiffness along x and y) and a lumped mass, for the lead
+/// wires and fixtures of a laboratory suspension (the paper's test rig).
+/// With no stiffness and no mass the design flies free, with its three
+/// rigid modes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Suspension {
+    /// Stiffness of each point's spring to the ground, N/m.
+    pub stiffness: f64,
+    /// Mass lumped at each point, kg.
+    pub mass: f64,
+    /// Where the points are on the ring, rad from +x; the actuator's two
+    /// points (±90°, where its lead wires leave) when absent.
+    #[serde(default = "actuator_points")]
+    pub points: Vec<f64>,
+}
+
+fn actuator_points() -> Vec<f64> {
+    vec![std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2]
+}
+
+impl Default for Suspension {
+    fn default() -> Self {
+        Suspension {
+            stiffness: 0.0,
+            mass: 0.0,
+            points: actuator_points(),
+        }
+    }
+}
+
+impl Suspension {
+    /// Whether the design hangs from a rig (a stiffness or a mass at some
+    /// point) rather than flying free.
+    pub fn is_present(&self) -> bool {
+        (self.stiffness > 0.0 || self.mass > 0.0) && !self.points.is_empty()
+    }
+
+    /// The points where the rig holds the ring, rad (none in free flight).
+    pub fn held_points(&self) -> &[f64] {
+        if self.is_present() { &self.points } else { &[] }
+    }
 }
 
 /// One value in which two designs differ: its dotted key as in the

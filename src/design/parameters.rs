@@ -44,17 +44,20 @@ pub enum Group {
     Actuator,
     /// The aerodynamic drag.
     Aerodynamics,
+    /// The laboratory suspension.
+    TestRig,
 }
 
 impl Group {
     /// Every group, in display order.
-    pub const ALL: [Group; 6] = [
+    pub const ALL: [Group; 7] = [
         Group::Ring,
         Group::Hinges,
         Group::Wings,
         Group::Struts,
         Group::Actuator,
         Group::Aerodynamics,
+        Group::TestRig,
     ];
 
     /// The group's heading.
@@ -66,6 +69,7 @@ impl Group {
             Group::Struts => "Struts",
             Group::Actuator => "Actuator",
             Group::Aerodynamics => "Aerodynamics",
+            Group::TestRig => "Test rig",
         }
     }
 
@@ -517,5 +521,28 @@ pub static PARAMETERS: &[Parameter] = &[
             ..ValidRange::positive("> 0, at most 10 kg/m³")
         },
         field: aerodynamics.air_density,
+    },
+    // Test rig
+    row! {
+        key: "suspension.stiffness",
+        group: TestRig,
+        label: "spring to ground",
+        tooltip: "Stiffness of the spring from each suspension point to the ground (0 and no mass: free flight)",
+        si_unit: "N/m",
+        unit: "N/m",
+        scale: 1.0,
+        range: ValidRange::non_negative("≥ 0"),
+        field: suspension.stiffness,
+    },
+    row! {
+        key: "suspension.mass",
+        group: TestRig,
+        label: "mass at each point",
+        tooltip: "Mass of the lead wires and fixtures lumped at each suspension point",
+        si_unit: "kg",
+        unit: "g",
+        scale: 1e3,
+        range: ValidRange::non_negative("≥ 0"),
+        field: suspension.mass,
     },
 ];

@@ -15,6 +15,9 @@ pub const MIN_EQUATOR_ANGLE: f64 = 2.0 * std::f64::consts::PI / 180.0;
 /// drive is a steady pull with a ripple).
 const MAX_CURRENT_BIAS: f64 = 1000.0;
 
+/// The most points a test rig holds the ring at.
+const MAX_SUSPENSION_POINTS: usize = 8;
+
 /// The densest air a design may fly in, kg/m³ (eight atmospheres).
 const MAX_AIR_DENSITY: f64 = 10.0;
 
@@ -177,6 +180,19 @@ pub fn validate(design: &Design) -> Result<()> {
             act.current_bias,
             format!("must be at most {MAX_CURRENT_BIAS} (I₀/I₁)"),
         ));
+    }
+    let rig = &design.suspension;
+    non_negative("suspension.stiffness", rig.stiffness)?;
+    non_negative("suspension.mass", rig.mass)?;
+    if rig.points.len() > MAX_SUSPENSION_POINTS {
+        return Err(Error::invalid(
+            "suspension.points",
+            rig.points.len(),
+            format!("at most {MAX_SUSPENSION_POINTS} points"),
+        ));
+    }
+    for (i, angle) in rig.points.iter().enumerate() {
+        ring_angle(&format!("suspension.points.{i}"), *angle)?;
     }
     let aero = &design.aerodynamics;
     non_negative("aerodynamics.damping_coefficient", aero.damping_coefficient)?;

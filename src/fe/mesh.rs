@@ -168,6 +168,20 @@ pub struct FeModel {
     /// Quadratic drag −κ |v| v on a node's velocity: (node, κ in N s²/m²),
     /// the quasi-steady drag ([`Design::wing_drag`]).
     pub drag: Vec<(usize, f64)>,
+    /// The test rig's springs from ring nodes to the ground along x and y:
+    /// (node, N/m); none in free flight.
+    pub springs: Vec<(usize, f64)>,
+}
+
+impl FeModel {
+    /// The springs to the ground on single degrees of freedom (N/m), as
+    /// the transient takes them.
+    pub fn spring_dofs(&self) -> Vec<(usize, f64)> {
+        self.springs
+            .iter()
+            .flat_map(|&(node, k)| [(3 * node, k), (3 * node + 1, k)])
+            .collect()
+    }
 }
 
 /// A beam of the model with its ends where a displacement puts them.
@@ -336,11 +350,22 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
     }
     check_beam_lengths(&b, r)?;
     let half = 0.5 * design.actuator.mass;
-    let point_masses = if half > 0.0 {
+    let mut point_masses = if half > 0.0 {
         vec![(actuator[0], half), (actuator[1], half)]
     } else {
         Vec::new()
     };
+    let rig = &design.suspension;
+    let mut springs = Vec::new();
+    for &angle in rig.held_points() {
+        let node = ring_node(&angles, angle)?;
+        if rig.mass > 0.0 {
+            point_masses.push((node, rig.mass));
+        }
+        if rig.stiffness > 0.0 {
+            springs.push((node, rig.stiffness));
+        }
+    }
     Ok(FeModel {
         frame: b.frame,
         roles: b.roles,
@@ -351,6 +376,7 @@ pub fn mesh(design: &Design, density: MeshDensity) -> Result<FeModel> {
         wings,
         dampers,
         drag,
+        springs,
     })
 }
 
@@ -395,6 +421,7 @@ impl Sections {
 fn ring_angles(design: &Design, density: MeshDensity) -> Vec<f64> {
     let mut fixed: Vec<f64> = vec![turn(PI / 2.0), turn(-PI / 2.0)];
     fixed.extend(design.wings.iter().map(|m| turn(m.ring_angle)));
+    fixed.extend(design.suspension.held_points().iter().map(|&a| turn(a)));
     for s in &design.struts {
         for end in [&s.from, &s.to] {
             if let StrutEnd::Ring { angle } = end {

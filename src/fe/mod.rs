@@ -409,14 +409,23 @@ impl Frame {
 
     /// The stiffness and consistent mass about the rest configuration, on
     /// this frame's sparsity, with `point_masses` (node, kg) added on the
-    /// nodes' translations.
-    pub fn rest_matrices(&self, point_masses: &[(usize, f64)]) -> Result<RestMatrices> {
+    /// nodes' translations and `springs` (node, N/m) from the nodes to the
+    /// ground along x and y.
+    pub fn rest_matrices(
+        &self,
+        point_masses: &[(usize, f64)],
+        springs: &[(usize, f64)],
+    ) -> Result<RestMatrices> {
         let sparsity = Sparsity::of(self)?;
-        let (_, stiffness) = self.internal(&DVector::zeros(self.dof()), &sparsity);
+        let (_, mut stiffness) = self.internal(&DVector::zeros(self.dof()), &sparsity);
         let mut mass = self.mass(&sparsity);
         for &(node, m) in point_masses {
             mass.add_diagonal(3 * node, m);
             mass.add_diagonal(3 * node + 1, m);
+        }
+        for &(node, k) in springs {
+            stiffness.add_diagonal(3 * node, k);
+            stiffness.add_diagonal(3 * node + 1, k);
         }
         Ok(RestMatrices { stiffness, mass })
     }
@@ -427,7 +436,7 @@ impl Frame {
         let RestMatrices {
             stiffness: mut k,
             mass: mut m,
-        } = self.rest_matrices(&[])?;
+        } = self.rest_matrices(&[], &[])?;
         let held = held(self.dof(), fixed);
         k.hold(&held, 1.0);
         m.hold(&held, 0.0);

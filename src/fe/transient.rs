@@ -34,6 +34,9 @@ pub struct FeDynamics {
     /// Quadratic drag −κ |v| v on a node's translation: (node, κ in
     /// N s²/m²).
     pub drag: Vec<(usize, f64)>,
+    /// Linear springs to the ground on single degrees of freedom (a test
+    /// rig's): (degree of freedom, N/m).
+    pub springs: Vec<(usize, f64)>,
     /// How the external force of amplitude F₀ acts.
     pub load: FeLoad,
     /// Force amplitude F₀, N.
@@ -80,6 +83,18 @@ pub enum FeLoad {
     /// pushes the free structure as a whole. Its load stiffness is left out
     /// of Newton's iteration matrix (the force is small beside the beams').
     Pair([usize; 2]),
+}
+
+/// The frame's internal forces at displacements `u` plus the springs'
+/// k u (N, N m).
+fn internal_forces(dynamics: &FeDynamics, u: &DVector<f64>) -> DVector<f64> {
+    let mut f = dynamics.frame.internal_forces(u);
+    for &(d, k) in &dynamics.springs {
+        if d < u.len() {
+            f[d] += k * u[d];
+        }
+    }
+    f
 }
 
 /// A running transient.
@@ -170,7 +185,7 @@ impl FeTransient {
             .flat_map(|p| p.iter())
             .fold(0.0f64, |a, b| a.max(b.abs()))
             .max(1e-3);
-        let f_int = dynamics.frame.internal_forces(&u);
+        let f_int = internal_forces(&dynamics, &u);
         let sparsity = Sparsity::of(&dynamics.frame)?;
         let mut t = FeTransient {
             alpha,
@@ -256,6 +271,11 @@ impl FeTransient {
         let (_, k) = self.dynamics.frame.internal(u, &self.sparsity);
         let (b, g, al) = (self.beta, self.gamma, self.alpha);
         let mut j = k.scaled(1.0 + al);
+        for &(d, k) in &self.dynamics.springs {
+            if d < u.len() {
+                j.add_diagonal(d, (1.0 + al) * k);
+            }
+        }
         for (d, (&m, &c)) in self
             .dynamics
             .mass
@@ -373,7 +393,7 @@ impl FeTransient {
         let f_d_old = self.damping_forces(&self.v);
         let mut previous = f64::INFINITY;
         for iteration in 1..=MAX_ITERATIONS {
-            let f_int = self.dynamics.frame.internal_forces(&u);
+            let f_int = internal_forces(&self.dynamics, &u);
             let f_alpha = self.external(t1, &u) * (1.0 + al) - &f_old;
             let (a, v) = self.newmark(&u, h);
             let f_d = self.damping_forces(&v);
@@ -423,7 +443,7 @@ impl FeTransient {
                 let external_new = self.external(t1, &u);
                 self.actuator_work += 0.5 * du.dot(&(&external_old + &external_new));
                 self.dissipated += 0.5 * du.dot(&(&f_d_old + self.damping_forces(&v_new)));
-                self.f_int = self.dynamics.frame.internal_forces(&u);
+                self.f_int = internal_forces(&self.dynamics, &u);
                 self.u = u;
                 self.v = v_new;
                 self.a = a_new;
@@ -478,6 +498,12 @@ impl FeTransient {
             .zip(self.dynamics.mass.iter())
             .map(|(v, m)| 0.5 * m * v * v)
             .sum();
-        kinetic + self.dynamics.frame.strain_energy(&self.u)
+        let springs: f64 = self
+            .dynamics
+            .springs
+            .iter()
+            .filter_map(|&(d, k)| self.u.get(d).map(|u| 0.5 * k * u * u))
+            .sum();
+        kinetic + self.dynamics.frame.strain_energy(&self.u) + springs
     }
 }

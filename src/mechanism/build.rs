@@ -168,6 +168,55 @@ fn flexure_section(h: &FlexureHinge, plane_strain: bool) -> Section {
     }
 }
 
+/// Hangs `m` from the design's test rig (nothing in free flight): at each
+/// of its points on the ring, on the body `body_at` names there, a spring
+/// of `suspension.stiffness` to the ground along x and y (none in rotation:
+/// the wire holds a point) and the mass `suspension.mass`, which moves the
+/// body's centre of mass and adds its moment of inertia.
+fn add_suspension(
+    m: &mut Mechanism,
+    design: &Design,
+    body_at: impl Fn(f64) -> Result<usize>,
+) -> Result<()> {
+    let rig = &design.suspension;
+    for (i, &angle) in rig.held_points().iter().enumerate() {
+        let body = body_at(angle)?;
+        let point = design.ring_point(angle);
+        if let Some(b) = m.bodies.get_mut(body) {
+            add_point_mass(b, point, rig.mass);
+        }
+        if rig.stiffness > 0.0 {
+            let k = rig.stiffness;
+            m.bushings.push(Bushing {
+                name: format!("suspension {i}"),
+                body_a: body,
+                body_b: None,
+                point,
+                stiffness: [[k, 0.0, 0.0], [0.0, k, 0.0], [0.0, 0.0, 0.0]],
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Adds a point mass `mass` (kg) at `point` (m) to `body`: the centre of
+/// mass moves to the weighted mean and the moment of inertia about it
+/// gains both parts' parallel-axis terms.
+fn add_point_mass(body: &mut Body, point: [f64; 2], mass: f64) {
+    let total = body.mass + mass;
+    if mass <= 0.0 || total <= 0.0 {
+        return;
+    }
+    let centre = [
+        (body.mass * body.centre[0] + mass * point[0]) / total,
+        (body.mass * body.centre[1] + mass * point[1]) / total,
+    ];
+    let squared = |a: [f64; 2]| (a[0] - centre[0]).powi(2) + (a[1] - centre[1]).powi(2);
+    body.moment_of_inertia += body.mass * squared(body.centre) + mass * squared(point);
+    body.mass = total;
+    body.centre = centre;
+}
+
 fn ring_rating(design: &Design) -> RingRating {
     let ring = &design.ring;
     let ei = ring.material.youngs_modulus * ring.width * ring.thickness.powi(3) / 12.0;
@@ -362,6 +411,7 @@ fn two_halves(design: &Design) -> Result<Mechanism> {
     let (strut_k, strut_rating) = flexure(&design.strut_hinge, plane_strain);
     // R1 (0) carries the upper half's points, R2 (1) the lower's.
     let ring_body = |angle: f64| if angle.sin() > 0.0 { 0 } else { 1 };
+    add_suspension(&mut m, design, |angle| Ok(ring_body(angle)))?;
 
     let mut wing_bodies = Vec::new();
     for (i, mount) in design.wings.iter().enumerate() {
@@ -487,6 +537,7 @@ fn attached(design: &Design) -> Result<Mechanism> {
     };
     let mut attachments = vec![PI / 2.0, -PI / 2.0];
     attachments.extend(design.wings.iter().map(|w| w.ring_angle));
+    attachments.extend(design.suspension.held_points());
     for s in &design.struts {
         for end in [&s.from, &s.to] {
             if let StrutEnd::Ring { angle } = end {
@@ -554,6 +605,7 @@ fn attached(design: &Design) -> Result<Mechanism> {
             mass: arc_mass(&ring_section, r, a, b)?,
         });
     }
+    add_suspension(&mut m, design, node_at)?;
     m.ring_element = Some(RingElement {
         name: "ring".to_owned(),
         nodes: angles

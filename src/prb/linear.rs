@@ -125,10 +125,15 @@ impl LinearModel {
                 [project_row(rx), project_row(ry)]
             })
             .collect();
-        let rigid = if system.is_grounded() {
+        let rigid = if system.is_pinned() {
             DMatrix::zeros(basis.ncols(), 0)
         } else {
-            rigid_motions(&system, &basis, &free)?
+            let motions = rigid_motions(&system, &basis, &free)?;
+            if system.is_grounded() {
+                unsprung(&motions, &stiffness)
+            } else {
+                motions
+            }
         };
         let length_scale = mech.ring.as_ref().map_or_else(
             || {
@@ -230,6 +235,30 @@ fn rigid_motions(system: &System, basis: &DMatrix<f64>, free: &[usize]) -> Resul
         ));
     }
     Ok(x)
+}
+
+/// The rigid motions among `motions` (k × 3) that the springs to the
+/// ground leave free: the null space of their stiffness Rᵀ K_r R (3 × 3;
+/// the elastic parts add only round-off to it), eigenvalues below 10⁻⁹ of
+/// the largest counting as zero. A rig holding one point leaves the
+/// rotation about it; two points leave none.
+fn unsprung(motions: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> DMatrix<f64> {
+    let s = motions.tr_mul(&(stiffness * motions));
+    let s = (&s + s.transpose()) * 0.5;
+    let eigen = s.symmetric_eigen();
+    let largest = eigen.eigenvalues.amax();
+    let free: Vec<usize> = (0..eigen.eigenvalues.len())
+        .filter(|&i| eigen.eigenvalues[i].abs() <= 1e-9 * largest)
+        .collect();
+    let columns: Vec<DVector<f64>> = free
+        .iter()
+        .map(|&i| motions * eigen.eigenvectors.column(i))
+        .collect();
+    if columns.is_empty() {
+        DMatrix::zeros(motions.nrows(), 0)
+    } else {
+        DMatrix::from_columns(&columns)
+    }
 }
 
 /// A force scale of the mechanism, N: its largest stiffness entry times its

@@ -396,8 +396,14 @@ impl System {
 
     /// Whether anything is attached to the ground (no free-flight rigid modes).
     pub fn is_grounded(&self) -> bool {
+        self.is_pinned() || self.bushings.iter().any(|b| b.b.body.is_none())
+    }
+
+    /// Whether a joint, a connector or the actuator holds a body to the
+    /// ground (not only bushings, whose springs leave the rigid motions as
+    /// coordinates).
+    pub fn is_pinned(&self) -> bool {
         self.joints.iter().any(|j| j.b.body.is_none())
-            || self.bushings.iter().any(|b| b.b.body.is_none())
             || self.connectors.iter().any(|c| c.b.body.is_none())
             || self.actuator.as_ref().is_some_and(|a| a.b.body.is_none())
     }

@@ -146,7 +146,10 @@ pub fn paper_preset(name: &str) -> ringwing::design::Design {
 /// dense solve: the Cholesky reduction L⁻¹ K L⁻ᵀ and nalgebra's symmetric
 /// eigensolver (the referee of the sparse eigensolver).
 pub fn dense_frequencies(model: &ringwing::fe::FeModel) -> Vec<f64> {
-    let rest = model.frame.rest_matrices(&model.point_masses).unwrap();
+    let rest = model
+        .frame
+        .rest_matrices(&model.point_masses, &model.springs)
+        .unwrap();
     let (k, m) = (rest.stiffness.to_dense(), rest.mass.to_dense());
     let l_inv = m.cholesky().unwrap().l().try_inverse().unwrap();
     let a = &l_inv * &k * l_inv.transpose();
