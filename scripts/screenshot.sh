@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Takes docs/screenshot.png: the native app on Design 3 in a real window under
 # Xvfb (software rendering through Mesa); then opens the Sensitivity and
-# Design-space map sections with xdotool and takes docs/studies.png. Installs
+# Design-space map sections with xdotool and takes docs/studies.png, then
+# the Tolerances section for docs/tolerance.png. Installs
 # Xvfb, Mesa, ImageMagick and xdotool when missing. Run from anywhere: bash scripts/screenshot.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,3 +42,16 @@ DISPLAY="$display" xdotool mousemove 640 790
 sleep 100
 import -display "$display" -window root docs/studies.png
 echo "wrote docs/studies.png"
+# The Tolerances section, under the folded Sensitivity and Design-space map
+# headers of a fresh start: its 200 samples solve across frames.
+kill "$app"
+wait "$app" 2>/dev/null || true
+export XDG_DATA_HOME="$(mktemp -d)"
+DISPLAY="$display" "${CARGO_TARGET_DIR:-target}/release/ringwing" &
+app=$!
+sleep 8
+DISPLAY="$display" xdotool mousemove 60 261 click 1
+DISPLAY="$display" xdotool mousemove 640 790
+sleep 40
+import -display "$display" -window root docs/tolerance.png
+echo "wrote docs/tolerance.png"

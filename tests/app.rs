@@ -1513,3 +1513,39 @@ fn the_waveform_switch_shows_what_the_solenoid_excites() {
     harness.run_steps(2);
     assert_eq!(harness.state().design(), &before, "one undo step");
 }
+
+/// The Tolerances section, once opened, draws and solves 200 samples about
+/// the design across frames: the finished study is the library's
+/// `tolerance_study` of the same design, tolerances, count and seed, sample
+/// for sample, and its summary line shows that study's mean and standard
+/// deviation.
+#[test]
+fn the_tolerance_study_is_the_librarys() {
+    use ringwing::analysis::{default_tolerances, tolerance_study};
+    let mut harness = harness_sized("design3", [1280.0, 2400.0]);
+    harness.get_by_label("Tolerances").click();
+    wait_until(&mut harness, 3000, "the tolerance study", |app| {
+        app.tolerance_study().map(|(s, _)| s.samples.len() as f64)
+    });
+    let (found, request) = {
+        let (study, request) = harness.state().tolerance_study().unwrap();
+        (study.clone(), request)
+    };
+    assert_eq!(request, (200, 1));
+    let expected = tolerance_study(
+        harness.state().design(),
+        &default_tolerances(),
+        200,
+        1,
+        &|| {},
+    )
+    .unwrap();
+    assert_eq!(found, expected);
+    harness.run_steps(2);
+    let stats = expected.statistics().unwrap();
+    let line = format!(
+        "flapping {:.2} ± {:.2} Hz",
+        stats.mean, stats.standard_deviation
+    );
+    assert!(harness.query_by_label_contains(&line).is_some(), "{line}");
+}

@@ -38,7 +38,8 @@ pub use sensitivity::{
 pub use start_up::{PrbStartUp, Progress, StartUp, StartUpSample};
 pub use tolerance::{
     Distribution, FrequencyStatistics, HISTOGRAM_BINS, MAX_SAMPLES, Sample, Tolerance,
-    ToleranceStudy, default_tolerances, expand, parse_tolerances, tolerance_study,
+    ToleranceStudy, default_tolerances, expand, parse_tolerances, tolerance_sample,
+    tolerance_study,
 };
 pub use tune::{TUNE_TOLERANCE_HZ, Tuning, tune};
 

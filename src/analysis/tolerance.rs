@@ -280,8 +280,10 @@ fn generator(seed: u64, index: usize) -> Xoshiro256PlusPlus {
 }
 
 /// Draws and solves sample `index` of the study of `design` under
-/// `tolerances` (expanded) with `seed`.
-fn sample(
+/// `tolerances` (expanded by [`expand`]) with `seed`: the same sample
+/// whoever asks and in whatever order, so that a study stepped across
+/// frames (the app's) equals [`tolerance_study`]'s.
+pub fn tolerance_sample(
     design: &Design,
     tolerances: &[(String, f64, Tolerance)],
     seed: u64,
@@ -339,7 +341,7 @@ pub fn tolerance_study(
     }
     let expanded = expand(design, tolerances)?;
     let solve = |index: usize| {
-        let s = sample(design, &expanded, seed, index);
+        let s = tolerance_sample(design, &expanded, seed, index);
         progress();
         s
     };

@@ -25,6 +25,7 @@ mod refusal;
 mod results;
 mod sensitivity_view;
 mod theme;
+mod tolerance_view;
 mod top_bar;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
@@ -297,6 +298,8 @@ pub struct RingwingApp {
     sensitivity: sensitivity_view::SensitivityView,
     /// The design-space map and its cells.
     map: map_view::MapView,
+    /// The tolerance study and its samples.
+    tolerance: tolerance_view::ToleranceView,
     /// The file dialog and the PNG export under way (natively).
     #[cfg(not(target_arch = "wasm32"))]
     files: files::FileJobs,
@@ -396,6 +399,7 @@ impl RingwingApp {
             reference: None,
             sensitivity: sensitivity_view::SensitivityView::default(),
             map: map_view::MapView::default(),
+            tolerance: tolerance_view::ToleranceView::default(),
             #[cfg(not(target_arch = "wasm32"))]
             files: files::FileJobs::default(),
         };
@@ -636,6 +640,16 @@ impl RingwingApp {
         let job = self.map.finished()?;
         let (x, y) = job.axes();
         Some((x, y, job.cells()))
+    }
+
+    /// The tolerance study of the design shown, once every sample is
+    /// solved, and the sample count and seed it was asked for.
+    pub fn tolerance_study(&self) -> Option<(&crate::analysis::ToleranceStudy, (usize, u64))> {
+        self.tolerance
+            .finished()
+            .filter(|j| j.is_of(&self.saved.design))
+            .and_then(|j| j.study().ok())
+            .map(|s| (s, self.tolerance.request()))
     }
 
     /// The recent files the File menu lists, most recent first.

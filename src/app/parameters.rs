@@ -239,6 +239,7 @@ pub fn parameters_ui(app: &mut RingwingApp, ui: &mut egui::Ui) {
         tune_ui(app, ui);
         super::sensitivity_view::sensitivity_ui(app, ui, &design);
         super::map_view::map_ui(app, ui, &design);
+        super::tolerance_view::tolerance_ui(app, ui, &design);
         for group in Group::ALL {
             egui::CollapsingHeader::new(group.title())
                 .default_open(true)
