@@ -31,6 +31,8 @@ pub struct MapJob {
     y: Axis,
     /// The cells solved so far, row by row (y), x fastest.
     cells: Vec<MapCell>,
+    /// The time spent solving cells, over all frames.
+    solving: Duration,
 }
 
 impl MapJob {
@@ -49,6 +51,7 @@ impl MapJob {
             x: axis(x_key)?,
             y: axis(y_key)?,
             cells: Vec::with_capacity(CELLS * CELLS),
+            solving: Duration::ZERO,
         })
     }
 
@@ -79,6 +82,12 @@ impl MapJob {
                 (&self.y.key, ys[j]),
             ));
         }
+        self.solving += start.elapsed();
+    }
+
+    /// The time spent solving the cells so far, over all frames, s.
+    pub fn solving_seconds(&self) -> f64 {
+        self.solving.as_secs_f64()
     }
 
     /// Whether `design` differs from the mapped one in the two axes' values
@@ -114,7 +123,12 @@ impl Default for MapView {
 impl MapView {
     /// The map, once every cell is solved.
     pub fn finished(&self) -> Option<&MapJob> {
-        self.job.as_ref().filter(|j| j.done())
+        self.job().filter(|j| j.done())
+    }
+
+    /// The map under way or done.
+    pub fn job(&self) -> Option<&MapJob> {
+        self.job.as_ref()
     }
 }
 
@@ -125,7 +139,7 @@ pub fn map_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
     let settled = app.edit.is_none();
     let target = app.view.tune.target_hz.or(app.jobs.shown_flapping_hz);
     let palette = Palette::for_visuals(ui.visuals());
-    egui::CollapsingHeader::new("Design-space map")
+    let section = egui::CollapsingHeader::new("Design-space map")
         .id_salt("design-space map")
         .show(ui, |ui| {
             let view = &mut app.map;
@@ -166,11 +180,20 @@ pub fn map_ui(app: &mut RingwingApp, ui: &mut egui::Ui, design: &Design) {
                  over an allowed stress; click to move the design there",
                 100.0 * SPAN,
                 target.map_or_else(|| "—".to_owned(), |t| format!("{t:.2}"))
+            ))
+            .on_hover_text(format!(
+                "{} of {} cells solved in {:.2} s of computing across frames",
+                job.cells.len(),
+                CELLS * CELLS,
+                job.solving_seconds()
             ));
             if let Some(moved) = clicked {
                 app.commands.push(Command::Propose(moved));
             }
         });
+    app.layout
+        .controls
+        .push(("design map header", section.header_response.rect));
 }
 
 /// The heat map, the contour at `target`, the shading and the marker; the

@@ -17,7 +17,9 @@ thread_local! {
 }
 
 /// The shown state as JSON, for the page's test: `flapping_frequency_hz`,
-/// `solve_seconds` (the last PRB re-solve),
+/// `solve_seconds` (the last PRB re-solve), `map_progress` (the
+/// design-space map's cells solved so far and the time they took over all
+/// frames, once it has started),
 /// `fe_flapping_frequency_hz` and `fe_solve_seconds` (once the FE view has
 /// solved the design's modes), `fe_largest_rotation_rad` and
 /// `fe_start_up_seconds` (once its start-up has run),
@@ -225,6 +227,10 @@ pub fn each_frame(app: &mut RingwingApp) {
     let state = serde_json::json!({
         "flapping_frequency_hz": app.jobs.shown_flapping_hz,
         "solve_seconds": app.jobs.solved.as_ref().map(|s| s.solve_time.as_secs_f64()),
+        "map_progress": app.map.job().map(|j| serde_json::json!({
+            "cells": j.cells().len(),
+            "seconds": j.solving_seconds(),
+        })),
         "fe_flapping_frequency_hz": fe_flapping,
         "fe_solve_seconds": fe_seconds,
         "fe_largest_rotation_rad": fe_rotation,

@@ -253,6 +253,21 @@ const f3 = cliFlapping("design3");
   console.log(
     `re-solve per drag frame in the page: median ${solves[5].toFixed(1)} ms, largest ${solves[9].toFixed(1)} ms`,
   );
+  // The design-space map in the page: the cells it solves in 20 s and the
+  // time they took over all frames (a measurement for README, not a check;
+  // the 1600 cells take minutes at a frame budget of 6 ms).
+  {
+    const before = await frames(page);
+    const header = before.controls["design map header"];
+    await page.mouse.click(header.x, header.y);
+    await page.waitForTimeout(20000);
+    const { cells, seconds } = (await frames(page, 1)).map_progress;
+    check(cells > 0, `the design-space map solves its cells in the page (${cells} in 20 s)`);
+    console.log(
+      `design-space map in the page: ${cells} PRB cells in ${seconds.toFixed(2)} s of solving, ${(1e3 * seconds / cells).toFixed(2)} ms a cell (40 x 40: ${(1600 * seconds / cells).toFixed(1)} s)`,
+    );
+    await page.mouse.click(header.x, header.y);
+  }
   const dragged = await frames(page);
   check(
     Math.abs(dragged.flapping_frequency_hz - f3) > 0.01,
