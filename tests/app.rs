@@ -1549,3 +1549,30 @@ fn the_tolerance_study_is_the_librarys() {
     );
     assert!(harness.query_by_label_contains(&line).is_some(), "{line}");
 }
+
+/// A test rig shows on the canvas: each of its two springs a zigzag of
+/// eight legs to a ground bar, nine more lines each in the exported
+/// picture than in free flight, drawn twice there (the structure and its
+/// ghost at rest).
+#[test]
+fn the_canvas_draws_the_test_rigs_springs() {
+    let lines = |rig: bool| {
+        let path =
+            std::env::temp_dir().join(format!("ringwing-rig-{rig}-{}.svg", std::process::id()));
+        let mut harness = harness("design3");
+        if rig {
+            let mut design = harness.state().design().clone();
+            design.suspension.stiffness = 50.0;
+            assert!(harness.state_mut().propose(design));
+        }
+        harness.run_steps(2);
+        harness
+            .state_mut()
+            .answer_dialog(Purpose::ExportSvg, Some(path.clone()));
+        harness.run_steps(2);
+        let text = std::fs::read_to_string(&path).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        text.matches("<line ").count()
+    };
+    assert_eq!(lines(true), lines(false) + 2 * 18);
+}

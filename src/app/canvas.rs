@@ -357,6 +357,12 @@ pub fn structure(
             color: tint(color),
         });
     }
+    // The test rig's springs: from their ring points, radially out to a
+    // ground bar that stays put.
+    for bushing in mech.bushings.iter().filter(|b| b.body_b.is_none()) {
+        let from = crate::prb::world_point(mech, q, bushing.body_a, bushing.point);
+        rig_spring(from, bushing.point, r, tint(palette.strut), scene);
+    }
     // Flexure hinges, coloured by surface stress over the allowed stress.
     for flexure in &pose.flexures {
         let ratio = flexure.stress / flexure.rating.allowed_stress;
@@ -374,6 +380,55 @@ pub fn structure(
             color: tint(stress_color(ratio)),
         });
     }
+}
+
+/// A rig spring drawn from `from` (where its ring point is now, m) to its
+/// ground, 0.4 ring radii `radius` (m) radially out from `rest` (the point
+/// at rest): a zigzag of eight legs and a bar across at the ground.
+fn rig_spring(
+    from: [f64; 2],
+    rest: [f64; 2],
+    radius: f64,
+    color: egui::Color32,
+    scene: &mut Scene,
+) {
+    let length = rest[0].hypot(rest[1]).max(1e-9);
+    let out = [rest[0] / length, rest[1] / length];
+    let ground = [
+        rest[0] + 0.4 * radius * out[0],
+        rest[1] + 0.4 * radius * out[1],
+    ];
+    let across = [-out[1], out[0]];
+    let legs = 8;
+    let zig = 0.06 * radius;
+    let at = |k: usize| {
+        let t = k as f64 / legs as f64;
+        let side = match k {
+            0 => 0.0,
+            k if k == legs => 0.0,
+            k if k % 2 == 1 => zig,
+            _ => -zig,
+        };
+        [
+            from[0] + t * (ground[0] - from[0]) + side * across[0],
+            from[1] + t * (ground[1] - from[1]) + side * across[1],
+        ]
+    };
+    for k in 0..legs {
+        scene.segments.push(Segment {
+            a: at(k),
+            b: at(k + 1),
+            width: theme::STRUT_WIDTH,
+            color,
+        });
+    }
+    let bar = 0.15 * radius;
+    scene.segments.push(Segment {
+        a: [ground[0] - bar * across[0], ground[1] - bar * across[1]],
+        b: [ground[0] + bar * across[0], ground[1] + bar * across[1]],
+        width: theme::WING_WIDTH,
+        color,
+    });
 }
 
 /// The scale bar at the canvas's lower left: the round length (1, 2 or 5
