@@ -317,12 +317,15 @@ const f3 = cliFlapping("design3");
   fs.writeFileSync(editedPath, JSON.stringify(edited));
   const load = async (file) => {
     // The app opens the picker in the frame after the click; a click that
-    // lands while a frame is busy is tried again.
+    // lands while a frame is busy is tried again. The button is found
+    // afresh each time: the picker beside it names the file last opened,
+    // which moves it.
     for (let attempt = 1; ; attempt += 1) {
       try {
+        const at = (await frames(page, 1)).controls.load;
         const [chooser] = await Promise.all([
           page.waitForEvent("filechooser", { timeout: 8000 }),
-          page.mouse.click(dragged.controls.load.x, dragged.controls.load.y),
+          page.mouse.click(at.x, at.y),
         ]);
         await chooser.setFiles(file);
         return frames(page, 6);
