@@ -253,21 +253,6 @@ const f3 = cliFlapping("design3");
   console.log(
     `re-solve per drag frame in the page: median ${solves[5].toFixed(1)} ms, largest ${solves[9].toFixed(1)} ms`,
   );
-  // The design-space map in the page: the cells it solves in 20 s and the
-  // time they took over all frames (a measurement for README, not a check;
-  // the 1600 cells take minutes at a frame budget of 6 ms).
-  {
-    const before = await frames(page);
-    const header = before.controls["design map header"];
-    await page.mouse.click(header.x, header.y);
-    await page.waitForTimeout(20000);
-    const { cells, seconds } = (await frames(page, 1)).map_progress;
-    check(cells > 0, `the design-space map solves its cells in the page (${cells} in 20 s)`);
-    console.log(
-      `design-space map in the page: ${cells} PRB cells in ${seconds.toFixed(2)} s of solving, ${(1e3 * seconds / cells).toFixed(2)} ms a cell (40 x 40: ${(1600 * seconds / cells).toFixed(1)} s)`,
-    );
-    await page.mouse.click(header.x, header.y);
-  }
   const dragged = await frames(page);
   check(
     Math.abs(dragged.flapping_frequency_hz - f3) > 0.01,
@@ -442,6 +427,43 @@ const f3 = cliFlapping("design3");
       Math.abs(s.flapping_frequency_hz - f2) < 0.01,
       `#${link} opens ${preset} (${s.flapping_frequency_hz.toFixed(4)} Hz; command line ${f2.toFixed(4)} Hz)`,
     );
+  }
+
+  // The bench instead of free flight: a link to Design 3 on a test rig,
+  // driven by a solenoid that pulls, under the quasi-steady drag, opens at
+  // the command line's frequency (screenshot web-bench.png).
+  {
+    const bench = [
+      "suspension.stiffness=50",
+      "actuator.waveform=pulling",
+      "actuator.current_bias=1",
+      "aerodynamics.model=quasi_steady",
+    ];
+    const fBench = cliFlapping("design3", bench);
+    await linked.goto(`${base}#v=2&preset=design3&${bench.join("&")}`);
+    s = await frames(linked, 20);
+    check(
+      Math.abs(s.flapping_frequency_hz - fBench) < 0.01,
+      `Design 3 on a test rig with a pulling solenoid and quasi-steady drag opens from its link (${s.flapping_frequency_hz.toFixed(4)} Hz; command line ${fBench.toFixed(4)} Hz)`,
+    );
+    await linked.screenshot({ path: path.join(shots, "web-bench.png") });
+  }
+
+  // The design-space map in the page: the cells it solves in 20 s and the
+  // time they took over all frames (a measurement for README, not a check;
+  // the 1600 cells take minutes at a frame budget of 6 ms).
+  {
+    await linked.goto(`${base}#v=2&preset=design3`);
+    const before = await frames(linked);
+    const header = before.controls["design map header"];
+    await linked.mouse.click(header.x, header.y);
+    await linked.waitForTimeout(20000);
+    const { cells, seconds } = (await frames(linked, 1)).map_progress;
+    check(cells > 0, `the design-space map solves its cells in the page (${cells} in 20 s)`);
+    console.log(
+      `design-space map in the page: ${cells} PRB cells in ${seconds.toFixed(2)} s of solving, ${(1e3 * seconds / cells).toFixed(2)} ms a cell (40 x 40: ${(1600 * seconds / cells).toFixed(1)} s)`,
+    );
+    await linked.mouse.click(header.x, header.y);
   }
 
   await linked.close();
