@@ -90,13 +90,7 @@ fn the_equivalent_damping_is_the_fixed_point() {
     let omega = 2.0 * std::f64::consts::PI * drive;
     let x = ringwing::prb::harmonic_solution(&lin.linear, lin.force_amplitude(), drive).unwrap();
     for ((c, k), [rx, ry]) in c.iter().zip(&kappa).zip(&lin.linear.damper_rows) {
-        let dot = |r: &DVector<f64>| {
-            r.iter()
-                .zip(x.iter())
-                .map(|(a, b)| b * *a)
-                .sum::<num_complex::Complex64>()
-                .norm()
-        };
+        let dot = |r: &DVector<f64>| ringwing::prb::row_dot(r, &x).norm();
         let v = omega * dot(rx).hypot(dot(ry));
         let expected = equivalent_viscous(*k, v);
         assert!(

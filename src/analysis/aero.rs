@@ -10,7 +10,7 @@ use super::{Linearised, SteadyCycle, response_at, steady_cycle};
 use crate::aero::{STANDARD_GRAVITY, equivalent_viscous, linearise};
 use crate::design::{Design, DragModel};
 use crate::error::Result;
-use crate::prb::modal_harmonic_solution;
+use crate::prb::{modal_harmonic_solution, row_dot};
 
 /// Replaces a quadratic drag's zero linear damping in `lin` by the viscous
 /// damping that takes the same energy per cycle in the steady cycle at the
@@ -42,13 +42,7 @@ pub(crate) fn linearise_drag(lin: &mut Linearised) -> Result<Option<Vec<f64>>> {
     let c = linearise(start, |c| {
         lin.linear.set_damper_coefficients(c)?;
         let x = modal_harmonic_solution(&lin.linear, &lin.modal, force, drive)?;
-        let dot = |r: &nalgebra::DVector<f64>| {
-            r.iter()
-                .zip(x.iter())
-                .map(|(a, b)| b * *a)
-                .sum::<num_complex::Complex64>()
-                .norm()
-        };
+        let dot = |r: &nalgebra::DVector<f64>| row_dot(r, &x).norm();
         Ok::<_, crate::Error>(
             lin.linear
                 .damper_rows

@@ -40,7 +40,8 @@ use crate::design::{Design, FlexureModel, PrbModel, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
 use crate::mechanism::{BodyRole, Mechanism};
 use crate::prb::{
-    Pose, modal_harmonic_solution, pose, rest_configuration, ring_peak_moment, strain_energies,
+    Pose, modal_harmonic_solution, pose, rest_configuration, ring_peak_moment, row_dot,
+    strain_energies,
 };
 
 /// The vehicle's mass target of the paper's micro air vehicle, kg.
@@ -485,13 +486,7 @@ pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycl
         .linear
         .wing_root_rows
         .iter()
-        .map(|row| {
-            row.iter()
-                .zip(x.iter())
-                .map(|(r, x)| x * *r)
-                .sum::<num_complex::Complex64>()
-                .norm()
-        })
+        .map(|row| row_dot(row, &x).norm())
         .collect();
     Ok(Some(cycle))
 }

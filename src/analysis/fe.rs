@@ -10,6 +10,7 @@ use crate::design::Design;
 use crate::error::{Error, Result};
 use crate::fe::{BeamRole, FeModel, MeshDensity, mesh};
 use crate::modes::{ModeKind, flapping_mode, share};
+use crate::prb::row_dot;
 
 use super::response::{
     FrequencyResponse, ResponsePoint, ellipse_semi_major_axis, response_point, sweep,
@@ -232,7 +233,7 @@ fn modal_response(
         };
         Complex64::new(diagonal, w * damping[(i, j)])
     });
-    let force = fe.model.force_amplitude * fe.model.signal.fundamental().abs();
+    let force = fe.model.signal.harmonic_amplitude(fe.model.force_amplitude);
     let rhs = DVector::from_fn(keep, |i, _| {
         let s = &modes[i].shape;
         Complex64::new(force * (s[3 * top + 1] - s[3 * bottom + 1]), 0.0)
@@ -261,7 +262,7 @@ fn linearise_drag(fe: &FeModalAnalysis, drive_hz: f64, radius: f64) -> Result<Ve
             .flat_map(|(&(node, _), &c)| [(3 * node, c), (3 * node + 1, c)])
             .collect()
     };
-    if model.force_amplitude * model.signal.fundamental() == 0.0 {
+    if model.signal.harmonic_amplitude(model.force_amplitude) == 0.0 {
         return Ok(as_dampers(&vec![0.0; model.drag.len()]));
     }
     let start = model
@@ -353,8 +354,7 @@ pub fn fe_frequency_response(
     });
     let eval = |frequency_hz: f64| -> Result<ResponsePoint> {
         let q = modal_response(fe, modes, &damping, frequency_hz)?;
-        let dot =
-            |r: &DVector<f64>| -> Complex64 { r.iter().zip(q.iter()).map(|(a, b)| b * *a).sum() };
+        let dot = |r: &DVector<f64>| row_dot(r, &q);
         let (rotation, tip) = match &wing {
             Some((r, x, y)) => (dot(r), ellipse_semi_major_axis(dot(x), dot(y))),
             None => (Complex64::new(0.0, 0.0), 0.0),

@@ -134,7 +134,7 @@ impl Linearised {
         self.mechanism
             .actuator
             .as_ref()
-            .map_or(0.0, |a| a.force_amplitude * a.signal.fundamental().abs())
+            .map_or(0.0, |a| a.signal.harmonic_amplitude(a.force_amplitude))
     }
 }
 

@@ -261,6 +261,13 @@ impl DriveSignal {
         }
     }
 
+    /// The amplitude of the force's harmonic at the drive frequency for a
+    /// force amplitude F₀ (N): |fundamental| F₀, what the linear analyses
+    /// drive with.
+    pub fn harmonic_amplitude(&self, force_amplitude: f64) -> f64 {
+        force_amplitude * self.fundamental().abs()
+    }
+
     /// The coefficient of cos 2φ in F/F₀ (the second harmonic, at twice the
     /// drive frequency): 0, or ½ / (1 + b)². No other harmonic is present.
     pub fn second_harmonic(&self) -> f64 {

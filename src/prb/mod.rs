@@ -20,7 +20,7 @@ pub use linalg::null_space;
 pub use linear::LinearModel;
 pub use modal::{ModalAnalysis, Mode, modal_analysis, static_response};
 pub use response::{
-    Harmonic, ModalResponse, harmonic_outputs, harmonic_solution, modal_harmonic_solution,
+    Harmonic, ModalResponse, harmonic_outputs, harmonic_solution, modal_harmonic_solution, row_dot,
 };
 pub use system::System;
 pub use transient::{Transient, TransientSample, TransientSettings};

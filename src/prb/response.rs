@@ -153,12 +153,17 @@ pub fn modal_harmonic_solution(
     Ok(phi * z)
 }
 
+/// The complex amplitude rᵀ x of an output whose real row is `row` (m or
+/// rad per coordinate) in the complex amplitude `x` of a steady response.
+pub fn row_dot(row: &DVector<f64>, x: &DVector<Complex64>) -> Complex64 {
+    row.iter().zip(x.iter()).map(|(r, x)| x * *r).sum()
+}
+
 /// The outputs of the steady response at `frequency_hz` to the force
 /// amplitude `force` (N), from the direct solve ([`harmonic_solution`]).
 pub fn harmonic_outputs(lin: &LinearModel, force: f64, frequency_hz: f64) -> Result<Harmonic> {
     let x = harmonic_solution(lin, force, frequency_hz)?;
-    let dot =
-        |row: &DVector<f64>| -> Complex64 { row.iter().zip(x.iter()).map(|(r, x)| x * *r).sum() };
+    let dot = |row: &DVector<f64>| row_dot(row, &x);
     Ok(Harmonic {
         root: lin.wing_root_rows.first().map(dot),
         stroke: dot(lin.stroke_row()),
