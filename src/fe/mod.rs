@@ -184,9 +184,30 @@ fn arch_strain(e: &Vector3<f64>, l0: f64) -> f64 {
 /// K_t = Bᵀ D B + z zᵀ N/l + (r zᵀ + z rᵀ)(M̄₁ + M̄₂)/l².
 pub fn corotational_with(law: &LocalLaw, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, Mat6) {
     let d = deformation(x0, u);
-    let (l, c, s) = (d.l, d.c, d.s);
     let (forces, dl) = law.forces(&Vector3::new(d.ubar, d.t1, d.t2));
     let (n, m1, m2) = (forces[0], forces[1], forces[2]);
+    let (r, z, b) = strain_rows(&d);
+    let f = b.transpose() * forces;
+    let l = d.l;
+    let k = b.transpose() * dl * b
+        + z * z.transpose() * (n / l)
+        + (r * z.transpose() + z * r.transpose()) * ((m1 + m2) / (l * l));
+    (f, k)
+}
+
+/// [`corotational_with`]'s internal force alone, f_int = Bᵀ [N, M̄₁, M̄₂],
+/// without the tangent: for residuals and stresses.
+pub fn corotational_force(law: &LocalLaw, x0: [[f64; 2]; 2], u: &Vec6) -> Vec6 {
+    let d = deformation(x0, u);
+    let (forces, _) = law.forces(&Vector3::new(d.ubar, d.t1, d.t2));
+    let (_, _, b) = strain_rows(&d);
+    b.transpose() * forces
+}
+
+/// The co-rotated frame's rows: r = ∂l/∂u, z (the chord's normal, ∂β l)
+/// and B = ∂ε/∂u = [r; e₃ − z/l; e₆ − z/l].
+fn strain_rows(d: &Deformation) -> (Vec6, Vec6, SMatrix<f64, 3, 6>) {
+    let (l, c, s) = (d.l, d.c, d.s);
     let r = Vec6::from([-c, -s, 0.0, c, s, 0.0]);
     let z = Vec6::from([s, -c, 0.0, -s, c, 0.0]);
     let mut b = SMatrix::<f64, 3, 6>::zeros();
@@ -197,11 +218,7 @@ pub fn corotational_with(law: &LocalLaw, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, 
     row2[5] += 1.0;
     b.set_row(1, &row1.transpose());
     b.set_row(2, &row2.transpose());
-    let f = b.transpose() * forces;
-    let k = b.transpose() * dl * b
-        + z * z.transpose() * (n / l)
-        + (r * z.transpose() + z * r.transpose()) * ((m1 + m2) / (l * l));
-    (f, k)
+    (r, z, b)
 }
 
 /// The strain energy of [`corotational_with`]'s part, J.

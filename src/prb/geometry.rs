@@ -5,7 +5,7 @@
 
 use nalgebra::{DVector, SVector};
 
-use crate::fe::{LocalLaw, corotational_energy, corotational_with};
+use crate::fe::{LocalLaw, corotational_energy, corotational_force};
 use crate::mechanism::{BeamConnector, BodyRole, FlexureRating, Mechanism};
 
 /// World position (m) of the point `p` (m, at rest) carried by body `b` in
@@ -172,7 +172,7 @@ fn connector_flexure<'a>(
     let rating = c.flexure.as_ref()?;
     let ([pa, pb], u) = beam_ends(mech, q, (c.body_a, c.point_a), (c.body_b, c.point_b));
     let (ra, rb) = (u[2], u[5]);
-    let (f, _) = corotational_with(&c.law(), [c.point_a, c.point_b], &u);
+    let f = corotational_force(&c.law(), [c.point_a, c.point_b], &u);
     let chord = [pb[0] - pa[0], pb[1] - pa[1]];
     let length = chord[0].hypot(chord[1]);
     // The force on the second end along the chord: N e for a bar in
@@ -239,7 +239,7 @@ pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
     mech.ring_element.as_ref()?;
     let moment = ring_arcs(mech, q)
         .map(|(law, x0, u)| {
-            let (f, _) = corotational_with(&law, x0, &u);
+            let f = corotational_force(&law, x0, &u);
             f[2].abs().max(f[5].abs())
         })
         .fold(0.0, f64::max);

@@ -1,6 +1,6 @@
 //! Small dense linear algebra the solver needs beyond nalgebra.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 /// A basis of the null space of `a` (m × n), the rank of `a`, and the free
 /// columns (the coordinates chosen as independent: row f of the basis is the
@@ -101,6 +101,81 @@ pub fn low_rank_factor(a: &DMatrix<f64>, rel_tol: f64) -> DMatrix<f64> {
     DMatrix::from_fn(n, columns.len(), |i, c| columns[c][i])
 }
 
+/// The Householder reflections of a tall matrix's QR factorisation,
+/// Q = H₁ H₂ … H_r with Hⱼ = I − τⱼ vⱼ vⱼᵀ and Qᵀ a = [R; 0] for a's r
+/// columns: the orthonormal complement of a's range, and congruences onto
+/// it, without forming Q.
+pub struct Reflections {
+    /// (vⱼ, τⱼ) per column of a; τⱼ = 0 for a column with nothing left
+    /// below its diagonal.
+    reflections: Vec<(DVector<f64>, f64)>,
+}
+
+impl Reflections {
+    /// The reflections that reduce `a` (n × r, r ≤ n) to upper triangular
+    /// form, each chosen as in LAPACK's dgeqr2 (vⱼ's diagonal entry
+    /// x₀ − α with α = −sign(x₀) ‖x‖, so that nothing cancels).
+    pub fn new(mut a: DMatrix<f64>) -> Reflections {
+        let (n, r) = a.shape();
+        let mut reflections = Vec::with_capacity(r.min(n));
+        for j in 0..r.min(n) {
+            let mut v = DVector::zeros(n);
+            v.rows_mut(j, n - j).copy_from(&a.view((j, j), (n - j, 1)));
+            let norm = v.norm();
+            if norm == 0.0 {
+                reflections.push((v, 0.0));
+                continue;
+            }
+            let alpha = if v[j] > 0.0 { -norm } else { norm };
+            v[j] -= alpha;
+            let tau = 2.0 / v.norm_squared();
+            // The remaining columns: a ← a − τ v (vᵀ a).
+            let rest = a.columns_range(j..);
+            let w = rest.tr_mul(&v);
+            a.columns_range_mut(j..).ger(-tau, &v, &w, 1.0);
+            reflections.push((v, tau));
+        }
+        Reflections { reflections }
+    }
+
+    /// The last n − r columns of Q, an orthonormal basis of the complement
+    /// of a's range (n × (n − r)).
+    pub fn complement(&self) -> DMatrix<f64> {
+        let (n, r) = self.shape();
+        let mut z = DMatrix::zeros(n, n - r);
+        for c in 0..n - r {
+            z[(r + c, c)] = 1.0;
+        }
+        for (v, tau) in self.reflections.iter().rev() {
+            let w = z.tr_mul(v);
+            z.ger(-tau, v, &w, 1.0);
+        }
+        z
+    }
+
+    /// Zᵀ s Z for the symmetric `s` (n × n) and Z = [`Reflections::complement`]:
+    /// the trailing block of Qᵀ s Q, each reflection applied to both sides
+    /// at once as the rank-two update H s H = s − v wᵀ − w vᵀ with
+    /// p = τ s v and w = p − (τ/2)(vᵀp) v.
+    pub fn congruence(&self, s: &DMatrix<f64>) -> DMatrix<f64> {
+        let (n, r) = self.shape();
+        let mut b = s.clone();
+        for (v, tau) in &self.reflections {
+            let p = &b * v * *tau;
+            let w = &p - v * (0.5 * tau * v.dot(&p));
+            b.ger(-1.0, v, &w, 1.0);
+            b.ger(-1.0, &w, v, 1.0);
+        }
+        b.view((r, r), (n - r, n - r)).into_owned()
+    }
+
+    /// (n, r): the size of the vectors and the number of reflections.
+    fn shape(&self) -> (usize, usize) {
+        let n = self.reflections.first().map_or(0, |(v, _)| v.len());
+        (n, self.reflections.len())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -130,5 +205,22 @@ mod tests {
         assert_eq!(l.ncols(), 3);
         assert!((&l * l.transpose() - &a).amax() < 1e-12 * a.amax());
         assert_eq!(low_rank_factor(&DMatrix::zeros(4, 4), 1e-12).ncols(), 0);
+    }
+    #[test]
+    fn reflections_give_the_orthonormal_complement_and_its_congruence() {
+        let a = DMatrix::from_fn(7, 3, |r, c| {
+            ((r * 5 + c * 3) % 7) as f64 - 3.0 + 0.2 * c as f64
+        });
+        let b = DMatrix::from_fn(7, 7, |r, c| {
+            ((r * 3 + c * 2) % 5) as f64 + (r == c) as u8 as f64
+        });
+        let s = &b + b.transpose();
+        let reflections = Reflections::new(a.clone());
+        let z = reflections.complement();
+        assert_eq!(z.shape(), (7, 4));
+        assert!((z.tr_mul(&z) - DMatrix::identity(4, 4)).amax() < 1e-14);
+        assert!(z.tr_mul(&a).amax() < 1e-13 * a.amax());
+        let direct = z.tr_mul(&(&s * &z));
+        assert!((reflections.congruence(&s) - direct).amax() < 1e-13 * s.amax());
     }
 }

@@ -3,6 +3,7 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
+use super::linalg::Reflections;
 use super::linear::LinearModel;
 use crate::error::{Error, Result};
 use crate::modes::{ModeKind, flapping_mode, share};
@@ -94,11 +95,20 @@ impl ModalAnalysis {
 const ZERO_EIGENVALUE: f64 = 1e-14;
 
 /// L⁻¹ for the Cholesky factor L Lᵀ = `mass`; `Err` with `why` when `mass`
-/// is not positive definite.
+/// is not positive definite. Column c of L⁻¹ is zero above c, so each is
+/// one triangular solve of L's trailing block: n³/6 operations.
 fn inverse_cholesky_factor(mass: DMatrix<f64>, why: &str) -> Result<DMatrix<f64>> {
-    mass.cholesky()
-        .and_then(|c| c.l().try_inverse())
-        .ok_or_else(|| Error::Mechanism(why.to_owned()))
+    let refuse = || Error::Mechanism(why.to_owned());
+    let l = mass.cholesky().ok_or_else(refuse)?.unpack();
+    let n = l.nrows();
+    let mut inverse = DMatrix::identity(n, n);
+    for c in 0..n {
+        let trailing = l.view_range(c.., c..);
+        if !trailing.solve_lower_triangular_mut(&mut inverse.view_range_mut(c.., c)) {
+            return Err(refuse());
+        }
+    }
+    Ok(inverse)
 }
 
 /// Solves K_r x = ω² M_r x and names the modes.
@@ -150,22 +160,15 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
         // first entry above its tolerance, which can be tiny beside the
         // others: its basis then has entries of 10¹¹ and the elastic
         // frequencies came out with random errors of 10⁻⁴.) Zᵀ A Z is the
-        // trailing block of Qᵀ A Q, which the three reflections give in
-        // O(k²) where the products with Z cost O(k³).
-        let qr = (&lin.mass * rigid).qr();
-        let first = rigid.ncols();
-        let elastic = k - first;
-        let congruence = |a: &DMatrix<f64>| {
-            let mut b = a.clone();
-            qr.q_tr_mul(&mut b);
-            b.transpose_mut();
-            qr.q_tr_mul(&mut b);
-            b.view((first, first), (elastic, elastic)).into_owned()
-        };
-        let mut q_transposed = DMatrix::identity(k, k);
-        qr.q_tr_mul(&mut q_transposed);
-        let basis = q_transposed.rows(first, elastic).transpose();
-        (congruence(&lin.mass), congruence(&lin.stiffness), basis)
+        // trailing block of Qᵀ A Q, which the reflections give in O(k²)
+        // where the products with Z cost O(k³).
+        let reflections = Reflections::new(&lin.mass * rigid);
+        let basis = reflections.complement();
+        (
+            reflections.congruence(&lin.mass),
+            reflections.congruence(&lin.stiffness),
+            basis,
+        )
     } else {
         (
             lin.mass.clone(),

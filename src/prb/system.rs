@@ -10,7 +10,7 @@
 
 use nalgebra::{DMatrix, DVector, SVector};
 
-use crate::fe::{LocalLaw, corotational_energy, corotational_with};
+use crate::fe::{LocalLaw, corotational_energy, corotational_force, corotational_with};
 use crate::mechanism::Mechanism;
 
 /// A body-fixed point: body index (or ground) and offset from the centre in
@@ -858,7 +858,7 @@ impl System {
         }
         for c in &self.connectors {
             let ([a_s, b_s], u) = Self::connector_ends(c, pose);
-            let (f, _) = corotational_with(&c.law, c.x0, &u);
+            let f = corotational_force(&c.law, c.x0, &u);
             add_end_force(out, &c.a, a_s, [-f[0], -f[1], -f[2]]);
             add_end_force(out, &c.b, b_s, [-f[3], -f[4], -f[5]]);
         }
