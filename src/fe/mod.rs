@@ -243,10 +243,11 @@ struct Deformation {
 fn deformation(x0: [[f64; 2]; 2], u: &Vec6) -> Deformation {
     let d0 = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
     let l0 = d0[0].hypot(d0[1]);
-    let beta0 = d0[1].atan2(d0[0]);
     let d = [d0[0] + u[3] - u[0], d0[1] + u[4] - u[1]];
     let l = d[0].hypot(d[1]);
-    let rigid = wrap(d[1].atan2(d[0]) - beta0);
+    // The chord's turn β − β₀ from rest, in [−π, π]: the angle from d₀ to
+    // d, one arctangent of their cross and dot products.
+    let rigid = (d0[0] * d[1] - d0[1] * d[0]).atan2(d0[0] * d[0] + d0[1] * d[1]);
     Deformation {
         l,
         c: d[0] / l,

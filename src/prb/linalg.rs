@@ -1,6 +1,7 @@
 //! Small dense linear algebra the solver needs beyond nalgebra.
 
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 
 /// A basis of the null space of `a` (m × n), the rank of `a`, and the free
 /// columns (the coordinates chosen as independent: row f of the basis is the
@@ -176,6 +177,55 @@ impl Reflections {
     }
 }
 
+/// Solves the small complex system A x = b in place: `a` holds A by rows
+/// (n × n, overwritten by its factors), `b` holds b and becomes x.
+/// Gaussian elimination with partial pivoting on the largest |a_ij|²,
+/// without the allocations of a general matrix type (the frequency
+/// response solves one r × r capacitance per frequency). `false` where a
+/// pivot is zero or not finite (a singular system).
+pub fn solve_complex_in_place(a: &mut [Complex64], b: &mut [Complex64]) -> bool {
+    let n = b.len();
+    if a.len() != n * n {
+        return false;
+    }
+    for col in 0..n {
+        let mut pivot = col;
+        for i in col + 1..n {
+            if a[i * n + col].norm_sqr() > a[pivot * n + col].norm_sqr() {
+                pivot = i;
+            }
+        }
+        let p = a[pivot * n + col];
+        if p.norm_sqr() == 0.0 || !p.is_finite() {
+            return false;
+        }
+        if pivot != col {
+            for j in 0..n {
+                a.swap(pivot * n + j, col * n + j);
+            }
+            b.swap(pivot, col);
+        }
+        let inverse = p.inv();
+        for i in col + 1..n {
+            let f = a[i * n + col] * inverse;
+            for j in col + 1..n {
+                let upper = a[col * n + j];
+                a[i * n + j] -= f * upper;
+            }
+            let upper = b[col];
+            b[i] -= f * upper;
+        }
+    }
+    for col in (0..n).rev() {
+        let mut sum = b[col];
+        for j in col + 1..n {
+            sum -= a[col * n + j] * b[j];
+        }
+        b[col] = sum / a[col * n + col];
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -222,5 +272,28 @@ mod tests {
         assert!(z.tr_mul(&a).amax() < 1e-13 * a.amax());
         let direct = z.tr_mul(&(&s * &z));
         assert!((reflections.congruence(&s) - direct).amax() < 1e-13 * s.amax());
+    }
+    #[test]
+    fn a_complex_system_solved_in_place_as_by_lu() {
+        let n = 5;
+        let a = DMatrix::from_fn(n, n, |r, c| {
+            Complex64::new(
+                ((r * 3 + c * 7) % 5) as f64 - 2.0,
+                if r == c { -0.5 } else { 0.1 * c as f64 },
+            )
+        });
+        let b = DVector::from_fn(n, |r, _| Complex64::new(r as f64 + 1.0, 0.5));
+        let expected = a.clone().lu().solve(&b).unwrap();
+        let mut rows: Vec<Complex64> = (0..n * n).map(|k| a[(k / n, k % n)]).collect();
+        let mut x: Vec<Complex64> = b.iter().copied().collect();
+        assert!(solve_complex_in_place(&mut rows, &mut x));
+        for (got, want) in x.iter().zip(expected.iter()) {
+            assert!((got - want).norm() < 1e-13 * want.norm().max(1.0));
+        }
+        let mut singular = vec![Complex64::new(1.0, 0.0); 4];
+        assert!(!solve_complex_in_place(
+            &mut singular,
+            &mut [Complex64::new(1.0, 0.0); 2]
+        ));
     }
 }

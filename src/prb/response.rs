@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-use super::linalg::low_rank_factor;
+use super::linalg::{low_rank_factor, solve_complex_in_place};
 use super::linear::LinearModel;
 use super::modal::ModalAnalysis;
 use crate::error::{Error, Result};
@@ -294,46 +294,46 @@ impl ModalResponse {
         } else {
             (&self.eigenvalues, &self.moments)
         };
-        let d: Vec<f64> = exact.iter().map(|l| l - w2).collect();
         // Within NEAR_RESONANCE of a mode the terms of order 1/dᵢ cancel
         // to what the damping leaves: the direct solve takes over there.
         // Without damping zᵢ = gᵢ/dᵢ is exact, up to dᵢ = 0.
         let near = if self.rank > 0 { NEAR_RESONANCE } else { 0.0 };
-        if exact
-            .iter()
-            .zip(&d)
-            .any(|(l, v)| v.abs() <= near * l.max(w2))
-        {
-            return None;
+        let columns = moments.ncols();
+        let mut inverse = Vec::with_capacity(columns);
+        for &l in exact {
+            let d = l - w2;
+            if d.abs() <= near * l.max(w2) {
+                return None;
+            }
+            inverse.push(1.0 / d);
         }
-        let series = (0..moments.ncols() - d.len()).scan(1.0, |power, _| {
-            let term = *power;
-            *power *= w2;
-            Some(term)
-        });
-        let inverse =
-            DVector::from_iterator(moments.ncols(), d.iter().map(|v| 1.0 / v).chain(series));
-        let sums = moments * inverse;
+        let mut power = 1.0;
+        while inverse.len() < columns {
+            inverse.push(power);
+            power *= w2;
+        }
+        let sums = moments * DVector::from_vec(inverse);
         let r = self.rank;
         let triangle = r * (r + 1) / 2;
-        let y = if r > 0 {
-            // The capacitance I/(iω) + Uᵀ D⁻¹ U and its right-hand side.
-            let mut t = DMatrix::from_element(r, r, Complex64::new(0.0, 0.0));
-            let mut next = 0;
-            for a in 0..r {
-                t[(a, a)] = Complex64::new(sums[next], -1.0 / omega);
-                for b in a + 1..r {
-                    let s = Complex64::new(sums[next + b - a], 0.0);
-                    t[(a, b)] = s;
-                    t[(b, a)] = s;
-                }
-                next += r - a;
+        // The capacitance I/(iω) + Uᵀ D⁻¹ U (by rows) and its right-hand
+        // side, which the solve turns into y.
+        let mut t = vec![Complex64::new(0.0, 0.0); r * r];
+        let mut next = 0;
+        for a in 0..r {
+            t[a * r + a] = Complex64::new(sums[next], -1.0 / omega);
+            for b in a + 1..r {
+                let s = Complex64::new(sums[next + b - a], 0.0);
+                t[a * r + b] = s;
+                t[b * r + a] = s;
             }
-            let rhs = DVector::from_fn(r, |a, _| Complex64::new(force * sums[triangle + a], 0.0));
-            t.lu().solve(&rhs)?
-        } else {
-            DVector::zeros(0)
-        };
+            next += r - a;
+        }
+        let mut y: Vec<Complex64> = (0..r)
+            .map(|a| Complex64::new(force * sums[triangle + a], 0.0))
+            .collect();
+        if !solve_complex_in_place(&mut t, &mut y) {
+            return None;
+        }
         let output = |o: usize| -> Complex64 {
             let base = triangle + r + o * (r + 1);
             let coupling: Complex64 = (0..r).map(|a| y[a] * sums[base + 1 + a]).sum();
