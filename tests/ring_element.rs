@@ -11,7 +11,9 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector, SVector};
 use ringwing::design::{Design, PrbModel, preset};
 use ringwing::fe::{Section, condense, consistent_mass, corotational};
-use ringwing::mechanism::{Mechanism, ring_condensed_stiffness, ring_node_angles};
+use ringwing::mechanism::{
+    Mechanism, arc_mass, arc_masses, ring_condensed_stiffness, ring_node_angles,
+};
 use ringwing::modes::ModeKind;
 use ringwing::prb::{LinearModel, System, modal_analysis, static_response};
 
@@ -232,6 +234,34 @@ fn hoppe_n2_pair_and_the_rings_mass() {
         (mass - ring_mass - design.actuator.mass).abs() < 1e-9 * ring_mass,
         "{mass} vs {ring_mass}"
     );
+}
+
+/// The arcs' masses as the mechanism takes them, one per span turned into
+/// place, against each arc's own mesh condensed where it lies: equal to
+/// 10⁻¹² of the largest entry, on a ring whose nodes repeat by symmetry
+/// (arcs of four spans) and with one node moved off it.
+#[test]
+fn arcs_of_one_span_share_their_mass_turned_into_place() {
+    let (radius, section) = ring_section();
+    let mut moved = attachment_angles();
+    moved[2] += 0.013;
+    for angles in [attachment_angles(), moved] {
+        let arcs: Vec<(f64, f64)> = angles
+            .iter()
+            .zip(angles.iter().cycle().skip(1))
+            .map(|(&a, &b)| (a, if b > a { b } else { b + 2.0 * PI }))
+            .collect();
+        let shared = arc_masses(&section, radius, &arcs).unwrap();
+        for (&(a, b), m) in arcs.iter().zip(&shared) {
+            let own = arc_mass(&section, radius, a, b).unwrap();
+            let scale = own.iter().flatten().fold(0.0_f64, |s, v| s.max(v.abs()));
+            for (row, own_row) in m.iter().zip(&own) {
+                for (v, w) in row.iter().zip(own_row) {
+                    assert!((v - w).abs() <= 1e-12 * scale, "arc {a}..{b}: {v} vs {w}");
+                }
+            }
+        }
+    }
 }
 
 /// The attached-ring model against the beam model (its default mesh) on

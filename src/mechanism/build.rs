@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix3;
 
-use super::ring::{arc_local_stiffness, arc_mass, ring_arcs, ring_node_angles};
+use super::ring::{arc_local_stiffness, arc_masses, ring_arcs, ring_node_angles};
 use super::{
     BeamConnector, Body, BodyRole, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism,
     RingArc, RingElement, RingNode, RingRating, WingProbe, strut_flexure_name,
@@ -595,14 +595,16 @@ fn attached(design: &Design) -> Result<Mechanism> {
             ends: None,
         });
     }
+    let spans: Vec<(f64, f64)> = ring_arcs(&angles).map(|(_, _, a, b)| (a, b)).collect();
+    let masses = arc_masses(&ring_section, r, &spans)?;
     let mut arcs = Vec::with_capacity(angles.len());
-    for (_, _, a, b) in ring_arcs(&angles) {
+    for (&(a, b), mass) in spans.iter().zip(masses) {
         let k = arc_local_stiffness(ei_ring, ea_ring, r, a, b).ok_or_else(|| {
             Error::invalid("ring", "stiffness", "an arc's compliance is singular")
         })?;
         arcs.push(RingArc {
             stiffness: std::array::from_fn(|p| std::array::from_fn(|q| k[(p, q)])),
-            mass: arc_mass(&ring_section, r, a, b)?,
+            mass,
         });
     }
     add_suspension(&mut m, design, node_at)?;

@@ -19,7 +19,7 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{DMatrix, Matrix3, SVector};
+use nalgebra::{DMatrix, Matrix3, SMatrix, SVector};
 
 use crate::error::{Error, Result};
 use crate::fe::{Section, condense, consistent_mass, corotational};
@@ -175,7 +175,7 @@ pub fn arc_local_stiffness(
 /// `a`, then of the node at `b`; kg, kg m, kg m²), from the static shapes of
 /// a mesh of straight beams of `section` along it.
 pub fn arc_mass(section: &Section, radius: f64, a: f64, b: f64) -> Result<[[f64; 6]; 6]> {
-    let elements = ((b - a) * MASS_MESH_PER_RADIAN).ceil().max(1.0) as usize;
+    let elements = mass_mesh_elements(b - a);
     let dof = 3 * (elements + 1);
     let node = |k: usize| {
         let psi = a + (b - a) * k as f64 / elements as f64;
@@ -215,6 +215,56 @@ pub fn arc_mass(section: &Section, radius: f64, a: f64, b: f64) -> Result<[[f64;
     Ok(std::array::from_fn(|r| {
         std::array::from_fn(|c| mass[(r, c)])
     }))
+}
+
+/// The straight beams of [`arc_mass`]'s mesh along an arc of `span` rad.
+fn mass_mesh_elements(span: f64) -> usize {
+    (span * MASS_MESH_PER_RADIAN).ceil().max(1.0) as usize
+}
+
+/// Spans (rad) within which two arcs meshed alike share one consistent
+/// mass, rotated: the mass changes by about its own size per radian of
+/// span, so sharing it moves it by under 10⁻¹² of itself.
+const SAME_SPAN: f64 = 1e-12;
+
+/// [`arc_mass`] of each arc from `a` to `b` in `arcs`, each span's mass
+/// found once (a span meshed with the same number of beams): the arc from `a` is the arc from 0 of the same span turned
+/// by `a` about the ring's centre, M = T M₀ Tᵀ with
+/// T = diag(R(a), 1, R(a), 1). A ring whose nodes repeat by symmetry has
+/// a few spans among its arcs.
+pub fn arc_masses(
+    section: &Section,
+    radius: f64,
+    arcs: &[(f64, f64)],
+) -> Result<Vec<[[f64; 6]; 6]>> {
+    let mut spans: Vec<(f64, [[f64; 6]; 6])> = Vec::new();
+    let mut out = Vec::with_capacity(arcs.len());
+    for &(a, b) in arcs {
+        let span = b - a;
+        let alike = |s: f64| {
+            (s - span).abs() <= SAME_SPAN && mass_mesh_elements(s) == mass_mesh_elements(span)
+        };
+        let from_zero = match spans.iter().find(|(s, _)| alike(*s)) {
+            Some((_, m)) => *m,
+            None => {
+                let m = arc_mass(section, radius, 0.0, span)?;
+                spans.push((span, m));
+                m
+            }
+        };
+        let (sin, cos) = a.sin_cos();
+        let t = SMatrix::<f64, 6, 6>::from_fn(|r, c| match (r % 3, c % 3) {
+            _ if r / 3 != c / 3 => 0.0,
+            (0, 0) | (1, 1) => cos,
+            (0, 1) => -sin,
+            (1, 0) => sin,
+            (2, 2) => 1.0,
+            _ => 0.0,
+        });
+        let m = t * SMatrix::<f64, 6, 6>::from_fn(|r, c| from_zero[r][c]) * t.transpose();
+        out.push(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])));
+    }
+    Ok(out)
 }
 
 /// The ring nodes' angles (rad, ascending from the actuator's upper point

@@ -139,14 +139,13 @@ impl Reflections {
         Reflections { reflections }
     }
 
-    /// The last n − r columns of Q, an orthonormal basis of the complement
-    /// of a's range (n × (n − r)).
-    pub fn complement(&self) -> DMatrix<f64> {
+    /// Z y for Z the last n − r columns of Q (an orthonormal basis of the
+    /// complement of a's range, n × (n − r)) and `y` with n − r rows:
+    /// Q [0; y], the reflections applied in turn, without forming Z.
+    pub fn complement_mul(&self, y: &DMatrix<f64>) -> DMatrix<f64> {
         let (n, r) = self.shape();
-        let mut z = DMatrix::zeros(n, n - r);
-        for c in 0..n - r {
-            z[(r + c, c)] = 1.0;
-        }
+        let mut z = DMatrix::zeros(n, y.ncols());
+        z.rows_mut(r, n - r).copy_from(y);
         for (v, tau) in self.reflections.iter().rev() {
             let w = z.tr_mul(v);
             z.ger(-tau, v, &w, 1.0);
@@ -154,7 +153,8 @@ impl Reflections {
         z
     }
 
-    /// Zᵀ s Z for the symmetric `s` (n × n) and Z = [`Reflections::complement`]:
+    /// Zᵀ s Z for the symmetric `s` (n × n) and Z of
+    /// [`Reflections::complement_mul`]:
     /// the trailing block of Qᵀ s Q, each reflection applied to both sides
     /// at once as the rank-two update H s H = s − v wᵀ − w vᵀ with
     /// p = τ s v and w = p − (τ/2)(vᵀp) v.
@@ -266,7 +266,7 @@ mod tests {
         });
         let s = &b + b.transpose();
         let reflections = Reflections::new(a.clone());
-        let z = reflections.complement();
+        let z = reflections.complement_mul(&DMatrix::identity(4, 4));
         assert_eq!(z.shape(), (7, 4));
         assert!((z.tr_mul(&z) - DMatrix::identity(4, 4)).amax() < 1e-14);
         assert!(z.tr_mul(&a).amax() < 1e-13 * a.amax());

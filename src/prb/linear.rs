@@ -76,10 +76,16 @@ impl LinearModel {
         let mut f_act = DVector::zeros(n);
         system.actuator_vector(&q0, &mut f_act);
         q_rest.axpy(-system.actuator_force(0.0, 0.0), &f_act, 1.0);
-        // Forces below round-off of the largest spring force count as zero.
-        let force_scale = k_scale(&system, &q0) * 1e-12;
+        // The tangent without constraint forces: the whole tangent where
+        // they are zero, and the force scale in any case.
+        let mut k_full = DMatrix::zeros(n, n);
+        let mut c_full = DMatrix::zeros(n, n);
+        system.tangent(&q0, &DVector::zeros(m), &mut k_full, &mut c_full);
+        // Forces below round-off of the largest spring force (its largest
+        // stiffness entry times its size) count as zero.
+        let force_scale = k_full.amax() * q0.amax().max(1e-3) * 1e-12;
         let lambda0 = if q_rest.amax() <= force_scale {
-            DVector::zeros(m)
+            None
         } else {
             let jt = jac.transpose();
             let normal = &jac * &jt;
@@ -93,11 +99,11 @@ impl LinearModel {
                     "the rest configuration is not an equilibrium".to_owned(),
                 ));
             }
-            lambda
+            Some(lambda)
         };
-        let mut k_full = DMatrix::zeros(n, n);
-        let mut c_full = DMatrix::zeros(n, n);
-        system.tangent(&q0, &lambda0, &mut k_full, &mut c_full);
+        if let Some(lambda) = &lambda0 {
+            system.tangent(&q0, lambda, &mut k_full, &mut c_full);
+        }
         // Without joints the basis is the identity: x = q − q₀.
         let unconstrained = m == 0;
         let bt = basis.transpose();
@@ -259,16 +265,6 @@ fn unsprung(motions: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> DMatrix<f64> {
     } else {
         DMatrix::from_columns(&columns)
     }
-}
-
-/// A force scale of the mechanism, N: its largest stiffness entry times its
-/// size.
-fn k_scale(system: &System, q0: &DVector<f64>) -> f64 {
-    let n = system.coordinates();
-    let mut k = DMatrix::zeros(n, n);
-    let mut c = DMatrix::zeros(n, n);
-    system.tangent(q0, &DVector::zeros(system.constraints()), &mut k, &mut c);
-    k.amax() * q0.amax().max(1e-3)
 }
 
 fn symmetrise(a: DMatrix<f64>) -> DMatrix<f64> {

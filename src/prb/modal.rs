@@ -137,8 +137,9 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
     let k = lin.dof();
     let mut modes = Vec::with_capacity(k);
     let rigid = &lin.rigid;
-    // The elastic problem (Zᵀ M Z, Zᵀ K Z) and the basis Z, k × (k − rigid).
-    let (m_e, k_e, elastic_basis) = if rigid.ncols() > 0 {
+    // The elastic problem (Zᵀ M Z, Zᵀ K Z) and the reflections that give
+    // the basis Z, k × (k − rigid) (none without rigid modes: Z = I).
+    let (m_e, k_e, complement) = if rigid.ncols() > 0 {
         // Rigid modes, mass-normalised: X (Xᵀ M X)^(-1/2) via Cholesky.
         let m_rr = rigid.tr_mul(&(&lin.mass * rigid));
         let l_inv = inverse_cholesky_factor(m_rr, "the rigid-body motions carry no mass")?;
@@ -163,20 +164,15 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
         // trailing block of Qᵀ A Q, which the reflections give in O(k²)
         // where the products with Z cost O(k³).
         let reflections = Reflections::new(&lin.mass * rigid);
-        let basis = reflections.complement();
         (
             reflections.congruence(&lin.mass),
             reflections.congruence(&lin.stiffness),
-            basis,
+            Some(reflections),
         )
     } else {
-        (
-            lin.mass.clone(),
-            lin.stiffness.clone(),
-            DMatrix::identity(k, k),
-        )
+        (lin.mass.clone(), lin.stiffness.clone(), None)
     };
-    if elastic_basis.ncols() == 0 {
+    if m_e.nrows() == 0 {
         return Ok(ModalAnalysis {
             modes,
             flapping: None,
@@ -193,7 +189,11 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
     let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
     let largest = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
-    let shapes = elastic_basis * (l_inv.transpose() * &eig.eigenvectors);
+    let elastic_shapes = l_inv.transpose() * &eig.eigenvectors;
+    let shapes = match &complement {
+        Some(reflections) => reflections.complement_mul(&elastic_shapes),
+        None => elastic_shapes,
+    };
     let wing_row = lin.wing_root_rows.first();
     let (mut stroke_total, mut rotation_total) = (0.0, 0.0);
     for &i in &order {
