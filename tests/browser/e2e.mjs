@@ -300,22 +300,41 @@ const f3 = cliFlapping("design3");
   edited.ring.thickness = 0.00017;
   const editedPath = path.join(scratch, "edited.json");
   fs.writeFileSync(editedPath, JSON.stringify(edited));
+  // One handler answers every file chooser the page opens, for as long as
+  // the page lives: a chooser that comes after a try has given up is still
+  // answered (with the file asked for, or with none), instead of staying
+  // open in headless Chromium, where no other chooser can open after it.
+  let wanted = null;
+  let answered = null;
+  page.on("filechooser", async (chooser) => {
+    const file = wanted;
+    wanted = null;
+    await chooser.setFiles(file ? [file] : []);
+    if (file && answered) answered();
+  });
   const load = async (file) => {
     // The app opens the picker in the frame after the click; a click that
     // lands while a frame is busy is tried again. The button is found
     // afresh each time: the picker beside it names the file last opened,
     // which moves it.
     for (let attempt = 1; ; attempt += 1) {
-      try {
-        const at = (await frames(page, 1)).controls.load;
-        const [chooser] = await Promise.all([
-          page.waitForEvent("filechooser", { timeout: 8000 }),
-          page.mouse.click(at.x, at.y),
-        ]);
-        await chooser.setFiles(file);
+      const at = (await frames(page, 1)).controls.load;
+      const chosen = new Promise((resolve) => {
+        answered = resolve;
+      });
+      wanted = file;
+      await page.mouse.click(at.x, at.y);
+      const timedOut = await Promise.race([
+        chosen.then(() => false),
+        new Promise((resolve) => setTimeout(() => resolve(true), 15000)),
+      ]);
+      if (!timedOut) {
+        answered = null;
+        if (attempt > 1) console.log(`Load of ${path.basename(file)} needed ${attempt} clicks`);
         return frames(page, 6);
-      } catch (e) {
-        if (attempt === 3) throw e;
+      }
+      if (attempt === 3) {
+        throw new Error(`no file chooser opened for ${path.basename(file)} after 3 clicks on Load`);
       }
     }
   };
