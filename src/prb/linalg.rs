@@ -206,22 +206,25 @@ pub fn solve_complex_in_place(a: &mut [Complex64], b: &mut [Complex64]) -> bool 
             b.swap(pivot, col);
         }
         let inverse = p.inv();
-        for i in col + 1..n {
-            let f = a[i * n + col] * inverse;
-            for j in col + 1..n {
-                let upper = a[col * n + j];
-                a[i * n + j] -= f * upper;
+        let (upper_rows, lower_rows) = a.split_at_mut((col + 1) * n);
+        let pivot_row = &upper_rows[col * n + col + 1..];
+        let (b_upper, b_lower) = b.split_at_mut(col + 1);
+        let b_pivot = b_upper[col];
+        for (row, bi) in lower_rows.chunks_exact_mut(n).zip(b_lower.iter_mut()) {
+            let f = row[col] * inverse;
+            for (x, u) in row[col + 1..].iter_mut().zip(pivot_row) {
+                *x -= f * u;
             }
-            let upper = b[col];
-            b[i] -= f * upper;
+            *bi -= f * b_pivot;
         }
     }
     for col in (0..n).rev() {
-        let mut sum = b[col];
-        for j in col + 1..n {
-            sum -= a[col * n + j] * b[j];
-        }
-        b[col] = sum / a[col * n + col];
+        let row = &a[col * n..(col + 1) * n];
+        let sum = row[col + 1..]
+            .iter()
+            .zip(&b[col + 1..])
+            .fold(b[col], |sum, (u, x)| sum - u * x);
+        b[col] = sum / row[col];
     }
     true
 }
