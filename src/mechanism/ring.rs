@@ -228,10 +228,10 @@ fn mass_mesh_elements(span: f64) -> usize {
 const SAME_SPAN: f64 = 1e-12;
 
 /// [`arc_mass`] of each arc from `a` to `b` in `arcs`, each span's mass
-/// found once (a span meshed with the same number of beams): the arc from `a` is the arc from 0 of the same span turned
-/// by `a` about the ring's centre, M = T M₀ Tᵀ with
-/// T = diag(R(a), 1, R(a), 1). A ring whose nodes repeat by symmetry has
-/// a few spans among its arcs.
+/// found once (for spans meshed with the same number of beams): the arc
+/// from `a` is the arc from 0 of the same span turned by `a` about the
+/// ring's centre, M = T M₀ Tᵀ with T = diag(R(a), 1, R(a), 1). A ring whose
+/// nodes repeat by symmetry has a few spans among its arcs.
 pub fn arc_masses(
     section: &Section,
     radius: f64,

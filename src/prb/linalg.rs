@@ -142,6 +142,7 @@ impl Reflections {
     /// Z y for Z the last n − r columns of Q (an orthonormal basis of the
     /// complement of a's range, n × (n − r)) and `y` with n − r rows:
     /// Q [0; y], the reflections applied in turn, without forming Z.
+    /// Panics when `y` has not n − r rows (the elastic problem's size).
     pub fn complement_mul(&self, y: &DMatrix<f64>) -> DMatrix<f64> {
         let (n, r) = self.shape();
         let mut z = DMatrix::zeros(n, y.ncols());
@@ -157,7 +158,7 @@ impl Reflections {
     /// [`Reflections::complement_mul`]:
     /// the trailing block of Qᵀ s Q, each reflection applied to both sides
     /// at once as the rank-two update H s H = s − v wᵀ − w vᵀ with
-    /// p = τ s v and w = p − (τ/2)(vᵀp) v.
+    /// p = τ s v and w = p − (τ/2)(vᵀp) v. Panics when `s` is not n × n.
     pub fn congruence(&self, s: &DMatrix<f64>) -> DMatrix<f64> {
         let (n, r) = self.shape();
         let mut b = s.clone();
