@@ -12,7 +12,7 @@ use nalgebra::{DMatrix, DVector, SVector};
 use ringwing::design::{Design, PrbModel, preset};
 use ringwing::fe::{Section, condense, consistent_mass, corotational};
 use ringwing::mechanism::{
-    Mechanism, arc_mass, arc_masses, ring_condensed_stiffness, ring_node_angles,
+    Mechanism, arc_mass, arc_masses, ring_arcs, ring_condensed_stiffness, ring_node_angles,
 };
 use ringwing::modes::ModeKind;
 use ringwing::prb::{LinearModel, System, modal_analysis, static_response};
@@ -246,11 +246,7 @@ fn arcs_of_one_span_share_their_mass_turned_into_place() {
     let mut moved = attachment_angles();
     moved[2] += 0.013;
     for angles in [attachment_angles(), moved] {
-        let arcs: Vec<(f64, f64)> = angles
-            .iter()
-            .zip(angles.iter().cycle().skip(1))
-            .map(|(&a, &b)| (a, if b > a { b } else { b + 2.0 * PI }))
-            .collect();
+        let arcs: Vec<(f64, f64)> = ring_arcs(&angles).map(|(_, _, a, b)| (a, b)).collect();
         let shared = arc_masses(&section, radius, &arcs).unwrap();
         for (&(a, b), m) in arcs.iter().zip(&shared) {
             let own = arc_mass(&section, radius, a, b).unwrap();

@@ -287,7 +287,15 @@ pub fn consistent_mass(section: &Section, l0: f64, beta0: f64) -> Mat6 {
             local[(i, j)] = m / 420.0 * bend[a][b];
         }
     }
-    let (s, c) = beta0.sin_cos();
+    let t = end_pair_rotation(beta0);
+    t.transpose() * local * t
+}
+
+/// The rotation of a two-node part's displacements (u, v, θ at each end)
+/// from the world's axes into axes turned by `angle` (rad): a part's
+/// matrix M in those axes is Tᵀ M T in the world's.
+pub fn end_pair_rotation(angle: f64) -> SMatrix<f64, 6, 6> {
+    let (s, c) = angle.sin_cos();
     let mut t = Mat6::zeros();
     for k in [0, 3] {
         t[(k, k)] = c;
@@ -296,7 +304,7 @@ pub fn consistent_mass(section: &Section, l0: f64, beta0: f64) -> Mat6 {
         t[(k + 1, k + 1)] = c;
         t[(k + 2, k + 2)] = 1.0;
     }
-    t.transpose() * local * t
+    t
 }
 
 /// A planar frame of beams.

@@ -404,6 +404,6 @@ impl Mechanism {
 
 pub use build::{RING_MODAL_MASS_FRACTION, ring_bushing_stiffness, spar_bending_stiffness};
 pub use ring::{
-    MAX_ARC, arc_compliance, arc_local_stiffness, arc_mass, arc_masses, arc_stiffness,
+    MAX_ARC, arc_compliance, arc_local_stiffness, arc_mass, arc_masses, arc_stiffness, ring_arcs,
     ring_condensed_stiffness, ring_node_angles,
 };

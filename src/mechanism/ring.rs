@@ -22,7 +22,7 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, Matrix3, SMatrix, SVector};
 
 use crate::error::{Error, Result};
-use crate::fe::{Section, condense, consistent_mass, corotational};
+use crate::fe::{Section, condense, consistent_mass, corotational, end_pair_rotation};
 
 /// The widest arc between two ring nodes, rad (45°): the ring gets extra
 /// nodes where its attachments leave wider gaps. With the bare ring's two
@@ -230,8 +230,8 @@ const SAME_SPAN: f64 = 1e-12;
 /// [`arc_mass`] of each arc from `a` to `b` in `arcs`, each span's mass
 /// found once (for spans meshed with the same number of beams): the arc
 /// from `a` is the arc from 0 of the same span turned by `a` about the
-/// ring's centre, M = T M₀ Tᵀ with T = diag(R(a), 1, R(a), 1). A ring whose
-/// nodes repeat by symmetry has a few spans among its arcs.
+/// ring's centre, M = Tᵀ M₀ T with T = [`end_pair_rotation`]`(a)`. A ring
+/// whose nodes repeat by symmetry has a few spans among its arcs.
 pub fn arc_masses(
     section: &Section,
     radius: f64,
@@ -252,16 +252,8 @@ pub fn arc_masses(
                 m
             }
         };
-        let (sin, cos) = a.sin_cos();
-        let t = SMatrix::<f64, 6, 6>::from_fn(|r, c| match (r % 3, c % 3) {
-            _ if r / 3 != c / 3 => 0.0,
-            (0, 0) | (1, 1) => cos,
-            (0, 1) => -sin,
-            (1, 0) => sin,
-            (2, 2) => 1.0,
-            _ => 0.0,
-        });
-        let m = t * SMatrix::<f64, 6, 6>::from_fn(|r, c| from_zero[r][c]) * t.transpose();
+        let t = end_pair_rotation(a);
+        let m = t.transpose() * SMatrix::<f64, 6, 6>::from_fn(|r, c| from_zero[r][c]) * t;
         out.push(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])));
     }
     Ok(out)
