@@ -10,7 +10,9 @@ mod common;
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{RngAlgorithm, RngSeed, TestRng, TestRunner};
-use ringwing::analysis::{FeModalAnalysis, Linearised, analyze, fe_modal_analysis, start_up};
+use ringwing::analysis::{
+    FeModalAnalysis, Linearised, analyze, fe_modal_analysis, prb_flapping_hz, start_up,
+};
 use ringwing::design::{ARCHIVED_NAMES, Design, PRESET_NAMES, PrbModel, StrutEnd, preset};
 use ringwing::error::Error;
 use ringwing::fe::MeshDensity;
@@ -197,6 +199,34 @@ fn most_generated_designs_solve() {
         }
     }
     assert!(fe >= 48, "{fe} of 64 beam models solve (measured: 56)");
+}
+
+/// The flapping frequency without the mode shapes (what maps and tuning
+/// use) is the modal analysis's to the bit, and refused where it is: over
+/// every preset and archived design in both PRB models, and 128 generated
+/// designs.
+#[test]
+fn the_flapping_frequency_alone_equals_the_modal_analysis_s() {
+    let named = PRESET_NAMES.iter().chain(&ARCHIVED_NAMES).flat_map(|name| {
+        let d = preset(name).unwrap();
+        let mut paper = d.clone();
+        paper.options.prb_model = PrbModel::TwoHalves;
+        [d, paper]
+    });
+    let mut solved = 0;
+    for d in named.chain(generated_designs(128)) {
+        let alone = prb_flapping_hz(&d);
+        let full = Linearised::new(&d).and_then(|lin| lin.flapping_hz());
+        match (alone, full) {
+            (Ok(a), Ok(f)) => {
+                assert_eq!(a.to_bits(), f.to_bits(), "{a} against {f}");
+                solved += 1;
+            }
+            (Err(a), Err(f)) => assert_eq!(a.to_string(), f.to_string()),
+            (a, f) => panic!("{a:?} against {f:?}\n{}", d.to_json()),
+        }
+    }
+    assert!(solved > 100, "{solved} designs solved");
 }
 
 proptest! {

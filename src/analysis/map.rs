@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 
 use super::{
     CheckSettings, Linearised, StudyModel, Verdict, design_checks, fe_flapping_hz, lift_and_power,
-    quantities, steady_stresses_within_allowed,
+    prb_flapping_hz, quantities, steady_stresses_within_allowed,
 };
 
 /// The most cells a map solves.
@@ -127,9 +127,7 @@ fn cell(
 ) -> Result<Option<f64>> {
     let changed = with_both(design, x, y)?;
     match (quantity, model) {
-        (MapQuantity::FlappingHz, StudyModel::Prb) => {
-            Linearised::new(&changed)?.flapping_hz().map(Some)
-        }
+        (MapQuantity::FlappingHz, StudyModel::Prb) => prb_flapping_hz(&changed).map(Some),
         (MapQuantity::FlappingHz, StudyModel::Fe(density)) => {
             fe_flapping_hz(&changed, density).map(Some)
         }

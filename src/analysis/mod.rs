@@ -52,8 +52,8 @@ use crate::error::{Error, Result};
 use crate::mechanism::Mechanism;
 use crate::modes::ModeKind;
 use crate::prb::{
-    LinearModel, ModalAnalysis, Transient, TransientSettings, modal_analysis,
-    modal_harmonic_solution,
+    LinearModel, ModalAnalysis, Transient, TransientSettings, flapping_frequency_hz,
+    modal_analysis, modal_harmonic_solution,
 };
 
 /// Duration of the start-up the app shows and the command line runs by
@@ -99,6 +99,11 @@ impl Linearised {
     pub fn new(design: &Design) -> Result<Linearised> {
         let mechanism = Mechanism::from_design(design)?;
         let linear = LinearModel::new(&mechanism)?;
+        Linearised::with_modes(mechanism, linear)
+    }
+
+    /// [`Linearised::new`] from the mechanism and its linearisation.
+    fn with_modes(mechanism: Mechanism, linear: LinearModel) -> Result<Linearised> {
         let modal = modal_analysis(&linear)?;
         let mut lin = Linearised {
             mechanism,
@@ -114,7 +119,7 @@ impl Linearised {
     pub fn flapping_hz(&self) -> Result<f64> {
         self.modal
             .flapping_frequency_hz()
-            .ok_or_else(|| Error::Mechanism("the design has no flapping mode".to_owned()))
+            .ok_or_else(no_flapping_mode)
     }
 
     /// The design's drive frequency, or the flapping frequency when it asks
@@ -172,10 +177,24 @@ impl Linearised {
     }
 }
 
+/// Why a design without a flapping mode has no flapping frequency.
+fn no_flapping_mode() -> Error {
+    Error::Mechanism("the design has no flapping mode".to_owned())
+}
+
 /// The flapping frequency of `design`'s PRB model (the one its options
-/// name), Hz.
+/// name), Hz: [`Linearised::flapping_hz`] to the bit, and refused where
+/// [`Linearised::new`] is. Without a quadratic drag to linearise, the mode
+/// shapes are skipped ([`flapping_frequency_hz`]), which is what makes a
+/// map or a tuning of the flapping frequency cheap.
 pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
-    Linearised::new(design)?.flapping_hz()
+    let mechanism = Mechanism::from_design(design)?;
+    let linear = LinearModel::new(&mechanism)?;
+    let quadratic = linear.system.damper_quadratic_coefficients();
+    if quadratic.iter().any(|k| *k != 0.0) {
+        return Linearised::with_modes(mechanism, linear)?.flapping_hz();
+    }
+    flapping_frequency_hz(&linear)?.ok_or_else(no_flapping_mode)
 }
 
 /// The flapping frequency of `design`'s beam model meshed at `density`, Hz.

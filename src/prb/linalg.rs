@@ -154,6 +154,19 @@ impl Reflections {
         z
     }
 
+    /// Zᵀ v for Z of [`Reflections::complement_mul`] and `v` with n rows:
+    /// the trailing n − r entries of Qᵀ v = H_r … H₁ v. Panics when `v`
+    /// has not n rows.
+    pub fn complement_transpose_mul(&self, v: &DVector<f64>) -> DVector<f64> {
+        let (n, r) = self.shape();
+        let mut z = v.clone();
+        for (h, tau) in &self.reflections {
+            let d = h.dot(&z);
+            z.axpy(-tau * d, h, 1.0);
+        }
+        z.rows(r, n - r).into_owned()
+    }
+
     /// Zᵀ s Z for the symmetric `s` (n × n) and Z of
     /// [`Reflections::complement_mul`]:
     /// the trailing block of Qᵀ s Q, each reflection applied to both sides
@@ -176,6 +189,247 @@ impl Reflections {
         let n = self.reflections.first().map_or(0, |(v, _)| v.len());
         (n, self.reflections.len())
     }
+}
+
+/// The eigenvalues λⱼ of the symmetric `a` (n × n, its lower triangle
+/// read) and the projections of chosen vectors onto its unit eigenvectors
+/// yⱼ: `tracked` (m × n) holds the vectors as rows wᵢᵀ and comes back as
+/// Wᵀ Y, column j holding wᵢᵀ yⱼ, followed by the n rows of Y itself when
+/// `eigenvectors`. The eigenvalues come in no particular order, column j
+/// with λⱼ. `None` where the iteration does not converge (a matrix with
+/// non-finite entries) or `tracked` has not n columns.
+///
+/// Householder reduction to tridiagonal form, then implicit symmetric QR
+/// steps with Wilkinson's shift (Golub & Van Loan, Algorithms 8.3.1 and
+/// 8.3.3, as nalgebra's `SymmetricEigen`), each reflection and rotation
+/// applied to the tracked rows as it is made; the eigenvectors' Householder
+/// product is assembled backwards, as LAPACK's dorgtr does. The eigenvalues
+/// are the same with or without the eigenvectors, and each tracked row's
+/// projections the same whatever else is tracked: a study that needs two
+/// projections pays O(1) per rotation where the eigenvectors cost O(n).
+pub fn symmetric_eigen(
+    mut a: DMatrix<f64>,
+    mut tracked: DMatrix<f64>,
+    eigenvectors: bool,
+) -> Option<(Vec<f64>, DMatrix<f64>)> {
+    let n = a.nrows();
+    if a.ncols() != n || tracked.ncols() != n {
+        return None;
+    }
+    let scale = a.amax();
+    if !scale.is_finite() {
+        return None;
+    }
+    if scale > 0.0 {
+        a /= scale;
+    }
+    let mut off = vec![0.0; n.saturating_sub(1)];
+    let mut reflections = Vec::new();
+    let columns = a.as_mut_slice();
+    for i in 0..n.saturating_sub(2) {
+        let first = i + 1;
+        let mut v = DVector::from_column_slice(&columns[i * n + first..(i + 1) * n]);
+        let norm = v.norm();
+        if norm == 0.0 {
+            continue;
+        }
+        let alpha = if v[0] > 0.0 { -norm } else { norm };
+        off[i] = alpha;
+        v[0] -= alpha;
+        let tau = 2.0 / v.norm_squared();
+        let p = symmetric_mul_lower(columns, n, first, &v) * tau;
+        let w = &p - &v * (0.5 * tau * v.dot(&p));
+        // The trailing block's lower triangle: H B H = B − v wᵀ − w vᵀ.
+        let (vs, ws) = (v.as_slice(), w.as_slice());
+        for j in 0..vs.len() {
+            let column = &mut columns[(first + j) * n + first + j..(first + j + 1) * n];
+            let (vt, wt) = (&vs[j..], &ws[j..]);
+            let (vj, wj) = (vs[j], ws[j]);
+            let len = column.len().min(vt.len()).min(wt.len());
+            for k in 0..len {
+                column[k] -= vt[k] * wj + wt[k] * vj;
+            }
+        }
+        reflect_columns(&mut tracked, first, &v, tau);
+        if eigenvectors {
+            reflections.push((first, v, tau));
+        }
+    }
+    if n >= 2 {
+        off[n - 2] = a[(n - 1, n - 2)];
+    }
+    if eigenvectors {
+        // H₀ H₁ … applied to I from the last: each touches only the
+        // trailing block that the later ones have filled.
+        let mut q = DMatrix::identity(n, n);
+        for (first, v, tau) in reflections.iter().rev() {
+            let mut block = q.view_range_mut(*first.., *first..);
+            let w = block.tr_mul(v);
+            block.ger(-tau, v, &w, 1.0);
+        }
+        let m = tracked.nrows();
+        let mut both = DMatrix::zeros(m + n, n);
+        both.rows_mut(0, m).copy_from(&tracked);
+        both.rows_mut(m, n).copy_from(&q);
+        tracked = both;
+    }
+    let mut diag: Vec<f64> = (0..n).map(|i| a[(i, i)]).collect();
+    tridiagonal_qr(&mut diag, &mut off, &mut tracked)?;
+    for d in &mut diag {
+        *d *= scale;
+    }
+    Some((diag, tracked))
+}
+
+/// B v for the symmetric trailing block B = a[first.., first..] of the
+/// n × n matrix `columns` (column-major, its lower triangle read): each
+/// column gives its dot product with v and its share of the others in one
+/// pass.
+fn symmetric_mul_lower(columns: &[f64], n: usize, first: usize, v: &DVector<f64>) -> DVector<f64> {
+    let v = v.as_slice();
+    let mut p = vec![0.0; v.len()];
+    for (j, &vj) in v.iter().enumerate() {
+        let column = &columns[(first + j) * n + first + j..(first + j + 1) * n];
+        let (below, vt, pt) = (&column[1..], &v[j + 1..], &mut p[j + 1..]);
+        let len = below.len().min(vt.len()).min(pt.len());
+        let mut dot = column[0] * vj;
+        for k in 0..len {
+            dot += below[k] * vt[k];
+            pt[k] += below[k] * vj;
+        }
+        p[j] += dot;
+    }
+    DVector::from_vec(p)
+}
+
+/// `tracked` ← `tracked` H on its columns from `first` on, for the
+/// reflection H = I − τ v vᵀ: each row r takes −τ (r·v) vᵀ.
+fn reflect_columns(tracked: &mut DMatrix<f64>, first: usize, v: &DVector<f64>, tau: f64) {
+    let m = tracked.nrows();
+    let columns = tracked.as_mut_slice();
+    let mut dots = vec![0.0; m];
+    for (k, vk) in v.iter().enumerate() {
+        let column = &columns[(first + k) * m..(first + k + 1) * m];
+        for (d, c) in dots.iter_mut().zip(column) {
+            *d += c * vk;
+        }
+    }
+    for (k, vk) in v.iter().enumerate() {
+        let column = &mut columns[(first + k) * m..(first + k + 1) * m];
+        for (c, d) in column.iter_mut().zip(&dots) {
+            *c -= tau * d * vk;
+        }
+    }
+}
+
+/// Columns i and i + 1 of `tracked` (m × n) turned by the plane rotation
+/// [c, s; −s, c]: (cᵢ, cᵢ₊₁) ← (c cᵢ − s cᵢ₊₁, s cᵢ + c cᵢ₊₁).
+fn rotate_columns(tracked: &mut DMatrix<f64>, i: usize, c: f64, s: f64) {
+    let m = tracked.nrows();
+    let (left, right) = tracked.as_mut_slice().split_at_mut((i + 1) * m);
+    for (p, q) in left[i * m..].iter_mut().zip(&mut right[..m]) {
+        let (x, y) = (*p, *q);
+        *p = c * x - s * y;
+        *q = s * x + c * y;
+    }
+}
+
+/// Whether the off-diagonal `e` between diagonal entries `a` and `b` is
+/// negligible beside them.
+fn negligible(e: f64, a: f64, b: f64) -> bool {
+    e.abs() <= f64::EPSILON * (a.abs() + b.abs())
+}
+
+/// The unreduced block (start, end) that ends lowest at or above `end`,
+/// the negligible off-diagonals that bound it set to zero; (0, 0) when
+/// nothing is left.
+fn unreduced_block(diag: &[f64], off: &mut [f64], end: usize) -> (usize, usize) {
+    let mut end = end;
+    while end > 0 && negligible(off[end - 1], diag[end - 1], diag[end]) {
+        off[end - 1] = 0.0;
+        end -= 1;
+    }
+    if end == 0 {
+        return (0, 0);
+    }
+    let mut start = end - 1;
+    while start > 0 {
+        if negligible(off[start - 1], diag[start - 1], diag[start]) {
+            off[start - 1] = 0.0;
+            break;
+        }
+        start -= 1;
+    }
+    (start, end)
+}
+
+/// Diagonalises the symmetric tridiagonal matrix (`diag`, `off`) in place
+/// by implicit QR steps with Wilkinson's shift, a 2 × 2 block by its
+/// Jacobi rotation (Golub & Van Loan, Algorithm 8.4.1); every rotation
+/// also turns `tracked`'s columns. `None` after 30 steps per row without
+/// convergence.
+fn tridiagonal_qr(diag: &mut [f64], off: &mut [f64], tracked: &mut DMatrix<f64>) -> Option<()> {
+    let n = diag.len();
+    if n < 2 {
+        return Some(());
+    }
+    let mut steps = 0;
+    let (mut start, mut end) = unreduced_block(diag, off, n - 1);
+    while end != start {
+        steps += 1;
+        if steps > 30 * n {
+            return None;
+        }
+        if end - start > 1 {
+            let m = end - 1;
+            let shift = nalgebra::linalg::wilkinson_shift(diag[m], diag[end], off[m]);
+            let (mut x, mut y) = (diag[start] - shift, off[start]);
+            for i in start..end {
+                if y == 0.0 {
+                    break;
+                }
+                let j = i + 1;
+                // The rotation that takes (x, y) to (r, 0).
+                let sign = if x < 0.0 { -1.0 } else { 1.0 };
+                let r = (x * x + y * y).sqrt();
+                let inverse = 1.0 / r;
+                let (c, s) = (x.abs() * inverse, -y * sign * inverse);
+                if i > start {
+                    off[i - 1] = sign * r;
+                }
+                let (dii, djj, dij) = (diag[i], diag[j], off[i]);
+                let (cc, ss, cs) = (c * c, s * s, c * s);
+                let b = 2.0 * cs * dij;
+                diag[i] = cc * dii + ss * djj - b;
+                diag[j] = ss * dii + cc * djj + b;
+                off[i] = cs * (dii - djj) + dij * (cc - ss);
+                if i + 1 < end {
+                    x = off[i];
+                    y = -s * off[i + 1];
+                    off[i + 1] *= c;
+                }
+                rotate_columns(tracked, i, c, s);
+            }
+            if negligible(off[m], diag[m], diag[end]) {
+                end -= 1;
+            }
+        } else {
+            let (a, b, d) = (diag[start], off[start], diag[end]);
+            if b != 0.0 {
+                let tau = (d - a) / (2.0 * b);
+                let sign = if tau < 0.0 { -1.0 } else { 1.0 };
+                let t = sign / (tau.abs() + (1.0 + tau * tau).sqrt());
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                diag[start] = a - t * b;
+                diag[end] = d + t * b;
+                off[start] = 0.0;
+                rotate_columns(tracked, start, c, t * c);
+            }
+            end -= 1;
+        }
+        (start, end) = unreduced_block(diag, off, end);
+    }
+    Some(())
 }
 
 /// Solves the small complex system A x = b in place: `a` holds A by rows
@@ -276,7 +530,90 @@ mod tests {
         assert!(z.tr_mul(&a).amax() < 1e-13 * a.amax());
         let direct = z.tr_mul(&(&s * &z));
         assert!((reflections.congruence(&s) - direct).amax() < 1e-13 * s.amax());
+        let v = DVector::from_fn(7, |r, _| (r as f64).cos());
+        let projected = reflections.complement_transpose_mul(&v);
+        assert!((projected - z.tr_mul(&v)).amax() < 1e-14);
     }
+    /// A symmetric test matrix, n × n, with a spread of entries.
+    fn symmetric(n: usize, spread: f64) -> DMatrix<f64> {
+        let b = DMatrix::from_fn(n, n, |r, c| {
+            ((r * 7 + c * 3) % 11) as f64 - 5.0 + 0.3 * (r as f64 - c as f64)
+        });
+        let grade = DMatrix::from_fn(n, n, |r, c| spread.powf((r + c) as f64 / (2 * n) as f64));
+        (&b + b.transpose()).component_mul(&grade)
+    }
+
+    #[test]
+    fn symmetric_eigen_agrees_with_nalgebra_and_gives_orthonormal_vectors() {
+        for (n, spread) in [(1, 1.0), (2, 1.0), (3, 1.0), (9, 1.0), (24, 1e6)] {
+            let a = symmetric(n, spread);
+            let (values, y) = symmetric_eigen(a.clone(), DMatrix::zeros(0, n), true).unwrap();
+            let mut ours = values.clone();
+            ours.sort_by(f64::total_cmp);
+            let mut theirs: Vec<f64> = a
+                .clone()
+                .symmetric_eigen()
+                .eigenvalues
+                .iter()
+                .copied()
+                .collect();
+            theirs.sort_by(f64::total_cmp);
+            let norm = a.amax();
+            for (o, t) in ours.iter().zip(&theirs) {
+                assert!(
+                    (o - t).abs() < 1e-12 * norm * n as f64,
+                    "{n}: {o} against {t}"
+                );
+            }
+            assert!((y.tr_mul(&y) - DMatrix::identity(n, n)).amax() < 1e-13 * n as f64);
+            let lambda = DMatrix::from_diagonal(&DVector::from_vec(values));
+            assert!((&a * &y - &y * lambda).amax() < 1e-13 * norm * n as f64);
+        }
+    }
+
+    #[test]
+    fn tracked_projections_do_not_depend_on_what_else_is_tracked() {
+        let n = 12;
+        let a = symmetric(n, 1e3);
+        let w = DMatrix::from_fn(2, n, |r, c| (r + 1) as f64 * (c as f64).sin());
+        let (values, projections) = symmetric_eigen(a.clone(), w.clone(), false).unwrap();
+        let (all_values, all) = symmetric_eigen(a, w.clone(), true).unwrap();
+        assert_eq!(values, all_values);
+        assert_eq!(projections, all.rows(0, 2).into_owned());
+        let direct = &w * all.rows(2, n);
+        assert!((direct - projections).amax() < 1e-13 * w.amax() * n as f64);
+    }
+
+    #[test]
+    fn symmetric_eigen_of_repeated_and_separate_eigenvalues() {
+        // Q diag(1, 2, 2, 3, 0) Qᵀ for a reflection Q.
+        let v = DVector::from_vec(vec![1.0, -2.0, 0.5, 3.0, 1.0]);
+        let q: DMatrix<f64> =
+            DMatrix::identity(5, 5) - &v * v.transpose() * (2.0 / v.norm_squared());
+        let lambda = DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, 2.0, 2.0, 3.0, 0.0]));
+        let a = &q * lambda * q.transpose();
+        let (values, y) = symmetric_eigen(a.clone(), DMatrix::zeros(0, 5), true).unwrap();
+        let mut sorted = values.clone();
+        sorted.sort_by(f64::total_cmp);
+        for (got, want) in sorted.iter().zip([0.0, 1.0, 2.0, 2.0, 3.0]) {
+            assert!((got - want).abs() < 1e-14 * 8.0, "{got} against {want}");
+        }
+        assert!((y.tr_mul(&y) - DMatrix::identity(5, 5)).amax() < 1e-14 * 8.0);
+        let diagonal = DMatrix::from_diagonal(&DVector::from_vec(vec![4.0, -1.0, 2.0]));
+        let (values, y) = symmetric_eigen(diagonal, DMatrix::zeros(0, 3), true).unwrap();
+        assert_eq!(values, vec![4.0, -1.0, 2.0]);
+        assert_eq!(y, DMatrix::identity(3, 3));
+        assert!(
+            symmetric_eigen(
+                DMatrix::from_element(2, 2, f64::NAN),
+                DMatrix::zeros(0, 2),
+                true
+            )
+            .is_none()
+        );
+        assert!(symmetric_eigen(DMatrix::identity(3, 3), DMatrix::zeros(1, 2), false).is_none());
+    }
+
     #[test]
     fn a_complex_system_solved_in_place_as_by_lu() {
         let n = 5;

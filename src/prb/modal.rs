@@ -3,7 +3,7 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use super::linalg::Reflections;
+use super::linalg::{Reflections, symmetric_eigen};
 use super::linear::LinearModel;
 use crate::error::{Error, Result};
 use crate::modes::{ModeKind, flapping_mode, share};
@@ -111,15 +111,170 @@ fn inverse_cholesky_factor(mass: DMatrix<f64>, why: &str) -> Result<DMatrix<f64>
     Ok(inverse)
 }
 
+/// The modes as [`modal_analysis`] and [`flapping_frequency_hz`] both
+/// find them, with or without their shapes: one computation, so that a
+/// study's flapping frequency equals the modal analysis's to the bit.
+struct Spectrum {
+    /// The rigid-body motions, mass-normalised, one per column
+    /// (independent coordinates).
+    rigid: DMatrix<f64>,
+    /// The elastic eigenvalues ω², s⁻², ascending.
+    eigenvalues: Vec<f64>,
+    /// Each elastic mode's share of the static stroke (as
+    /// [`Mode::actuator_participation`]).
+    stroke: Vec<f64>,
+    /// Each elastic mode's share of wing 0's static root rotation (as
+    /// [`Mode::wing_rotation_share`]).
+    rotation: Vec<f64>,
+    /// The elastic mode shapes, one column per eigenvalue (independent
+    /// coordinates, unit modal mass), where asked for.
+    shapes: Option<DMatrix<f64>>,
+    /// The flapping mode's index among all modes, the rigid ones first.
+    flapping: Option<usize>,
+}
+
+impl Spectrum {
+    /// Solves the eigenproblem of `lin`, the elastic shapes only when
+    /// `shapes` (see [`modal_analysis`]). The actuator's and the wing
+    /// root's components of each mode, φᵀf = yᵀ(L⁻¹ Zᵀ f), are carried
+    /// through the eigensolver as two tracked rows, the same rows with or
+    /// without the shapes.
+    fn new(lin: &LinearModel, shapes: bool) -> Result<Spectrum> {
+        let k = lin.dof();
+        let rigid = &lin.rigid;
+        // The elastic problem (Zᵀ M Z, Zᵀ K Z) and the reflections that
+        // give the basis Z, k × (k − rigid) (none without rigid modes:
+        // Z = I).
+        let (normalised, m_e, k_e, complement) = if rigid.ncols() > 0 {
+            // Rigid modes, mass-normalised: X (Xᵀ M X)^(-1/2) via Cholesky.
+            let m_rr = rigid.tr_mul(&(&lin.mass * rigid));
+            let l_inv = inverse_cholesky_factor(m_rr, "the rigid-body motions carry no mass")?;
+            // An orthonormal basis of the M-orthogonal complement of the
+            // rigid motions, null(Rᵀ M) = range(M R)⊥: the last columns of
+            // the full Q of M R's Householder QR. (A row-echelon null space
+            // pivots on the first entry above its tolerance, which can be
+            // tiny beside the others: its basis then has entries of 10¹¹
+            // and the elastic frequencies came out with random errors of
+            // 10⁻⁴.) Zᵀ A Z is the trailing block of Qᵀ A Q, which the
+            // reflections give in O(k²) where the products with Z cost
+            // O(k³).
+            let reflections = Reflections::new(&lin.mass * rigid);
+            (
+                rigid * l_inv.transpose(),
+                reflections.congruence(&lin.mass),
+                reflections.congruence(&lin.stiffness),
+                Some(reflections),
+            )
+        } else {
+            (
+                DMatrix::zeros(k, 0),
+                lin.mass.clone(),
+                lin.stiffness.clone(),
+                None,
+            )
+        };
+        let n = m_e.nrows();
+        let mut spectrum = Spectrum {
+            rigid: normalised,
+            eigenvalues: Vec::with_capacity(n),
+            stroke: Vec::with_capacity(n),
+            rotation: Vec::with_capacity(n),
+            shapes: None,
+            flapping: None,
+        };
+        if n == 0 {
+            spectrum.shapes = shapes.then(|| DMatrix::zeros(k, 0));
+            return Ok(spectrum);
+        }
+        let m_e = (&m_e + m_e.transpose()) * 0.5;
+        let l_inv = inverse_cholesky_factor(m_e, "the mass matrix is not positive definite")?;
+        let a = &l_inv * k_e * l_inv.transpose();
+        let a = (&a + a.transpose()) * 0.5;
+        if !a.iter().all(|v| v.is_finite()) {
+            return Err(Error::Solver("non-finite stiffness".to_owned()));
+        }
+        let project = |v: &DVector<f64>| -> DVector<f64> {
+            match &complement {
+                Some(reflections) => &l_inv * reflections.complement_transpose_mul(v),
+                None => &l_inv * v,
+            }
+        };
+        let mut tracked = DMatrix::zeros(2, n);
+        tracked.set_row(0, &project(&lin.actuator).transpose());
+        if let Some(row) = lin.wing_root_rows.first() {
+            tracked.set_row(1, &project(row).transpose());
+        }
+        let (eigenvalues, projected) = symmetric_eigen(a, tracked, shapes)
+            .ok_or_else(|| Error::Solver("the eigenvalue iteration did not converge".to_owned()))?;
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&i, &j| eigenvalues[i].total_cmp(&eigenvalues[j]));
+        let largest = eigenvalues
+            .iter()
+            .fold(0.0, |m: f64, l| m.max(l.abs()))
+            .max(f64::MIN_POSITIVE);
+        let (mut stroke_total, mut rotation_total) = (0.0, 0.0);
+        for &i in &order {
+            let lambda = eigenvalues[i];
+            if lambda <= ZERO_EIGENVALUE * largest {
+                return Err(Error::Mechanism(
+                    "a degree of freedom has no stiffness: a joint or strut leaves part of the \
+                     mechanism free to move"
+                        .to_owned(),
+                ));
+            }
+            let drive = projected[(0, i)];
+            let stroke = drive * drive / lambda;
+            let rotation = drive * projected[(1, i)] / lambda;
+            stroke_total += stroke;
+            rotation_total += rotation;
+            spectrum.eigenvalues.push(lambda);
+            spectrum.stroke.push(stroke);
+            spectrum.rotation.push(rotation);
+        }
+        for (stroke, rotation) in spectrum.stroke.iter_mut().zip(&mut spectrum.rotation) {
+            *stroke = share(stroke_total, *stroke);
+            *rotation = share(rotation_total, *rotation);
+        }
+        if shapes {
+            let y = projected.rows(2, n).select_columns(&order);
+            let elastic = l_inv.transpose() * y;
+            spectrum.shapes = Some(match &complement {
+                Some(reflections) => reflections.complement_mul(&elastic),
+                None => elastic,
+            });
+        }
+        // As in the beam model: the wing's rotation tells the flapping mode.
+        let rigid_modes = std::iter::repeat_n((ModeKind::Rigid, 0.0, 0.0), spectrum.rigid.ncols());
+        let elastic_modes = spectrum
+            .rotation
+            .iter()
+            .zip(&spectrum.stroke)
+            .map(|(&rotation, &stroke)| (ModeKind::Other, rotation, stroke));
+        spectrum.flapping = flapping_mode(
+            rigid_modes.chain(elastic_modes),
+            rotation_total,
+            stroke_total,
+            lin.length_scale,
+        );
+        Ok(spectrum)
+    }
+}
+
+/// The frequency of ω² (s⁻²), Hz.
+fn frequency_hz(lambda: f64) -> f64 {
+    lambda.sqrt() / (2.0 * std::f64::consts::PI)
+}
+
 /// Solves K_r x = ω² M_r x and names the modes.
 ///
 /// The rigid-body motions of free flight are known exactly
 /// ([`LinearModel::rigid`]); they are split off first, and the elastic modes
 /// are found in their M_r-orthogonal complement Z (Zᵀ M_r X_rigid = 0) by
 /// Cholesky reduction to a symmetric standard problem
-/// (L⁻¹ Zᵀ K_r Z L⁻ᵀ y = ω² y, x = Z L⁻ᵀ y). This keeps the tiny rigid
-/// eigenvalues' round-off from ever being mistaken for elastic modes, however
-/// wide the spread of frequencies.
+/// (L⁻¹ Zᵀ K_r Z L⁻ᵀ y = ω² y, x = Z L⁻ᵀ y), solved by
+/// [`symmetric_eigen`]. This keeps the tiny rigid eigenvalues' round-off
+/// from ever being mistaken for elastic modes, however wide the spread of
+/// frequencies.
 ///
 /// The flapping mode (the paper, §5: "not necessarily the first
 /// eigenfrequency") is told by the wing's motion, as in the beam model
@@ -134,109 +289,53 @@ fn inverse_cholesky_factor(mass: DMatrix<f64>, why: &str) -> Result<DMatrix<f64>
 /// Fails when M_r is not positive definite, or when an elastic mode has no
 /// stiffness (a degree of freedom that nothing holds).
 pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
-    let k = lin.dof();
-    let mut modes = Vec::with_capacity(k);
-    let rigid = &lin.rigid;
-    // The elastic problem (Zᵀ M Z, Zᵀ K Z) and the reflections that give
-    // the basis Z, k × (k − rigid) (none without rigid modes: Z = I).
-    let (m_e, k_e, complement) = if rigid.ncols() > 0 {
-        // Rigid modes, mass-normalised: X (Xᵀ M X)^(-1/2) via Cholesky.
-        let m_rr = rigid.tr_mul(&(&lin.mass * rigid));
-        let l_inv = inverse_cholesky_factor(m_rr, "the rigid-body motions carry no mass")?;
-        let normalised = rigid * l_inv.transpose();
-        for c in 0..normalised.ncols() {
-            let x: DVector<f64> = normalised.column(c).into_owned();
-            modes.push(Mode {
-                frequency_hz: 0.0,
-                kind: ModeKind::Rigid,
-                actuator_participation: 0.0,
-                wing_rotation_share: 0.0,
-                shape: lin.to_body(&x),
-                reduced_shape: x,
-            });
-        }
-        // An orthonormal basis of the M-orthogonal complement of the rigid
-        // motions, null(Rᵀ M) = range(M R)⊥: the last columns of the full Q
-        // of M R's Householder QR. (A row-echelon null space pivots on the
-        // first entry above its tolerance, which can be tiny beside the
-        // others: its basis then has entries of 10¹¹ and the elastic
-        // frequencies came out with random errors of 10⁻⁴.) Zᵀ A Z is the
-        // trailing block of Qᵀ A Q, which the reflections give in O(k²)
-        // where the products with Z cost O(k³).
-        let reflections = Reflections::new(&lin.mass * rigid);
-        (
-            reflections.congruence(&lin.mass),
-            reflections.congruence(&lin.stiffness),
-            Some(reflections),
-        )
-    } else {
-        (lin.mass.clone(), lin.stiffness.clone(), None)
-    };
-    if m_e.nrows() == 0 {
-        return Ok(ModalAnalysis {
-            modes,
-            flapping: None,
-        });
-    }
-    let m_e = (&m_e + m_e.transpose()) * 0.5;
-    let l_inv = inverse_cholesky_factor(m_e, "the mass matrix is not positive definite")?;
-    let a = &l_inv * k_e * l_inv.transpose();
-    let a = (&a + a.transpose()) * 0.5;
-    if !a.iter().all(|v| v.is_finite()) {
-        return Err(Error::Solver("non-finite stiffness".to_owned()));
-    }
-    let eig = a.symmetric_eigen();
-    let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
-    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
-    let largest = eig.eigenvalues.amax().max(f64::MIN_POSITIVE);
-    let elastic_shapes = l_inv.transpose() * &eig.eigenvectors;
-    let shapes = match &complement {
-        Some(reflections) => reflections.complement_mul(&elastic_shapes),
-        None => elastic_shapes,
-    };
-    let wing_row = lin.wing_root_rows.first();
-    let (mut stroke_total, mut rotation_total) = (0.0, 0.0);
-    for &i in &order {
-        let lambda = eig.eigenvalues[i];
-        if lambda <= ZERO_EIGENVALUE * largest {
-            return Err(Error::Mechanism(
-                "a degree of freedom has no stiffness: a joint or strut leaves part of the \
-                 mechanism free to move"
-                    .to_owned(),
-            ));
-        }
-        let x: DVector<f64> = shapes.column(i).into_owned();
-        let drive = x.dot(&lin.actuator);
-        let stroke = drive * drive / lambda;
-        let rotation = wing_row.map_or(0.0, |row| drive * x.dot(row) / lambda);
-        stroke_total += stroke;
-        rotation_total += rotation;
+    let spectrum = Spectrum::new(lin, true)?;
+    let mut modes = Vec::with_capacity(lin.dof());
+    for x in spectrum.rigid.column_iter() {
+        let x: DVector<f64> = x.into_owned();
         modes.push(Mode {
-            frequency_hz: lambda.sqrt() / (2.0 * std::f64::consts::PI),
-            kind: ModeKind::Other,
-            actuator_participation: stroke,
-            wing_rotation_share: rotation,
+            frequency_hz: 0.0,
+            kind: ModeKind::Rigid,
+            actuator_participation: 0.0,
+            wing_rotation_share: 0.0,
             shape: lin.to_body(&x),
             reduced_shape: x,
         });
     }
-    for m in modes.iter_mut().filter(|m| m.kind != ModeKind::Rigid) {
-        m.actuator_participation = share(stroke_total, m.actuator_participation);
-        m.wing_rotation_share = share(rotation_total, m.wing_rotation_share);
+    if let Some(shapes) = &spectrum.shapes {
+        for (i, x) in shapes.column_iter().enumerate() {
+            let x: DVector<f64> = x.into_owned();
+            modes.push(Mode {
+                frequency_hz: frequency_hz(spectrum.eigenvalues[i]),
+                kind: ModeKind::Other,
+                actuator_participation: spectrum.stroke[i],
+                wing_rotation_share: spectrum.rotation[i],
+                shape: lin.to_body(&x),
+                reduced_shape: x,
+            });
+        }
     }
-    // As in the beam model: the wing's rotation tells the flapping mode.
-    let flapping = flapping_mode(
-        modes
-            .iter()
-            .map(|m| (m.kind, m.wing_rotation_share, m.actuator_participation)),
-        rotation_total,
-        stroke_total,
-        lin.length_scale,
-    );
-    if let Some(i) = flapping {
-        modes[i].kind = ModeKind::Flapping;
+    if let Some(mode) = spectrum.flapping.and_then(|i| modes.get_mut(i)) {
+        mode.kind = ModeKind::Flapping;
     }
-    Ok(ModalAnalysis { modes, flapping })
+    Ok(ModalAnalysis {
+        modes,
+        flapping: spectrum.flapping,
+    })
+}
+
+/// The flapping eigenfrequency of `lin`, Hz, as [`modal_analysis`] finds it
+/// (to the bit), without the mode shapes: the eigensolver then carries two
+/// rows instead of the eigenvectors. `None` where the mechanism has no
+/// flapping mode; fails where [`modal_analysis`] does.
+pub fn flapping_frequency_hz(lin: &LinearModel) -> Result<Option<f64>> {
+    let spectrum = Spectrum::new(lin, false)?;
+    let rigid = spectrum.rigid.ncols();
+    Ok(spectrum
+        .flapping
+        .and_then(|i| i.checked_sub(rigid))
+        .and_then(|i| spectrum.eigenvalues.get(i))
+        .map(|&lambda| frequency_hz(lambda)))
 }
 
 /// The static response to a unit actuator force from the elastic modes:
