@@ -171,17 +171,26 @@ impl Reflections {
     /// [`Reflections::complement_mul`]:
     /// the trailing block of Qᵀ s Q, each reflection applied to both sides
     /// at once as the rank-two update H s H = s − v wᵀ − w vᵀ with
-    /// p = τ s v and w = p − (τ/2)(vᵀp) v. Panics when `s` is not n × n.
+    /// p = τ s v and w = p − (τ/2)(vᵀp) v, on the lower triangle (the
+    /// upper one is neither read nor updated, and comes back its mirror).
+    /// Panics when `s` is not n × n.
     pub fn congruence(&self, s: &DMatrix<f64>) -> DMatrix<f64> {
         let (n, r) = self.shape();
         let mut b = s.clone();
+        let columns = b.as_mut_slice();
         for (v, tau) in &self.reflections {
-            let p = &b * v * *tau;
+            let p = symmetric_mul_lower(columns, n, 0, v) * *tau;
             let w = &p - v * (0.5 * tau * v.dot(&p));
-            b.ger(-1.0, v, &w, 1.0);
-            b.ger(-1.0, &w, v, 1.0);
+            subtract_symmetric_rank_two_lower(columns, n, 0, v, &w);
         }
-        b.view((r, r), (n - r, n - r)).into_owned()
+        let m = n - r;
+        let mut trailing = Vec::with_capacity(m * m);
+        for c in r..n {
+            trailing.extend_from_slice(&columns[c * n + r..(c + 1) * n]);
+        }
+        let mut trailing = DMatrix::from_vec(m, m, trailing);
+        trailing.fill_upper_triangle_with_lower_triangle();
+        trailing
     }
 
     /// (n, r): the size of the vectors and the number of reflections.
@@ -240,16 +249,7 @@ pub fn symmetric_eigen(
         let p = symmetric_mul_lower(columns, n, first, &v) * tau;
         let w = &p - &v * (0.5 * tau * v.dot(&p));
         // The trailing block's lower triangle: H B H = B − v wᵀ − w vᵀ.
-        let (vs, ws) = (v.as_slice(), w.as_slice());
-        for j in 0..vs.len() {
-            let column = &mut columns[(first + j) * n + first + j..(first + j + 1) * n];
-            let (vt, wt) = (&vs[j..], &ws[j..]);
-            let (vj, wj) = (vs[j], ws[j]);
-            let len = column.len().min(vt.len()).min(wt.len());
-            for k in 0..len {
-                column[k] -= vt[k] * wj + wt[k] * vj;
-            }
-        }
+        subtract_symmetric_rank_two_lower(columns, n, first, &v, &w);
         reflect_columns(&mut tracked, first, &v, tau);
         if eigenvectors {
             reflections.push((first, v, tau));
@@ -300,6 +300,27 @@ fn symmetric_mul_lower(columns: &[f64], n: usize, first: usize, v: &DVector<f64>
         p[j] += dot;
     }
     DVector::from_vec(p)
+}
+
+/// B ← B − v wᵀ − w vᵀ on the lower triangle of the trailing block
+/// B = a[first.., first..] of the n × n matrix `columns` (column-major).
+fn subtract_symmetric_rank_two_lower(
+    columns: &mut [f64],
+    n: usize,
+    first: usize,
+    v: &DVector<f64>,
+    w: &DVector<f64>,
+) {
+    let (v, w) = (v.as_slice(), w.as_slice());
+    for j in 0..v.len() {
+        let column = &mut columns[(first + j) * n + first + j..(first + j + 1) * n];
+        let (vt, wt) = (&v[j..], &w[j..]);
+        let (vj, wj) = (v[j], w[j]);
+        let len = column.len().min(vt.len()).min(wt.len());
+        for k in 0..len {
+            column[k] -= vt[k] * wj + wt[k] * vj;
+        }
+    }
 }
 
 /// `tracked` ← `tracked` H on its columns from `first` on, for the
