@@ -200,13 +200,14 @@ impl Reflections {
     }
 }
 
-/// The eigenvalues λⱼ of the symmetric `a` (n × n, its lower triangle
-/// read) and the projections of chosen vectors onto its unit eigenvectors
-/// yⱼ: `tracked` (m × n) holds the vectors as rows wᵢᵀ and comes back as
-/// Wᵀ Y, column j holding wᵢᵀ yⱼ, followed by the n rows of Y itself when
-/// `eigenvectors`. The eigenvalues come in no particular order, column j
-/// with λⱼ. `None` where the iteration does not converge (a matrix with
-/// non-finite entries) or `tracked` has not n columns.
+/// The eigenvalues λⱼ of the symmetric `a` (n × n; only its lower
+/// triangle enters the reduction) and the projections of chosen vectors
+/// onto its unit eigenvectors yⱼ: `tracked` (m × n) holds the vectors as
+/// its rows wᵢᵀ and comes back as W Y, column j holding wᵢᵀ yⱼ, followed
+/// by the n rows of Y itself when `eigenvectors`. The eigenvalues come in
+/// no particular order, column j with λⱼ. `None` where `a` has a
+/// non-finite entry, `tracked` has not n columns, or the iteration does
+/// not converge.
 ///
 /// Householder reduction to tridiagonal form, then implicit symmetric QR
 /// steps with Wilkinson's shift (Golub & Van Loan, Algorithms 8.3.1 and
@@ -225,10 +226,10 @@ pub fn symmetric_eigen(
     if a.ncols() != n || tracked.ncols() != n {
         return None;
     }
-    let scale = a.amax();
-    if !scale.is_finite() {
+    if !a.iter().all(|x| x.is_finite()) {
         return None;
     }
+    let scale = a.amax();
     if scale > 0.0 {
         a /= scale;
     }
@@ -238,12 +239,17 @@ pub fn symmetric_eigen(
     for i in 0..n.saturating_sub(2) {
         let first = i + 1;
         let mut v = DVector::from_column_slice(&columns[i * n + first..(i + 1) * n]);
-        let norm = v.norm();
-        if norm == 0.0 {
+        let largest = v.amax();
+        if largest == 0.0 {
             continue;
         }
+        // v scaled by a power of two, exactly, so that ‖v‖² neither
+        // underflows nor overflows; the reflection is the same.
+        let unit = 2f64.powi((largest.log2().floor() as i32).max(f64::MIN_EXP - 1));
+        v /= unit;
+        let norm = v.norm();
         let alpha = if v[0] > 0.0 { -norm } else { norm };
-        off[i] = alpha;
+        off[i] = alpha * unit;
         v[0] -= alpha;
         let tau = 2.0 / v.norm_squared();
         let p = symmetric_mul_lower(columns, n, first, &v) * tau;
@@ -633,6 +639,19 @@ mod tests {
             .is_none()
         );
         assert!(symmetric_eigen(DMatrix::identity(3, 3), DMatrix::zeros(1, 2), false).is_none());
+        let mut one_nan = DMatrix::identity(2, 2);
+        one_nan[(1, 0)] = f64::NAN;
+        one_nan[(0, 1)] = f64::NAN;
+        assert!(symmetric_eigen(one_nan, DMatrix::zeros(0, 2), false).is_none());
+        // A coupling of 10⁻¹⁶⁰ beside 1: its square would underflow.
+        let mut tiny = DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, 2e-160, 1e-160]));
+        tiny[(2, 0)] = 1e-160;
+        tiny[(0, 2)] = 1e-160;
+        tiny[(2, 1)] = 1e-160;
+        tiny[(1, 2)] = 1e-160;
+        let (values, y) = symmetric_eigen(tiny.clone(), DMatrix::zeros(0, 3), true).unwrap();
+        assert!(values.iter().all(|v| v.is_finite()));
+        assert!((y.tr_mul(&y) - DMatrix::identity(3, 3)).amax() < 1e-14 * 8.0);
     }
 
     #[test]
