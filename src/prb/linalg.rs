@@ -226,7 +226,7 @@ pub fn symmetric_eigen(
     if a.ncols() != n || tracked.ncols() != n {
         return None;
     }
-    if !a.iter().all(|x| x.is_finite()) {
+    if !a.as_slice().iter().all(|x| x.is_finite()) {
         return None;
     }
     let scale = a.amax();
@@ -239,15 +239,20 @@ pub fn symmetric_eigen(
     for i in 0..n.saturating_sub(2) {
         let first = i + 1;
         let mut v = DVector::from_column_slice(&columns[i * n + first..(i + 1) * n]);
-        let largest = v.amax();
-        if largest == 0.0 {
-            continue;
+        let mut unit = 1.0;
+        let mut squared = v.norm_squared();
+        if squared < f64::MIN_POSITIVE / f64::EPSILON {
+            let largest = v.amax();
+            if largest == 0.0 {
+                continue;
+            }
+            // Entries so small that ‖v‖² would underflow: v scaled by a
+            // power of two (exactly; the reflection is the same).
+            unit = 2f64.powi((largest.log2().floor() as i32).max(f64::MIN_EXP - 1));
+            v /= unit;
+            squared = v.norm_squared();
         }
-        // v scaled by a power of two, exactly, so that ‖v‖² neither
-        // underflows nor overflows; the reflection is the same.
-        let unit = 2f64.powi((largest.log2().floor() as i32).max(f64::MIN_EXP - 1));
-        v /= unit;
-        let norm = v.norm();
+        let norm = squared.sqrt();
         let alpha = if v[0] > 0.0 { -norm } else { norm };
         off[i] = alpha * unit;
         v[0] -= alpha;
