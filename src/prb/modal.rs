@@ -94,6 +94,18 @@ impl ModalAnalysis {
 /// λ_max ≈ 10¹⁵ s⁻², where a 5 Hz mode is 10⁻¹² of it.
 const ZERO_EIGENVALUE: f64 = 1e-14;
 
+/// The lower triangle of the square `a` replaced by the mean of `a` and
+/// aᵀ, the part of (a + aᵀ)/2 that the Cholesky factorisation and the
+/// eigensolver read; the upper triangle is left as it was.
+fn symmetrise_lower(a: &mut DMatrix<f64>) {
+    let n = a.nrows();
+    for j in 0..n {
+        for i in j + 1..n {
+            a[(i, j)] = (a[(i, j)] + a[(j, i)]) * 0.5;
+        }
+    }
+}
+
 /// L⁻¹ for the Cholesky factor L Lᵀ = `mass`; `Err` with `why` when `mass`
 /// is not positive definite. Column c of L⁻¹ is zero above c, so each is
 /// one triangular solve of L's trailing block: n³/6 operations.
@@ -186,11 +198,13 @@ impl Spectrum {
             spectrum.shapes = shapes.then(|| DMatrix::zeros(k, 0));
             return Ok(spectrum);
         }
-        let m_e = (&m_e + m_e.transpose()) * 0.5;
+        let mut m_e = m_e;
+        symmetrise_lower(&mut m_e);
         let l_inv = inverse_cholesky_factor(m_e, "the mass matrix is not positive definite")?;
-        let a = &l_inv * k_e * l_inv.transpose();
-        let a = (&a + a.transpose()) * 0.5;
-        if !a.iter().all(|v| v.is_finite()) {
+        let mut a = &l_inv * k_e * l_inv.transpose();
+        symmetrise_lower(&mut a);
+        let lower_finite = (0..n).all(|j| (j..n).all(|i| a[(i, j)].is_finite()));
+        if !lower_finite {
             return Err(Error::Solver("non-finite stiffness".to_owned()));
         }
         let project = |v: &DVector<f64>| -> DVector<f64> {
