@@ -370,7 +370,7 @@ fn drives_an_undamped_resonance(lin: &Linearised, drive_hz: f64) -> bool {
 const UNDAMPED_RESONANCE: f64 = 1e-6;
 
 /// The scale that brings a linear motion whose largest coordinate is
-/// `largest` (m or rad) down to [`ENERGY_PROBE_ROTATION`], where what is
+/// `largest` (m or rad) down to `ENERGY_PROBE_ROTATION`, where what is
 /// evaluated (stresses, forces, the stroke) is the linear model's; 1 for
 /// no motion. Divide what is evaluated there by it.
 pub fn probe_scale(largest: f64) -> f64 {

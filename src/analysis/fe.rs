@@ -95,7 +95,7 @@ pub const FE_MODES: usize = 60;
 /// Meshes `design` at `density` and finds its [`FE_MODES`] lowest modes
 /// (sparse, [`crate::fe::lowest_modes`]). A free planar frame has exactly
 /// three rigid-body modes, its three lowest; a test rig leaves it fewer
-/// ([`rigid_modes`]). The flapping mode is the
+/// (`rigid_modes`). The flapping mode is the
 /// elastic mode that carries the largest share of wing 0's static root
 /// rotation under the actuator, (φᵀf)(φ_θ)/ω² of θ = (K⁺f)_θ, or for a
 /// design without wings (or whose wing the actuator does not turn

@@ -13,7 +13,7 @@ use crate::design::Design;
 use crate::error::{Error, Result};
 
 /// How close the tuned flapping frequency must come to the target, Hz.
-/// The search aims far closer ([`AIM_RELATIVE`]); a result further off
+/// The search aims far closer (`AIM_RELATIVE`); a result further off
 /// than this means the flapping frequency jumps across the target (the
 /// flapping mode changes there) and is refused.
 pub const TUNE_TOLERANCE_HZ: f64 = 0.01;

@@ -286,7 +286,7 @@ fn frequency_hz(lambda: f64) -> f64 {
 /// are found in their M_r-orthogonal complement Z (Zᵀ M_r X_rigid = 0) by
 /// Cholesky reduction to a symmetric standard problem
 /// (L⁻¹ Zᵀ K_r Z L⁻ᵀ y = ω² y, x = Z L⁻ᵀ y), solved by
-/// [`symmetric_eigen`]. This keeps the tiny rigid eigenvalues' round-off
+/// `symmetric_eigen`. This keeps the tiny rigid eigenvalues' round-off
 /// from ever being mistaken for elastic modes, however wide the spread of
 /// frequencies.
 ///

@@ -185,10 +185,10 @@ pub fn harmonic_outputs(lin: &LinearModel, force: f64, frequency_hz: f64) -> Res
 /// product with 1/dᵢ and an r × r complex solve: O((r² + r n) k + r³)
 /// instead of O(k³).
 ///
-/// Modes far above the frequencies asked for (ω_i² ≥ [`STIFF_RATIO`] times
+/// Modes far above the frequencies asked for (ω_i² ≥ `STIFF_RATIO` times
 /// the highest) respond quasi-statically: their part of each moment is the
-/// series Σₙ ω²ⁿ Σᵢ aᵢ/ω_i^(2n+2), summed beforehand to [`SERIES_TERMS`]
-/// terms, whose remainder is below (1/[`STIFF_RATIO`])^[`SERIES_TERMS`] of
+/// series Σₙ ω²ⁿ Σᵢ aᵢ/ω_i^(2n+2), summed beforehand to `SERIES_TERMS`
+/// terms, whose remainder is below (1/`STIFF_RATIO`)^`SERIES_TERMS` of
 /// it. The attached-ring model's stiff ring and connector directions, most
 /// of its modes, then cost four columns.
 pub struct ModalResponse {
@@ -200,7 +200,7 @@ pub struct ModalResponse {
     /// ω² up to which the series for the other modes holds, s⁻².
     series_bound: f64,
     /// The moments of the soft modes, then the series' sums (rows ×
-    /// (soft + [`SERIES_TERMS`])).
+    /// (soft + `SERIES_TERMS`)).
     truncated: DMatrix<f64>,
     /// The damping's rank r.
     rank: usize,
@@ -284,7 +284,7 @@ impl ModalResponse {
     }
 
     /// The outputs at `frequency_hz` under the force amplitude `force` (N);
-    /// `None` within [`NEAR_RESONANCE`] of a mode where there is damping (the
+    /// `None` within `NEAR_RESONANCE` of a mode where there is damping (the
     /// direct solve does better there), or at an undamped mode.
     pub fn at(&self, force: f64, frequency_hz: f64) -> Option<Harmonic> {
         let w2 = (2.0 * PI * frequency_hz).powi(2);
