@@ -564,8 +564,8 @@ fn solve_held(mut k: SymmetricMatrix, mut b: DVector<f64>, held: &[bool]) -> Res
     Ok(k.factor()?.solve_vector(&b))
 }
 
-/// Frequency (Hz) of the eigenvalue ω² (rad²/s²).
-fn hertz(lambda: f64) -> f64 {
+/// Frequency (Hz) of the eigenvalue ω² (rad²/s²), 0 for a negative one.
+pub(crate) fn hertz(lambda: f64) -> f64 {
     lambda.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)
 }
 

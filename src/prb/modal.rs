@@ -6,6 +6,7 @@ use serde::Serialize;
 use super::linalg::{Reflections, symmetric_eigen};
 use super::linear::LinearModel;
 use crate::error::{Error, Result};
+use crate::fe::hertz;
 use crate::modes::{ModeKind, flapping_mode, share};
 
 /// One eigenmode.
@@ -157,7 +158,7 @@ impl Spectrum {
         // The elastic problem (Zᵀ M Z, Zᵀ K Z) and the reflections that
         // give the basis Z, k × (k − rigid) (none without rigid modes:
         // Z = I).
-        let (normalised, m_e, k_e, complement) = if rigid.ncols() > 0 {
+        let (normalised, mut m_e, k_e, complement) = if rigid.ncols() > 0 {
             // Rigid modes, mass-normalised: X (Xᵀ M X)^(-1/2) via Cholesky.
             let m_rr = rigid.tr_mul(&(&lin.mass * rigid));
             let l_inv = inverse_cholesky_factor(m_rr, "the rigid-body motions carry no mass")?;
@@ -198,7 +199,6 @@ impl Spectrum {
             spectrum.shapes = shapes.then(|| DMatrix::zeros(k, 0));
             return Ok(spectrum);
         }
-        let mut m_e = m_e;
         symmetrise_lower(&mut m_e);
         let l_inv = inverse_cholesky_factor(m_e, "the mass matrix is not positive definite")?;
         let mut a = &l_inv * k_e * l_inv.transpose();
@@ -274,11 +274,6 @@ impl Spectrum {
     }
 }
 
-/// The frequency of ω² (s⁻²), Hz.
-fn frequency_hz(lambda: f64) -> f64 {
-    lambda.sqrt() / (2.0 * std::f64::consts::PI)
-}
-
 /// Solves K_r x = ω² M_r x and names the modes.
 ///
 /// The rigid-body motions of free flight are known exactly
@@ -320,7 +315,7 @@ pub fn modal_analysis(lin: &LinearModel) -> Result<ModalAnalysis> {
         for (i, x) in shapes.column_iter().enumerate() {
             let x: DVector<f64> = x.into_owned();
             modes.push(Mode {
-                frequency_hz: frequency_hz(spectrum.eigenvalues[i]),
+                frequency_hz: hertz(spectrum.eigenvalues[i]),
                 kind: ModeKind::Other,
                 actuator_participation: spectrum.stroke[i],
                 wing_rotation_share: spectrum.rotation[i],
@@ -349,7 +344,7 @@ pub fn flapping_frequency_hz(lin: &LinearModel) -> Result<Option<f64>> {
         .flapping
         .and_then(|i| i.checked_sub(rigid))
         .and_then(|i| spectrum.eigenvalues.get(i))
-        .map(|&lambda| frequency_hz(lambda)))
+        .map(|&lambda| hertz(lambda)))
 }
 
 /// The static response to a unit actuator force from the elastic modes:
