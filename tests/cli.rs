@@ -227,15 +227,21 @@ fn mechanism_json_describes_bodies_joints_and_elements() {
     assert_eq!(v["dampers"].as_array().unwrap().len(), 4);
     assert!(ok(&["mechanism", "design3-v1", "--model", "paper"]).contains("R1"));
     // The default, attached-ring model: a ring node at each of the
-    // actuator's 2 points, the 4 hinges and the 4 struts' ring ends, and 4
-    // more that split the long arcs across the equator; one arc between
-    // each pair of neighbours; a beam connector per wing hinge and per strut
-    // end; no joints.
+    // actuator's 2 points, the 4 hinges and the 4 struts' ring ends, and 2
+    // more that split the long arcs across the equator to 90° (their
+    // clamped modes lie far above ten times the flapping frequency, so no
+    // more); one arc between each pair of neighbours; a beam connector per
+    // wing hinge and per strut end; no joints.
     let v = json(&["mechanism", "design3-v1", "--json"]);
     let ring = &v["ring_element"];
-    assert_eq!(ring["nodes"].as_array().unwrap().len(), 14);
+    assert_eq!(ring["nodes"].as_array().unwrap().len(), 12);
+    assert_eq!(ring["band_hz"], 0.0);
+    let flapping = json(&["modal", "design3-v1", "--json"])["flapping_frequency_hz"]
+        .as_f64()
+        .unwrap();
+    assert!(ring["fixed_interface_hz"].as_f64().unwrap() > 10.0 * flapping);
     let arcs = ring["arcs"].as_array().unwrap();
-    assert_eq!(arcs.len(), 14);
+    assert_eq!(arcs.len(), 12);
     assert_eq!(arcs[0]["mass"].as_array().unwrap().len(), 6);
     assert_eq!(arcs[0]["stiffness"].as_array().unwrap().len(), 3);
     assert_eq!(v["connectors"].as_array().unwrap().len(), 12);

@@ -91,9 +91,14 @@ const COARSE: MeshDensity = MeshDensity {
 };
 
 /// `d` with every Young's modulus in it multiplied by `s`: ring, both
-/// flexure hinges, spar, membrane and strut.
+/// flexure hinges, spar, membrane and strut; and a drive frequency the
+/// design names by √s, as its modes go (the attached ring spaces its nodes
+/// for the higher of the drive and the flapping frequency).
 fn with_moduli_scaled(d: &Design, s: f64) -> Design {
     let mut d = d.clone();
+    if let Some(f) = d.actuator.drive_frequency_hz.as_mut() {
+        *f *= s.sqrt();
+    }
     for material in [
         &mut d.ring.material,
         &mut d.wing_hinge.material,

@@ -9,10 +9,12 @@ mod common;
 use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector, SVector};
+use ringwing::analysis::{Linearised, RING_BAND_RATIO};
 use ringwing::design::{Design, PrbModel, preset};
 use ringwing::fe::{Section, condense, consistent_mass, corotational};
 use ringwing::mechanism::{
-    Mechanism, arc_mass, arc_masses, ring_arcs, ring_condensed_stiffness, ring_node_angles,
+    MAX_ARC, Mechanism, arc_fixed_interface_hz, arc_mass, arc_masses, arc_pieces, ring_arcs,
+    ring_condensed_stiffness, ring_node_angles,
 };
 use ringwing::modes::ModeKind;
 use ringwing::prb::{LinearModel, System, modal_analysis, static_response};
@@ -51,7 +53,9 @@ fn attachment_angles() -> Vec<f64> {
             -2.444,
         ],
         1e-9,
+        |gap| Ok((gap / MAX_ARC).ceil() as usize),
     )
+    .unwrap()
 }
 
 /// The ring meshed with `per_arc` straight beams between consecutive nodes,
@@ -201,15 +205,19 @@ fn diametral_change_follows_roark() {
 }
 
 /// Hoppe: ω₂ = (6/√5) √(EI/(ρA R⁴)), 566.8 Hz for the worked example; the
-/// attached-ring model's first elastic pair (its eight nodes, 45° apart,
-/// with the arcs' consistent mass) within 0.5 %, both modes of the pair;
-/// three rigid modes; and the ring's whole mass on its nodes (10⁻⁹).
+/// attached-ring model's first elastic pair (its nodes spaced for ten times
+/// the pair's frequency: six, 60° apart, with the arcs' consistent mass)
+/// within 0.5 %, both modes of the pair; three rigid modes; and the ring's
+/// whole mass on its nodes (10⁻⁹).
 #[test]
 fn hoppe_n2_pair_and_the_rings_mass() {
     let design = attached_ring();
-    let mech = Mechanism::from_design(&design).unwrap();
-    let lin = LinearModel::new(&mech).unwrap();
-    let modal = modal_analysis(&lin).unwrap();
+    let lin = Linearised::new(&design).unwrap();
+    let (mech, modal) = (&lin.mechanism, &lin.modal);
+    let ring = mech.ring_element.as_ref().unwrap();
+    assert_eq!(ring.nodes.len(), 6);
+    let pair_hz = modal.elastic().next().unwrap().frequency_hz;
+    assert!(ring.fixed_interface_hz().unwrap() >= RING_BAND_RATIO * pair_hz);
     let rigid = modal
         .modes
         .iter()
@@ -257,6 +265,156 @@ fn arcs_of_one_span_share_their_mass_turned_into_place() {
                 }
             }
         }
+    }
+}
+
+/// A dense mesh of `elements` straight beams of `section` along the arc
+/// from 0 to `span` (rad) of a ring of `radius`: its stiffness and mass on
+/// every node's (x, y, φ), and the sum of the beams' lengths.
+fn dense_arc_mesh(
+    section: &Section,
+    radius: f64,
+    span: f64,
+    elements: usize,
+) -> (DMatrix<f64>, DMatrix<f64>, f64) {
+    let node = |k: usize| {
+        let psi = span * k as f64 / elements as f64;
+        [radius * psi.cos(), radius * psi.sin()]
+    };
+    let n = 3 * (elements + 1);
+    let (mut k, mut m) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    let mut chords = 0.0;
+    for e in 0..elements {
+        let x0 = [node(e), node(e + 1)];
+        let d = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
+        chords += d[0].hypot(d[1]);
+        let (_, ke) = corotational(section, x0, &SVector::zeros());
+        let me = consistent_mass(section, d[0].hypot(d[1]), d[1].atan2(d[0]));
+        for r in 0..6 {
+            for c in 0..6 {
+                k[(3 * e + r, 3 * e + c)] += ke[(r, c)];
+                m[(3 * e + r, 3 * e + c)] += me[(r, c)];
+            }
+        }
+    }
+    (k, m, chords)
+}
+
+/// The lowest eigenfrequency (Hz) of K x = ω² M x on the interior of a
+/// dense mesh (its first and last node held), by nalgebra's dense
+/// symmetric eigensolver on L⁻¹ M L⁻ᵀ, K = L Lᵀ.
+fn dense_clamped_fundamental_hz(k: &DMatrix<f64>, m: &DMatrix<f64>) -> f64 {
+    let n = k.nrows() - 6;
+    let k_ii = k.view((3, 3), (n, n)).into_owned();
+    let m_ii = m.view((3, 3), (n, n)).into_owned();
+    let l = k_ii.cholesky().unwrap().l();
+    let l_inv = l.try_inverse().unwrap();
+    let a = &l_inv * m_ii * l_inv.transpose();
+    let largest = a.symmetric_eigen().eigenvalues.max();
+    (1.0 / largest).sqrt() / (2.0 * PI)
+}
+
+/// A shallow clamped arc is a clamped–clamped beam: a 0.1° arc of the
+/// worked ring's strip on a radius of 5 m (8.7 mm long, 44 thicknesses; its
+/// rise 0.03 of the section's radius of gyration) against
+/// β₁² √(EI/ρA) / (2π L²), β₁ L = 4.730 04 (Blevins, Table 8-1), L = R ψ,
+/// within 0.1 % (measured +0.013 %); and a 136° arc of the worked ring
+/// (Design 3's widest gap) against nalgebra's dense eigensolution of a
+/// mesh of 1° beams, within 0.5 % (measured +0.086 %: the 5° beams).
+#[test]
+fn clamped_arcs_follow_the_beam_and_a_finer_mesh() {
+    let (radius, section) = ring_section();
+    let long_radius = 5.0;
+    let span = 0.1_f64.to_radians();
+    let length = long_radius * span;
+    let beam = 4.730_040_7_f64.powi(2) / (2.0 * PI * length * length)
+        * (section.bending_stiffness / section.line_density).sqrt();
+    let arc = arc_fixed_interface_hz(&section, long_radius, span).unwrap();
+    assert!(
+        (arc - beam).abs() < 1e-3 * beam,
+        "{arc} Hz vs the beam's {beam} Hz"
+    );
+
+    let span = 136.0_f64.to_radians();
+    let (k, m, _) = dense_arc_mesh(&section, radius, span, 136);
+    let dense = dense_clamped_fundamental_hz(&k, &m);
+    let arc = arc_fixed_interface_hz(&section, radius, span).unwrap();
+    assert!(
+        (arc - dense).abs() < 5e-3 * dense,
+        "{arc} Hz vs the fine mesh's {dense} Hz"
+    );
+}
+
+/// The banded condensation of an arc's mass against `fe::condense` (dense)
+/// of the same mesh (a 60° arc, twelve beams of 5°) scaled to the arc's
+/// exact mass: within 10⁻¹⁰ of the largest entry.
+#[test]
+fn an_arcs_banded_mass_equals_the_dense_condensation() {
+    let (radius, section) = ring_section();
+    let span = PI / 3.0;
+    let (k, m, chords) = dense_arc_mesh(&section, radius, span, 12);
+    let n = k.nrows();
+    let dense = condense(&k, &m, &[0, 1, 2, n - 3, n - 2, n - 1])
+        .unwrap()
+        .mass
+        * (radius * span / chords);
+    let banded = arc_mass(&section, radius, 0.0, span).unwrap();
+    let scale = dense.amax();
+    for r in 0..6 {
+        for c in 0..6 {
+            let (v, w) = (banded[r][c], dense[(r, c)]);
+            assert!((v - w).abs() <= 1e-10 * scale, "({r}, {c}): {v} vs {w}");
+        }
+    }
+}
+
+/// A gap splits into the fewest arcs whose clamped modes lie at or above
+/// the band: with one piece fewer, an arc's mode falls below it; no band
+/// asked, the gap splits only to `MAX_ARC`.
+#[test]
+fn gaps_split_into_the_fewest_arcs_that_resolve_the_band() {
+    let (radius, section) = ring_section();
+    let gap = PI;
+    assert_eq!(arc_pieces(&section, radius, gap, MAX_ARC, 0.0).unwrap(), 2);
+    for band in [2e3, 1e4, 5e4] {
+        let pieces = arc_pieces(&section, radius, gap, MAX_ARC, band).unwrap();
+        let hz = |p: usize| arc_fixed_interface_hz(&section, radius, gap / p as f64).unwrap();
+        assert!(
+            hz(pieces) >= band,
+            "{band} Hz: {pieces} pieces, {} Hz",
+            hz(pieces)
+        );
+        assert!(
+            pieces == 2 || hz(pieces - 1) < band,
+            "{band} Hz: {pieces} pieces"
+        );
+    }
+}
+
+/// Spacing the ring's nodes for a band far above the one the analyses ask
+/// (`RING_BAND_RATIO` times the flapping frequency, which every preset's
+/// attachments already meet but the bare ring's): 50 times the flapping
+/// frequency, or twice the arcs' lowest clamped mode where higher, moves no
+/// preset's flapping frequency by more than 5·10⁻⁴ (measured: the bare
+/// ring −1.5·10⁻⁴, Design 1 −4.0·10⁻⁴, Designs 2 to 4 −3·10⁻⁵, +3·10⁻⁶
+/// and 0 at 10⁻⁶).
+#[test]
+fn a_wider_band_moves_no_flapping_frequency() {
+    use ringwing::design::PRESET_NAMES;
+    for &name in &PRESET_NAMES {
+        let design = preset(name).unwrap();
+        let lin = Linearised::new(&design).unwrap();
+        let flapping = lin.flapping_hz().unwrap();
+        let ring = lin.mechanism.ring_element.as_ref().unwrap();
+        let band = (50.0 * flapping).max(2.0 * ring.fixed_interface_hz().unwrap());
+        let wide = Mechanism::from_design_resolving(&design, band).unwrap();
+        let modal = modal_analysis(&LinearModel::new(&wide).unwrap()).unwrap();
+        let fine = modal.flapping_frequency_hz().unwrap();
+        assert!(
+            (fine - flapping).abs() < 5e-4 * fine,
+            "{name}: {flapping} Hz vs {fine} Hz"
+        );
+        assert!(wide.ring_element.unwrap().nodes.len() > ring.nodes.len());
     }
 }
 

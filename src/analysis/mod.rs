@@ -93,18 +93,37 @@ pub struct Linearised {
 }
 
 impl Linearised {
-    /// Builds and linearises `design`, and finds its modes. A quadratic
-    /// drag enters the linear model as the viscous damping that takes the
-    /// same energy per cycle in the steady cycle at the drive frequency.
+    /// Builds and linearises `design`, and finds its modes. The attached
+    /// ring first gets a node at every attachment; where its arcs' lowest
+    /// clamped mode then lies below [`RING_BAND_RATIO`] times the frequency
+    /// of interest (the flapping mode's, or the drive's where higher), it is
+    /// built again with its nodes spaced for that band
+    /// ([`Mechanism::from_design_resolving`]). A quadratic drag enters the
+    /// linear model as the viscous damping that takes the same energy per
+    /// cycle in the steady cycle at the drive frequency.
     pub fn new(design: &Design) -> Result<Linearised> {
         let mechanism = Mechanism::from_design(design)?;
         let linear = LinearModel::new(&mechanism)?;
-        Linearised::with_modes(mechanism, linear)
+        let modal = modal_analysis(&linear)?;
+        let lowest = modal.elastic().next().map(|m| m.frequency_hz);
+        let interest = interest_hz(&mechanism, modal.flapping_frequency_hz().or(lowest));
+        match ring_band(&mechanism, interest) {
+            None => Linearised::with_modes(mechanism, linear, modal),
+            Some(band) => {
+                let mechanism = Mechanism::from_design_resolving(design, band)?;
+                let linear = LinearModel::new(&mechanism)?;
+                let modal = modal_analysis(&linear)?;
+                Linearised::with_modes(mechanism, linear, modal)
+            }
+        }
     }
 
-    /// [`Linearised::new`] from the mechanism and its linearisation.
-    fn with_modes(mechanism: Mechanism, linear: LinearModel) -> Result<Linearised> {
-        let modal = modal_analysis(&linear)?;
+    /// [`Linearised::new`] from the mechanism, its linearisation and modes.
+    fn with_modes(
+        mechanism: Mechanism,
+        linear: LinearModel,
+        modal: ModalAnalysis,
+    ) -> Result<Linearised> {
         let mut lin = Linearised {
             mechanism,
             linear,
@@ -182,6 +201,44 @@ fn no_flapping_mode() -> Error {
     Error::Mechanism("the design has no flapping mode".to_owned())
 }
 
+/// The PRB mechanism `design`'s analyses solve: [`Linearised::new`]'s, its
+/// ring's nodes spaced for its band. Where the design builds but cannot be
+/// linearised, the mechanism as built (a node at every attachment), so
+/// that it can still be inspected.
+pub fn prb_mechanism(design: &Design) -> Result<Mechanism> {
+    match Linearised::new(design) {
+        Ok(lin) => Ok(lin.mechanism),
+        Err(_) => Mechanism::from_design(design),
+    }
+}
+
+/// How far above the frequency of interest the attached ring resolves its
+/// own motion: every arc's lowest clamped (fixed-interface) mode at or
+/// above this many times the flapping frequency (or the drive frequency
+/// where higher; the lowest elastic mode's without a flapping mode). The
+/// arcs' Guyan masses are then good to well past the frequency response's
+/// 1.5 times the flapping frequency and the pulling drive's second harmonic
+/// (docs/model.md §12).
+pub const RING_BAND_RATIO: f64 = 10.0;
+
+/// The frequency of interest of `mechanism`, Hz: its drive frequency or its
+/// modes' `modal_hz` (the flapping mode's), whichever is higher.
+fn interest_hz(mechanism: &Mechanism, modal_hz: Option<f64>) -> f64 {
+    let modal = modal_hz.unwrap_or(0.0);
+    mechanism
+        .drive_frequency_hz
+        .map_or(modal, |drive| drive.max(modal))
+}
+
+/// The band (Hz) the attached ring of `mechanism` must be built again to
+/// resolve at the frequency of interest `interest_hz`; `None` where its
+/// arcs already do or it has none.
+fn ring_band(mechanism: &Mechanism, interest_hz: f64) -> Option<f64> {
+    let ring = mechanism.ring_element.as_ref()?;
+    let band = RING_BAND_RATIO * interest_hz;
+    (band.is_finite() && !ring.resolves(band)).then_some(band)
+}
+
 /// The flapping frequency of `design`'s PRB model (the one its options
 /// name), Hz: [`Linearised::flapping_hz`] to the bit, and refused where
 /// [`Linearised::new`] is. Without a quadratic drag to linearise, the mode
@@ -192,9 +249,20 @@ pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
     let linear = LinearModel::new(&mechanism)?;
     let quadratic = linear.system.damper_quadratic_coefficients();
     if quadratic.iter().any(|k| *k != 0.0) {
-        return Linearised::with_modes(mechanism, linear)?.flapping_hz();
+        return Linearised::new(design)?.flapping_hz();
     }
-    flapping_frequency_hz(&linear)?.ok_or_else(no_flapping_mode)
+    let Some(hz) = flapping_frequency_hz(&linear)? else {
+        // Without a flapping mode the ring is spaced by the lowest
+        // elastic mode, which only the modes give.
+        return Linearised::new(design)?.flapping_hz();
+    };
+    match ring_band(&mechanism, interest_hz(&mechanism, Some(hz))) {
+        None => Ok(hz),
+        Some(band) => {
+            let mechanism = Mechanism::from_design_resolving(design, band)?;
+            flapping_frequency_hz(&LinearModel::new(&mechanism)?)?.ok_or_else(no_flapping_mode)
+        }
+    }
 }
 
 /// The flapping frequency of `design`'s beam model meshed at `density`, Hz.

@@ -4,7 +4,8 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix3;
 
-use super::ring::{arc_local_stiffness, arc_masses, ring_arcs, ring_node_angles};
+use super::arc_mesh::{ArcMesh, arc_pieces};
+use super::ring::{MAX_ARC, arc_local_stiffness, arc_masses, ring_arcs, ring_node_angles};
 use super::{
     BeamConnector, Body, BodyRole, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism,
     RingArc, RingElement, RingNode, RingRating, WingProbe, strut_flexure_name,
@@ -334,10 +335,22 @@ impl Mechanism {
     /// it, in the model its options name: the attached ring
     /// ([`PrbModel::Attached`], the default) or the paper's two halves
     /// ([`PrbModel::TwoHalves`]).
+    ///
+    /// The attached ring gets a node at every attachment and no more than
+    /// [`MAX_ARC`] requires; [`Mechanism::from_design_resolving`] spaces its
+    /// nodes for a band of frequencies.
     pub fn from_design(design: &Design) -> Result<Mechanism> {
+        Mechanism::from_design_resolving(design, 0.0)
+    }
+
+    /// [`Mechanism::from_design`] with the attached ring's nodes spaced so
+    /// that every arc's lowest clamped mode lies at or above `band_hz` (Hz):
+    /// its Guyan masses then carry the ring's own motion up to the band. The
+    /// paper's two halves have no arcs and ignore it.
+    pub fn from_design_resolving(design: &Design, band_hz: f64) -> Result<Mechanism> {
         design.validate()?;
         match design.options.prb_model {
-            PrbModel::Attached => attached(design),
+            PrbModel::Attached => attached(design, band_hz),
             PrbModel::TwoHalves => two_halves(design),
         }
     }
@@ -506,7 +519,8 @@ fn strut_ends(
 ///
 /// - The ring's nodes are at the actuator's two points, each wing's ring
 ///   point and each strut's ring end, with extra nodes where these leave
-///   gaps wider than [`super::MAX_ARC`]. Each node is a body (the ring's
+///   gaps wider than [`MAX_ARC`] or arcs whose lowest clamped mode would
+///   lie below `band_hz` ([`arc_pieces`]). Each node is a body (the ring's
 ///   section there: its translation and rotation); the actuator's mass is
 ///   lumped half on each of its two nodes. Between consecutive nodes the
 ///   ring is an arc with its closed-form stiffness in its chord's
@@ -524,7 +538,7 @@ fn strut_ends(
 ///   segment there (validation keeps it past the wing's flexure).
 /// - Drag is a damper at each wing's centre of pressure (not inside its
 ///   flexure), viscous or quadratic ([`Design::wing_drag`]); the actuator pushes its two ring nodes apart.
-fn attached(design: &Design) -> Result<Mechanism> {
+fn attached(design: &Design, band_hz: f64) -> Result<Mechanism> {
     let ring = &design.ring;
     let r = ring.radius;
     let e_ring = ring.material.youngs_modulus;
@@ -546,7 +560,9 @@ fn attached(design: &Design) -> Result<Mechanism> {
         }
     }
     let same = SAME_NODE_THICKNESSES * ring.thickness / r;
-    let angles = ring_node_angles(&attachments, same);
+    let angles = ring_node_angles(&attachments, same, |gap| {
+        arc_pieces(&ring_section, r, gap, MAX_ARC, band_hz)
+    })?;
     // The node an attachment merged into: the nearest, within `same`.
     let node_at = |angle: f64| -> Result<usize> {
         let apart = |a: f64| {
@@ -597,6 +613,9 @@ fn attached(design: &Design) -> Result<Mechanism> {
     }
     let spans: Vec<(f64, f64)> = ring_arcs(&angles).map(|(_, _, a, b)| (a, b)).collect();
     let masses = arc_masses(&ring_section, r, &spans)?;
+    let longest = spans.iter().map(|(a, b)| b - a).fold(0.0, f64::max);
+    let longest_arc = ArcMesh::new(&ring_section, r, 0.0, longest)
+        .ok_or_else(|| Error::invalid("ring", longest, "an arc's span must be in (0, 2π] rad"))?;
     let mut arcs = Vec::with_capacity(angles.len());
     for (&(a, b), mass) in spans.iter().zip(masses) {
         let k = arc_local_stiffness(ei_ring, ea_ring, r, a, b).ok_or_else(|| {
@@ -616,6 +635,8 @@ fn attached(design: &Design) -> Result<Mechanism> {
             .map(|(body, &angle)| RingNode { body, angle })
             .collect(),
         arcs,
+        band_hz,
+        longest_arc,
     });
 
     let plane_strain = design.options.plane_strain_hinges;

@@ -9,6 +9,7 @@
 //! is attached to the ground (the fixed world), which the designs never use
 //! (they fly free) but the verification cases do.
 
+mod arc_mesh;
 mod build;
 mod ring;
 
@@ -237,9 +238,32 @@ pub struct RingElement {
     /// Its arcs: arc i runs from node i to node i + 1 (the last back to
     /// node 0).
     pub arcs: Vec<RingArc>,
+    /// The band its nodes were spaced to resolve, Hz: every arc's lowest
+    /// clamped mode at or above it; 0 where none was asked (a node at
+    /// every attachment, gaps split to [`MAX_ARC`] only).
+    pub band_hz: f64,
+    /// Its longest arc clamped at both its nodes: a shorter clamped arc
+    /// lies within it, so its modes are the lowest of all the arcs'.
+    #[serde(skip)]
+    pub longest_arc: ArcMesh,
 }
 
 impl RingElement {
+    /// Whether every arc's clamped (fixed-interface) modes lie at or above
+    /// `band_hz` (Hz): the arcs' Guyan masses then carry the ring's own
+    /// motion through the band.
+    pub fn resolves(&self, band_hz: f64) -> bool {
+        self.longest_arc
+            .modes_above(2.0 * std::f64::consts::PI * band_hz)
+    }
+
+    /// Its arcs' lowest fixed-interface mode (its longest arc's, clamped
+    /// at both its nodes), Hz: the arcs' Guyan masses are good well below
+    /// it.
+    pub fn fixed_interface_hz(&self) -> crate::error::Result<f64> {
+        self.longest_arc.fundamental_hz()
+    }
+
     /// Each arc with the bodies of its first and second node.
     pub fn arc_bodies(&self) -> impl Iterator<Item = (usize, usize, &RingArc)> {
         let n = self.nodes.len();
@@ -402,6 +426,7 @@ impl Mechanism {
     }
 }
 
+pub use arc_mesh::{ArcMesh, arc_fixed_interface_hz, arc_pieces};
 pub use build::{RING_MODAL_MASS_FRACTION, ring_bushing_stiffness, spar_bending_stiffness};
 pub use ring::{
     MAX_ARC, arc_compliance, arc_local_stiffness, arc_mass, arc_masses, arc_stiffness, ring_arcs,

@@ -12,27 +12,27 @@
 //!   onto its nodes (thin ring, bending and stretching, no shear).
 //! - **Mass, consistent.** Each arc's mass is condensed onto its two nodes
 //!   (Guyan): a mesh of straight beams along the arc, its interior following
-//!   statically ([`crate::fe::condense`]). The arcs' fixed-interface modes
-//!   lie far above the flapping mode (docs/model.md §12), so no
-//!   Craig–Bampton modes are needed; extra nodes where the attachments
-//!   leave wide gaps ([`MAX_ARC`]) carry the ring's own ovalisation.
+//!   statically ([`crate::fe::condense`]). That holds while the ring moves
+//!   well below the arcs' own fixed-interface modes
+//!   ([`super::arc_mesh`]); extra nodes split the gaps between
+//!   attachments until every arc's lowest clamped mode lies above the band
+//!   the model must resolve, and every arc is at most [`MAX_ARC`].
 
 use std::f64::consts::PI;
 
-use nalgebra::{DMatrix, Matrix3, SMatrix, SVector};
+use nalgebra::{DMatrix, Matrix3, SMatrix};
 
+use super::arc_mesh::{ArcMesh, mesh_elements};
 use crate::error::{Error, Result};
-use crate::fe::{Section, condense, consistent_mass, corotational, end_pair_rotation};
+use crate::fe::{Section, end_pair_rotation};
 
-/// The widest arc between two ring nodes, rad (45°): the ring gets extra
-/// nodes where its attachments leave wider gaps. With the bare ring's two
-/// actuator points this gives eight nodes and its n = 2 pair within 0.1 %
-/// of Hoppe's.
-pub const MAX_ARC: f64 = PI / 4.0;
-
-/// The straight beams per radian of arc in the mesh whose static shapes
-/// give an arc's consistent mass (one per 5°).
-const MASS_MESH_PER_RADIAN: f64 = 36.0 / PI;
+/// The widest arc between two ring nodes, rad (90°), whatever the band:
+/// each arc rides in its chord's frame with a linear law, which a wide arc
+/// strains past in a large start-up. Measured: with arcs up to 150°, the
+/// 0.5 s start-up of `design2-v1` (0.46 rad at the wing root, two arcs of
+/// 116°) stopped at 0.354 s, its Newton iterations not converging; at 90°
+/// it runs.
+pub const MAX_ARC: f64 = PI / 2.0;
 
 /// An expression c₀ + c_c cos ψ + c_s sin ψ.
 #[derive(Clone, Copy)]
@@ -173,53 +173,11 @@ pub fn arc_local_stiffness(
 
 /// The arc's consistent mass on its two end nodes (x, y, φ of the node at
 /// `a`, then of the node at `b`; kg, kg m, kg m²), from the static shapes of
-/// a mesh of straight beams of `section` along it.
+/// a mesh of straight beams of `section` along it ([`ArcMesh`]).
 pub fn arc_mass(section: &Section, radius: f64, a: f64, b: f64) -> Result<[[f64; 6]; 6]> {
-    let elements = mass_mesh_elements(b - a);
-    let dof = 3 * (elements + 1);
-    let node = |k: usize| {
-        let psi = a + (b - a) * k as f64 / elements as f64;
-        [radius * psi.cos(), radius * psi.sin()]
-    };
-    let mut k = DMatrix::zeros(dof, dof);
-    let mut m = DMatrix::zeros(dof, dof);
-    for e in 0..elements {
-        let x0 = [node(e), node(e + 1)];
-        let d = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
-        let (_, ke) = corotational(section, x0, &SVector::zeros());
-        let me = consistent_mass(section, d[0].hypot(d[1]), d[1].atan2(d[0]));
-        for r in 0..6 {
-            for c in 0..6 {
-                k[(3 * e + r, 3 * e + c)] += ke[(r, c)];
-                m[(3 * e + r, 3 * e + c)] += me[(r, c)];
-            }
-        }
-    }
-    let last = 3 * elements;
-    let boundary = [0, 1, 2, last, last + 1, last + 2];
-    let condensed = condense(&k, &m, &boundary)?;
-    // The straight beams' chords fall short of the arc by under 10⁻⁴: scale
-    // so that the arc carries its whole mass ρA R (b − a).
-    let chords: f64 = (0..elements)
-        .map(|e| {
-            let (p, q) = (node(e), node(e + 1));
-            (q[0] - p[0]).hypot(q[1] - p[1])
-        })
-        .sum();
-    let mass = condensed.mass * (radius * (b - a) / chords);
-    if !mass.iter().all(|v| v.is_finite()) {
-        return Err(Error::Solver(
-            "the ring arc's mass is not finite".to_owned(),
-        ));
-    }
-    Ok(std::array::from_fn(|r| {
-        std::array::from_fn(|c| mass[(r, c)])
-    }))
-}
-
-/// The straight beams of [`arc_mass`]'s mesh along an arc of `span` rad.
-fn mass_mesh_elements(span: f64) -> usize {
-    (span * MASS_MESH_PER_RADIAN).ceil().max(1.0) as usize
+    ArcMesh::new(section, radius, a, b)
+        .ok_or_else(|| Error::invalid("ring", b - a, "an arc's span must be in (0, 2π] rad"))?
+        .condensed_mass()
 }
 
 /// Spans (rad) within which two arcs meshed alike share one consistent
@@ -241,9 +199,8 @@ pub fn arc_masses(
     let mut out = Vec::with_capacity(arcs.len());
     for &(a, b) in arcs {
         let span = b - a;
-        let alike = |s: f64| {
-            (s - span).abs() <= SAME_SPAN && mass_mesh_elements(s) == mass_mesh_elements(span)
-        };
+        let alike =
+            |s: f64| (s - span).abs() <= SAME_SPAN && mesh_elements(s) == mesh_elements(span);
         let from_zero = match spans.iter().find(|(s, _)| alike(*s)) {
             Some((_, m)) => *m,
             None => {
@@ -262,8 +219,12 @@ pub fn arc_masses(
 /// The ring nodes' angles (rad, ascending from the actuator's upper point
 /// at π/2, within [π/2, π/2 + 2π)): the `attachments` (any angles; those
 /// within `same` rad of another merge) and extra nodes splitting every gap
-/// wider than [`MAX_ARC`] evenly.
-pub fn ring_node_angles(attachments: &[f64], same: f64) -> Vec<f64> {
+/// evenly into `pieces(gap)` arcs ([`super::arc_pieces`]).
+pub fn ring_node_angles(
+    attachments: &[f64],
+    same: f64,
+    mut pieces: impl FnMut(f64) -> Result<usize>,
+) -> Result<Vec<f64>> {
     let start = PI / 2.0;
     let mut fixed: Vec<f64> = attachments
         .iter()
@@ -282,10 +243,10 @@ pub fn ring_node_angles(attachments: &[f64], same: f64) -> Vec<f64> {
     let mut angles = Vec::new();
     for (i, &a) in fixed.iter().enumerate() {
         let b = fixed.get(i + 1).copied().unwrap_or(start + 2.0 * PI);
-        let pieces = ((b - a) / MAX_ARC - 1e-9).ceil().max(1.0) as usize;
-        angles.extend((0..pieces).map(|k| a + (b - a) * k as f64 / pieces as f64));
+        let count = pieces(b - a)?.max(1);
+        angles.extend((0..count).map(|k| a + (b - a) * k as f64 / count as f64));
     }
-    angles
+    Ok(angles)
 }
 
 /// The ring's arcs between its nodes at `angles` (ascending, one turn):

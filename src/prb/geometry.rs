@@ -230,20 +230,63 @@ fn ring_arcs<'a>(
     })
 }
 
-/// The largest bending moment at the ring super-element's nodes in
-/// configuration `q`, N m (the arcs' end moments; a ring loaded only at
-/// its nodes bends most at a node or where its moment turns within an
-/// arc, which the nodes every 45° at most sample); `None` for a mechanism
-/// without the super-element.
+/// The largest bending moment along the ring super-element in
+/// configuration `q`, N m; `None` for a mechanism without the
+/// super-element. Between its nodes an arc carries no load but its own
+/// inertia, which its Guyan mass leaves to the nodes, so its moment is the
+/// statics of its end forces ([`arc_peak_moment`]): the peak lies at a node
+/// or where the moment turns within an arc.
 pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
-    mech.ring_element.as_ref()?;
-    let moment = ring_arcs(mech, q)
-        .map(|(law, x0, u)| {
-            let f = corotational_force(&law, x0, &u);
-            f[2].abs().max(f[5].abs())
+    let ring = mech.ring_element.as_ref()?;
+    let n = ring.nodes.len();
+    let moment = ring
+        .arc_bodies()
+        .enumerate()
+        .map(|(i, (a, b, arc))| {
+            let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
+            let (ends, u) = beam_ends(mech, q, (a, pa), (Some(b), pb));
+            let f = corotational_force(&arc.law(), [pa, pb], &u);
+            let start = ring.nodes[i].angle;
+            let next = ring.nodes[(i + 1) % n].angle;
+            let end = if next > start {
+                next
+            } else {
+                next + 2.0 * std::f64::consts::PI
+            };
+            // The arc turns with its chord; its shape stays the rest arc's.
+            let chord = |p: [[f64; 2]; 2]| (p[1][1] - p[0][1]).atan2(p[1][0] - p[0][0]);
+            let turn = chord(ends) - chord([pa, pb]);
+            arc_peak_moment(pa[0].hypot(pa[1]), (start, end), turn, &f)
         })
         .fold(0.0, f64::max);
     Some(moment)
+}
+
+/// The largest |M| along a ring arc of `radius` (m) from angle `a` to `b`
+/// (rad, the arc's rest angles about the ring's centre) turned by `turn`
+/// rad, held by the end forces `f` (Fx, Fy, M on its first end, then on its
+/// second; N, N m, world axes), N m. Cut at ψ, the piece from ψ to b is held
+/// by the second end's forces: M(ψ) = M_b + d(ψ) × F_b, d = p_b − p(ψ).
+/// With G = F_b turned back by `turn` into the rest arc's axes,
+/// M(ψ) = C + A cos ψ + B sin ψ, A = −R G_y, B = R G_x, whose extremes lie
+/// at the ends or at ψ = atan2(B, A) and that plus π.
+pub fn arc_peak_moment(radius: f64, (a, b): (f64, f64), turn: f64, f: &SVector<f64, 6>) -> f64 {
+    let (s, c) = turn.sin_cos();
+    let g = [c * f[3] + s * f[4], -s * f[3] + c * f[4]];
+    let (ca, sa) = (-radius * g[1], radius * g[0]);
+    let constant = f[5] + radius * b.cos() * g[1] - radius * b.sin() * g[0];
+    let moment = |psi: f64| (constant + ca * psi.cos() + sa * psi.sin()).abs();
+    let mut peak = moment(a).max(moment(b));
+    let turning = sa.atan2(ca);
+    for k in -2..=2 {
+        for extreme in [turning, turning + std::f64::consts::PI] {
+            let psi = extreme + 2.0 * std::f64::consts::PI * f64::from(k);
+            if psi > a && psi < b {
+                peak = peak.max(moment(psi));
+            }
+        }
+    }
+    peak
 }
 
 /// Where a mechanism's strain energy sits in a configuration, J.
@@ -316,4 +359,41 @@ pub fn strain_energies(mech: &Mechanism, q: &DVector<f64>) -> StrainEnergies {
         out.ring += e;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Timoshenko's ring under a diametral load P (along y, at ±90°):
+    /// M(ψ) = P R (1/π − ½ cos ψ) from the equator, held at ψ = 60° by the
+    /// ring's constant internal force (0, P/2). The arc from −60° to 60°
+    /// bends most at the equator, P R (½ − 1/π), where no node is; and so
+    /// turned by 0.3 rad with its forces.
+    #[test]
+    fn an_arcs_peak_moment_can_lie_between_its_nodes() {
+        let (p, r) = (2.0, 0.015);
+        let b = std::f64::consts::FRAC_PI_3;
+        let at_b = p * r * (1.0 / std::f64::consts::PI - 0.5 * b.cos());
+        let equator = p * r * (0.5 - 1.0 / std::f64::consts::PI);
+        for turn in [0.0_f64, 0.3] {
+            let (s, c) = turn.sin_cos();
+            let force = [-s * 0.5 * p, c * 0.5 * p];
+            let f = SVector::<f64, 6>::from([0.0, 0.0, 0.0, force[0], force[1], at_b]);
+            let peak = arc_peak_moment(r, (-b, b), turn, &f);
+            assert!(
+                (peak - equator).abs() < 1e-12 * equator,
+                "{peak} vs {equator}"
+            );
+        }
+        // Over the loaded half, from −90° to 90°, the load points bend most.
+        let f =
+            SVector::<f64, 6>::from([0.0, 0.0, 0.0, 0.0, 0.5 * p, p * r / std::f64::consts::PI]);
+        let peak = arc_peak_moment(r, (-2.0 * b * 0.75, 2.0 * b * 0.75), 0.0, &f);
+        let load_point = p * r / std::f64::consts::PI;
+        assert!(
+            (peak - load_point).abs() < 1e-12 * load_point,
+            "{peak} vs {load_point}"
+        );
+    }
 }

@@ -4,6 +4,7 @@ use std::fmt::Write as _;
 
 use serde_json::json;
 
+use crate::analysis::prb_mechanism;
 use crate::design::Design;
 use crate::error::{Error, Result};
 use crate::mechanism::Mechanism;
@@ -17,10 +18,11 @@ pub struct MechanismReport {
     pub mechanism: Mechanism,
 }
 
-/// Builds the PRB mechanism of `design`.
+/// Builds the PRB mechanism of `design`: the one its analyses solve
+/// ([`prb_mechanism`]).
 pub fn mechanism(design: &Design) -> Result<MechanismReport> {
     Ok(MechanismReport {
-        mechanism: Mechanism::from_design(design)?,
+        mechanism: prb_mechanism(design)?,
     })
 }
 
@@ -49,10 +51,20 @@ impl Report for MechanismReport {
                     "ring arc stiffness": "N/m, N/rad, N m/rad on the chord's stretch and the two ends' rotations from the chord",
                     "ring arc mass": "kg, kg m, kg m^2 on (x, y, phi) of its two nodes",
                     "axial_stiffness": "N", "bending_stiffness": "N m^2",
-                    "damping_coefficient": "N s/m", "force": "N", "angle": "rad", "frequency": "Hz",
+                    "damping_coefficient": "N s/m", "force": "N", "angle": "rad",
+                    "frequency": "Hz (ring_element's band_hz and fixed_interface_hz too)",
                     "body index": "position in bodies; body_b null is the ground"
                 }),
             );
+            if let (Some(ring), Some(element)) = (
+                &mech.ring_element,
+                obj.get_mut("ring_element").and_then(|v| v.as_object_mut()),
+            ) {
+                element.insert(
+                    "fixed_interface_hz".to_owned(),
+                    json!(ring.fixed_interface_hz()?),
+                );
+            }
             obj.insert("coordinates".to_owned(), json!(mech.coordinate_count()));
             obj.insert("constraints".to_owned(), json!(mech.constraint_count()));
         }
@@ -122,10 +134,16 @@ fn force_elements(out: &mut String, mech: &Mechanism) {
     if let Some(ring) = &mech.ring_element {
         let _ = writeln!(
             out,
-            "ring super-element {}: {} nodes, {} arcs",
+            "ring super-element {}: {} nodes, {} arcs, lowest clamped arc mode {:.0} Hz{}",
             ring.name,
             ring.nodes.len(),
-            ring.arcs.len()
+            ring.arcs.len(),
+            ring.fixed_interface_hz().unwrap_or(f64::NAN),
+            if ring.band_hz > 0.0 {
+                format!(" (nodes spaced for {:.0} Hz)", ring.band_hz)
+            } else {
+                String::new()
+            }
         );
     }
     for c in &mech.connectors {

@@ -1,0 +1,357 @@
+//! A ring arc as a mesh of straight beams (docs/model.md §12): its
+//! consistent mass on its two nodes, and its fixed-interface modes (the arc
+//! clamped at both nodes). The mass comes from the arc's static shapes
+//! (Guyan), which holds while the ring moves well below the arcs' own
+//! clamped modes; the ring's nodes are spaced so that every arc's lowest
+//! clamped mode lies above the band the model must resolve ([`arc_pieces`]).
+//!
+//! The beams have the ring's section, cubic transverse and linear axial
+//! interpolation. Their stiffness and mass are banded (three coordinates a
+//! node, so five entries below the diagonal), which makes every step here
+//! linear in the mesh's size: the condensation's solves, and the band
+//! Cholesky factor of K − ω² M that tells whether any clamped mode lies
+//! below ω (Sylvester's law of inertia: none does exactly where K − ω² M is
+//! positive definite). The lowest mode comes from inverse iteration, its
+//! Rayleigh quotient then certified by that test.
+
+use std::f64::consts::PI;
+
+use crate::error::{Error, Result};
+use crate::fe::{Section, consistent_mass, corotational};
+
+/// The straight beams of [`ArcMesh`]'s mesh along an arc of `span` rad.
+pub(super) fn mesh_elements(span: f64) -> usize {
+    ((span * MESH_PER_RADIAN).ceil() as usize).max(MIN_MESH)
+}
+
+/// Entries of a band row: the diagonal and the five below it.
+const BAND: usize = 6;
+
+/// The fewest beams in an arc's mesh: eight cubic beams put a clamped
+/// beam's lowest mode within 10⁻⁴ of the Euler–Bernoulli value.
+const MIN_MESH: usize = 8;
+
+/// The beams per radian of arc in the mesh (one per 5°).
+const MESH_PER_RADIAN: f64 = 36.0 / PI;
+
+/// Inverse iteration stops when the Rayleigh quotient moves by less than
+/// this share of itself.
+const RAYLEIGH_TOLERANCE: f64 = 1e-12;
+
+/// Inverse iterations at most.
+const MAX_ITERATIONS: usize = 500;
+
+/// The most pieces [`arc_pieces`] splits a gap into (a node every 0.1° of
+/// a half turn): a band that asks for more is not a ring's.
+const MAX_PIECES: usize = 1800;
+
+/// A symmetric band matrix: row i holds A(i, i − d) for d in 0..6.
+#[derive(Debug, Clone, PartialEq)]
+struct Banded(Vec<[f64; BAND]>);
+
+impl Banded {
+    fn zeros(n: usize) -> Banded {
+        Banded(vec![[0.0; BAND]; n])
+    }
+
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// A x into `out`.
+    fn mul(&self, x: &[f64], out: &mut [f64]) {
+        let n = self.len();
+        for i in 0..n {
+            let row = &self.0[i];
+            let mut s = row[0] * x[i];
+            for d in 1..BAND.min(i + 1) {
+                s += row[d] * x[i - d];
+            }
+            for d in 1..BAND.min(n - i) {
+                s += self.0[i + d][d] * x[i + d];
+            }
+            out[i] = s;
+        }
+    }
+
+    /// Factors A = L Lᵀ in place (L's band in A's); `false` where A is not
+    /// positive definite.
+    fn cholesky(&mut self) -> bool {
+        let n = self.len();
+        for i in 0..n {
+            let first = i.saturating_sub(BAND - 1);
+            for j in first..=i {
+                let mut s = self.0[i][i - j];
+                for k in first..j {
+                    s -= self.0[i][i - k] * self.0[j][j - k];
+                }
+                if i == j {
+                    if !(s > 0.0 && s.is_finite()) {
+                        return false;
+                    }
+                    self.0[i][0] = s.sqrt();
+                } else {
+                    self.0[i][i - j] = s / self.0[j][0];
+                }
+            }
+        }
+        true
+    }
+
+    /// Solves L Lᵀ x = b in place, `self` holding L.
+    fn solve(&self, x: &mut [f64]) {
+        let n = self.len();
+        for i in 0..n {
+            let mut s = x[i];
+            for d in 1..BAND.min(i + 1) {
+                s -= self.0[i][d] * x[i - d];
+            }
+            x[i] = s / self.0[i][0];
+        }
+        for i in (0..n).rev() {
+            let mut s = x[i];
+            for d in 1..BAND.min(n - i) {
+                s -= self.0[i + d][d] * x[i + d];
+            }
+            x[i] = s / self.0[i][0];
+        }
+    }
+}
+
+/// An arc of a ring as a mesh of straight beams, banded: its stiffness
+/// (N/m, N/rad, N m/rad) and consistent mass (kg, kg m, kg m²) on (x, y, φ)
+/// of every mesh node, the arc's two end nodes first and last, and the
+/// interior's (the arc clamped at both ends). Its exact mass ρA R (b − a),
+/// which the straight beams' chords miss by under 10⁻⁴, scales the
+/// condensed mass.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArcMesh {
+    stiffness: Banded,
+    mass: Banded,
+    /// K and M of the interior (all but the end nodes' coordinates).
+    interior_stiffness: Banded,
+    interior_mass: Banded,
+    /// The arc's mass over the beams', ρA R (b − a) / (ρA Σ chords).
+    mass_scale: f64,
+}
+
+impl ArcMesh {
+    /// The arc from angle `a` to `b` (rad, b > a, at most a turn) of a ring
+    /// of `radius` m and `section`, meshed with one beam per 5° and at least
+    /// eight. `None` for a span out of that range.
+    pub fn new(section: &Section, radius: f64, a: f64, b: f64) -> Option<ArcMesh> {
+        let span = b - a;
+        if !(span > 0.0 && span <= 2.0 * PI + 1e-12 && radius > 0.0) {
+            return None;
+        }
+        let elements = mesh_elements(span);
+        let node = |k: usize| {
+            let psi = a + span * k as f64 / elements as f64;
+            [radius * psi.cos(), radius * psi.sin()]
+        };
+        let n = 3 * (elements + 1);
+        let mut stiffness = Banded::zeros(n);
+        let mut mass = Banded::zeros(n);
+        let mut chords = 0.0;
+        for e in 0..elements {
+            let x0 = [node(e), node(e + 1)];
+            let d = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
+            let length = d[0].hypot(d[1]);
+            chords += length;
+            let (_, ke) = corotational(section, x0, &nalgebra::SVector::zeros());
+            let me = consistent_mass(section, length, d[1].atan2(d[0]));
+            for r in 0..6 {
+                for c in 0..=r {
+                    let (i, j) = (3 * e + r, 3 * e + c);
+                    stiffness.0[i][i - j] += ke[(r, c)];
+                    mass.0[i][i - j] += me[(r, c)];
+                }
+            }
+        }
+        let interior = |full: &Banded| {
+            let rows = n - 6;
+            let mut out = Banded::zeros(rows);
+            for i in 0..rows {
+                for d in 0..BAND.min(i + 1) {
+                    out.0[i][d] = full.0[i + 3][d];
+                }
+            }
+            out
+        };
+        Some(ArcMesh {
+            interior_stiffness: interior(&stiffness),
+            interior_mass: interior(&mass),
+            stiffness,
+            mass,
+            mass_scale: radius * span / chords,
+        })
+    }
+
+    /// The arc's consistent mass on its two end nodes (x, y, φ of the node
+    /// at `a`, then of the node at `b`; kg, kg m, kg m²): the mesh's mass
+    /// with the interior following the ends statically (Guyan,
+    /// M_c = Tᵀ M T, T = [I; −K_ii⁻¹ K_ib]), scaled to the arc's exact mass.
+    pub fn condensed_mass(&self) -> Result<[[f64; 6]; 6]> {
+        let n = self.stiffness.len();
+        let mut factor = self.interior_stiffness.clone();
+        if !factor.cholesky() {
+            return Err(Error::Solver(
+                "a ring arc's interior is not held by its ends".to_owned(),
+            ));
+        }
+        // The static shapes: column c is the mesh's displacement for a unit
+        // displacement of end coordinate c, the interior following.
+        let ends = [0, 1, 2, n - 3, n - 2, n - 1];
+        let mut shapes = Vec::with_capacity(6);
+        let mut column = vec![0.0; n];
+        for &end in &ends {
+            column.iter_mut().for_each(|v| *v = 0.0);
+            column[end] = 1.0;
+            let mut k_column = vec![0.0; n];
+            self.stiffness.mul(&column, &mut k_column);
+            let mut interior: Vec<f64> = k_column[3..n - 3].iter().map(|v| -v).collect();
+            factor.solve(&mut interior);
+            column[3..n - 3].copy_from_slice(&interior);
+            shapes.push(column.clone());
+        }
+        let mut full = [[0.0; 6]; 6];
+        let mut m_shape = vec![0.0; n];
+        for (c, shape) in shapes.iter().enumerate() {
+            self.mass.mul(shape, &mut m_shape);
+            for (row, other) in full.iter_mut().zip(&shapes) {
+                row[c] =
+                    self.mass_scale * other.iter().zip(&m_shape).map(|(x, y)| x * y).sum::<f64>();
+            }
+        }
+        let out: [[f64; 6]; 6] =
+            std::array::from_fn(|r| std::array::from_fn(|c| 0.5 * (full[r][c] + full[c][r])));
+        if !out.iter().flatten().all(|v| v.is_finite()) {
+            return Err(Error::Solver(
+                "the ring arc's mass is not finite".to_owned(),
+            ));
+        }
+        Ok(out)
+    }
+
+    /// Whether every clamped mode lies above `omega` (rad/s): K − ω² M
+    /// positive definite.
+    pub fn modes_above(&self, omega: f64) -> bool {
+        let s = omega * omega;
+        let mut a = self.interior_stiffness.clone();
+        for (row, m) in a.0.iter_mut().zip(&self.interior_mass.0) {
+            for (x, y) in row.iter_mut().zip(m) {
+                *x -= s * y;
+            }
+        }
+        a.cholesky()
+    }
+
+    /// The lowest clamped mode's frequency, Hz: inverse iteration's
+    /// Rayleigh quotient, certified by [`ArcMesh::modes_above`] just below
+    /// it (else found by bisection on that test).
+    pub fn fundamental_hz(&self) -> Result<f64> {
+        let n = self.interior_stiffness.len();
+        let mut factor = self.interior_stiffness.clone();
+        if !factor.cholesky() {
+            return Err(Error::Solver(
+                "a ring arc clamped at both ends is not held".to_owned(),
+            ));
+        }
+        // A start with a share of every mode: no symmetry of the arc's.
+        let mut x: Vec<f64> = (0..n)
+            .map(|i| 1.0 + (i as f64 * 0.618_034).fract())
+            .collect();
+        let mut mx = vec![0.0; n];
+        let mut my = vec![0.0; n];
+        let mut rayleigh = f64::INFINITY;
+        for _ in 0..MAX_ITERATIONS {
+            self.interior_mass.mul(&x, &mut mx);
+            let mut y = mx.clone();
+            factor.solve(&mut y);
+            self.interior_mass.mul(&y, &mut my);
+            let ymy: f64 = y.iter().zip(&my).map(|(a, b)| a * b).sum();
+            let ymx: f64 = y.iter().zip(&mx).map(|(a, b)| a * b).sum();
+            if !(ymy > 0.0 && ymy.is_finite()) {
+                break;
+            }
+            let next = ymx / ymy;
+            let scale = ymy.sqrt().recip();
+            x = y.into_iter().map(|v| v * scale).collect();
+            let settled = (rayleigh - next).abs() <= RAYLEIGH_TOLERANCE * next;
+            rayleigh = next;
+            if settled {
+                break;
+            }
+        }
+        let omega = rayleigh.max(0.0).sqrt();
+        if omega.is_finite() && self.modes_above(omega * (1.0 - 1e-9)) {
+            return Ok(omega / (2.0 * PI));
+        }
+        // Inverse iteration settled on a higher mode (or not at all):
+        // bisect on the inertia test between 0 and where it fails.
+        let mut high = if omega.is_finite() && omega > 0.0 {
+            omega
+        } else {
+            1.0
+        };
+        while self.modes_above(high) {
+            high *= 2.0;
+            if !high.is_finite() {
+                return Err(Error::Solver(
+                    "a ring arc's clamped modes could not be bracketed".to_owned(),
+                ));
+            }
+        }
+        let mut low = 0.0;
+        for _ in 0..200 {
+            let mid = 0.5 * (low + high);
+            if self.modes_above(mid) {
+                low = mid;
+            } else {
+                high = mid;
+            }
+            if high - low <= 1e-12 * high {
+                break;
+            }
+        }
+        Ok(0.5 * (low + high) / (2.0 * PI))
+    }
+}
+
+/// The lowest clamped (fixed-interface) mode of the arc of `span` rad of a
+/// ring of `radius` m and `section`, Hz.
+pub fn arc_fixed_interface_hz(section: &Section, radius: f64, span: f64) -> Result<f64> {
+    ArcMesh::new(section, radius, 0.0, span)
+        .ok_or_else(|| Error::invalid("ring", span, "an arc's span must be in (0, 2π] rad"))?
+        .fundamental_hz()
+}
+
+/// The fewest equal arcs into which a gap of `span` rad between two ring
+/// nodes splits so that each is at most `widest` rad and its lowest clamped
+/// mode lies at or above `band_hz` (Hz; none asked at 0).
+pub fn arc_pieces(
+    section: &Section,
+    radius: f64,
+    span: f64,
+    widest: f64,
+    band_hz: f64,
+) -> Result<usize> {
+    let mut pieces = ((span / widest - 1e-9).ceil() as usize).max(1);
+    if band_hz.is_nan() || band_hz <= 0.0 {
+        return Ok(pieces);
+    }
+    let omega = 2.0 * PI * band_hz;
+    while pieces <= MAX_PIECES {
+        let arc = ArcMesh::new(section, radius, 0.0, span / pieces as f64)
+            .ok_or_else(|| Error::invalid("ring", span, "an arc's span must be in (0, 2π] rad"))?;
+        if arc.modes_above(omega) {
+            return Ok(pieces);
+        }
+        pieces += 1;
+    }
+    Err(Error::invalid(
+        "ring",
+        band_hz,
+        "the ring's arcs cannot resolve this band (Hz) with a node every 0.1°",
+    ))
+}
