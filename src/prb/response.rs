@@ -4,6 +4,7 @@
 //! amplitudes of the outputs a designer reads ([`Harmonic`]) are what this
 //! layer gives; `analysis` turns them into amplitudes, phases and sweeps.
 
+use std::cell::Cell;
 use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector};
@@ -212,6 +213,19 @@ pub struct ModalResponse {
     /// capacitance's upper triangle by rows, its right-hand side, then per
     /// output its direct term and its r coupling terms.
     moments: DMatrix<f64>,
+    /// Work space of [`ModalResponse::at`], taken and put back by each
+    /// call, so that a sweep allocates once.
+    scratch: Cell<Scratch>,
+}
+
+/// [`ModalResponse::at`]'s work space: 1/dᵢ (and the series' powers of
+/// ω²), the moments, the capacitance and its right-hand side.
+#[derive(Default)]
+struct Scratch {
+    inverse: Vec<f64>,
+    sums: Vec<f64>,
+    capacitance: Vec<Complex64>,
+    rhs: Vec<Complex64>,
 }
 
 impl ModalResponse {
@@ -273,6 +287,7 @@ impl ModalResponse {
             root: root.is_some(),
             tip: tip.is_some(),
             moments,
+            scratch: Cell::default(),
         })
     }
 
@@ -299,10 +314,18 @@ impl ModalResponse {
         // Without damping zᵢ = gᵢ/dᵢ is exact, up to dᵢ = 0.
         let near = if self.rank > 0 { NEAR_RESONANCE } else { 0.0 };
         let columns = moments.ncols();
-        let mut inverse = Vec::with_capacity(columns);
+        let mut scratch = self.scratch.take();
+        let Scratch {
+            inverse,
+            sums,
+            capacitance: t,
+            rhs: y,
+        } = &mut scratch;
+        inverse.clear();
         for &l in exact {
             let d = l - w2;
             if d.abs() <= near * l.max(w2) {
+                self.scratch.set(scratch);
                 return None;
             }
             inverse.push(1.0 / d);
@@ -312,12 +335,22 @@ impl ModalResponse {
             inverse.push(power);
             power *= w2;
         }
-        let sums = moments * DVector::from_vec(inverse);
+        // sums = moments · inverse, column by column (the matrix is stored
+        // by columns).
+        let rows = moments.nrows();
+        sums.clear();
+        sums.resize(rows, 0.0);
+        for (column, &w) in moments.as_slice().chunks_exact(rows).zip(inverse.iter()) {
+            for (s, m) in sums.iter_mut().zip(column) {
+                *s += w * m;
+            }
+        }
         let r = self.rank;
         let triangle = r * (r + 1) / 2;
         // The capacitance I/(iω) + Uᵀ D⁻¹ U (by rows) and its right-hand
         // side, which the solve turns into y.
-        let mut t = vec![Complex64::new(0.0, 0.0); r * r];
+        t.clear();
+        t.resize(r * r, Complex64::new(0.0, 0.0));
         let mut next = 0;
         for a in 0..r {
             t[a * r + a] = Complex64::new(sums[next], -1.0 / omega);
@@ -328,10 +361,10 @@ impl ModalResponse {
             }
             next += r - a;
         }
-        let mut y: Vec<Complex64> = (0..r)
-            .map(|a| Complex64::new(force * sums[triangle + a], 0.0))
-            .collect();
-        if !solve_complex_in_place(&mut t, &mut y) {
+        y.clear();
+        y.extend((0..r).map(|a| Complex64::new(force * sums[triangle + a], 0.0)));
+        if !solve_complex_in_place(t, y) {
+            self.scratch.set(scratch);
             return None;
         }
         let output = |o: usize| -> Complex64 {
@@ -340,10 +373,12 @@ impl ModalResponse {
             Complex64::new(force * sums[base], 0.0) - coupling
         };
         let tip_first = 1 + usize::from(self.root);
-        Some(Harmonic {
+        let harmonic = Harmonic {
             root: self.root.then(|| output(1)),
             stroke: output(0),
             tip: self.tip.then(|| [output(tip_first), output(tip_first + 1)]),
-        })
+        };
+        self.scratch.set(scratch);
+        Some(harmonic)
     }
 }
