@@ -206,38 +206,22 @@ fn find_peak(
         return Ok(None);
     }
     let amp = |f: f64| -> Result<f64> { Ok(primary(has_wings, &eval(f)?)) };
-    // Golden-section search for the maximum between the neighbouring grid points.
+    // The maximum between the neighbouring grid points, by Brent's method.
     let lo_edge = sweep[best].frequency_hz - step;
-    let mut a = lo_edge.max(sweep[0].frequency_hz).max(1e-9);
-    let mut b = (sweep[best].frequency_hz + step).min(sweep[sweep.len() - 1].frequency_hz);
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    let mut c = b - g * (b - a);
-    let mut d = a + g * (b - a);
-    let (mut fc, mut fd) = (amp(c)?, amp(d)?);
-    for _ in 0..60 {
-        if fc > fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = amp(c)?;
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = amp(d)?;
-        }
-        if b - a < 1e-10 * b {
-            break;
-        }
-    }
-    let f_peak = 0.5 * (a + b);
+    let a = lo_edge.max(sweep[0].frequency_hz).max(1e-9);
+    let b = (sweep[best].frequency_hz + step).min(sweep[sweep.len() - 1].frequency_hz);
+    let f_peak = brent_maximum(&amp, a, b)?;
     let at_peak = eval(f_peak)?;
     let peak_amp = primary(has_wings, &at_peak);
     let target = peak_amp / SQRT_2;
-    let lower = half_power(f_peak, target, -1.0, &amp)?;
-    let upper = half_power(f_peak, target, 1.0, &amp)?;
+    // The sweep's own points bracket each half-power point where it
+    // reaches that far.
+    let grid: Vec<(f64, f64)> = sweep
+        .iter()
+        .map(|p| (p.frequency_hz, primary(has_wings, p)))
+        .collect();
+    let lower = half_power((f_peak, peak_amp), target, -1.0, &amp, &grid)?;
+    let upper = half_power((f_peak, peak_amp), target, 1.0, &amp, &grid)?;
     let quality_factor = match (lower, upper) {
         (Some(f1), Some(f2)) if f2 > f1 => Some(f_peak / (f2 - f1)),
         _ => None,
@@ -255,42 +239,166 @@ fn find_peak(
     }))
 }
 
-/// The frequency on one side (`dir` = ±1) of the peak where the response
-/// falls to `target`, by bracketing outwards and bisection.
+/// Relative tolerance of the peak's frequency: √ε, the most a maximum's
+/// place can be known to (the response is flat to round-off within it).
+const PEAK_TOLERANCE: f64 = 1.5e-8;
+
+/// Relative tolerance of a half-power frequency.
+const HALF_POWER_TOLERANCE: f64 = 1e-12;
+
+/// The maximum of `amp` on [a, b] (Hz), by Brent's method (parabolic
+/// interpolation safeguarded by golden sections; Brent 1973, ch. 5), to
+/// [`PEAK_TOLERANCE`].
+fn brent_maximum(amp: &dyn Fn(f64) -> Result<f64>, mut a: f64, mut b: f64) -> Result<f64> {
+    let golden = 0.5 * (3.0 - 5f64.sqrt());
+    let f = |x: f64| -> Result<f64> { Ok(-amp(x)?) };
+    let mut x = a + golden * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = f(x)?;
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e) = (0.0_f64, 0.0_f64);
+    for _ in 0..100 {
+        let m = 0.5 * (a + b);
+        let tol = PEAK_TOLERANCE * x.abs() + 1e-300;
+        let t2 = 2.0 * tol;
+        if (x - m).abs() <= t2 - 0.5 * (b - a) {
+            break;
+        }
+        let mut parabolic = false;
+        if e.abs() > tol {
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            let previous = e;
+            e = d;
+            if p.abs() < (0.5 * q * previous).abs() && p > q * (a - x) && p < q * (b - x) {
+                d = p / q;
+                let u = x + d;
+                if u - a < t2 || b - u < t2 {
+                    d = if x < m { tol } else { -tol };
+                }
+                parabolic = true;
+            }
+        }
+        if !parabolic {
+            e = if x < m { b - x } else { a - x };
+            d = golden * e;
+        }
+        let u = if d.abs() >= tol {
+            x + d
+        } else if d > 0.0 {
+            x + tol
+        } else {
+            x - tol
+        };
+        let fu = f(u)?;
+        if fu <= fx {
+            if u < x {
+                b = x;
+            } else {
+                a = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    Ok(x)
+}
+
+/// The frequency on one side (`dir` = ±1) of the peak (its frequency and
+/// amplitude) where the response falls to `target`: bracketed by the sweep's points (`grid`: frequency,
+/// amplitude) where they reach past it, else by stepping outwards, then
+/// found by the Illinois variant of regula falsi to
+/// [`HALF_POWER_TOLERANCE`].
 fn half_power(
-    f_peak: f64,
+    (f_peak, peak_amp): (f64, f64),
     target: f64,
     dir: f64,
     amp: &dyn Fn(f64) -> Result<f64>,
+    grid: &[(f64, f64)],
 ) -> Result<Option<f64>> {
-    let mut inner = f_peak;
-    let mut offset = 1e-3 * f_peak;
+    // (frequency, amplitude − target) on either side of the crossing.
+    let mut inner = (f_peak, peak_amp - target);
     let mut outer = None;
-    for _ in 0..40 {
-        let f = f_peak + dir * offset;
-        if f <= 0.0 {
+    let beyond = grid.iter().filter(|(f, _)| dir * (f - f_peak) > 0.0);
+    let outward: Vec<&(f64, f64)> = if dir > 0.0 {
+        beyond.collect()
+    } else {
+        beyond.rev().collect()
+    };
+    for &&(f, a) in &outward {
+        if a < target {
+            outer = Some((f, a - target));
             break;
         }
-        if amp(f)? < target {
-            outer = Some(f);
-            break;
+        inner = (f, a - target);
+    }
+    if outer.is_none() {
+        let mut offset = (inner.0 - f_peak).abs().max(1e-3 * f_peak);
+        for _ in 0..40 {
+            let f = f_peak + dir * offset;
+            if f <= 0.0 {
+                break;
+            }
+            let g = amp(f)? - target;
+            if g < 0.0 {
+                outer = Some((f, g));
+                break;
+            }
+            inner = (f, g);
+            offset *= 2.0;
         }
-        inner = f;
-        offset *= 2.0;
     }
     let Some(mut outer) = outer else {
         return Ok(None);
     };
-    for _ in 0..80 {
-        let mid = 0.5 * (inner + outer);
-        if amp(mid)? < target {
-            outer = mid;
-        } else {
-            inner = mid;
-        }
-        if (outer - inner).abs() < 1e-12 * f_peak {
+    // Illinois: a false position that keeps the same end twice halves the
+    // other end's value, so both ends close in.
+    let mut kept = 0;
+    let mut estimate = 0.5 * (inner.0 + outer.0);
+    for _ in 0..200 {
+        if (outer.0 - inner.0).abs() < HALF_POWER_TOLERANCE * f_peak {
             break;
         }
+        let next = (inner.0 * outer.1 - outer.0 * inner.1) / (outer.1 - inner.1);
+        if !next.is_finite() {
+            break;
+        }
+        let settled = (next - estimate).abs() < HALF_POWER_TOLERANCE * f_peak;
+        estimate = next;
+        let g = amp(next)? - target;
+        if g >= 0.0 {
+            inner = (next, g);
+            if kept == 1 {
+                outer.1 *= 0.5;
+            }
+            kept = 1;
+        } else {
+            outer = (next, g);
+            if kept == -1 {
+                inner.1 *= 0.5;
+            }
+            kept = -1;
+        }
+        if settled || g == 0.0 {
+            return Ok(Some(next));
+        }
     }
-    Ok(Some(0.5 * (inner + outer)))
+    Ok(Some(estimate))
 }
