@@ -300,9 +300,19 @@ impl Transient {
         let mut b = DVector::zeros(n + m);
         b.rows_mut(0, n).copy_from(&self.forces);
         b.rows_mut(n, m).copy_from(&g);
-        let x = a.lu().solve(&b).ok_or_else(|| {
-            Error::Mechanism("singular constraint Jacobian at the initial state".to_owned())
-        })?;
+        // The iteration matrix's sparse pattern holds the mass's and the
+        // Jacobian's: factor there first, densely only where a pivot fails.
+        let mut sparse = SparseLu::default();
+        let mut x = DVector::zeros(n + m);
+        let factored = sparse.factor(&self.symbolic, &a);
+        if factored {
+            sparse.solve(&self.symbolic, &b, &mut x);
+        }
+        if !(factored && x.iter().all(|v| v.is_finite())) {
+            x = a.lu().solve(&b).ok_or_else(|| {
+                Error::Mechanism("singular constraint Jacobian at the initial state".to_owned())
+            })?;
+        }
         self.acc.copy_from(&x.rows(0, n));
         self.lambda.copy_from(&x.rows(n, m));
         self.a.copy_from(&self.acc);
