@@ -370,12 +370,25 @@ fn an_arcs_banded_mass_equals_the_dense_condensation() {
 
 /// A gap splits into the fewest arcs whose clamped modes lie at or above
 /// the band: with one piece fewer, an arc's mode falls below it; no band
-/// asked, the gap splits only to `MAX_ARC`.
+/// asked, the gap splits only to `MAX_ARC`; a band no arc resolves gets
+/// arcs of `MIN_ARC`, and Design 3 driven at 1 MHz solves with them.
 #[test]
 fn gaps_split_into_the_fewest_arcs_that_resolve_the_band() {
     let (radius, section) = ring_section();
     let gap = PI;
     assert_eq!(arc_pieces(&section, radius, gap, MAX_ARC, 0.0).unwrap(), 2);
+    assert_eq!(
+        arc_pieces(&section, radius, gap, MAX_ARC, 1e12).unwrap(),
+        24
+    );
+    let fast = preset("design3")
+        .unwrap()
+        .with_override("actuator.drive_frequency_hz", "1e6")
+        .unwrap();
+    let lin = Linearised::new(&fast).unwrap();
+    let ring = lin.mechanism.ring_element.as_ref().unwrap();
+    assert!(ring.nodes.len() <= 48 + 10, "{} nodes", ring.nodes.len());
+    assert!(ring.fixed_interface_hz().unwrap() < ring.band_hz);
     for band in [2e3, 1e4, 5e4] {
         let pieces = arc_pieces(&section, radius, gap, MAX_ARC, band).unwrap();
         let hz = |p: usize| arc_fixed_interface_hz(&section, radius, gap / p as f64).unwrap();

@@ -41,9 +41,11 @@ const RAYLEIGH_TOLERANCE: f64 = 1e-12;
 /// Inverse iterations at most.
 const MAX_ITERATIONS: usize = 500;
 
-/// The most pieces [`arc_pieces`] splits a gap into (a node every 0.1° of
-/// a half turn): a band that asks for more is not a ring's.
-const MAX_PIECES: usize = 1800;
+/// The shortest arc [`arc_pieces`] makes, rad (7.5°): a band beyond what
+/// arcs that short resolve (a drive frequency far above the ring's own
+/// modes) gets them, and the ring's modes above their clamped mode stay
+/// coarse. It bounds the model at 48 ring nodes beside the attachments.
+pub const MIN_ARC: f64 = PI / 24.0;
 
 /// A symmetric band matrix: row i holds A(i, i − d) for d in 0..6.
 #[derive(Debug, Clone, PartialEq)]
@@ -328,7 +330,8 @@ pub fn arc_fixed_interface_hz(section: &Section, radius: f64, span: f64) -> Resu
 
 /// The fewest equal arcs into which a gap of `span` rad between two ring
 /// nodes splits so that each is at most `widest` rad and its lowest clamped
-/// mode lies at or above `band_hz` (Hz; none asked at 0).
+/// mode lies at or above `band_hz` (Hz; none asked at 0), but none shorter
+/// than [`MIN_ARC`] (where the band asks for shorter, arcs of about that).
 pub fn arc_pieces(
     section: &Section,
     radius: f64,
@@ -340,8 +343,9 @@ pub fn arc_pieces(
     if band_hz.is_nan() || band_hz <= 0.0 {
         return Ok(pieces);
     }
+    let most = ((span / MIN_ARC - 1e-9).ceil() as usize).max(pieces);
     let omega = 2.0 * PI * band_hz;
-    while pieces <= MAX_PIECES {
+    while pieces < most {
         let arc = ArcMesh::new(section, radius, 0.0, span / pieces as f64)
             .ok_or_else(|| Error::invalid("ring", span, "an arc's span must be in (0, 2π] rad"))?;
         if arc.modes_above(omega) {
@@ -349,9 +353,5 @@ pub fn arc_pieces(
         }
         pieces += 1;
     }
-    Err(Error::invalid(
-        "ring",
-        band_hz,
-        "the ring's arcs cannot resolve this band (Hz) with a node every 0.1°",
-    ))
+    Ok(most)
 }

@@ -426,7 +426,7 @@ impl Mechanism {
     }
 }
 
-pub use arc_mesh::{ArcMesh, arc_fixed_interface_hz, arc_pieces};
+pub use arc_mesh::{ArcMesh, MIN_ARC, arc_fixed_interface_hz, arc_pieces};
 pub use build::{RING_MODAL_MASS_FRACTION, ring_bushing_stiffness, spar_bending_stiffness};
 pub use ring::{
     MAX_ARC, arc_compliance, arc_local_stiffness, arc_mass, arc_masses, arc_stiffness, ring_arcs,

@@ -7,7 +7,7 @@ use serde_json::json;
 use crate::analysis::prb_mechanism;
 use crate::design::Design;
 use crate::error::{Error, Result};
-use crate::mechanism::Mechanism;
+use crate::mechanism::{MIN_ARC, Mechanism};
 
 use super::{Report, json_text};
 
@@ -132,18 +132,24 @@ fn force_elements(out: &mut String, mech: &Mechanism) {
         );
     }
     if let Some(ring) = &mech.ring_element {
+        let clamped = ring.fixed_interface_hz().unwrap_or(f64::NAN);
+        let band = if ring.band_hz <= 0.0 {
+            String::new()
+        } else if clamped >= ring.band_hz {
+            format!(" (nodes spaced for {:.0} Hz)", ring.band_hz)
+        } else {
+            format!(
+                " (nodes spaced for {:.0} Hz as far as arcs of {:.1} deg reach)",
+                ring.band_hz,
+                MIN_ARC.to_degrees()
+            )
+        };
         let _ = writeln!(
             out,
-            "ring super-element {}: {} nodes, {} arcs, lowest clamped arc mode {:.0} Hz{}",
+            "ring super-element {}: {} nodes, {} arcs, lowest clamped arc mode {clamped:.0} Hz{band}",
             ring.name,
             ring.nodes.len(),
             ring.arcs.len(),
-            ring.fixed_interface_hz().unwrap_or(f64::NAN),
-            if ring.band_hz > 0.0 {
-                format!(" (nodes spaced for {:.0} Hz)", ring.band_hz)
-            } else {
-                String::new()
-            }
         );
     }
     for c in &mech.connectors {
