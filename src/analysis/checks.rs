@@ -8,7 +8,8 @@
 //!
 //! - **stress**: the peak surface bending stress 6 M / (w t²) of every
 //!   flexure from the larger of its end moments, and of the ring from the
-//!   largest moment at its nodes, over the steady cycle at the design's drive
+//!   largest moment along it (at a node or between two, from its arcs' end
+//!   forces), over the steady cycle at the design's drive
 //!   frequency and force (the linear model's response, 72 instants) and over
 //!   the nonlinear start-up from rest (0.5 s at the drive frequency, which
 //!   ends in the nonlinear steady cycle where the design's quality factor is
@@ -432,16 +433,17 @@ pub struct SteadyCycle {
     /// connector's; 0 for a pin, whose force is a constraint's).
     pub flexure_force: Vec<f64>,
     /// The ring's peak bending stress over the cycle, Pa (0 without a
-    /// ring): from its arcs' end moments in the attached-ring model, from
-    /// the stroke (Roark) in the paper's.
+    /// ring): from its arcs' end forces, at the nodes and between them, in
+    /// the attached-ring model; from the stroke (Roark) in the paper's.
     pub ring_stress: f64,
     /// Per wing: its root rotation's amplitude, rad.
     pub wing_rotation: Vec<f64>,
 }
 
 /// The ring's peak bending stress in configuration `q` (its `pose`), Pa:
-/// from its arcs' end moments in the attached-ring model, from the stroke
-/// (Roark) in the paper's; `None` without a ring.
+/// from its arcs' end forces, at the nodes and between them, in the
+/// attached-ring model; from the stroke (Roark) in the paper's; `None`
+/// without a ring.
 pub fn ring_bending_stress(mech: &Mechanism, q: &DVector<f64>, pose: &Pose) -> Option<f64> {
     let ring = mech.ring.as_ref()?;
     let stress = ring_peak_moment(mech, q)

@@ -98,24 +98,19 @@ impl Linearised {
     /// clamped mode then lies below [`RING_BAND_RATIO`] times the frequency
     /// of interest (the flapping mode's, or the drive's where higher), it is
     /// built again with its nodes spaced for that band
-    /// ([`Mechanism::from_design_resolving`]). A quadratic drag enters the
+    /// ([`Mechanism::from_design_resolving`]), and the rebuilt model's band
+    /// checked again. A quadratic drag enters the
     /// linear model as the viscous damping that takes the same energy per
     /// cycle in the steady cycle at the drive frequency.
     pub fn new(design: &Design) -> Result<Linearised> {
-        let mechanism = Mechanism::from_design(design)?;
-        let linear = LinearModel::new(&mechanism)?;
-        let modal = modal_analysis(&linear)?;
-        let lowest = modal.elastic().next().map(|m| m.frequency_hz);
-        let interest = interest_hz(&mechanism, modal.flapping_frequency_hz().or(lowest));
-        match ring_band(&mechanism, interest) {
-            None => Linearised::with_modes(mechanism, linear, modal),
-            Some(band) => {
-                let mechanism = Mechanism::from_design_resolving(design, band)?;
-                let linear = LinearModel::new(&mechanism)?;
-                let modal = modal_analysis(&linear)?;
-                Linearised::with_modes(mechanism, linear, modal)
-            }
-        }
+        let (mechanism, (linear, modal)) = band_spaced(design, |mechanism| {
+            let linear = LinearModel::new(mechanism)?;
+            let modal = modal_analysis(&linear)?;
+            let lowest = modal.elastic().next().map(|m| m.frequency_hz);
+            let hz = modal.flapping_frequency_hz().or(lowest);
+            Ok(((linear, modal), hz))
+        })?;
+        Linearised::with_modes(mechanism, linear, modal)
     }
 
     /// [`Linearised::new`] from the mechanism, its linearisation and modes.
@@ -232,36 +227,66 @@ fn interest_hz(mechanism: &Mechanism, modal_hz: Option<f64>) -> f64 {
 
 /// The band (Hz) the attached ring of `mechanism` must be built again to
 /// resolve at the frequency of interest `interest_hz`; `None` where its
-/// arcs already do or it has none.
+/// arcs already do, where it was already spaced for that band or more (as
+/// far as its shortest arcs reach), or where it has none.
 fn ring_band(mechanism: &Mechanism, interest_hz: f64) -> Option<f64> {
     let ring = mechanism.ring_element.as_ref()?;
     let band = RING_BAND_RATIO * interest_hz;
-    (band.is_finite() && !ring.resolves(band)).then_some(band)
+    (band.is_finite() && ring.band_hz < band && !ring.resolves(band)).then_some(band)
+}
+
+/// Most rebuilds of the attached ring for its band: spacing the nodes
+/// moves the frequency of interest a little, so the rebuilt model's band is
+/// checked again.
+const MAX_RING_REBUILDS: usize = 3;
+
+/// `design`'s PRB mechanism and what `solve` makes of it, the attached ring
+/// spaced for its band: built with a node at every attachment, solved, and
+/// built again for [`RING_BAND_RATIO`] times the frequency of interest
+/// while its arcs' clamped modes do not clear that. `solve` returns its
+/// result and the modes' frequency of interest (Hz; `None` without one).
+fn band_spaced<T>(
+    design: &Design,
+    solve: impl Fn(&Mechanism) -> Result<(T, Option<f64>)>,
+) -> Result<(Mechanism, T)> {
+    let mut mechanism = Mechanism::from_design(design)?;
+    let (mut solved, mut hz) = solve(&mechanism)?;
+    for _ in 0..MAX_RING_REBUILDS {
+        let Some(band) = ring_band(&mechanism, interest_hz(&mechanism, hz)) else {
+            break;
+        };
+        mechanism = Mechanism::from_design_resolving(design, band)?;
+        (solved, hz) = solve(&mechanism)?;
+    }
+    Ok((mechanism, solved))
 }
 
 /// The flapping frequency of `design`'s PRB model (the one its options
 /// name), Hz: [`Linearised::flapping_hz`] to the bit, and refused where
 /// [`Linearised::new`] is. Without a quadratic drag to linearise, the mode
 /// shapes are skipped ([`flapping_frequency_hz`]), which is what makes a
-/// map or a tuning of the flapping frequency cheap.
+/// map or a tuning of the flapping frequency cheap. The ring is spaced as
+/// [`Linearised::new`] spaces it, by the same frequencies.
 pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
-    let mechanism = Mechanism::from_design(design)?;
-    let linear = LinearModel::new(&mechanism)?;
-    let quadratic = linear.system.damper_quadratic_coefficients();
-    if quadratic.iter().any(|k| *k != 0.0) {
+    let quadratic = Mechanism::from_design(design)?
+        .dampers
+        .iter()
+        .any(|d| d.quadratic != 0.0);
+    if quadratic {
         return Linearised::new(design)?.flapping_hz();
     }
-    let Some(hz) = flapping_frequency_hz(&linear)? else {
-        // Without a flapping mode the ring is spaced by the lowest
-        // elastic mode, which only the modes give.
-        return Linearised::new(design)?.flapping_hz();
-    };
-    match ring_band(&mechanism, interest_hz(&mechanism, Some(hz))) {
-        None => Ok(hz),
-        Some(band) => {
-            let mechanism = Mechanism::from_design_resolving(design, band)?;
-            flapping_frequency_hz(&LinearModel::new(&mechanism)?)?.ok_or_else(no_flapping_mode)
+    // Without a flapping mode the ring is spaced by the lowest elastic
+    // mode, which only the modes give: then the whole modal analysis.
+    let spaced = band_spaced(design, |mechanism| {
+        let hz = flapping_frequency_hz(&LinearModel::new(mechanism)?)?;
+        match hz {
+            Some(_) => Ok((hz, hz)),
+            None => Err(no_flapping_mode()),
         }
+    });
+    match spaced {
+        Ok((_, Some(hz))) => Ok(hz),
+        _ => Linearised::new(design)?.flapping_hz(),
     }
 }
 

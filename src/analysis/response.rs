@@ -350,7 +350,13 @@ fn half_power(
         inner = (f, a - target);
     }
     if outer.is_none() {
-        let mut offset = (inner.0 - f_peak).abs().max(1e-3 * f_peak);
+        // Past the last sweep point reached (already known to lie above
+        // the target), else from the peak.
+        let mut offset = if inner.0 == f_peak {
+            1e-3 * f_peak
+        } else {
+            2.0 * (inner.0 - f_peak).abs()
+        };
         for _ in 0..40 {
             let f = f_peak + dir * offset;
             if f <= 0.0 {

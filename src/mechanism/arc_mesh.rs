@@ -41,10 +41,11 @@ const RAYLEIGH_TOLERANCE: f64 = 1e-12;
 /// Inverse iterations at most.
 const MAX_ITERATIONS: usize = 500;
 
-/// The shortest arc [`arc_pieces`] makes, rad (7.5°): a band beyond what
-/// arcs that short resolve (a drive frequency far above the ring's own
-/// modes) gets them, and the ring's modes above their clamped mode stay
-/// coarse. It bounds the model at 48 ring nodes beside the attachments.
+/// The arcs [`arc_pieces`] stops at, rad (7.5°): a band beyond what arcs
+/// this short resolve (a drive frequency far above the ring's own modes)
+/// gets arcs of at most this, and the ring's modes above their clamped mode
+/// stay coarse. It bounds the ring at 48 nodes and one more per gap between
+/// attachments.
 pub const MIN_ARC: f64 = PI / 24.0;
 
 /// A symmetric band matrix: row i holds A(i, i − d) for d in 0..6.
@@ -124,8 +125,8 @@ impl Banded {
 /// (N/m, N/rad, N m/rad) and consistent mass (kg, kg m, kg m²) on (x, y, φ)
 /// of every mesh node, the arc's two end nodes first and last, and the
 /// interior's (the arc clamped at both ends). Its exact mass ρA R (b − a),
-/// which the straight beams' chords miss by under 10⁻⁴, scales the
-/// condensed mass.
+/// which the straight beams' chords miss by at most 3.2·10⁻⁴ (θ²/24 for
+/// beams of θ = 5°), scales the condensed mass.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArcMesh {
     stiffness: Banded,
@@ -330,8 +331,8 @@ pub fn arc_fixed_interface_hz(section: &Section, radius: f64, span: f64) -> Resu
 
 /// The fewest equal arcs into which a gap of `span` rad between two ring
 /// nodes splits so that each is at most `widest` rad and its lowest clamped
-/// mode lies at or above `band_hz` (Hz; none asked at 0), but none shorter
-/// than [`MIN_ARC`] (where the band asks for shorter, arcs of about that).
+/// mode lies at or above `band_hz` (Hz; none asked at 0); where that would
+/// take arcs shorter than [`MIN_ARC`], the fewest of at most [`MIN_ARC`].
 pub fn arc_pieces(
     section: &Section,
     radius: f64,

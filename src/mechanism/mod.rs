@@ -239,8 +239,10 @@ pub struct RingElement {
     /// node 0).
     pub arcs: Vec<RingArc>,
     /// The band its nodes were spaced to resolve, Hz: every arc's lowest
-    /// clamped mode at or above it; 0 where none was asked (a node at
-    /// every attachment, gaps split to [`MAX_ARC`] only).
+    /// clamped mode at or above it, or its arcs at most [`MIN_ARC`] where
+    /// the band asked for shorter ones ([`RingElement::resolves`] tells);
+    /// 0 where none was asked (a node at every attachment, gaps split to
+    /// [`MAX_ARC`] only).
     pub band_hz: f64,
     /// Its longest arc clamped at both its nodes: a shorter clamped arc
     /// lies within it, so its modes are the lowest of all the arcs'.

@@ -12,7 +12,7 @@
 //!   onto its nodes (thin ring, bending and stretching, no shear).
 //! - **Mass, consistent.** Each arc's mass is condensed onto its two nodes
 //!   (Guyan): a mesh of straight beams along the arc, its interior following
-//!   statically ([`crate::fe::condense`]). That holds while the ring moves
+//!   statically ([`super::ArcMesh`]). That holds while the ring moves
 //!   well below the arcs' own fixed-interface modes
 //!   ([`super::arc_mesh`]); extra nodes split the gaps between
 //!   attachments until every arc's lowest clamped mode lies above the band

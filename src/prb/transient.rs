@@ -150,6 +150,10 @@ const SLOW_CONTRACTION: f64 = 0.3;
 /// A step that needed more Newton iterations than this refreshes the
 /// iteration matrix for the next.
 const REFACTOR_AFTER: usize = 3;
+/// Largest residual of the sparse solve for the initial acceleration, a
+/// share of |A| |x| + |b| (else it is solved again with pivoting).
+const INITIAL_RESIDUAL: f64 = 1e-10;
+
 /// Newton iterations before giving up on a step.
 const MAX_ITERATIONS: usize = 40;
 
@@ -308,7 +312,11 @@ impl Transient {
         if factored {
             sparse.solve(&self.symbolic, &b, &mut x);
         }
-        if !(factored && x.iter().all(|v| v.is_finite())) {
+        // The sparse factors do not pivot: keep their answer only where it
+        // solves the system to round-off.
+        let residual = (&a * &x - &b).amax();
+        let scale = a.amax() * x.amax() + b.amax();
+        if !(factored && residual.is_finite() && residual <= INITIAL_RESIDUAL * scale) {
             x = a.lu().solve(&b).ok_or_else(|| {
                 Error::Mechanism("singular constraint Jacobian at the initial state".to_owned())
             })?;
