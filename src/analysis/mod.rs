@@ -103,7 +103,8 @@ impl Linearised {
     /// linear model as the viscous damping that takes the same energy per
     /// cycle in the steady cycle at the drive frequency.
     pub fn new(design: &Design) -> Result<Linearised> {
-        let (mechanism, (linear, modal)) = band_spaced(design, |mechanism| {
+        let first = Mechanism::from_design(design)?;
+        let (mechanism, (linear, modal)) = band_spaced(design, first, |mechanism| {
             let linear = LinearModel::new(mechanism)?;
             let modal = modal_analysis(&linear)?;
             let lowest = modal.elastic().next().map(|m| m.frequency_hz);
@@ -241,15 +242,17 @@ fn ring_band(mechanism: &Mechanism, interest_hz: f64) -> Option<f64> {
 const MAX_RING_REBUILDS: usize = 3;
 
 /// `design`'s PRB mechanism and what `solve` makes of it, the attached ring
-/// spaced for its band: built with a node at every attachment, solved, and
+/// spaced for its band: `first` (built with a node at every attachment,
+/// [`Mechanism::from_design`]) solved, and
 /// built again for [`RING_BAND_RATIO`] times the frequency of interest
 /// while its arcs' clamped modes do not clear that. `solve` returns its
 /// result and the modes' frequency of interest (Hz; `None` without one).
 fn band_spaced<T>(
     design: &Design,
+    first: Mechanism,
     solve: impl Fn(&Mechanism) -> Result<(T, Option<f64>)>,
 ) -> Result<(Mechanism, T)> {
-    let mut mechanism = Mechanism::from_design(design)?;
+    let mut mechanism = first;
     let (mut solved, mut hz) = solve(&mechanism)?;
     for _ in 0..MAX_RING_REBUILDS {
         let Some(band) = ring_band(&mechanism, interest_hz(&mechanism, hz)) else {
@@ -268,16 +271,13 @@ fn band_spaced<T>(
 /// map or a tuning of the flapping frequency cheap. The ring is spaced as
 /// [`Linearised::new`] spaces it, by the same frequencies.
 pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
-    let quadratic = Mechanism::from_design(design)?
-        .dampers
-        .iter()
-        .any(|d| d.quadratic != 0.0);
-    if quadratic {
+    let first = Mechanism::from_design(design)?;
+    if first.dampers.iter().any(|d| d.quadratic != 0.0) {
         return Linearised::new(design)?.flapping_hz();
     }
     // Without a flapping mode the ring is spaced by the lowest elastic
     // mode, which only the modes give: then the whole modal analysis.
-    let spaced = band_spaced(design, |mechanism| {
+    let spaced = band_spaced(design, first, |mechanism| {
         let hz = flapping_frequency_hz(&LinearModel::new(mechanism)?)?;
         match hz {
             Some(_) => Ok((hz, hz)),
