@@ -433,8 +433,8 @@ fn a_wider_band_moves_no_flapping_frequency() {
 
 /// The attached-ring model against the beam model (its default mesh) on
 /// every preset and archived design: the flapping frequency within 1 %
-/// (measured: ring −0.25 %, Design 1 −0.10 %, Designs 2 to 4 +0.01, +0.01
-/// and +0.04 %, their first versions +0.12, +0.11 and +0.15 %), where the
+/// (measured: ring −0.21 %, Design 1 −0.07 %, Designs 2 to 4 +0.01, +0.01
+/// and +0.05 %, their first versions +0.12, +0.11 and +0.15 %), where the
 /// paper's two-halves model parts from it by up to 20 %.
 #[test]
 fn the_attached_model_predicts_the_beam_models_flapping_frequency() {
@@ -450,8 +450,8 @@ fn the_attached_model_predicts_the_beam_models_flapping_frequency() {
 
 /// The attached-ring model's 0.5 s start-up against the beam model's on
 /// Designs 2 to 4, each at its own model's drive (the flapping frequency):
-/// the largest wing-root rotation within 5 % (measured: +0.95, +0.79 and
-/// +0.55 %; both models put the paper's drag, −c v, on each wing's centre of
+/// the largest wing-root rotation within 5 % (measured: +0.80, +0.64 and
+/// +0.47 %; both models put the paper's drag, −c v, on each wing's centre of
 /// pressure).
 #[test]
 fn the_attached_start_up_follows_the_beam_model() {
