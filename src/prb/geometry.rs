@@ -234,7 +234,7 @@ fn ring_arcs<'a>(
 /// configuration `q`, N m; `None` for a mechanism without the
 /// super-element. Between its nodes an arc carries no load but its own
 /// inertia, which its Guyan mass leaves to the nodes, so its moment is the
-/// statics of its end forces ([`arc_peak_moment`]): the peak lies at a node
+/// statics of its end forces (`arc_peak_moment`): the peak lies at a node
 /// or where the moment turns within an arc.
 pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
     let ring = mech.ring_element.as_ref()?;
