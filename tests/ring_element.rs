@@ -255,7 +255,7 @@ fn arcs_of_one_span_share_their_mass_turned_into_place() {
     moved[2] += 0.013;
     for angles in [attachment_angles(), moved] {
         let arcs: Vec<(f64, f64)> = ring_arcs(&angles).map(|(_, _, a, b)| (a, b)).collect();
-        let shared = arc_masses(&section, radius, &arcs).unwrap();
+        let (shared, _) = arc_masses(&section, radius, &arcs).unwrap();
         for (&(a, b), m) in arcs.iter().zip(&shared) {
             let own = arc_mass(&section, radius, a, b).unwrap();
             let scale = own.iter().flatten().fold(0.0_f64, |s, v| s.max(v.abs()));

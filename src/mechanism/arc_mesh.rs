@@ -131,9 +131,6 @@ impl Banded {
 pub struct ArcMesh {
     stiffness: Banded,
     mass: Banded,
-    /// K and M of the interior (all but the end nodes' coordinates).
-    interior_stiffness: Banded,
-    interior_mass: Banded,
     /// The arc's mass over the beams', ρA R (b − a) / (ρA Σ chords).
     mass_scale: f64,
 }
@@ -141,11 +138,15 @@ pub struct ArcMesh {
 impl ArcMesh {
     /// The arc from angle `a` to `b` (rad, b > a, at most a turn) of a ring
     /// of `radius` m and `section`, meshed with one beam per 5° and at least
-    /// eight. `None` for a span out of that range.
-    pub fn new(section: &Section, radius: f64, a: f64, b: f64) -> Option<ArcMesh> {
+    /// eight. Refuses a span out of that range.
+    pub fn new(section: &Section, radius: f64, a: f64, b: f64) -> Result<ArcMesh> {
         let span = b - a;
         if !(span > 0.0 && span <= 2.0 * PI + 1e-12 && radius > 0.0) {
-            return None;
+            return Err(Error::invalid(
+                "ring",
+                span,
+                "an arc's span must be in (0, 2π] rad",
+            ));
         }
         let elements = mesh_elements(span);
         let node = |k: usize| {
@@ -171,23 +172,36 @@ impl ArcMesh {
                 }
             }
         }
-        let interior = |full: &Banded| {
-            let rows = n - 6;
-            let mut out = Banded::zeros(rows);
-            for i in 0..rows {
-                for d in 0..BAND.min(i + 1) {
-                    out.0[i][d] = full.0[i + 3][d];
-                }
-            }
-            out
-        };
-        Some(ArcMesh {
-            interior_stiffness: interior(&stiffness),
-            interior_mass: interior(&mass),
+        Ok(ArcMesh {
             stiffness,
             mass,
             mass_scale: radius * span / chords,
         })
+    }
+
+    /// M on the interior (all but the end nodes' coordinates: the arc
+    /// clamped at both ends), banded.
+    fn interior_mass(&self) -> Banded {
+        let rows = self.mass.len() - 6;
+        let mut out = Banded::zeros(rows);
+        for (i, row) in out.0.iter_mut().enumerate() {
+            let m = &self.mass.0[i + 3];
+            row[..BAND.min(i + 1)].copy_from_slice(&m[..BAND.min(i + 1)]);
+        }
+        out
+    }
+
+    /// K − s M on the interior, banded.
+    fn interior_shifted(&self, s: f64) -> Banded {
+        let rows = self.stiffness.len() - 6;
+        let mut out = Banded::zeros(rows);
+        for (i, row) in out.0.iter_mut().enumerate() {
+            let (k, m) = (&self.stiffness.0[i + 3], &self.mass.0[i + 3]);
+            for d in 0..BAND.min(i + 1) {
+                row[d] = k[d] - s * m[d];
+            }
+        }
+        out
     }
 
     /// The arc's consistent mass on its two end nodes (x, y, φ of the node
@@ -196,7 +210,7 @@ impl ArcMesh {
     /// M_c = Tᵀ M T, T = [I; −K_ii⁻¹ K_ib]), scaled to the arc's exact mass.
     pub fn condensed_mass(&self) -> Result<[[f64; 6]; 6]> {
         let n = self.stiffness.len();
-        let mut factor = self.interior_stiffness.clone();
+        let mut factor = self.interior_shifted(0.0);
         if !factor.cholesky() {
             return Err(Error::Solver(
                 "a ring arc's interior is not held by its ends".to_owned(),
@@ -239,27 +253,21 @@ impl ArcMesh {
     /// Whether every clamped mode lies above `omega` (rad/s): K − ω² M
     /// positive definite.
     pub fn modes_above(&self, omega: f64) -> bool {
-        let s = omega * omega;
-        let mut a = self.interior_stiffness.clone();
-        for (row, m) in a.0.iter_mut().zip(&self.interior_mass.0) {
-            for (x, y) in row.iter_mut().zip(m) {
-                *x -= s * y;
-            }
-        }
-        a.cholesky()
+        self.interior_shifted(omega * omega).cholesky()
     }
 
     /// The lowest clamped mode's frequency, Hz: inverse iteration's
     /// Rayleigh quotient, certified by [`ArcMesh::modes_above`] just below
     /// it (else found by bisection on that test).
     pub fn fundamental_hz(&self) -> Result<f64> {
-        let n = self.interior_stiffness.len();
-        let mut factor = self.interior_stiffness.clone();
+        let mut factor = self.interior_shifted(0.0);
         if !factor.cholesky() {
             return Err(Error::Solver(
                 "a ring arc clamped at both ends is not held".to_owned(),
             ));
         }
+        let mass = self.interior_mass();
+        let n = mass.len();
         // A start with a share of every mode: no symmetry of the arc's.
         let mut x: Vec<f64> = (0..n)
             .map(|i| 1.0 + (i as f64 * 0.618_034).fract())
@@ -268,10 +276,10 @@ impl ArcMesh {
         let mut my = vec![0.0; n];
         let mut rayleigh = f64::INFINITY;
         for _ in 0..MAX_ITERATIONS {
-            self.interior_mass.mul(&x, &mut mx);
+            mass.mul(&x, &mut mx);
             let mut y = mx.clone();
             factor.solve(&mut y);
-            self.interior_mass.mul(&y, &mut my);
+            mass.mul(&y, &mut my);
             let ymy: f64 = y.iter().zip(&my).map(|(a, b)| a * b).sum();
             let ymx: f64 = y.iter().zip(&mx).map(|(a, b)| a * b).sum();
             if !(ymy > 0.0 && ymy.is_finite()) {
@@ -324,9 +332,7 @@ impl ArcMesh {
 /// The lowest clamped (fixed-interface) mode of the arc of `span` rad of a
 /// ring of `radius` m and `section`, Hz.
 pub fn arc_fixed_interface_hz(section: &Section, radius: f64, span: f64) -> Result<f64> {
-    ArcMesh::new(section, radius, 0.0, span)
-        .ok_or_else(|| Error::invalid("ring", span, "an arc's span must be in (0, 2π] rad"))?
-        .fundamental_hz()
+    ArcMesh::new(section, radius, 0.0, span)?.fundamental_hz()
 }
 
 /// The fewest equal arcs into which a gap of `span` rad between two ring
@@ -347,8 +353,7 @@ pub fn arc_pieces(
     let most = ((span / MIN_ARC - 1e-9).ceil() as usize).max(pieces);
     let omega = 2.0 * PI * band_hz;
     while pieces < most {
-        let arc = ArcMesh::new(section, radius, 0.0, span / pieces as f64)
-            .ok_or_else(|| Error::invalid("ring", span, "an arc's span must be in (0, 2π] rad"))?;
+        let arc = ArcMesh::new(section, radius, 0.0, span / pieces as f64)?;
         if arc.modes_above(omega) {
             return Ok(pieces);
         }

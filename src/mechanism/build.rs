@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix3;
 
-use super::arc_mesh::{ArcMesh, arc_pieces};
+use super::arc_mesh::arc_pieces;
 use super::ring::{MAX_ARC, arc_local_stiffness, arc_masses, ring_arcs, ring_node_angles};
 use super::{
     BeamConnector, Body, BodyRole, Bushing, Damper, FlexureRating, ForcePair, Joint, Mechanism,
@@ -612,10 +612,7 @@ fn attached(design: &Design, band_hz: f64) -> Result<Mechanism> {
         });
     }
     let spans: Vec<(f64, f64)> = ring_arcs(&angles).map(|(_, _, a, b)| (a, b)).collect();
-    let masses = arc_masses(&ring_section, r, &spans)?;
-    let longest = spans.iter().map(|(a, b)| b - a).fold(0.0, f64::max);
-    let longest_arc = ArcMesh::new(&ring_section, r, 0.0, longest)
-        .ok_or_else(|| Error::invalid("ring", longest, "an arc's span must be in (0, 2π] rad"))?;
+    let (masses, longest_arc) = arc_masses(&ring_section, r, &spans)?;
     let mut arcs = Vec::with_capacity(angles.len());
     for (&(a, b), mass) in spans.iter().zip(masses) {
         let k = arc_local_stiffness(ei_ring, ea_ring, r, a, b).ok_or_else(|| {

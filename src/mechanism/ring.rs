@@ -175,9 +175,7 @@ pub fn arc_local_stiffness(
 /// `a`, then of the node at `b`; kg, kg m, kg m²), from the static shapes of
 /// a mesh of straight beams of `section` along it ([`ArcMesh`]).
 pub fn arc_mass(section: &Section, radius: f64, a: f64, b: f64) -> Result<[[f64; 6]; 6]> {
-    ArcMesh::new(section, radius, a, b)
-        .ok_or_else(|| Error::invalid("ring", b - a, "an arc's span must be in (0, 2π] rad"))?
-        .condensed_mass()
+    ArcMesh::new(section, radius, a, b)?.condensed_mass()
 }
 
 /// Spans (rad) within which two arcs meshed alike share one consistent
@@ -189,23 +187,27 @@ const SAME_SPAN: f64 = 1e-12;
 /// found once (for spans meshed with the same number of beams): the arc
 /// from `a` is the arc from 0 of the same span turned by `a` about the
 /// ring's centre, M = Tᵀ M₀ T with T = [`end_pair_rotation`]`(a)`. A ring
-/// whose nodes repeat by symmetry has a few spans among its arcs.
+/// whose nodes repeat by symmetry has a few spans among its arcs. With
+/// them, the mesh of the longest span (from 0), whose clamped modes are the
+/// lowest of the arcs' (a shorter clamped arc lies within it). Refuses no
+/// arcs.
 pub fn arc_masses(
     section: &Section,
     radius: f64,
     arcs: &[(f64, f64)],
-) -> Result<Vec<[[f64; 6]; 6]>> {
-    let mut spans: Vec<(f64, [[f64; 6]; 6])> = Vec::new();
+) -> Result<(Vec<[[f64; 6]; 6]>, ArcMesh)> {
+    let mut spans: Vec<(f64, ArcMesh, [[f64; 6]; 6])> = Vec::new();
     let mut out = Vec::with_capacity(arcs.len());
     for &(a, b) in arcs {
         let span = b - a;
         let alike =
             |s: f64| (s - span).abs() <= SAME_SPAN && mesh_elements(s) == mesh_elements(span);
-        let from_zero = match spans.iter().find(|(s, _)| alike(*s)) {
-            Some((_, m)) => *m,
+        let from_zero = match spans.iter().find(|(s, _, _)| alike(*s)) {
+            Some((_, _, m)) => *m,
             None => {
-                let m = arc_mass(section, radius, 0.0, span)?;
-                spans.push((span, m));
+                let mesh = ArcMesh::new(section, radius, 0.0, span)?;
+                let m = mesh.condensed_mass()?;
+                spans.push((span, mesh, m));
                 m
             }
         };
@@ -213,7 +215,12 @@ pub fn arc_masses(
         let m = t.transpose() * SMatrix::<f64, 6, 6>::from_fn(|r, c| from_zero[r][c]) * t;
         out.push(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])));
     }
-    Ok(out)
+    let longest = spans
+        .into_iter()
+        .max_by(|p, q| p.0.total_cmp(&q.0))
+        .map(|(_, mesh, _)| mesh)
+        .ok_or_else(|| Error::invalid("ring", 0, "has no arcs"))?;
+    Ok((out, longest))
 }
 
 /// The ring nodes' angles (rad, ascending from the actuator's upper point

@@ -135,7 +135,7 @@ fn force_elements(out: &mut String, mech: &Mechanism) {
         let clamped = ring.fixed_interface_hz().unwrap_or(f64::NAN);
         let band = if ring.band_hz <= 0.0 {
             String::new()
-        } else if clamped >= ring.band_hz {
+        } else if ring.resolves(ring.band_hz) {
             format!(" (nodes spaced for {:.0} Hz)", ring.band_hz)
         } else {
             format!(
