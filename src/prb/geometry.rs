@@ -238,25 +238,19 @@ fn ring_arcs<'a>(
 /// or where the moment turns within an arc.
 pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
     let ring = mech.ring_element.as_ref()?;
-    let n = ring.nodes.len();
-    let moment = ring
-        .arc_bodies()
-        .enumerate()
-        .map(|(i, (a, b, arc))| {
-            let (pa, pb) = (mech.bodies[a].centre, mech.bodies[b].centre);
-            let (ends, u) = beam_ends(mech, q, (a, pa), (Some(b), pb));
-            let f = corotational_force(&arc.law(), [pa, pb], &u);
-            let start = ring.nodes[i].angle;
-            let next = ring.nodes[(i + 1) % n].angle;
-            let end = if next > start {
-                next
-            } else {
-                next + 2.0 * std::f64::consts::PI
-            };
+    let angles: Vec<f64> = ring.nodes.iter().map(|n| n.angle).collect();
+    let chord = |p: [[f64; 2]; 2]| (p[1][1] - p[0][1]).atan2(p[1][0] - p[0][0]);
+    let moment = ring_arcs(mech, q)
+        .zip(crate::mechanism::ring_arcs(&angles))
+        .map(|((law, x0, u), (_, _, a, b))| {
+            let f = corotational_force(&law, x0, &u);
             // The arc turns with its chord; its shape stays the rest arc's.
-            let chord = |p: [[f64; 2]; 2]| (p[1][1] - p[0][1]).atan2(p[1][0] - p[0][0]);
-            let turn = chord(ends) - chord([pa, pb]);
-            arc_peak_moment(pa[0].hypot(pa[1]), (start, end), turn, &f)
+            let moved = [
+                [x0[0][0] + u[0], x0[0][1] + u[1]],
+                [x0[1][0] + u[3], x0[1][1] + u[4]],
+            ];
+            let radius = x0[0][0].hypot(x0[0][1]);
+            arc_peak_moment(radius, (a, b), chord(moved) - chord(x0), &f)
         })
         .fold(0.0, f64::max);
     Some(moment)
