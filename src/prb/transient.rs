@@ -306,20 +306,24 @@ impl Transient {
         b.rows_mut(n, m).copy_from(&g);
         // The iteration matrix's sparse pattern holds the mass's and the
         // Jacobian's: factor there first, densely only where a pivot fails.
-        let mut sparse = SparseLu::default();
+        let singular =
+            || Error::Mechanism("singular constraint Jacobian at the initial state".to_owned());
         let mut x = DVector::zeros(n + m);
-        let factored = sparse.factor(&self.symbolic, &a);
-        if factored {
-            sparse.solve(&self.symbolic, &b, &mut x);
-        }
+        let solved = Factors::new(&self.symbolic, &a, SparseLu::default())
+            .ok_or_else(singular)?
+            .solve(&self.symbolic, &b, &mut x);
         // The sparse factors do not pivot: keep their answer only where it
         // solves the system to round-off.
         let residual = (&a * &x - &b).amax();
         let scale = a.amax() * x.amax() + b.amax();
-        if !(factored && residual.is_finite() && residual <= INITIAL_RESIDUAL * scale) {
-            x = a.lu().solve(&b).ok_or_else(|| {
-                Error::Mechanism("singular constraint Jacobian at the initial state".to_owned())
-            })?;
+        if !(solved && residual.is_finite() && residual <= INITIAL_RESIDUAL * scale) {
+            let pivoted =
+                Factors::dense(&a)
+                    .ok_or_else(singular)?
+                    .solve(&self.symbolic, &b, &mut x);
+            if !pivoted {
+                return Err(singular());
+            }
         }
         self.acc.copy_from(&x.rows(0, n));
         self.lambda.copy_from(&x.rows(n, m));
@@ -347,25 +351,17 @@ impl Transient {
         gamma_p: f64,
     ) -> Result<()> {
         self.assemble_newton(q, lambda, beta_p, gamma_p);
-        let s = &self.newton;
-        let mut sparse = match self.lu.take() {
+        let sparse = match self.lu.take() {
             Some(Factors::Sparse(lu)) => lu,
             _ => SparseLu::default(),
         };
-        let factors = match sparse.factor(&self.symbolic, s) {
-            true => Factors::Sparse(sparse),
-            false => {
-                let lu = s.clone().lu();
-                if !lu.is_invertible() {
-                    return Err(Error::Mechanism(
-                        "the iteration matrix is singular: the mechanism has reached a locked \
-                         configuration"
-                            .to_owned(),
-                    ));
-                }
-                Factors::Dense(lu)
-            }
-        };
+        let factors = Factors::new(&self.symbolic, &self.newton, sparse).ok_or_else(|| {
+            Error::Mechanism(
+                "the iteration matrix is singular: the mechanism has reached a locked \
+                 configuration"
+                    .to_owned(),
+            )
+        })?;
         self.lu = Some(factors);
         Ok(())
     }
@@ -487,15 +483,12 @@ impl Transient {
             for i in 0..m {
                 self.rhs[n + i] = -self.phi[i];
             }
-            match &mut self.lu {
-                Some(Factors::Sparse(lu)) => lu.solve(&self.symbolic, &self.rhs, &mut self.delta),
-                Some(Factors::Dense(lu)) => {
-                    self.delta.copy_from(&self.rhs);
-                    if !lu.solve_mut(&mut self.delta) {
-                        return Err(Error::Solver("Newton step failed".to_owned()));
-                    }
-                }
-                None => return Err(Error::Solver("Newton step failed".to_owned())),
+            let solved = match &mut self.lu {
+                Some(factors) => factors.solve(&self.symbolic, &self.rhs, &mut self.delta),
+                None => false,
+            };
+            if !solved {
+                return Err(Error::Solver("Newton step failed".to_owned()));
             }
             let delta = &self.delta;
             if !delta.iter().all(|d| d.is_finite()) {
@@ -607,6 +600,39 @@ impl Transient {
 enum Factors {
     Sparse(SparseLu),
     Dense(nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>),
+}
+
+impl Factors {
+    /// `a` factored in the pattern `sym` without pivoting (in `sparse`'s
+    /// buffers), or densely with partial pivoting where a sparse pivot
+    /// fails; `None` where `a` is singular.
+    fn new(sym: &Symbolic, a: &DMatrix<f64>, mut sparse: SparseLu) -> Option<Factors> {
+        if sparse.factor(sym, a) {
+            Some(Factors::Sparse(sparse))
+        } else {
+            Factors::dense(a)
+        }
+    }
+
+    /// `a` factored densely with partial pivoting; `None` where singular.
+    fn dense(a: &DMatrix<f64>) -> Option<Factors> {
+        let lu = a.clone().lu();
+        lu.is_invertible().then_some(Factors::Dense(lu))
+    }
+
+    /// Solves A x = `b` into `x`; `false` where the solve fails.
+    fn solve(&mut self, sym: &Symbolic, b: &DVector<f64>, x: &mut DVector<f64>) -> bool {
+        match self {
+            Factors::Sparse(lu) => {
+                lu.solve(sym, b, x);
+                true
+            }
+            Factors::Dense(lu) => {
+                x.copy_from(b);
+                lu.solve_mut(x)
+            }
+        }
+    }
 }
 
 /// The sparsity pattern of the iteration matrix and its elimination order,
