@@ -278,15 +278,13 @@ pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
     // Without a flapping mode the ring is spaced by the lowest elastic
     // mode, which only the modes give: then the whole modal analysis.
     let spaced = band_spaced(design, first, |mechanism| {
-        let hz = flapping_frequency_hz(&LinearModel::new(mechanism)?)?;
-        match hz {
-            Some(_) => Ok((hz, hz)),
-            None => Err(no_flapping_mode()),
-        }
+        let hz =
+            flapping_frequency_hz(&LinearModel::new(mechanism)?)?.ok_or_else(no_flapping_mode)?;
+        Ok((hz, Some(hz)))
     });
     match spaced {
-        Ok((_, Some(hz))) => Ok(hz),
-        _ => Linearised::new(design)?.flapping_hz(),
+        Ok((_, hz)) => Ok(hz),
+        Err(_) => Linearised::new(design)?.flapping_hz(),
     }
 }
 
