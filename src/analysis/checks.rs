@@ -10,7 +10,8 @@
 //!   flexure from the larger of its end moments, and of the ring from the
 //!   largest moment along it (at a node or between two, from its arcs' end
 //!   forces), over the steady cycle at the design's drive
-//!   frequency and force (the linear model's response, 72 instants) and over
+//!   frequency and force (the linear model's response, whose peaks follow
+//!   exactly from two instants: [`steady_cycle`]) and over
 //!   the nonlinear start-up from rest (0.5 s at the drive frequency, which
 //!   ends in the nonlinear steady cycle where the design's quality factor is
 //!   below about 10), against the material's allowed stress (a warning above
@@ -41,8 +42,8 @@ use crate::design::{Design, FlexureModel, PrbModel, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
 use crate::mechanism::{BodyRole, Mechanism};
 use crate::prb::{
-    Pose, modal_harmonic_solution, pose, rest_configuration, ring_peak_moment, row_dot,
-    strain_energies,
+    ArcMoment, Pose, modal_harmonic_solution, pose, rest_configuration, ring_arc_moments,
+    ring_peak_moment, row_dot, strain_energies,
 };
 
 /// The vehicle's mass target of the paper's micro air vehicle, kg.
@@ -74,9 +75,6 @@ pub const RING_ENERGY_SHARE: f64 = 0.6;
 pub const RING_STROKE_LIMIT: f64 = 0.10;
 /// See [`RING_STROKE_LIMIT`].
 pub const RING_STROKE_CAUTION: f64 = 0.05;
-
-/// Instants of the steady cycle sampled.
-const CYCLE_SAMPLES: usize = 72;
 
 /// The largest body coordinate of a mode or of the linear steady response
 /// scaled down to evaluate its energies, stresses and forces, rad or m
@@ -333,8 +331,8 @@ struct Extremes {
     /// Per flexure: the largest compressive force, N (0: never in
     /// compression).
     compression: Vec<f64>,
-    /// The ring's peak moment, N m.
-    ring_moment: f64,
+    /// The ring's peak bending stress, Pa.
+    ring_stress: f64,
     /// The ring's largest |stroke|, m.
     stroke: f64,
     /// Per pair of members' parts: the closest approach of their centre
@@ -349,7 +347,7 @@ impl Extremes {
     fn unbounded(&mut self) {
         self.flexure_stress.fill(f64::INFINITY);
         self.compression.fill(f64::INFINITY);
-        self.ring_moment = f64::INFINITY;
+        self.ring_stress = f64::INFINITY;
         self.stroke = f64::INFINITY;
     }
 }
@@ -382,44 +380,85 @@ pub fn probe_scale(largest: f64) -> f64 {
     }
 }
 
-/// The instants of the linear model's steady cycle.
-struct SteadyInstants {
-    /// Each instant at a small multiple of the motion ([`probe_scale`]: a
-    /// large rotation superposed linearly would stretch the flexures).
-    configurations: Vec<DVector<f64>>,
-    /// The gain that scales what is evaluated there back to the motion.
-    gain: f64,
-    /// The response's complex amplitude in independent coordinates.
-    amplitude: DVector<num_complex::Complex64>,
-}
-
-/// The instants of the steady cycle at `drive_hz`; `None` at an undamped
-/// resonance, which has no steady cycle.
-fn steady_configurations(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyInstants>> {
+/// The steady cycle of `lin` (in its own PRB model) at `drive_hz`; `None`
+/// at an undamped resonance, which has none.
+///
+/// The linear response is q(t) = q₀ + Q_s sin ωt + Q_c cos ωt, and every
+/// quantity bounded here is linear in it: a flexure's end stresses and
+/// axial force, the stroke, and the coefficients of the moment along each
+/// ring arc. So each is y(t) = y_s sin ωt + y_c cos ωt, with its peak over
+/// the cycle |(y_s, y_c)|. Each of y_s and y_c is the odd part of the
+/// mechanism's own (nonlinear) functions at a small multiple of the motion
+/// ([`probe_scale`]), (y(q₀ + s Q) − y(q₀ − s Q)) / 2s: a large rotation
+/// superposed linearly would stretch the flexures, and the odd part cancels
+/// the quadratic terms (the shortening of a bent flexure's chord), which at
+/// the probe's scale still reach a few per cent of a stiff flexure's axial
+/// force.
+pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycle>> {
     if drives_an_undamped_resonance(lin, drive_hz) {
         return Ok(None);
     }
     let x = modal_harmonic_solution(&lin.linear, &lin.modal, lin.force_amplitude(), drive_hz)?;
     let forced = lin.linear.to_body_complex(&x);
-    let rest = rest_configuration(&lin.mechanism);
+    let mech = &lin.mechanism;
+    let rest = rest_configuration(mech);
     let scale = probe_scale(forced.iter().map(|z| z.norm()).fold(0.0, f64::max));
-    let configurations = (0..CYCLE_SAMPLES)
-        .map(|k| {
-            let phase = 2.0 * std::f64::consts::PI * k as f64 / CYCLE_SAMPLES as f64;
-            let (sin, cos) = phase.sin_cos();
-            DVector::from_iterator(
-                rest.len(),
-                rest.iter()
-                    .zip(forced.iter())
-                    .map(|(r, z)| r + scale * (z.re * sin + z.im * cos)),
-            )
-        })
-        .collect();
-    Ok(Some(SteadyInstants {
-        configurations,
-        gain: 1.0 / scale,
-        amplitude: x,
-    }))
+    let instant = |part: fn(&num_complex::Complex64) -> f64, sign: f64| {
+        DVector::from_iterator(
+            rest.len(),
+            rest.iter()
+                .zip(forced.iter())
+                .map(|(r, z)| r + sign * scale * part(z)),
+        )
+    };
+    let [sin_plus, sin_minus, cos_plus, cos_minus] = [
+        instant(|z| z.re, 1.0),
+        instant(|z| z.re, -1.0),
+        instant(|z| z.im, 1.0),
+        instant(|z| z.im, -1.0),
+    ];
+    let odd = |plus: f64, minus: f64| 0.5 * (plus - minus) / scale;
+    let poses = [&sin_plus, &sin_minus, &cos_plus, &cos_minus].map(|q| pose(mech, q));
+    let [sp, sm, cp, cm] = &poses;
+    let peak = |y: &dyn Fn(&Pose) -> f64| odd(y(sp), y(sm)).hypot(odd(y(cp), y(cm)));
+    let mut cycle = SteadyCycle {
+        flexure_stress: Vec::with_capacity(sp.flexures.len()),
+        flexure_force: Vec::with_capacity(sp.flexures.len()),
+        ring_stress: 0.0,
+        stroke: peak(&|p| p.stroke),
+        wing_rotation: lin
+            .linear
+            .wing_root_rows
+            .iter()
+            .map(|row| row_dot(row, &x).norm())
+            .collect(),
+    };
+    for i in 0..sp.flexures.len() {
+        let end = |e: usize| peak(&|p| p.flexures.get(i).map_or(0.0, |f| f.end_stress[e]));
+        cycle.flexure_stress.push(end(0).max(end(1)));
+        cycle
+            .flexure_force
+            .push(peak(&|p| p.flexures.get(i).map_or(0.0, |f| f.axial_force)));
+    }
+    if let Some(ring) = &mech.ring {
+        let arcs =
+            [&sin_plus, &sin_minus, &cos_plus, &cos_minus].map(|q| ring_arc_moments(mech, q));
+        cycle.ring_stress = match arcs {
+            [Some(sp), Some(sm), Some(cp), Some(cm)] => {
+                let odd_arc = |plus: &ArcMoment, minus: &ArcMoment| ArcMoment {
+                    constant: odd(plus.constant, minus.constant),
+                    cos: odd(plus.cos, minus.cos),
+                    sin: odd(plus.sin, minus.sin),
+                    ..*plus
+                };
+                let moment = (0..sp.len())
+                    .map(|k| odd_arc(&sp[k], &sm[k]).peak_over_cycle(&odd_arc(&cp[k], &cm[k])));
+                moment.fold(0.0, f64::max) / ring.section_modulus
+            }
+            _ => ring.stress(cycle.stroke),
+        };
+    }
+    Ok(Some(cycle))
 }
 
 /// The linear model's steady cycle at the drive frequency, part by part:
@@ -429,13 +468,16 @@ pub struct SteadyCycle {
     /// Per flexure, in the order of [`crate::prb::pose`]'s flexures: its
     /// peak bending stress over the cycle, Pa.
     pub flexure_stress: Vec<f64>,
-    /// Per flexure: its largest axial force over the cycle, N (a beam
+    /// Per flexure: the amplitude of its axial force over the cycle, N,
+    /// which is its largest tension and its largest compression (a beam
     /// connector's; 0 for a pin, whose force is a constraint's).
     pub flexure_force: Vec<f64>,
     /// The ring's peak bending stress over the cycle, Pa (0 without a
     /// ring): from its arcs' end forces, at the nodes and between them, in
     /// the attached-ring model; from the stroke (Roark) in the paper's.
     pub ring_stress: f64,
+    /// The amplitude of the ring's stroke, m.
+    pub stroke: f64,
     /// Per wing: its root rotation's amplitude, rad.
     pub wing_rotation: Vec<f64>,
 }
@@ -449,48 +491,6 @@ pub fn ring_bending_stress(mech: &Mechanism, q: &DVector<f64>, pose: &Pose) -> O
     let stress = ring_peak_moment(mech, q)
         .map_or_else(|| ring.stress(pose.stroke), |m| m / ring.section_modulus);
     Some(stress.abs())
-}
-
-/// The steady cycle of `lin` (in its own PRB model) at `drive_hz`; `None`
-/// at an undamped resonance, which has none.
-pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycle>> {
-    let Some(SteadyInstants {
-        configurations,
-        gain,
-        amplitude: x,
-    }) = steady_configurations(lin, drive_hz)?
-    else {
-        return Ok(None);
-    };
-    let mech = &lin.mechanism;
-    let flexures = pose(mech, &rest_configuration(mech)).flexures.len();
-    let mut cycle = SteadyCycle {
-        flexure_stress: vec![0.0; flexures],
-        flexure_force: vec![0.0; flexures],
-        ring_stress: 0.0,
-        wing_rotation: Vec::new(),
-    };
-    for q in &configurations {
-        let p = pose(mech, q);
-        for ((s, f), flexure) in cycle
-            .flexure_stress
-            .iter_mut()
-            .zip(&mut cycle.flexure_force)
-            .zip(&p.flexures)
-        {
-            *s = s.max(gain * flexure.stress);
-            *f = f.max(gain * flexure.axial_force.abs());
-        }
-        let ring = ring_bending_stress(mech, q, &p).unwrap_or(0.0);
-        cycle.ring_stress = cycle.ring_stress.max(gain * ring);
-    }
-    cycle.wing_rotation = lin
-        .linear
-        .wing_root_rows
-        .iter()
-        .map(|row| row_dot(row, &x).norm())
-        .collect();
-    Ok(Some(cycle))
 }
 
 /// A pair of parts whose clearance is checked: the members of each (their
@@ -591,27 +591,27 @@ impl Extremes {
         Extremes {
             flexure_stress: vec![0.0; flexures],
             compression: vec![0.0; flexures],
-            ring_moment: 0.0,
+            ring_stress: 0.0,
             stroke: 0.0,
             approach: vec![f64::INFINITY; pairs],
         }
     }
 
     /// Takes in the configuration `q` of `mech`, its stresses, forces and
-    /// stroke times `gain`.
-    fn add(&mut self, mech: &Mechanism, pairs: &[Pair], q: &DVector<f64>, gain: f64) {
+    /// stroke.
+    fn add(&mut self, mech: &Mechanism, pairs: &[Pair], q: &DVector<f64>) {
         let p = pose(mech, q);
         for (i, f) in p.flexures.iter().enumerate() {
             if let (Some(s), Some(c)) =
                 (self.flexure_stress.get_mut(i), self.compression.get_mut(i))
             {
-                *s = s.max(gain * f.stress);
-                *c = c.max(-gain * f.axial_force);
+                *s = s.max(f.stress);
+                *c = c.max(-f.axial_force);
             }
         }
-        let ring = gain * ring_peak_moment(mech, q).unwrap_or(0.0);
-        self.ring_moment = self.ring_moment.max(ring);
-        self.stroke = self.stroke.max(gain * p.stroke.abs());
+        let ring = ring_bending_stress(mech, q, &p).unwrap_or(0.0);
+        self.ring_stress = self.ring_stress.max(ring);
+        self.stroke = self.stroke.max(p.stroke.abs());
         for (pair, closest) in pairs.iter().zip(&mut self.approach) {
             for a in pair.first.iter().filter_map(|&m| p.members.get(m)) {
                 for b in pair.second.iter().filter_map(|&m| p.members.get(m)) {
@@ -691,21 +691,26 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
     let flexure_count = at_rest.flexures.len();
 
     // The steady cycle of the linear model (none at an undamped resonance).
-    let mut steady = Extremes::new(flexure_count, 0);
-    match steady_configurations(&lin, drive)? {
-        Some(instants) => {
-            for q in &instants.configurations {
-                steady.add(mech, &[], q, instants.gain);
-            }
+    let steady = match steady_cycle(&lin, drive)? {
+        Some(cycle) => Extremes {
+            flexure_stress: cycle.flexure_stress,
+            compression: cycle.flexure_force,
+            ring_stress: cycle.ring_stress,
+            stroke: cycle.stroke,
+            approach: Vec::new(),
+        },
+        None => {
+            let mut unbounded = Extremes::new(flexure_count, 0);
+            unbounded.unbounded();
+            unbounded
         }
-        None => steady.unbounded(),
-    }
+    };
     let mut start = Extremes::new(flexure_count, pairs.len());
     let mut run = PrbStartUp::new(&lin, START_UP_SECONDS, Some(drive))?;
     while !run.advance(1)?.finished {
-        start.add(mech, &pairs, run.configuration(), 1.0);
+        start.add(mech, &pairs, run.configuration());
     }
-    start.add(mech, &pairs, run.configuration(), 1.0);
+    start.add(mech, &pairs, run.configuration());
 
     let mut checks = Vec::new();
     for (i, f) in at_rest.flexures.iter().enumerate() {
@@ -736,7 +741,7 @@ pub fn design_checks(design: &Design, settings: CheckSettings) -> Result<DesignC
             checks.push(Check::new(
                 rule,
                 Part::Ring,
-                run.ring_moment / ring.section_modulus,
+                run.ring_stress,
                 ring.allowed_stress,
                 Bound::AtMost,
                 Some(STRESS_CAUTION * ring.allowed_stress),

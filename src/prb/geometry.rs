@@ -66,6 +66,11 @@ pub struct Flexure<'a> {
     /// Its peak surface bending stress, Pa: E t θ / (2 l) for a pin,
     /// 6 M / (w t²) from the larger end moment for a beam connector.
     pub stress: f64,
+    /// The surface bending stress at each of its ends with the sign of its
+    /// rotation or end moment, Pa (both the same for a pin): linear in a
+    /// small motion, so that a steady cycle's peak follows from two
+    /// instants.
+    pub end_stress: [f64; 2],
     /// Its two ends in the world, m (both at the pivot for a pin).
     pub ends: [[f64; 2]; 2],
     /// Its axial force along its chord, N, tension positive (a beam
@@ -138,11 +143,13 @@ pub fn pose<'a>(mech: &'a Mechanism, q: &DVector<f64>) -> Pose<'a> {
         let rating = j.flexure.as_ref()?;
         let point = world_point(mech, q, j.body_a, j.point);
         let rotation = body_rotation(q, Some(j.body_a)) - body_rotation(q, j.body_b);
+        let stress = rating.stress(rotation);
         Some(Flexure {
             name: &j.name,
             point,
             rotation,
-            stress: rating.stress(rotation),
+            stress,
+            end_stress: [stress.copysign(rotation); 2],
             ends: [point, point],
             axial_force: 0.0,
             rating,
@@ -182,11 +189,13 @@ fn connector_flexure<'a>(
     } else {
         0.0
     };
+    let end_stress = [f[2], f[5]].map(|m| rating.stress_from_moment(m).copysign(m));
     Some(Flexure {
         name: &c.name,
         point: [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])],
         rotation: rb - ra,
-        stress: rating.stress_from_moment(f[2].abs().max(f[5].abs())),
+        stress: end_stress[0].abs().max(end_stress[1].abs()),
+        end_stress,
         ends: [pa, pb],
         axial_force,
         rating,
@@ -230,17 +239,16 @@ fn ring_arcs<'a>(
     })
 }
 
-/// The largest bending moment along the ring super-element in
-/// configuration `q`, N m; `None` for a mechanism without the
-/// super-element. Between its nodes an arc carries no load but its own
-/// inertia, which its Guyan mass leaves to the nodes, so its moment is the
-/// statics of its end forces (`arc_peak_moment`): the peak lies at a node
-/// or where the moment turns within an arc.
-pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
+/// The bending moment along each arc of `mech`'s ring super-element in
+/// configuration `q`, in the order of its arcs; `None` for a mechanism
+/// without the super-element. Between its nodes an arc carries no load but
+/// its own inertia, which its Guyan mass leaves to the nodes, so its moment
+/// is the statics of its end forces ([`arc_moment`]).
+pub fn ring_arc_moments(mech: &Mechanism, q: &DVector<f64>) -> Option<Vec<ArcMoment>> {
     let ring = mech.ring_element.as_ref()?;
     let angles: Vec<f64> = ring.nodes.iter().map(|n| n.angle).collect();
     let chord = |p: [[f64; 2]; 2]| (p[1][1] - p[0][1]).atan2(p[1][0] - p[0][0]);
-    let moment = ring_arcs(mech, q)
+    let moments = ring_arcs(mech, q)
         .zip(crate::mechanism::ring_arcs(&angles))
         .map(|((law, x0, u), (_, _, a, b))| {
             let f = corotational_force(&law, x0, &u);
@@ -250,37 +258,147 @@ pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
                 [x0[1][0] + u[3], x0[1][1] + u[4]],
             ];
             let radius = x0[0][0].hypot(x0[0][1]);
-            arc_peak_moment(radius, (a, b), chord(moved) - chord(x0), &f)
+            arc_moment(radius, (a, b), chord(moved) - chord(x0), &f)
         })
-        .fold(0.0, f64::max);
-    Some(moment)
+        .collect();
+    Some(moments)
 }
 
-/// The largest |M| along a ring arc of `radius` (m) from angle `a` to `b`
-/// (rad, the arc's rest angles about the ring's centre) turned by `turn`
-/// rad, held by the end forces `f` (Fx, Fy, M on its first end, then on its
-/// second; N, N m, world axes), N m. Cut at ψ, the piece from ψ to b is held
-/// by the second end's forces: M(ψ) = M_b + d(ψ) × F_b, d = p_b − p(ψ).
-/// With G = F_b turned back by `turn` into the rest arc's axes,
-/// M(ψ) = C + A cos ψ + B sin ψ, A = −R G_y, B = R G_x, whose extremes lie
-/// at the ends or at ψ = atan2(B, A) and that plus π.
-pub fn arc_peak_moment(radius: f64, (a, b): (f64, f64), turn: f64, f: &SVector<f64, 6>) -> f64 {
-    let (s, c) = turn.sin_cos();
-    let g = [c * f[3] + s * f[4], -s * f[3] + c * f[4]];
-    let (ca, sa) = (-radius * g[1], radius * g[0]);
-    let constant = f[5] + radius * b.cos() * g[1] - radius * b.sin() * g[0];
-    let moment = |psi: f64| (constant + ca * psi.cos() + sa * psi.sin()).abs();
-    let mut peak = moment(a).max(moment(b));
-    let turning = sa.atan2(ca);
-    for k in -2..=2 {
-        for extreme in [turning, turning + std::f64::consts::PI] {
-            let psi = extreme + 2.0 * std::f64::consts::PI * f64::from(k);
-            if psi > a && psi < b {
-                peak = peak.max(moment(psi));
+/// The largest bending moment along the ring super-element in
+/// configuration `q`, N m; `None` for a mechanism without the
+/// super-element: at a node or where the moment turns within an arc
+/// ([`ring_arc_moments`]).
+pub fn ring_peak_moment(mech: &Mechanism, q: &DVector<f64>) -> Option<f64> {
+    ring_arc_moments(mech, q).map(|arcs| arcs.iter().map(ArcMoment::peak).fold(0.0, f64::max))
+}
+
+/// The bending moment along a ring arc, N m: M(ψ) = `constant` +
+/// `cos` cos ψ + `sin` sin ψ for ψ from `from` to `to` (rad, the arc's rest
+/// angles about the ring's centre).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArcMoment {
+    /// The arc's first end, rad.
+    pub from: f64,
+    /// The arc's second end, rad.
+    pub to: f64,
+    /// The constant term, N m.
+    pub constant: f64,
+    /// The coefficient of cos ψ, N m.
+    pub cos: f64,
+    /// The coefficient of sin ψ, N m.
+    pub sin: f64,
+}
+
+/// The grid, rad, on which [`ArcMoment::peak_over_cycle`] brackets the
+/// turning points of the cycle's moment amplitude along an arc.
+const CYCLE_PEAK_GRID: f64 = std::f64::consts::PI / 128.0;
+
+impl ArcMoment {
+    /// M(ψ), N m.
+    pub fn at(&self, psi: f64) -> f64 {
+        let (s, c) = psi.sin_cos();
+        self.constant + self.cos * c + self.sin * s
+    }
+
+    /// The largest |M| along the arc, N m: at an end or at ψ =
+    /// atan2(sin, cos) or that plus π, where M turns.
+    pub fn peak(&self) -> f64 {
+        let mut peak = self.at(self.from).abs().max(self.at(self.to).abs());
+        let turning = self.sin.atan2(self.cos);
+        for k in -2..=2 {
+            for extreme in [turning, turning + std::f64::consts::PI] {
+                let psi = extreme + 2.0 * std::f64::consts::PI * f64::from(k);
+                if psi > self.from && psi < self.to {
+                    peak = peak.max(self.at(psi).abs());
+                }
             }
         }
+        peak
     }
-    peak
+
+    /// The largest |M| along the arc over a harmonic cycle whose moment is
+    /// M(ψ, t) = `self`(ψ) sin ωt + `quadrature`(ψ) cos ωt (the same arc),
+    /// N m: at each ψ the cycle's peak is the amplitude
+    /// a(ψ) = |(M_s(ψ), M_c(ψ))|, largest at an end or where a² turns.
+    /// a² is a trigonometric polynomial of degree two in ψ, so a²′ has at
+    /// most four zeros in a turn; they are bracketed on a grid of π/128 rad
+    /// and found by regula falsi (Illinois). A maximum of a² missed between
+    /// two zeros within one grid cell lies above the cell's ends by under
+    /// (π/128)³ ≈ 1.5·10⁻⁵ of the largest a².
+    pub fn peak_over_cycle(&self, quadrature: &ArcMoment) -> f64 {
+        let amplitude = |psi: f64| self.at(psi).hypot(quadrature.at(psi));
+        // ½ (a²)′ = M_s M_s′ + M_c M_c′.
+        let slope = |psi: f64| {
+            let (s, c) = psi.sin_cos();
+            let turn = |m: &ArcMoment| m.sin * c - m.cos * s;
+            self.at(psi) * turn(self) + quadrature.at(psi) * turn(quadrature)
+        };
+        let span = self.to - self.from;
+        let cells = ((span / CYCLE_PEAK_GRID).ceil() as usize).clamp(1, 4096);
+        let step = span / cells as f64;
+        let mut peak = amplitude(self.from).max(amplitude(self.to));
+        let (mut x0, mut g0) = (self.from, slope(self.from));
+        for k in 1..=cells {
+            let x1 = if k == cells {
+                self.to
+            } else {
+                self.from + step * k as f64
+            };
+            let g1 = slope(x1);
+            if g0 > 0.0 && g1 <= 0.0 {
+                peak = peak.max(amplitude(falling_zero((x0, g0), (x1, g1), &slope)));
+            }
+            (x0, g0) = (x1, g1);
+        }
+        peak
+    }
+}
+
+/// The zero of `g` between `a` (where g > 0) and `b` (where g ≤ 0), each
+/// (x, g(x)), by regula falsi with Illinois' halving, to the last few
+/// bits of x.
+fn falling_zero(mut a: (f64, f64), mut b: (f64, f64), g: &dyn Fn(f64) -> f64) -> f64 {
+    let mut side = 0;
+    for _ in 0..100 {
+        if b.1 == 0.0 || (b.0 - a.0).abs() <= 4.0 * f64::EPSILON * b.0.abs().max(1.0) {
+            return b.0;
+        }
+        let x = b.0 - b.1 * (b.0 - a.0) / (b.1 - a.1);
+        let gx = g(x);
+        if gx > 0.0 {
+            a = (x, gx);
+            if side == -1 {
+                b.1 *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = (x, gx);
+            if side == 1 {
+                a.1 *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    b.0
+}
+
+/// The moment along a ring arc of `radius` (m) from angle `a` to `b` (rad,
+/// the arc's rest angles about the ring's centre) turned by `turn` rad,
+/// held by the end forces `f` (Fx, Fy, M on its first end, then on its
+/// second; N, N m, world axes). Cut at ψ, the piece from ψ to b is held by
+/// the second end's forces: M(ψ) = M_b + d(ψ) × F_b, d = p_b − p(ψ). With
+/// G = F_b turned back by `turn` into the rest arc's axes,
+/// M(ψ) = C + A cos ψ + B sin ψ, A = −R G_y, B = R G_x.
+pub fn arc_moment(radius: f64, (a, b): (f64, f64), turn: f64, f: &SVector<f64, 6>) -> ArcMoment {
+    let (s, c) = turn.sin_cos();
+    let g = [c * f[3] + s * f[4], -s * f[3] + c * f[4]];
+    ArcMoment {
+        from: a,
+        to: b,
+        constant: f[5] + radius * b.cos() * g[1] - radius * b.sin() * g[0],
+        cos: -radius * g[1],
+        sin: radius * g[0],
+    }
 }
 
 /// Where a mechanism's strain energy sits in a configuration, J.
@@ -374,7 +492,7 @@ mod tests {
             let (s, c) = turn.sin_cos();
             let force = [-s * 0.5 * p, c * 0.5 * p];
             let f = SVector::<f64, 6>::from([0.0, 0.0, 0.0, force[0], force[1], at_b]);
-            let peak = arc_peak_moment(r, (-b, b), turn, &f);
+            let peak = arc_moment(r, (-b, b), turn, &f).peak();
             assert!(
                 (peak - equator).abs() < 1e-12 * equator,
                 "{peak} vs {equator}"
@@ -383,11 +501,45 @@ mod tests {
         // Over the loaded half, from −90° to 90°, the load points bend most.
         let f =
             SVector::<f64, 6>::from([0.0, 0.0, 0.0, 0.0, 0.5 * p, p * r / std::f64::consts::PI]);
-        let peak = arc_peak_moment(r, (-2.0 * b * 0.75, 2.0 * b * 0.75), 0.0, &f);
+        let peak = arc_moment(r, (-2.0 * b * 0.75, 2.0 * b * 0.75), 0.0, &f).peak();
         let load_point = p * r / std::f64::consts::PI;
         assert!(
             (peak - load_point).abs() < 1e-12 * load_point,
             "{peak} vs {load_point}"
         );
+    }
+
+    /// The cycle's peak moment along an arc against a brute-force search
+    /// over 3600 instants and 2000 points of the arc: never below it, and
+    /// above it by no more than the grid's misses (2·10⁻⁶).
+    #[test]
+    fn an_arcs_peak_over_a_cycle_is_the_largest_amplitude_along_it() {
+        let arcs = [
+            ((-0.7, 0.8), [0.3, -1.2, 0.5], [-0.9, 0.4, 1.1]),
+            ((0.1, 1.6), [1.0, 0.2, -0.3], [0.05, 1.0, 0.7]),
+            ((2.0, 2.2), [-0.2, 0.9, 0.9], [0.8, -0.1, 0.3]),
+            ((-1.5, 0.0), [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
+        ];
+        for ((from, to), s, c) in arcs {
+            let moment = |m: [f64; 3]| ArcMoment {
+                from,
+                to,
+                constant: m[0],
+                cos: m[1],
+                sin: m[2],
+            };
+            let (sin, cos) = (moment(s), moment(c));
+            let mut brute: f64 = 0.0;
+            for j in 0..=2000 {
+                let psi = from + (to - from) * f64::from(j) / 2000.0;
+                for k in 0..3600 {
+                    let (a, b) = (2.0 * std::f64::consts::PI * f64::from(k) / 3600.0).sin_cos();
+                    brute = brute.max((sin.at(psi) * a + cos.at(psi) * b).abs());
+                }
+            }
+            let peak = sin.peak_over_cycle(&cos);
+            assert!(peak >= brute - 1e-12, "{peak} below {brute}");
+            assert!(peak <= brute * (1.0 + 2e-6), "{peak} above {brute}");
+        }
     }
 }
