@@ -399,8 +399,18 @@ pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycl
         return Ok(None);
     }
     let x = modal_harmonic_solution(&lin.linear, &lin.modal, lin.force_amplitude(), drive_hz)?;
-    let forced = lin.linear.to_body_complex(&x);
-    let mech = &lin.mechanism;
+    Ok(Some(cycle_of(&lin.mechanism, &lin.linear, &x)))
+}
+
+/// The steady cycle of `mech` (linearised as `linear`) whose response has
+/// the complex amplitude `x` (independent coordinates), as
+/// [`steady_cycle`] finds it.
+pub(super) fn cycle_of(
+    mech: &Mechanism,
+    linear: &crate::prb::LinearModel,
+    x: &DVector<num_complex::Complex64>,
+) -> SteadyCycle {
+    let forced = linear.to_body_complex(x);
     let rest = rest_configuration(mech);
     let scale = probe_scale(forced.iter().map(|z| z.norm()).fold(0.0, f64::max));
     let instant = |part: fn(&num_complex::Complex64) -> f64, sign: f64| {
@@ -426,11 +436,10 @@ pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycl
         flexure_force: Vec::with_capacity(sp.flexures.len()),
         ring_stress: 0.0,
         stroke: peak(&|p| p.stroke),
-        wing_rotation: lin
-            .linear
+        wing_rotation: linear
             .wing_root_rows
             .iter()
-            .map(|row| row_dot(row, &x).norm())
+            .map(|row| row_dot(row, x).norm())
             .collect(),
     };
     for i in 0..sp.flexures.len() {
@@ -458,7 +467,7 @@ pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycl
             _ => ring.stress(cycle.stroke),
         };
     }
-    Ok(Some(cycle))
+    cycle
 }
 
 /// The linear model's steady cycle at the drive frequency, part by part:
@@ -661,10 +670,16 @@ pub fn ring_energy_share(lin: &Linearised) -> Result<f64> {
 /// [`design_checks`] judge them; an undamped resonance, which has no steady
 /// cycle, is not.
 pub fn steady_stresses_within_allowed(lin: &Linearised) -> Result<bool> {
-    let Some(cycle) = steady_cycle(lin, lin.drive_hz()?)? else {
-        return Ok(false);
+    let cycle = steady_cycle(lin, lin.drive_hz()?)?;
+    Ok(within_allowed(&lin.mechanism, cycle.as_ref()))
+}
+
+/// Whether every flexure and the ring of `mech` stay within their allowed
+/// stress over `cycle`; no steady cycle (an undamped resonance) is not.
+pub(super) fn within_allowed(mech: &Mechanism, cycle: Option<&SteadyCycle>) -> bool {
+    let Some(cycle) = cycle else {
+        return false;
     };
-    let mech = &lin.mechanism;
     let at_rest = pose(mech, &rest_configuration(mech));
     let flexures = at_rest
         .flexures
@@ -675,7 +690,7 @@ pub fn steady_stresses_within_allowed(lin: &Linearised) -> Result<bool> {
         .ring
         .as_ref()
         .is_none_or(|r| cycle.ring_stress <= r.allowed_stress);
-    Ok(flexures && ring)
+    flexures && ring
 }
 
 /// Every check of `design` at its drive frequency and force (see the

@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 
 use super::{
     CheckSettings, Linearised, StudyModel, Verdict, design_checks, fe_flapping_hz, lift_and_power,
-    prb_flapping_hz, quantities, steady_stresses_within_allowed,
+    prb_flapping_hz, prb_flapping_within_allowed, quantities,
 };
 
 /// The most cells a map solves.
@@ -221,9 +221,7 @@ pub struct MapCell {
 
 /// The cell of `design` with `x` and `y` set through the `--set` path.
 pub fn map_cell(design: &Design, x: (&str, f64), y: (&str, f64)) -> MapCell {
-    let solved = with_both(design, x, y)
-        .and_then(|changed| Linearised::new(&changed))
-        .and_then(|lin| Ok((lin.flapping_hz()?, steady_stresses_within_allowed(&lin)?)));
+    let solved = with_both(design, x, y).and_then(|changed| prb_flapping_within_allowed(&changed));
     match solved {
         Ok((flapping_hz, within_allowed)) => MapCell {
             flapping_hz: Some(flapping_hz),

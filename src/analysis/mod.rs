@@ -53,7 +53,7 @@ use crate::mechanism::Mechanism;
 use crate::modes::ModeKind;
 use crate::prb::{
     LinearModel, ModalAnalysis, Transient, TransientSettings, flapping_frequency_hz,
-    modal_analysis, modal_harmonic_solution,
+    harmonic_solution, modal_analysis, modal_harmonic_solution,
 };
 
 /// Duration of the start-up the app shows and the command line runs by
@@ -151,10 +151,7 @@ impl Linearised {
     /// solenoid (its mean and its second harmonic act in the start-up only;
     /// the linear analyses see this harmonic, to within its phase).
     pub fn force_amplitude(&self) -> f64 {
-        self.mechanism
-            .actuator
-            .as_ref()
-            .map_or(0.0, |a| a.signal.harmonic_amplitude(a.force_amplitude))
+        force_amplitude(&self.mechanism)
     }
 }
 
@@ -190,6 +187,15 @@ impl Linearised {
         )?;
         Ok(self.linear.to_body_complex(&x))
     }
+}
+
+/// The amplitude of `mechanism`'s actuator force's harmonic at the drive
+/// frequency, N (see [`Linearised::force_amplitude`]).
+fn force_amplitude(mechanism: &Mechanism) -> f64 {
+    mechanism
+        .actuator
+        .as_ref()
+        .map_or(0.0, |a| a.signal.harmonic_amplitude(a.force_amplitude))
 }
 
 /// Why a design without a flapping mode has no flapping frequency.
@@ -271,21 +277,52 @@ fn band_spaced<T>(
 /// map or a tuning of the flapping frequency cheap. The ring is spaced as
 /// [`Linearised::new`] spaces it, by the same frequencies.
 pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
+    match without_shapes(design)? {
+        Some((_, _, hz)) => Ok(hz),
+        None => Linearised::new(design)?.flapping_hz(),
+    }
+}
+
+/// The flapping frequency of `design`'s PRB model (Hz) and whether its
+/// steady-cycle stresses stay within the allowed: what a tolerance sample
+/// and a map's cell ask, [`Linearised::flapping_hz`] and
+/// [`steady_stresses_within_allowed`]. Where [`prb_flapping_hz`] skips the
+/// mode shapes and the model is damped, the steady response is the direct
+/// solve of the dynamic stiffness ([`harmonic_solution`], the modal one's
+/// to round-off) instead of the modes' superposition.
+pub fn prb_flapping_within_allowed(design: &Design) -> Result<(f64, bool)> {
+    if let Some((mechanism, linear, hz)) = without_shapes(design)?
+        && linear.damping.amax() > 0.0
+    {
+        let drive = mechanism.drive_frequency_hz.unwrap_or(hz);
+        let x = harmonic_solution(&linear, force_amplitude(&mechanism), drive)?;
+        let cycle = checks::cycle_of(&mechanism, &linear, &x);
+        return Ok((hz, checks::within_allowed(&mechanism, Some(&cycle))));
+    }
+    let lin = Linearised::new(design)?;
+    Ok((lin.flapping_hz()?, steady_stresses_within_allowed(&lin)?))
+}
+
+/// `design`'s PRB mechanism, its linearisation and its flapping frequency
+/// (Hz) as [`Linearised::new`] finds them, but without the mode shapes
+/// ([`flapping_frequency_hz`]), the ring spaced by the same frequencies;
+/// `None` where the shapes are needed (a quadratic drag is linearised with
+/// them) or where this fails (the ring is then spaced by its lowest elastic
+/// mode, which only the modes give, and the whole modal analysis says
+/// why).
+fn without_shapes(design: &Design) -> Result<Option<(Mechanism, LinearModel, f64)>> {
     let first = Mechanism::from_design(design)?;
     if first.dampers.iter().any(|d| d.quadratic != 0.0) {
-        return Linearised::new(design)?.flapping_hz();
+        return Ok(None);
     }
-    // Without a flapping mode the ring is spaced by the lowest elastic
-    // mode, which only the modes give: then the whole modal analysis.
     let spaced = band_spaced(design, first, |mechanism| {
-        let hz =
-            flapping_frequency_hz(&LinearModel::new(mechanism)?)?.ok_or_else(no_flapping_mode)?;
-        Ok((hz, Some(hz)))
+        let linear = LinearModel::new(mechanism)?;
+        let hz = flapping_frequency_hz(&linear)?.ok_or_else(no_flapping_mode)?;
+        Ok(((linear, hz), Some(hz)))
     });
-    match spaced {
-        Ok((_, hz)) => Ok(hz),
-        Err(_) => Linearised::new(design)?.flapping_hz(),
-    }
+    Ok(spaced
+        .ok()
+        .map(|(mechanism, (linear, hz))| (mechanism, linear, hz)))
 }
 
 /// The flapping frequency of `design`'s beam model meshed at `density`, Hz.

@@ -14,7 +14,7 @@ use rand_distr::StandardNormal;
 use crate::design::Design;
 use crate::error::{Error, Result};
 
-use super::{Linearised, steady_stresses_within_allowed};
+use super::prb_flapping_within_allowed;
 
 /// How a parameter scatters about its nominal value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -312,14 +312,13 @@ pub fn tolerance_sample(
     let Ok(drawn) = design.with_overrides(&pairs) else {
         return Sample::Refused;
     };
-    let solved = Linearised::new(&drawn).and_then(|lin| {
-        let flapping_hz = lin.flapping_hz()?;
-        Ok(Sample::Solved {
+    match prb_flapping_within_allowed(&drawn) {
+        Ok((flapping_hz, within_allowed)) => Sample::Solved {
             flapping_hz,
-            within_allowed: steady_stresses_within_allowed(&lin)?,
-        })
-    });
-    solved.unwrap_or(Sample::Refused)
+            within_allowed,
+        },
+        Err(_) => Sample::Refused,
+    }
 }
 
 /// Draws `samples` designs about `design` under `tolerances` with `seed`
