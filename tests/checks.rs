@@ -358,20 +358,21 @@ fn first(checks: &DesignChecks, rule: Rule) -> &Check {
     checks.checks.iter().find(|c| c.rule == rule).unwrap()
 }
 
-/// Preset `name` in the checks' model (the attached ring, beam flexures),
+/// Preset `name` in the PRB model `prb` with flexures `flexures`,
 /// linearised, its drive frequency (Hz) and its steady cycle there.
-fn checked_steady_cycle(
+fn steady_cycle_in(
     name: &str,
+    prb: ringwing::design::PrbModel,
+    flexures: ringwing::design::FlexureModel,
 ) -> (
     ringwing::design::Design,
     Linearised,
     f64,
     ringwing::analysis::SteadyCycle,
 ) {
-    use ringwing::design::{FlexureModel, PrbModel};
     let mut design = preset(name).unwrap();
-    design.options.prb_model = PrbModel::Attached;
-    design.options.flexures = FlexureModel::Beam;
+    design.options.prb_model = prb;
+    design.options.flexures = flexures;
     let lin = Linearised::new(&design).unwrap();
     let drive = lin.drive_hz().unwrap();
     let cycle = ringwing::analysis::steady_cycle(&lin, drive)
@@ -381,14 +382,17 @@ fn checked_steady_cycle(
 }
 
 /// The steady cycle the explorer shows for a hovered part is the one the
-/// checks rate: per flexure and for the ring the same peaks as the
-/// steady-cycle checks (10⁻⁹), and wing 0's root amplitude that of the
-/// direct frequency response at the drive frequency (10⁻⁶).
+/// checks rate (a wiring test: both read `steady_cycle`): per flexure and
+/// for the ring the same peaks as the steady-cycle checks (10⁻⁹); and wing
+/// 0's root amplitude that of the direct frequency response at the drive
+/// frequency (10⁻⁶), an independent solve.
 #[test]
 fn the_inspected_steady_cycle_is_the_checks_and_the_sweeps() {
     use ringwing::analysis::response_at;
+    use ringwing::design::{FlexureModel, PrbModel};
     for name in ["design2", "design3", "design4"] {
-        let (design, lin, drive, cycle) = checked_steady_cycle(name);
+        let (design, lin, drive, cycle) =
+            steady_cycle_in(name, PrbModel::Attached, FlexureModel::Beam);
         let checks = design_checks(&design, CheckSettings::default()).unwrap();
         let rated: Vec<f64> = checks
             .checks
@@ -413,27 +417,37 @@ fn the_inspected_steady_cycle_is_the_checks_and_the_sweeps() {
     }
 }
 
-/// The steady cycle's peaks, found from the odd parts of two instants,
-/// against the cycle sampled at 720 instants of the mechanism's own
+/// The steady cycle's peaks, found from the odd parts of four instants,
+/// against the cycle sampled at 3600 instants of the mechanism's own
 /// nonlinear functions at a motion ten times smaller than the probe's
 /// (10⁻⁷ of the largest coordinate), where the quadratic terms are ten
 /// times smaller too: every flexure's stress and the ring's within 10⁻⁵
-/// (the sampling misses a peak by up to 1 − cos(π/720) ≈ 10⁻⁵), each strut
-/// flexure's largest compression within 10⁻³.
+/// (the sampling misses a peak by up to 1 − cos(π/3600) ≈ 4·10⁻⁷), each
+/// strut flexure connector's largest compression within 10⁻³. In the
+/// checks' model (the attached ring, beam flexures) on Designs 2 to 4, and
+/// in the paper's (two halves, pins; the ring's stress from its stroke) on
+/// Design 3.
 #[test]
 fn the_steady_cycles_peaks_are_the_linear_models() {
-    use ringwing::prb::{rest_configuration, ring_peak_moment};
-    for name in ["design2", "design3", "design4"] {
-        let (_, lin, drive, cycle) = checked_steady_cycle(name);
+    use ringwing::analysis::ring_bending_stress;
+    use ringwing::design::{FlexureModel, PrbModel};
+    use ringwing::prb::rest_configuration;
+    let models = [
+        ("design2", PrbModel::Attached, FlexureModel::Beam),
+        ("design3", PrbModel::Attached, FlexureModel::Beam),
+        ("design4", PrbModel::Attached, FlexureModel::Beam),
+        ("design3", PrbModel::TwoHalves, FlexureModel::Pin),
+    ];
+    for (name, prb, flexures) in models {
+        let (_, lin, drive, cycle) = steady_cycle_in(name, prb, flexures);
         let mech = &lin.mechanism;
         let forced = lin.forced_response(drive).unwrap();
         let rest = rest_configuration(mech);
         let scale = 1e-7 / forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        let flexures = cycle.flexure_stress.len();
-        let (mut stress, mut compression, mut ring) =
-            (vec![0.0; flexures], vec![0.0; flexures], 0.0);
-        for k in 0..720 {
-            let (s, c) = (2.0 * std::f64::consts::PI * f64::from(k) / 720.0).sin_cos();
+        let count = cycle.flexure_stress.len();
+        let (mut stress, mut compression, mut ring) = (vec![0.0; count], vec![0.0; count], 0.0);
+        for k in 0..3600 {
+            let (s, c) = (2.0 * std::f64::consts::PI * f64::from(k) / 3600.0).sin_cos();
             let q = DVector::from_iterator(
                 rest.len(),
                 rest.iter()
@@ -445,19 +459,18 @@ fn the_steady_cycles_peaks_are_the_linear_models() {
                 stress[i] = f64::max(stress[i], f.stress / scale);
                 compression[i] = f64::max(compression[i], -f.axial_force / scale);
             }
-            ring = f64::max(ring, ring_peak_moment(mech, &q).unwrap() / scale);
+            ring = f64::max(ring, ring_bending_stress(mech, &q, &p).unwrap() / scale);
         }
         let at_rest = pose(mech, &rest);
         for (i, f) in at_rest.flexures.iter().enumerate() {
             let rel = stress[i] / cycle.flexure_stress[i] - 1.0;
             assert!(rel.abs() < 1e-5, "{name} {}: stress {rel:e}", f.name);
-            if f.name.starts_with("strut") {
+            if f.name.starts_with("strut") && flexures == FlexureModel::Beam {
                 let rel = compression[i] / cycle.flexure_force[i] - 1.0;
                 assert!(rel.abs() < 1e-3, "{name} {}: compression {rel:e}", f.name);
             }
         }
-        let section_modulus = mech.ring.as_ref().unwrap().section_modulus;
-        let rel = ring / section_modulus / cycle.ring_stress - 1.0;
-        assert!(rel.abs() < 1e-5, "{name} ring: {rel:e}");
+        let rel = ring / cycle.ring_stress - 1.0;
+        assert!(rel.abs() < 1e-5, "{name} {prb:?} ring: {rel:e}");
     }
 }

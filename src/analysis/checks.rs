@@ -11,7 +11,7 @@
 //!   largest moment along it (at a node or between two, from its arcs' end
 //!   forces), over the steady cycle at the design's drive
 //!   frequency and force (the linear model's response, whose peaks follow
-//!   exactly from two instants: [`steady_cycle`]) and over
+//!   exactly from four instants: [`steady_cycle`]) and over
 //!   the nonlinear start-up from rest (0.5 s at the drive frequency, which
 //!   ends in the nonlinear steady cycle where the design's quality factor is
 //!   below about 10), against the material's allowed stress (a warning above
@@ -389,11 +389,11 @@ pub fn probe_scale(largest: f64) -> f64 {
 /// ring arc. So each is y(t) = y_s sin ωt + y_c cos ωt, with its peak over
 /// the cycle |(y_s, y_c)|. Each of y_s and y_c is the odd part of the
 /// mechanism's own (nonlinear) functions at a small multiple of the motion
-/// ([`probe_scale`]), (y(q₀ + s Q) − y(q₀ − s Q)) / 2s: a large rotation
-/// superposed linearly would stretch the flexures, and the odd part cancels
-/// the quadratic terms (the shortening of a bent flexure's chord), which at
-/// the probe's scale still reach a few per cent of a stiff flexure's axial
-/// force.
+/// ([`probe_scale`]), (y(q₀ + s Q) − y(q₀ − s Q)) / 2s, from four instants
+/// (q₀ ± s Q_s, q₀ ± s Q_c): a large rotation superposed linearly would
+/// stretch the flexures, and the odd part cancels the quadratic terms (the
+/// shortening of a bent flexure's chord), which at the probe's scale
+/// reached 0.2 % of a strut flexure's axial force.
 pub fn steady_cycle(lin: &Linearised, drive_hz: f64) -> Result<Option<SteadyCycle>> {
     if drives_an_undamped_resonance(lin, drive_hz) {
         return Ok(None);
@@ -444,7 +444,7 @@ pub(super) fn cycle_of(
     };
     for i in 0..sp.flexures.len() {
         let end = |e: usize| peak(&|p| p.flexures.get(i).map_or(0.0, |f| f.end_stress[e]));
-        cycle.flexure_stress.push(end(0).max(end(1)));
+        cycle.flexure_stress.push(max_keeping_nan(end(0), end(1)));
         cycle
             .flexure_force
             .push(peak(&|p| p.flexures.get(i).map_or(0.0, |f| f.axial_force)));
@@ -462,12 +462,22 @@ pub(super) fn cycle_of(
                 };
                 let moment = (0..sp.len())
                     .map(|k| odd_arc(&sp[k], &sm[k]).peak_over_cycle(&odd_arc(&cp[k], &cm[k])));
-                moment.fold(0.0, f64::max) / ring.section_modulus
+                moment.fold(0.0, max_keeping_nan) / ring.section_modulus
             }
             _ => ring.stress(cycle.stroke),
         };
     }
     cycle
+}
+
+/// The larger of `a` and `b`, or NaN where either is: a stress that could
+/// not be evaluated must not pass for zero.
+fn max_keeping_nan(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
 }
 
 /// The linear model's steady cycle at the drive frequency, part by part:

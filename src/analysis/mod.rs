@@ -291,15 +291,21 @@ pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
 /// solve of the dynamic stiffness ([`harmonic_solution`], the modal one's
 /// to round-off) instead of the modes' superposition.
 pub fn prb_flapping_within_allowed(design: &Design) -> Result<(f64, bool)> {
-    if let Some((mechanism, linear, hz)) = without_shapes(design)?
-        && linear.damping.amax() > 0.0
-    {
-        let drive = mechanism.drive_frequency_hz.unwrap_or(hz);
-        let x = harmonic_solution(&linear, force_amplitude(&mechanism), drive)?;
-        let cycle = checks::cycle_of(&mechanism, &linear, &x);
-        return Ok((hz, checks::within_allowed(&mechanism, Some(&cycle))));
-    }
-    let lin = Linearised::new(design)?;
+    let lin = match without_shapes(design)? {
+        Some((mechanism, linear, hz)) if linear.damping.amax() > 0.0 => {
+            let drive = mechanism.drive_frequency_hz.unwrap_or(hz);
+            let x = harmonic_solution(&linear, force_amplitude(&mechanism), drive)?;
+            let cycle = checks::cycle_of(&mechanism, &linear, &x);
+            return Ok((hz, checks::within_allowed(&mechanism, Some(&cycle))));
+        }
+        // Undamped: the modes tell an undamped resonance, which has no
+        // steady cycle. The mechanism is the one `Linearised::new` builds.
+        Some((mechanism, linear, _)) => {
+            let modal = modal_analysis(&linear)?;
+            Linearised::with_modes(mechanism, linear, modal)?
+        }
+        None => Linearised::new(design)?,
+    };
     Ok((lin.flapping_hz()?, steady_stresses_within_allowed(&lin)?))
 }
 
@@ -307,9 +313,9 @@ pub fn prb_flapping_within_allowed(design: &Design) -> Result<(f64, bool)> {
 /// (Hz) as [`Linearised::new`] finds them, but without the mode shapes
 /// ([`flapping_frequency_hz`]), the ring spaced by the same frequencies;
 /// `None` where the shapes are needed (a quadratic drag is linearised with
-/// them) or where this fails (the ring is then spaced by its lowest elastic
-/// mode, which only the modes give, and the whole modal analysis says
-/// why).
+/// them) or where the solve fails (the ring is then spaced by its lowest
+/// elastic mode, which only the modes give, and the whole modal analysis
+/// says why). Fails where the design does not build.
 fn without_shapes(design: &Design) -> Result<Option<(Mechanism, LinearModel, f64)>> {
     let first = Mechanism::from_design(design)?;
     if first.dampers.iter().any(|d| d.quadratic != 0.0) {

@@ -68,8 +68,8 @@ pub struct Flexure<'a> {
     pub stress: f64,
     /// The surface bending stress at each of its ends with the sign of its
     /// rotation or end moment, Pa (both the same for a pin): linear in a
-    /// small motion, so that a steady cycle's peak follows from two
-    /// instants.
+    /// small motion, so that a steady cycle's peak follows from its sine and
+    /// cosine parts.
     pub end_stress: [f64; 2],
     /// Its two ends in the world, m (both at the pivot for a pin).
     pub ends: [[f64; 2]; 2],
@@ -324,8 +324,10 @@ impl ArcMoment {
     /// most four zeros in a turn; they are bracketed on a grid of π/128 rad
     /// and found by regula falsi (Illinois). A maximum of a² missed between
     /// two zeros within one grid cell lies above the cell's ends by under
-    /// (π/128)³ ≈ 1.5·10⁻⁵ of the largest a².
+    /// (π/128)³ ≈ 1.5·10⁻⁵ of the largest a² over the whole turn (not only
+    /// over the arc). The ends are taken in ascending order.
     pub fn peak_over_cycle(&self, quadrature: &ArcMoment) -> f64 {
+        let (from, to) = (self.from.min(self.to), self.from.max(self.to));
         let amplitude = |psi: f64| self.at(psi).hypot(quadrature.at(psi));
         // ½ (a²)′ = M_s M_s′ + M_c M_c′.
         let slope = |psi: f64| {
@@ -333,16 +335,16 @@ impl ArcMoment {
             let turn = |m: &ArcMoment| m.sin * c - m.cos * s;
             self.at(psi) * turn(self) + quadrature.at(psi) * turn(quadrature)
         };
-        let span = self.to - self.from;
+        let span = to - from;
         let cells = ((span / CYCLE_PEAK_GRID).ceil() as usize).clamp(1, 4096);
         let step = span / cells as f64;
-        let mut peak = amplitude(self.from).max(amplitude(self.to));
-        let (mut x0, mut g0) = (self.from, slope(self.from));
+        let mut peak = amplitude(from).max(amplitude(to));
+        let (mut x0, mut g0) = (from, slope(from));
         for k in 1..=cells {
             let x1 = if k == cells {
-                self.to
+                to
             } else {
-                self.from + step * k as f64
+                from + step * k as f64
             };
             let g1 = slope(x1);
             if g0 > 0.0 && g1 <= 0.0 {
@@ -519,6 +521,10 @@ mod tests {
             ((0.1, 1.6), [1.0, 0.2, -0.3], [0.05, 1.0, 0.7]),
             ((2.0, 2.2), [-0.2, 0.9, 0.9], [0.8, -0.1, 0.3]),
             ((-1.5, 0.0), [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
+            // |cos ψ| over four radians: two maxima inside, at 0 and π.
+            ((-0.5, 3.5), [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]),
+            // A short arc whose maximum, at 0, is inside it.
+            ((-0.05, 0.04), [0.0, 1.0, 0.0], [0.0, 0.0, 0.3]),
         ];
         for ((from, to), s, c) in arcs {
             let moment = |m: [f64; 3]| ArcMoment {

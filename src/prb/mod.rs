@@ -13,8 +13,8 @@ mod system;
 mod transient;
 
 pub use geometry::{
-    ArcMoment, Flexure, Member, Pose, StrainEnergies, arc_moment, body_rotation, pose,
-    rest_configuration, ring_arc_moments, ring_peak_moment, strain_energies, world_point,
+    ArcMoment, Flexure, Member, Pose, StrainEnergies, body_rotation, pose, rest_configuration,
+    ring_arc_moments, ring_peak_moment, strain_energies, world_point,
 };
 pub use linalg::null_space;
 pub use linear::LinearModel;
