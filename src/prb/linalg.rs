@@ -1,7 +1,6 @@
 //! Small dense linear algebra the solver needs beyond nalgebra.
 
 use nalgebra::{DMatrix, DVector};
-use num_complex::Complex64;
 
 /// A basis of the null space of `a` (m × n), the rank of `a`, and the free
 /// columns (the coordinates chosen as independent: row f of the basis is the
@@ -464,54 +463,89 @@ fn tridiagonal_qr(diag: &mut [f64], off: &mut [f64], tracked: &mut DMatrix<f64>)
     Some(())
 }
 
-/// Solves the small complex system A x = b in place: `a` holds A by rows
-/// (n × n, overwritten by its factors), `b` holds b and becomes x.
-/// Gaussian elimination with partial pivoting on the largest |a_ij|²,
-/// without the allocations of a general matrix type (the frequency
-/// response solves one r × r capacitance per frequency). `false` where a
-/// pivot is zero or not finite (a singular system).
-pub fn solve_complex_in_place(a: &mut [Complex64], b: &mut [Complex64]) -> bool {
-    let n = b.len();
-    if a.len() != n * n {
+/// Solves the complex system A x = b in place, each held as its real and
+/// imaginary parts: `re` and `im` hold A by columns (n × n, overwritten by
+/// its factors), `b_re` and `b_im` hold b and become x. Gaussian
+/// elimination with partial pivoting on the largest |a_ij|²; the parts are
+/// apart so that the elimination's inner loops run over contiguous reals,
+/// which vectorise (a quarter of the instructions of a complex LU that
+/// multiplies `Complex64`s one by one, and without a general matrix type's
+/// allocations). `false` where a pivot is zero or not finite (a singular
+/// system) or the sizes do not agree.
+pub fn solve_split_complex(
+    re: &mut [f64],
+    im: &mut [f64],
+    b_re: &mut [f64],
+    b_im: &mut [f64],
+) -> bool {
+    let n = b_re.len();
+    if re.len() != n * n || im.len() != n * n || b_im.len() != n {
         return false;
     }
-    for col in 0..n {
-        let mut pivot = col;
-        for i in col + 1..n {
-            if a[i * n + col].norm_sqr() > a[pivot * n + col].norm_sqr() {
+    for k in 0..n {
+        let magnitude = |i: usize| re[k * n + i].powi(2) + im[k * n + i].powi(2);
+        let mut pivot = k;
+        for i in k + 1..n {
+            if magnitude(i) > magnitude(pivot) {
                 pivot = i;
             }
         }
-        let p = a[pivot * n + col];
-        if p.norm_sqr() == 0.0 || !p.is_finite() {
+        let size = magnitude(pivot);
+        if size == 0.0 || !size.is_finite() {
             return false;
         }
-        if pivot != col {
+        if pivot != k {
             for j in 0..n {
-                a.swap(pivot * n + j, col * n + j);
+                re.swap(j * n + k, j * n + pivot);
+                im.swap(j * n + k, j * n + pivot);
             }
-            b.swap(pivot, col);
+            b_re.swap(k, pivot);
+            b_im.swap(k, pivot);
         }
-        let inverse = p.inv();
-        let (upper_rows, lower_rows) = a.split_at_mut((col + 1) * n);
-        let pivot_row = &upper_rows[col * n + col + 1..];
-        let (b_upper, b_lower) = b.split_at_mut(col + 1);
-        let b_pivot = b_upper[col];
-        for (row, bi) in lower_rows.chunks_exact_mut(n).zip(b_lower.iter_mut()) {
-            let f = row[col] * inverse;
-            for (x, u) in row[col + 1..].iter_mut().zip(pivot_row) {
-                *x -= f * u;
+        // The multipliers a_ik / a_kk, in column k below the diagonal.
+        let (inv_re, inv_im) = (re[k * n + k] / size, -im[k * n + k] / size);
+        for i in k + 1..n {
+            let (x, y) = (re[k * n + i], im[k * n + i]);
+            re[k * n + i] = x * inv_re - y * inv_im;
+            im[k * n + i] = x * inv_im + y * inv_re;
+        }
+        let (bk_re, bk_im) = (b_re[k], b_im[k]);
+        for i in k + 1..n {
+            let (l_re, l_im) = (re[k * n + i], im[k * n + i]);
+            b_re[i] -= l_re * bk_re - l_im * bk_im;
+            b_im[i] -= l_re * bk_im + l_im * bk_re;
+        }
+        for j in k + 1..n {
+            let (u_re, u_im) = (re[j * n + k], im[j * n + k]);
+            if u_re == 0.0 && u_im == 0.0 {
+                continue;
             }
-            *bi -= f * b_pivot;
+            let (left_re, right_re) = re.split_at_mut(j * n);
+            let (left_im, right_im) = im.split_at_mut(j * n);
+            let multipliers = left_re[k * n + k + 1..(k + 1) * n]
+                .iter()
+                .zip(&left_im[k * n + k + 1..(k + 1) * n]);
+            let column = right_re[k + 1..n].iter_mut().zip(&mut right_im[k + 1..n]);
+            for ((c_re, c_im), (l_re, l_im)) in column.zip(multipliers) {
+                *c_re -= l_re * u_re - l_im * u_im;
+                *c_im -= l_re * u_im + l_im * u_re;
+            }
         }
     }
-    for col in (0..n).rev() {
-        let row = &a[col * n..(col + 1) * n];
-        let sum = row[col + 1..]
-            .iter()
-            .zip(&b[col + 1..])
-            .fold(b[col], |sum, (u, x)| sum - u * x);
-        b[col] = sum / row[col];
+    for k in (0..n).rev() {
+        let (d_re, d_im) = (re[k * n + k], im[k * n + k]);
+        let size = d_re * d_re + d_im * d_im;
+        let (x_re, x_im) = (
+            (b_re[k] * d_re + b_im[k] * d_im) / size,
+            (b_im[k] * d_re - b_re[k] * d_im) / size,
+        );
+        b_re[k] = x_re;
+        b_im[k] = x_im;
+        let column = re[k * n..k * n + k].iter().zip(&im[k * n..k * n + k]);
+        for ((u_re, u_im), (bi_re, bi_im)) in column.zip(b_re.iter_mut().zip(b_im.iter_mut())) {
+            *bi_re -= u_re * x_re - u_im * x_im;
+            *bi_im -= u_re * x_im + u_im * x_re;
+        }
     }
     true
 }
@@ -519,6 +553,7 @@ pub fn solve_complex_in_place(a: &mut [Complex64], b: &mut [Complex64]) -> bool 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use num_complex::Complex64;
 
     #[test]
     fn null_space_of_a_rank_two_matrix() {
@@ -661,25 +696,29 @@ mod tests {
 
     #[test]
     fn a_complex_system_solved_in_place_as_by_lu() {
-        let n = 5;
-        let a = DMatrix::from_fn(n, n, |r, c| {
-            Complex64::new(
-                ((r * 3 + c * 7) % 5) as f64 - 2.0,
-                if r == c { -0.5 } else { 0.1 * c as f64 },
-            )
-        });
-        let b = DVector::from_fn(n, |r, _| Complex64::new(r as f64 + 1.0, 0.5));
-        let expected = a.clone().lu().solve(&b).unwrap();
-        let mut rows: Vec<Complex64> = (0..n * n).map(|k| a[(k / n, k % n)]).collect();
-        let mut x: Vec<Complex64> = b.iter().copied().collect();
-        assert!(solve_complex_in_place(&mut rows, &mut x));
-        for (got, want) in x.iter().zip(expected.iter()) {
-            assert!((got - want).norm() < 1e-13 * want.norm().max(1.0));
+        for n in [1, 5, 23] {
+            let a = DMatrix::from_fn(n, n, |r, c| {
+                Complex64::new(
+                    ((r * 3 + c * 7) % 5) as f64 - 2.0,
+                    if r == c { -0.5 } else { 0.1 * c as f64 },
+                )
+            });
+            let b = DVector::from_fn(n, |r, _| Complex64::new(r as f64 + 1.0, 0.5));
+            let expected = a.clone().lu().solve(&b).unwrap();
+            let (mut re, mut im): (Vec<f64>, Vec<f64>) = a.iter().map(|z| (z.re, z.im)).unzip();
+            let (mut x_re, mut x_im): (Vec<f64>, Vec<f64>) = b.iter().map(|z| (z.re, z.im)).unzip();
+            assert!(solve_split_complex(&mut re, &mut im, &mut x_re, &mut x_im));
+            for ((r, i), want) in x_re.iter().zip(&x_im).zip(expected.iter()) {
+                let got = Complex64::new(*r, *i);
+                assert!((got - want).norm() < 1e-13 * want.norm().max(1.0), "{n}");
+            }
         }
-        let mut singular = vec![Complex64::new(1.0, 0.0); 4];
-        assert!(!solve_complex_in_place(
-            &mut singular,
-            &mut [Complex64::new(1.0, 0.0); 2]
+        let (mut re, mut im) = (vec![1.0; 4], vec![0.0; 4]);
+        assert!(!solve_split_complex(
+            &mut re,
+            &mut im,
+            &mut [1.0, 1.0],
+            &mut [0.0, 0.0]
         ));
     }
 }

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-use super::linalg::{low_rank_factor, solve_complex_in_place};
+use super::linalg::{low_rank_factor, solve_split_complex};
 use super::linear::LinearModel;
 use super::modal::ModalAnalysis;
 use crate::error::{Error, Result};
@@ -42,7 +42,8 @@ const NEAR_RESONANCE: f64 = 1e-8;
 const SERIES_TERMS: usize = 4;
 
 /// The complex amplitude X (independent coordinates) of the steady response
-/// to the force pair F₀ sin(2π f t): (K_r − ω² M_r + iω C_r) X = f_r F₀.
+/// to the force pair F₀ sin(2π f t): (K_r − ω² M_r + iω C_r) X = f_r F₀,
+/// by Gaussian elimination with partial pivoting ([`solve_split_complex`]).
 pub fn harmonic_solution(
     lin: &LinearModel,
     force: f64,
@@ -50,18 +51,18 @@ pub fn harmonic_solution(
 ) -> Result<DVector<Complex64>> {
     let omega = 2.0 * PI * frequency_hz;
     let k = lin.dof();
-    let z = DMatrix::from_fn(k, k, |r, c| {
-        Complex64::new(
-            lin.stiffness[(r, c)] - omega * omega * lin.mass[(r, c)],
-            omega * lin.damping[(r, c)],
-        )
-    });
-    let f = DVector::from_fn(k, |r, _| Complex64::new(lin.actuator[r] * force, 0.0));
-    z.lu().solve(&f).ok_or_else(|| {
-        Error::Solver(format!(
+    let mut re: Vec<f64> = (&lin.stiffness - &lin.mass * (omega * omega))
+        .as_slice()
+        .to_vec();
+    let mut im: Vec<f64> = (&lin.damping * omega).as_slice().to_vec();
+    let mut x_re: Vec<f64> = lin.actuator.iter().map(|a| a * force).collect();
+    let mut x_im = vec![0.0; k];
+    if !solve_split_complex(&mut re, &mut im, &mut x_re, &mut x_im) {
+        return Err(Error::Solver(format!(
             "the dynamic stiffness is singular at {frequency_hz} Hz (an undamped resonance)"
-        ))
-    })
+        )));
+    }
+    Ok(DVector::from_fn(k, |r, _| Complex64::new(x_re[r], x_im[r])))
 }
 
 /// [`harmonic_solution`] in the modal basis, for `lin`'s complete set of
@@ -224,8 +225,8 @@ pub struct ModalResponse {
 struct Scratch {
     inverse: Vec<f64>,
     sums: Vec<f64>,
-    capacitance: Vec<Complex64>,
-    rhs: Vec<Complex64>,
+    capacitance: [Vec<f64>; 2],
+    rhs: [Vec<f64>; 2],
 }
 
 impl ModalResponse {
@@ -347,29 +348,39 @@ impl ModalResponse {
         }
         let r = self.rank;
         let triangle = r * (r + 1) / 2;
-        // The capacitance I/(iω) + Uᵀ D⁻¹ U (by rows) and its right-hand
+        // The capacitance I/(iω) + Uᵀ D⁻¹ U (symmetric: its real part from
+        // the sums, its imaginary part on the diagonal) and its right-hand
         // side, which the solve turns into y.
-        t.clear();
-        t.resize(r * r, Complex64::new(0.0, 0.0));
+        let [t_re, t_im] = t;
+        let [y_re, y_im] = y;
+        t_re.clear();
+        t_re.resize(r * r, 0.0);
+        t_im.clear();
+        t_im.resize(r * r, 0.0);
         let mut next = 0;
         for a in 0..r {
-            t[a * r + a] = Complex64::new(sums[next], -1.0 / omega);
+            t_re[a * r + a] = sums[next];
+            t_im[a * r + a] = -1.0 / omega;
             for b in a + 1..r {
-                let s = Complex64::new(sums[next + b - a], 0.0);
-                t[a * r + b] = s;
-                t[b * r + a] = s;
+                let s = sums[next + b - a];
+                t_re[a * r + b] = s;
+                t_re[b * r + a] = s;
             }
             next += r - a;
         }
-        y.clear();
-        y.extend((0..r).map(|a| Complex64::new(force * sums[triangle + a], 0.0)));
-        if !solve_complex_in_place(t, y) {
+        y_re.clear();
+        y_re.extend((0..r).map(|a| force * sums[triangle + a]));
+        y_im.clear();
+        y_im.resize(r, 0.0);
+        if !solve_split_complex(t_re, t_im, y_re, y_im) {
             self.scratch.set(scratch);
             return None;
         }
         let output = |o: usize| -> Complex64 {
             let base = triangle + r + o * (r + 1);
-            let coupling: Complex64 = (0..r).map(|a| y[a] * sums[base + 1 + a]).sum();
+            let coupling: Complex64 = (0..r)
+                .map(|a| Complex64::new(y_re[a], y_im[a]) * sums[base + 1 + a])
+                .sum();
             Complex64::new(force * sums[base], 0.0) - coupling
         };
         let tip_first = 1 + usize::from(self.root);
