@@ -151,3 +151,24 @@ fn every_float_reads_back_to_the_bit() {
         .unwrap();
     assert_eq!(set.wings[0].ring_angle.to_bits(), angle.to_bits());
 }
+
+/// Of several bad values, the refusal names the first in order, whether it
+/// no longer fits the design (an unknown model) or has the wrong type (text
+/// for a number); a later unknown key does not hide an earlier misfit.
+#[test]
+fn the_first_bad_value_is_the_one_refused() {
+    let design = preset("design3").unwrap();
+    let refusal = |pairs: &[(&str, &str)]| design.with_overrides(pairs).unwrap_err().to_string();
+    let misfit = refusal(&[("options.prb_model", "bogus"), ("ring.thickness", "abc")]);
+    assert!(
+        misfit.contains("options.prb_model") && misfit.contains("does not fit"),
+        "{misfit}"
+    );
+    let wrong_type = refusal(&[("ring.thickness", "abc"), ("options.prb_model", "bogus")]);
+    assert!(
+        wrong_type.contains("ring.thickness = abc: must be a finite number"),
+        "{wrong_type}"
+    );
+    let unknown = refusal(&[("options.prb_model", "bogus"), ("ring.thicknes", "1")]);
+    assert!(unknown.contains("options.prb_model"), "{unknown}");
+}

@@ -74,45 +74,64 @@ fn describe(v: &Value) -> &'static str {
 /// together, such as a longer span and a strut end further out, may come in
 /// any order).
 pub(super) fn apply_all(design: &Design, pairs: &[(&str, &str)]) -> Result<Design> {
-    let mut root = serde_json::to_value(design).map_err(|e| Error::Malformed {
+    let original = serde_json::to_value(design).map_err(|e| Error::Malformed {
         source_name: "design".to_owned(),
         message: e.to_string(),
     })?;
-    for &(key, text) in pairs {
-        set(&mut root, key, text)?;
+    let mut root = original.clone();
+    for (j, &(key, text)) in pairs.iter().enumerate() {
+        if let Err(e) = put(&mut root, key, text) {
+            // An earlier value that no longer fits the design comes first.
+            return Err(first_misfit(original, &pairs[..j]).unwrap_or(e));
+        }
     }
-    let updated: Design = serde_json::from_value(root).map_err(|e| Error::Malformed {
-        source_name: "the overrides".to_owned(),
-        message: e.to_string(),
-    })?;
+    let updated = match Design::deserialize(&root) {
+        Ok(updated) => updated,
+        // Which value no longer fits: the first whose tree does not read
+        // as a design, the pairs applied again one by one.
+        Err(e) => return Err(first_misfit(original, pairs).unwrap_or_else(|| misfit(e))),
+    };
     updated.validate()?;
     Ok(updated)
 }
 
+/// The refusal of the first pair of `pairs` after which the design's tree
+/// `root` no longer reads as a design, naming its key; `None` if none.
+fn first_misfit(mut root: Value, pairs: &[(&str, &str)]) -> Option<Error> {
+    for &(key, text) in pairs {
+        if let Err(e) = put(&mut root, key, text) {
+            return Some(e);
+        }
+        if let Err(e) = Design::deserialize(&root) {
+            return Some(Error::invalid(
+                key,
+                text,
+                format!("does not fit the design: {e}"),
+            ));
+        }
+    }
+    None
+}
+
+/// The refusal of overrides whose tree does not read as a design.
+fn misfit(e: serde_json::Error) -> Error {
+    Error::Malformed {
+        source_name: "the overrides".to_owned(),
+        message: e.to_string(),
+    }
+}
+
 /// Sets `key` to the value `text` in the design's JSON tree `root`,
-/// checking that the key exists, the value has the old value's type and the
-/// tree still reads as a design.
-fn set(root: &mut Value, key: &str, text: &str) -> Result<()> {
-    let parts: Vec<&str> = key.split('.').collect();
-    if key.is_empty() || parts.iter().any(|p| p.is_empty()) {
+/// checking that the key exists and the value has the old value's type
+/// (whether the tree still reads as a design, [`apply_all`] asks once).
+fn put(root: &mut Value, key: &str, text: &str) -> Result<()> {
+    let (_, pointer) = lookup(root, key)?;
+    let Some(node) = root.pointer_mut(&pointer) else {
         return Err(Error::UnknownKey {
             key: key.to_owned(),
-            hint: " (a key is dotted names such as ring.thickness)".to_owned(),
+            hint: String::new(),
         });
-    }
-    let mut node = &mut *root;
-    for (depth, part) in parts.iter().enumerate() {
-        let hint = known_keys(node);
-        let next = match node {
-            Value::Object(map) => map.get_mut(*part),
-            Value::Array(items) => part.parse::<usize>().ok().and_then(|i| items.get_mut(i)),
-            _ => None,
-        };
-        let Some(next) = next else {
-            return Err(unknown_below(&parts, depth, hint));
-        };
-        node = next;
-    }
+    };
     let value = parse_value(text);
     let old = std::mem::replace(node, value.clone());
     // Optional numbers (drive_frequency_hz) may switch between null and a number.
@@ -133,9 +152,40 @@ fn set(root: &mut Value, key: &str, text: &str) -> Result<()> {
             format!("must be {}", describe(&old)),
         ));
     }
-    Design::deserialize(&*root)
-        .map(|_| ())
-        .map_err(|e| Error::invalid(key, text, format!("does not fit the design: {e}")))
+    Ok(())
+}
+
+/// The value at dotted `key` in the design's JSON tree `root` and its JSON
+/// pointer (RFC 6901), naming the key and what is known there when it is
+/// unknown.
+fn lookup<'a>(root: &'a Value, key: &str) -> Result<(&'a Value, String)> {
+    let parts: Vec<&str> = key.split('.').collect();
+    if key.is_empty() || parts.iter().any(|p| p.is_empty()) {
+        return Err(Error::UnknownKey {
+            key: key.to_owned(),
+            hint: " (a key is dotted names such as ring.thickness)".to_owned(),
+        });
+    }
+    let mut node = root;
+    let mut pointer = String::new();
+    for (depth, part) in parts.iter().enumerate() {
+        let next = match node {
+            Value::Object(map) => map.get(*part).inspect(|_| {
+                pointer.push('/');
+                pointer.push_str(&part.replace('~', "~0").replace('/', "~1"));
+            }),
+            Value::Array(items) => part.parse::<usize>().ok().and_then(|i| {
+                pointer.push_str(&format!("/{i}"));
+                items.get(i)
+            }),
+            _ => None,
+        };
+        let Some(next) = next else {
+            return Err(unknown_below(&parts, depth, known_keys(node)));
+        };
+        node = next;
+    }
+    Ok((node, pointer))
 }
 
 /// The number at dotted `key` in `design` (`None` for an optional number left
@@ -145,19 +195,7 @@ pub(super) fn number_at(design: &Design, key: &str) -> Result<Option<f64>> {
         source_name: "design".to_owned(),
         message: e.to_string(),
     })?;
-    let parts: Vec<&str> = key.split('.').collect();
-    let mut node = &root;
-    for (depth, part) in parts.iter().enumerate() {
-        let next = match node {
-            Value::Object(map) => map.get(*part),
-            Value::Array(items) => part.parse::<usize>().ok().and_then(|i| items.get(i)),
-            _ => None,
-        };
-        let Some(next) = next else {
-            return Err(unknown_below(&parts, depth, known_keys(node)));
-        };
-        node = next;
-    }
+    let (node, _) = lookup(&root, key)?;
     match node {
         Value::Number(n) => Ok(n.as_f64()),
         Value::Null => Ok(None),
