@@ -154,7 +154,8 @@ fn every_float_reads_back_to_the_bit() {
 
 /// Of several bad values, the refusal names the first in order, whether it
 /// no longer fits the design (an unknown model) or has the wrong type (text
-/// for a number); a later unknown key does not hide an earlier misfit.
+/// for a number); a later unknown key does not hide an earlier misfit, nor
+/// a later value that overwrites it.
 #[test]
 fn the_first_bad_value_is_the_one_refused() {
     let design = preset("design3").unwrap();
@@ -171,4 +172,20 @@ fn the_first_bad_value_is_the_one_refused() {
     );
     let unknown = refusal(&[("options.prb_model", "bogus"), ("ring.thicknes", "1")]);
     assert!(unknown.contains("options.prb_model"), "{unknown}");
+    // A bad value is refused even where a later one overwrites it: the
+    // same key, or an object that holds it.
+    let overwritten = refusal(&[
+        ("options.prb_model", "bogus"),
+        ("options.prb_model", "attached"),
+    ]);
+    assert!(
+        overwritten.contains("options.prb_model = bogus"),
+        "{overwritten}"
+    );
+    let options = serde_json::to_string(&design.options).unwrap();
+    let within = refusal(&[
+        ("options.prb_model", "bogus"),
+        ("options", options.as_str()),
+    ]);
+    assert!(within.contains("options.prb_model = bogus"), "{within}");
 }

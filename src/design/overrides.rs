@@ -79,11 +79,20 @@ pub(super) fn apply_all(design: &Design, pairs: &[(&str, &str)]) -> Result<Desig
         message: e.to_string(),
     })?;
     let mut root = original.clone();
+    let mut pointers = Vec::with_capacity(pairs.len());
     for (j, &(key, text)) in pairs.iter().enumerate() {
-        if let Err(e) = put(&mut root, key, text) {
+        match put(&mut root, key, text) {
+            Ok(pointer) => pointers.push(pointer),
             // An earlier value that no longer fits the design comes first.
-            return Err(first_misfit(original, &pairs[..j]).unwrap_or(e));
+            Err(e) => return Err(first_misfit(original, &pairs[..j]).unwrap_or(e)),
         }
+    }
+    // A value that a later one overwrites (the same key, or a key within
+    // it) must still have fitted when it was set: the pairs one by one.
+    if overlapping(&pointers)
+        && let Some(e) = first_misfit(original.clone(), pairs)
+    {
+        return Err(e);
     }
     let updated = match Design::deserialize(&root) {
         Ok(updated) => updated,
@@ -93,6 +102,18 @@ pub(super) fn apply_all(design: &Design, pairs: &[(&str, &str)]) -> Result<Desig
     };
     updated.validate()?;
     Ok(updated)
+}
+
+/// Whether any of the JSON `pointers` is another's, or lies within it.
+fn overlapping(pointers: &[String]) -> bool {
+    let within = |inner: &str, outer: &str| {
+        inner == outer || (inner.starts_with(outer) && inner[outer.len()..].starts_with('/'))
+    };
+    pointers.iter().enumerate().any(|(i, a)| {
+        pointers[i + 1..]
+            .iter()
+            .any(|b| within(a, b) || within(b, a))
+    })
 }
 
 /// The refusal of the first pair of `pairs` after which the design's tree
@@ -123,8 +144,9 @@ fn misfit(e: serde_json::Error) -> Error {
 
 /// Sets `key` to the value `text` in the design's JSON tree `root`,
 /// checking that the key exists and the value has the old value's type
-/// (whether the tree still reads as a design, [`apply_all`] asks once).
-fn put(root: &mut Value, key: &str, text: &str) -> Result<()> {
+/// (whether the tree still reads as a design, [`apply_all`] asks); its JSON
+/// pointer.
+fn put(root: &mut Value, key: &str, text: &str) -> Result<String> {
     let (_, pointer) = lookup(root, key)?;
     let Some(node) = root.pointer_mut(&pointer) else {
         return Err(Error::UnknownKey {
@@ -152,7 +174,7 @@ fn put(root: &mut Value, key: &str, text: &str) -> Result<()> {
             format!("must be {}", describe(&old)),
         ));
     }
-    Ok(())
+    Ok(pointer)
 }
 
 /// The value at dotted `key` in the design's JSON tree `root` and its JSON

@@ -51,10 +51,12 @@ pub fn harmonic_solution(
 ) -> Result<DVector<Complex64>> {
     let omega = 2.0 * PI * frequency_hz;
     let k = lin.dof();
-    let mut re: Vec<f64> = (&lin.stiffness - &lin.mass * (omega * omega))
-        .as_slice()
-        .to_vec();
-    let mut im: Vec<f64> = (&lin.damping * omega).as_slice().to_vec();
+    let w2 = omega * omega;
+    let (stiffness, mass) = (lin.stiffness.as_slice(), lin.mass.as_slice());
+    let mut re: Vec<f64> = (stiffness.iter().zip(mass))
+        .map(|(k, m)| k - w2 * m)
+        .collect();
+    let mut im: Vec<f64> = lin.damping.as_slice().iter().map(|c| omega * c).collect();
     let mut x_re: Vec<f64> = lin.actuator.iter().map(|a| a * force).collect();
     let mut x_im = vec![0.0; k];
     if !solve_split_complex(&mut re, &mut im, &mut x_re, &mut x_im) {
