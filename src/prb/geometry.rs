@@ -243,7 +243,7 @@ fn ring_arcs<'a>(
 /// configuration `q`, in the order of its arcs; `None` for a mechanism
 /// without the super-element. Between its nodes an arc carries no load but
 /// its own inertia, which its Guyan mass leaves to the nodes, so its moment
-/// is the statics of its end forces ([`arc_moment`]).
+/// is the statics of its end forces (`arc_moment`).
 pub fn ring_arc_moments(mech: &Mechanism, q: &DVector<f64>) -> Option<Vec<ArcMoment>> {
     let ring = mech.ring_element.as_ref()?;
     let angles: Vec<f64> = ring.nodes.iter().map(|n| n.angle).collect();

@@ -43,7 +43,7 @@ const SERIES_TERMS: usize = 4;
 
 /// The complex amplitude X (independent coordinates) of the steady response
 /// to the force pair F₀ sin(2π f t): (K_r − ω² M_r + iω C_r) X = f_r F₀,
-/// by Gaussian elimination with partial pivoting ([`solve_split_complex`]).
+/// by Gaussian elimination with partial pivoting (`prb::linalg::solve_split_complex`).
 pub fn harmonic_solution(
     lin: &LinearModel,
     force: f64,
