@@ -39,5 +39,6 @@ pub mod prb;
 #[cfg(feature = "app")]
 pub mod render;
 pub mod report;
+pub mod roots;
 
 pub use error::{Error, Result};

@@ -371,40 +371,9 @@ fn half_power(
             offset *= 2.0;
         }
     }
-    let Some(mut outer) = outer else {
+    let Some(outer) = outer else {
         return Ok(None);
     };
-    // Illinois: a false position that keeps the same end twice halves the
-    // other end's value, so both ends close in.
-    let mut kept = 0;
-    let mut estimate = 0.5 * (inner.0 + outer.0);
-    for _ in 0..200 {
-        if (outer.0 - inner.0).abs() < HALF_POWER_TOLERANCE * f_peak {
-            break;
-        }
-        let next = (inner.0 * outer.1 - outer.0 * inner.1) / (outer.1 - inner.1);
-        if !next.is_finite() {
-            break;
-        }
-        let settled = (next - estimate).abs() < HALF_POWER_TOLERANCE * f_peak;
-        estimate = next;
-        let g = amp(next)? - target;
-        if g >= 0.0 {
-            inner = (next, g);
-            if kept == 1 {
-                outer.1 *= 0.5;
-            }
-            kept = 1;
-        } else {
-            outer = (next, g);
-            if kept == -1 {
-                inner.1 *= 0.5;
-            }
-            kept = -1;
-        }
-        if settled || g == 0.0 {
-            return Ok(Some(next));
-        }
-    }
-    Ok(Some(estimate))
+    let tolerance = HALF_POWER_TOLERANCE * f_peak;
+    crate::roots::illinois(inner, outer, tolerance, |f| Ok(amp(f)? - target)).map(Some)
 }

@@ -3,10 +3,13 @@
 //! their joints, the flexures' rotations and the actuator's ends, for
 //! whoever draws or inspects the mechanism. SI units: m, rad.
 
+use std::convert::Infallible;
+
 use nalgebra::{DVector, SVector};
 
 use crate::fe::{LocalLaw, corotational_energy, corotational_force};
 use crate::mechanism::{BeamConnector, BodyRole, FlexureRating, Mechanism};
+use crate::roots::illinois;
 
 /// World position (m) of the point `p` (m, at rest) carried by body `b` in
 /// configuration `q`; `p` itself where `b` or `q` does not have that body.
@@ -322,7 +325,7 @@ impl ArcMoment {
     /// a(ψ) = |(M_s(ψ), M_c(ψ))|, largest at an end or where a² turns.
     /// a² is a trigonometric polynomial of degree two in ψ, so a²′ has at
     /// most four zeros in a turn; they are bracketed on a grid of π/128 rad
-    /// and found by regula falsi (Illinois). A maximum of a² missed between
+    /// and found by regula falsi ([`illinois`]). A maximum of a² missed between
     /// two zeros within one grid cell lies above the cell's ends by under
     /// (π/128)³ ≈ 1.5·10⁻⁵ of the largest a² over the whole turn (not only
     /// over the arc). The ends are taken in ascending order.
@@ -338,6 +341,8 @@ impl ArcMoment {
         let span = to - from;
         let cells = ((span / CYCLE_PEAK_GRID).ceil() as usize).clamp(1, 4096);
         let step = span / cells as f64;
+        // To the last few bits of ψ.
+        let tolerance = 4.0 * f64::EPSILON * from.abs().max(to.abs()).max(1.0);
         let mut peak = amplitude(from).max(amplitude(to));
         let (mut x0, mut g0) = (from, slope(from));
         for k in 1..=cells {
@@ -348,40 +353,15 @@ impl ArcMoment {
             };
             let g1 = slope(x1);
             if g0 > 0.0 && g1 <= 0.0 {
-                peak = peak.max(amplitude(falling_zero((x0, g0), (x1, g1), &slope)));
+                let Ok(turn) = illinois((x0, g0), (x1, g1), tolerance, |x| {
+                    Ok::<_, Infallible>(slope(x))
+                });
+                peak = peak.max(amplitude(turn));
             }
             (x0, g0) = (x1, g1);
         }
         peak
     }
-}
-
-/// The zero of `g` between `a` (where g > 0) and `b` (where g ≤ 0), each
-/// (x, g(x)), by regula falsi with Illinois' halving, to the last few
-/// bits of x.
-fn falling_zero(mut a: (f64, f64), mut b: (f64, f64), g: &dyn Fn(f64) -> f64) -> f64 {
-    let mut side = 0;
-    for _ in 0..100 {
-        if b.1 == 0.0 || (b.0 - a.0).abs() <= 4.0 * f64::EPSILON * b.0.abs().max(1.0) {
-            return b.0;
-        }
-        let x = b.0 - b.1 * (b.0 - a.0) / (b.1 - a.1);
-        let gx = g(x);
-        if gx > 0.0 {
-            a = (x, gx);
-            if side == -1 {
-                b.1 *= 0.5;
-            }
-            side = -1;
-        } else {
-            b = (x, gx);
-            if side == 1 {
-                a.1 *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    b.0
 }
 
 /// The moment along a ring arc of `radius` (m) from angle `a` to `b` (rad,
