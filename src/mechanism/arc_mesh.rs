@@ -77,6 +77,25 @@ impl Banded {
         }
     }
 
+    /// Column `j` of A.
+    fn column(&self, j: usize) -> Vec<f64> {
+        let n = self.len();
+        let mut out = vec![0.0; n];
+        for (i, v) in out
+            .iter_mut()
+            .enumerate()
+            .take((j + BAND).min(n))
+            .skip(j.saturating_sub(BAND - 1))
+        {
+            *v = if i >= j {
+                self.0[i][i - j]
+            } else {
+                self.0[j][j - i]
+            };
+        }
+        out
+    }
+
     /// Factors A = L Lᵀ in place (L's band in A's); `false` where A is not
     /// positive definite.
     fn cholesky(&mut self) -> bool {
@@ -179,29 +198,23 @@ impl ArcMesh {
         })
     }
 
-    /// M on the interior (all but the end nodes' coordinates: the arc
-    /// clamped at both ends), banded.
-    fn interior_mass(&self) -> Banded {
-        let rows = self.mass.len() - 6;
+    /// k K + m M on the interior (all but the end nodes' coordinates: the
+    /// arc clamped at both ends), banded.
+    fn interior(&self, k: f64, m: f64) -> Banded {
+        let rows = self.stiffness.len() - 6;
         let mut out = Banded::zeros(rows);
         for (i, row) in out.0.iter_mut().enumerate() {
-            let m = &self.mass.0[i + 3];
-            row[..BAND.min(i + 1)].copy_from_slice(&m[..BAND.min(i + 1)]);
+            let (ki, mi) = (&self.stiffness.0[i + 3], &self.mass.0[i + 3]);
+            for d in 0..BAND.min(i + 1) {
+                row[d] = k * ki[d] + m * mi[d];
+            }
         }
         out
     }
 
     /// K − s M on the interior, banded.
     fn interior_shifted(&self, s: f64) -> Banded {
-        let rows = self.stiffness.len() - 6;
-        let mut out = Banded::zeros(rows);
-        for (i, row) in out.0.iter_mut().enumerate() {
-            let (k, m) = (&self.stiffness.0[i + 3], &self.mass.0[i + 3]);
-            for d in 0..BAND.min(i + 1) {
-                row[d] = k[d] - s * m[d];
-            }
-        }
-        out
+        self.interior(1.0, -s)
     }
 
     /// The arc's consistent mass on its two end nodes (x, y, φ of the node
@@ -220,16 +233,15 @@ impl ArcMesh {
         // displacement of end coordinate c, the interior following.
         let ends = [0, 1, 2, n - 3, n - 2, n - 1];
         let mut shapes = Vec::with_capacity(6);
-        let mut column = vec![0.0; n];
         for &end in &ends {
-            column.iter_mut().for_each(|v| *v = 0.0);
+            // The interior's right-hand side −K_ib: column `end` of K.
+            let mut column = self.stiffness.column(end);
+            column.iter_mut().for_each(|v| *v = -*v);
+            factor.solve(&mut column[3..n - 3]);
+            column[..3].fill(0.0);
+            column[n - 3..].fill(0.0);
             column[end] = 1.0;
-            let mut k_column = vec![0.0; n];
-            self.stiffness.mul(&column, &mut k_column);
-            let mut interior: Vec<f64> = k_column[3..n - 3].iter().map(|v| -v).collect();
-            factor.solve(&mut interior);
-            column[3..n - 3].copy_from_slice(&interior);
-            shapes.push(column.clone());
+            shapes.push(column);
         }
         let mut full = [[0.0; 6]; 6];
         let mut m_shape = vec![0.0; n];
@@ -266,7 +278,7 @@ impl ArcMesh {
                 "a ring arc clamped at both ends is not held".to_owned(),
             ));
         }
-        let mass = self.interior_mass();
+        let mass = self.interior(0.0, 1.0);
         let n = mass.len();
         // A start with a share of every mode: no symmetry of the arc's.
         let mut x: Vec<f64> = (0..n)
