@@ -421,14 +421,15 @@ pub(super) fn cycle_of(
                 .map(|(r, z)| r + sign * scale * part(z)),
         )
     };
-    let [sin_plus, sin_minus, cos_plus, cos_minus] = [
+    // q₀ + s Q_s, q₀ − s Q_s, q₀ + s Q_c, q₀ − s Q_c.
+    let instants = [
         instant(|z| z.re, 1.0),
         instant(|z| z.re, -1.0),
         instant(|z| z.im, 1.0),
         instant(|z| z.im, -1.0),
     ];
     let odd = |plus: f64, minus: f64| 0.5 * (plus - minus) / scale;
-    let poses = [&sin_plus, &sin_minus, &cos_plus, &cos_minus].map(|q| pose(mech, q));
+    let poses = instants.each_ref().map(|q| pose(mech, q));
     let [sp, sm, cp, cm] = &poses;
     let peak = |y: &dyn Fn(&Pose) -> f64| odd(y(sp), y(sm)).hypot(odd(y(cp), y(cm)));
     let mut cycle = SteadyCycle {
@@ -450,8 +451,7 @@ pub(super) fn cycle_of(
             .push(peak(&|p| p.flexures.get(i).map_or(0.0, |f| f.axial_force)));
     }
     if let Some(ring) = &mech.ring {
-        let arcs =
-            [&sin_plus, &sin_minus, &cos_plus, &cos_minus].map(|q| ring_arc_moments(mech, q));
+        let arcs = instants.each_ref().map(|q| ring_arc_moments(mech, q));
         cycle.ring_stress = match arcs {
             [Some(sp), Some(sm), Some(cp), Some(cm)] => {
                 let odd_arc = |plus: &ArcMoment, minus: &ArcMoment| ArcMoment {
