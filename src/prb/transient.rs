@@ -309,21 +309,21 @@ impl Transient {
         let singular =
             || Error::Mechanism("singular constraint Jacobian at the initial state".to_owned());
         let mut x = DVector::zeros(n + m);
-        let solved = Factors::new(&self.symbolic, &a, SparseLu::default())
-            .ok_or_else(singular)?
-            .solve(&self.symbolic, &b, &mut x);
+        let mut factors =
+            Factors::new(&self.symbolic, &a, SparseLu::default()).ok_or_else(singular)?;
+        let mut solved = factors.solve(&self.symbolic, &b, &mut x);
         // The sparse factors do not pivot: keep their answer only where it
-        // solves the system to round-off.
-        let residual = (&a * &x - &b).amax();
-        let scale = a.amax() * x.amax() + b.amax();
-        if !(solved && residual.is_finite() && residual <= INITIAL_RESIDUAL * scale) {
-            let pivoted =
-                Factors::dense(&a)
-                    .ok_or_else(singular)?
-                    .solve(&self.symbolic, &b, &mut x);
-            if !pivoted {
-                return Err(singular());
+        // solves the system to round-off (dense factors already pivoted).
+        if let Factors::Sparse(_) = factors {
+            let residual = (&a * &x - &b).amax();
+            let scale = a.amax() * x.amax() + b.amax();
+            if !(solved && residual.is_finite() && residual <= INITIAL_RESIDUAL * scale) {
+                factors = Factors::dense(&a).ok_or_else(singular)?;
+                solved = factors.solve(&self.symbolic, &b, &mut x);
             }
+        }
+        if !solved {
+            return Err(singular());
         }
         self.acc.copy_from(&x.rows(0, n));
         self.lambda.copy_from(&x.rows(n, m));
