@@ -943,27 +943,28 @@ impl System {
         }
         for c in &self.connectors {
             let ([a_s, b_s], u) = Self::connector_ends(c, &pose);
-            let (f, k) = corotational_with(&c.law, c.x0, &u);
-            // q-columns of the element's six end coordinates: each end's
-            // (u, v, θ) = J (x, y, φ) of its body, J = [[1, 0, −(As)_y],
-            // [0, 1, (As)_x], [0, 0, 1]].
+            let (f, mut k) = corotational_with(&c.law, c.x0, &u);
+            // From the element's end coordinates (u, v, θ) to its bodies'
+            // (x, y, φ): K ← Jᵀ K J with each end's J = [[1, 0, −(As)_y],
+            // [0, 1, (As)_x], [0, 0, 1]], which only mixes into the φ
+            // column and row: φ's = θ's − (As)_y u's + (As)_x v's.
             let ends = [(c.a.body, a_s), (c.b.body, b_s)];
-            let jac = |a_s: [f64; 2]| [[1.0, 0.0, -a_s[1]], [0.0, 1.0, a_s[0]], [0.0, 0.0, 1.0]];
+            for (e, (_, s)) in ends.iter().enumerate() {
+                let (u, v, phi) = (3 * e, 3 * e + 1, 3 * e + 2);
+                for r in 0..6 {
+                    k[(r, phi)] += -s[1] * k[(r, u)] + s[0] * k[(r, v)];
+                }
+                for col in 0..6 {
+                    k[(phi, col)] += -s[1] * k[(u, col)] + s[0] * k[(v, col)];
+                }
+            }
             for (ea, &(ba, sa)) in ends.iter().enumerate() {
                 let Some(ba) = ba else { continue };
-                let ja = jac(sa);
-                for (eb, &(bb, sb)) in ends.iter().enumerate() {
+                for (eb, &(bb, _)) in ends.iter().enumerate() {
                     let Some(bb) = bb else { continue };
-                    let jb = jac(sb);
-                    for r in 0..3 {
-                        for s in 0..3 {
-                            let mut v = 0.0;
-                            for i in 0..3 {
-                                for j in 0..3 {
-                                    v += ja[i][r] * k[(3 * ea + i, 3 * eb + j)] * jb[j][s];
-                                }
-                            }
-                            stiffness[(3 * ba + r, 3 * bb + s)] += v;
+                    for col in 0..3 {
+                        for r in 0..3 {
+                            stiffness[(3 * ba + r, 3 * bb + col)] += k[(3 * ea + r, 3 * eb + col)];
                         }
                     }
                 }
