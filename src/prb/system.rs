@@ -425,7 +425,7 @@ impl System {
     /// Φ_q(q) (m × n); rows of a joint: ∂x_a/∂q_a − ∂x_b/∂q_b.
     pub fn constraint_jacobian(&self, q: &DVector<f64>, out: &mut DMatrix<f64>) {
         let pose = Pose::new(q);
-        out.fill(0.0);
+        out.as_mut_slice().fill(0.0);
         for (i, j) in self.joints.iter().enumerate() {
             for (att, sign) in [(&j.a, 1.0), (&j.b, -1.0)] {
                 if let Some(b) = att.body {
@@ -627,7 +627,7 @@ impl System {
     /// the stroke rate ṡ (m/s).
     pub fn actuator_vector(&self, q: &DVector<f64>, out: &mut DVector<f64>) {
         let pose = Pose::new(q);
-        out.fill(0.0);
+        out.as_mut_slice().fill(0.0);
         let Some(act) = &self.actuator else {
             return;
         };
@@ -837,7 +837,7 @@ impl System {
         out: &mut DVector<f64>,
     ) {
         let q = pose.q;
-        out.fill(0.0);
+        out.as_mut_slice().fill(0.0);
         for j in &self.joints {
             let torque = j.stiffness * (j.a.angle(q) - j.b.angle(q));
             if let Some(b) = j.a.body {
@@ -903,8 +903,8 @@ impl System {
         damping: &mut DMatrix<f64>,
     ) {
         let pose = Pose::new(q);
-        stiffness.fill(0.0);
-        damping.fill(0.0);
+        stiffness.as_mut_slice().fill(0.0);
+        damping.as_mut_slice().fill(0.0);
         for (i, j) in self.joints.iter().enumerate() {
             let ids = [j.a.body, j.b.body];
             let signs = [1.0, -1.0];

@@ -380,11 +380,19 @@ impl Transient {
         self.system.constraint_jacobian(q, &mut self.jac);
         self.system.tangent(q, lambda, &mut self.k_t, &mut self.c_t);
         let s = &mut self.newton;
+        // K_t/β' + (γ'/β') C into the top left block, column by column over
+        // contiguous slices (nalgebra's element iterators cost several times
+        // more on a 60 × 60 matrix assembled at every refresh).
+        let damping = gamma_p / beta_p;
+        let stiffness = self.k_t.as_slice().chunks_exact(n);
+        let columns = s.as_mut_slice().chunks_exact_mut(n + m);
+        for ((out, k), c) in columns
+            .zip(stiffness)
+            .zip(self.c_t.as_slice().chunks_exact(n))
         {
-            let mut top = s.view_mut((0, 0), (n, n));
-            top.copy_from(&self.k_t);
-            top /= beta_p;
-            top.zip_apply(&self.c_t, |a, c| *a += c * (gamma_p / beta_p));
+            for ((o, &k), &c) in out[..n].iter_mut().zip(k).zip(c) {
+                *o = k / beta_p + c * damping;
+            }
         }
         self.system.add_mass(s, 1.0);
         s.view_mut((0, n), (n, m)).tr_copy_from(&self.jac);
