@@ -228,9 +228,11 @@ pub fn symmetric_eigen(
     if !a.as_slice().iter().all(|x| x.is_finite()) {
         return None;
     }
-    let scale = a.amax();
+    // Over the contiguous entries: nalgebra's element iterators cost several
+    // instructions an entry.
+    let scale = a.as_slice().iter().fold(0.0, |m: f64, x| m.max(x.abs()));
     if scale > 0.0 {
-        a /= scale;
+        a.as_mut_slice().iter_mut().for_each(|x| *x /= scale);
     }
     let mut off = vec![0.0; n.saturating_sub(1)];
     let mut reflections = Vec::new();
