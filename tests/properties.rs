@@ -12,7 +12,8 @@ use proptest::strategy::ValueTree;
 use proptest::test_runner::{RngAlgorithm, RngSeed, TestRng, TestRunner};
 use ringwing::analysis::{
     FeModalAnalysis, Linearised, analyze, fe_modal_analysis, prb_flapping_hz,
-    prb_flapping_within_allowed, start_up, steady_stresses_within_allowed,
+    prb_flapping_within_allowed, prb_flapping_within_allowed_by_inverse_iteration, start_up,
+    steady_stresses_within_allowed,
 };
 use ringwing::design::{ARCHIVED_NAMES, Design, PRESET_NAMES, PrbModel, StrutEnd, preset};
 use ringwing::error::Error;
@@ -210,9 +211,10 @@ fn most_generated_designs_solve() {
 /// The flapping frequency without the mode shapes (what maps and tuning
 /// use) is the modal analysis's to the bit, and refused where it is: over
 /// every preset and archived design in both PRB models, and 128 generated
-/// designs. So is the frequency of a tolerance sample or a map cell, with
-/// its steady stresses' verdict from the direct solve of the dynamic
-/// stiffness the same as from the modes.
+/// designs. So is the frequency of an app's map cell, and a tolerance
+/// sample's (inverse iteration where it shows the flapping mode) to 10⁻⁸,
+/// each with its steady stresses' verdict from the direct solve of the
+/// dynamic stiffness the same as from the modes.
 #[test]
 fn the_flapping_frequency_alone_equals_the_modal_analysis_s() {
     let named = PRESET_NAMES.iter().chain(&ARCHIVED_NAMES).flat_map(|name| {
@@ -225,16 +227,23 @@ fn the_flapping_frequency_alone_equals_the_modal_analysis_s() {
     for d in named.chain(generated_designs(128)) {
         let alone = prb_flapping_hz(&d);
         let full = Linearised::new(&d).and_then(|lin| lin.flapping_hz());
-        let sampled = prb_flapping_within_allowed(&d);
         let checked = Linearised::new(&d)
             .and_then(|lin| Ok((lin.flapping_hz()?, steady_stresses_within_allowed(&lin)?)));
-        match (&sampled, &checked) {
-            (Ok((a, a_within)), Ok((f, f_within))) => {
-                assert_eq!(a.to_bits(), f.to_bits(), "{a} against {f}");
-                assert_eq!(a_within, f_within, "{}", d.to_json());
+        // A map cell's frequency is the modal analysis's to the bit; a
+        // tolerance sample's, by inverse iteration where it shows the
+        // flapping mode, to the full eigensolver's round-off.
+        for (sampled, tolerance) in [
+            (prb_flapping_within_allowed(&d), 0.0),
+            (prb_flapping_within_allowed_by_inverse_iteration(&d), 1e-8),
+        ] {
+            match (&sampled, &checked) {
+                (Ok((a, a_within)), Ok((f, f_within))) => {
+                    assert!((a - f).abs() <= tolerance * f, "{a} against {f}");
+                    assert_eq!(a_within, f_within, "{}", d.to_json());
+                }
+                (Err(a), Err(f)) => assert_eq!(a.to_string(), f.to_string()),
+                (a, f) => panic!("{a:?} against {f:?}\n{}", d.to_json()),
             }
-            (Err(a), Err(f)) => assert_eq!(a.to_string(), f.to_string()),
-            (a, f) => panic!("{a:?} against {f:?}\n{}", d.to_json()),
         }
         match (alone, full) {
             (Ok(a), Ok(f)) => {

@@ -88,7 +88,8 @@ fn a_uniform_thickness_scatter_of_the_ring_has_the_closed_form_statistics() {
     );
 }
 
-/// With every spread zero each sample is the nominal design; as the
+/// With every spread zero each sample is the nominal design (its flapping
+/// frequency by inverse iteration, the modal analysis's to round-off); as the
 /// samples grow from 200 to 2000 the mean of Design 3's scatter settles
 /// within the standard error of the smaller study.
 #[test]
@@ -102,7 +103,10 @@ fn zero_spreads_give_the_nominal_design_and_the_mean_converges() {
     let still = tolerance_study(&design, &zero, 8, 1, &|| {}).unwrap();
     for s in &still.samples {
         match s {
-            Sample::Solved { flapping_hz, .. } => assert_eq!(*flapping_hz, nominal),
+            // Inverse iteration, the modal analysis's to its round-off.
+            Sample::Solved { flapping_hz, .. } => {
+                assert!((flapping_hz - nominal).abs() <= 1e-8 * nominal)
+            }
             Sample::Refused => panic!("the nominal design refused"),
         }
     }

@@ -53,7 +53,8 @@ use crate::mechanism::Mechanism;
 use crate::modes::ModeKind;
 use crate::prb::{
     LinearModel, ModalAnalysis, Transient, TransientSettings, flapping_frequency_hz,
-    harmonic_solution, modal_analysis, modal_harmonic_solution,
+    flapping_frequency_hz_by_inverse_iteration, harmonic_solution, modal_analysis,
+    modal_harmonic_solution,
 };
 
 /// Duration of the start-up the app shows and the command line runs by
@@ -277,21 +278,39 @@ fn band_spaced<T>(
 /// map or a tuning of the flapping frequency cheap. The ring is spaced as
 /// [`Linearised::new`] spaces it, by the same frequencies.
 pub fn prb_flapping_hz(design: &Design) -> Result<f64> {
-    match without_shapes(design)? {
+    match without_shapes(design, flapping_frequency_hz)? {
         Some((_, _, hz)) => Ok(hz),
         None => Linearised::new(design)?.flapping_hz(),
     }
 }
 
 /// The flapping frequency of `design`'s PRB model (Hz) and whether its
-/// steady-cycle stresses stay within the allowed: what a tolerance sample
-/// and a map's cell ask, [`Linearised::flapping_hz`] and
+/// steady-cycle stresses stay within the allowed: what a map's cell in the
+/// app asks, [`Linearised::flapping_hz`] (to the bit) and
 /// [`steady_stresses_within_allowed`]. Where [`prb_flapping_hz`] skips the
 /// mode shapes and the model is damped, the steady response is the direct
 /// solve of the dynamic stiffness ([`harmonic_solution`], the modal one's
 /// to round-off) instead of the modes' superposition.
 pub fn prb_flapping_within_allowed(design: &Design) -> Result<(f64, bool)> {
-    let lin = match without_shapes(design)? {
+    flapping_within_allowed(design, flapping_frequency_hz)
+}
+
+/// [`prb_flapping_within_allowed`] with the flapping frequency from
+/// inverse iteration where it shows the flapping mode
+/// ([`flapping_frequency_hz_by_inverse_iteration`]: the modal analysis's
+/// to its round-off, 10⁻⁹, not to the bit): what a tolerance sample asks,
+/// where no other study's value has to match it to the bit.
+pub fn prb_flapping_within_allowed_by_inverse_iteration(design: &Design) -> Result<(f64, bool)> {
+    flapping_within_allowed(design, flapping_frequency_hz_by_inverse_iteration)
+}
+
+/// [`prb_flapping_within_allowed`] with the flapping frequency of the
+/// shape-free path from `flapping_hz`.
+fn flapping_within_allowed(
+    design: &Design,
+    flapping_hz: fn(&LinearModel) -> Result<Option<f64>>,
+) -> Result<(f64, bool)> {
+    let lin = match without_shapes(design, flapping_hz)? {
         Some((mechanism, linear, hz)) if linear.damping.amax() > 0.0 => {
             let drive = mechanism.drive_frequency_hz.unwrap_or(hz);
             let x = harmonic_solution(&linear, force_amplitude(&mechanism), drive)?;
@@ -316,14 +335,17 @@ pub fn prb_flapping_within_allowed(design: &Design) -> Result<(f64, bool)> {
 /// them) or where the solve fails (the ring is then spaced by its lowest
 /// elastic mode, which only the modes give, and the whole modal analysis
 /// says why). Fails where the design does not build.
-fn without_shapes(design: &Design) -> Result<Option<(Mechanism, LinearModel, f64)>> {
+fn without_shapes(
+    design: &Design,
+    flapping_hz: fn(&LinearModel) -> Result<Option<f64>>,
+) -> Result<Option<(Mechanism, LinearModel, f64)>> {
     let first = Mechanism::from_design(design)?;
     if first.dampers.iter().any(|d| d.quadratic != 0.0) {
         return Ok(None);
     }
     let spaced = band_spaced(design, first, |mechanism| {
         let linear = LinearModel::new(mechanism)?;
-        let hz = flapping_frequency_hz(&linear)?.ok_or_else(no_flapping_mode)?;
+        let hz = flapping_hz(&linear)?.ok_or_else(no_flapping_mode)?;
         Ok(((linear, hz), Some(hz)))
     });
     Ok(spaced

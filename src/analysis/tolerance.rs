@@ -14,7 +14,7 @@ use rand_distr::StandardNormal;
 use crate::design::Design;
 use crate::error::{Error, Result};
 
-use super::prb_flapping_within_allowed;
+use super::prb_flapping_within_allowed_by_inverse_iteration;
 
 /// How a parameter scatters about its nominal value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -312,7 +312,7 @@ pub fn tolerance_sample(
     let Ok(drawn) = design.with_overrides(&pairs) else {
         return Sample::Refused;
     };
-    match prb_flapping_within_allowed(&drawn) {
+    match prb_flapping_within_allowed_by_inverse_iteration(&drawn) {
         Ok((flapping_hz, within_allowed)) => Sample::Solved {
             flapping_hz,
             within_allowed,

@@ -18,7 +18,10 @@ pub use geometry::{
 };
 pub use linalg::null_space;
 pub use linear::LinearModel;
-pub use modal::{ModalAnalysis, Mode, flapping_frequency_hz, modal_analysis, static_response};
+pub use modal::{
+    ModalAnalysis, Mode, flapping_frequency_hz, flapping_frequency_hz_by_inverse_iteration,
+    modal_analysis, static_response,
+};
 pub use response::{
     Harmonic, ModalResponse, harmonic_outputs, harmonic_solution, modal_harmonic_solution, row_dot,
 };

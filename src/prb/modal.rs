@@ -347,6 +347,155 @@ pub fn flapping_frequency_hz(lin: &LinearModel) -> Result<Option<f64>> {
         .map(|&lambda| hertz(lambda)))
 }
 
+/// The flapping eigenfrequency of `lin`, Hz, as [`flapping_frequency_hz`]
+/// finds it (to round-off, not to the bit), by inverse iteration where the
+/// mode it converges to can be shown to be the flapping one without the
+/// others, else by [`flapping_frequency_hz`] itself.
+///
+/// Inverse iteration x ← K⁻¹ M x on the elastic problem starts from the
+/// static response u = K⁻¹ f to the actuator, whose modes it weights by
+/// their (φᵀf)/ω²: it converges to the lowest mode that the actuator
+/// moves, in a few steps of one Cholesky factor, unless modes below that
+/// one grow from round-off first (Design 1's flexible wings, Design 4's
+/// two modes at 9.4 and 9.7 Hz). It shows the flapping modes of Designs 2
+/// and 3, which carry over 90 % of the static stroke; the first versions'
+/// carry 30 % (their ring's ovalisation the rest), too little for the
+/// bound below, and go to the full eigensolver. It is accepted where it has converged, the residual
+/// of the pencil (M, K) putting an eigenvalue within 10⁻⁹ of its Rayleigh
+/// quotient (Parlett, *The Symmetric Eigenvalue Problem*, Thm. 4.5.1, in
+/// the K⁻¹ norm), and where its mode wins [`flapping_mode`]'s choice
+/// whatever the other modes are: the static totals S = fᵀK⁻¹f,
+/// R = gᵀK⁻¹f and T = gᵀK⁻¹g (g wing 0's root row) bound the others'
+/// shares, Σ_{i≠j} |(φᵢᵀf)(φᵢᵀg)|/ω_i² ≤ √((S − s_j)(T − t_j)) by Cauchy and
+/// Schwarz (s_j, t_j the mode's own (φᵀf)²/ω² and (φᵀg)²/ω²), so a mode
+/// whose own share of R exceeds that bound is the largest; where the
+/// actuator does not turn the wing, a mode with over half of the static
+/// stroke is. Where either test fails or is too close to call, the full
+/// eigensolver decides.
+///
+/// One difference from [`flapping_frequency_hz`]: a design with a degree
+/// of freedom whose stiffness is positive but below 10⁻¹⁴ of the stiffest
+/// (relative to its mass) is refused there and solved here; one with none
+/// at all fails the Cholesky factorisation here too and is refused by the
+/// full path.
+pub fn flapping_frequency_hz_by_inverse_iteration(lin: &LinearModel) -> Result<Option<f64>> {
+    match certified_flapping_eigenvalue(lin) {
+        Some(lambda) => Ok(Some(hertz(lambda))),
+        None => flapping_frequency_hz(lin),
+    }
+}
+
+/// Inverse iterations at most before the full eigensolver takes over.
+const MAX_INVERSE_ITERATIONS: usize = 40;
+/// The residual bound, a share of the Rayleigh quotient, at which inverse
+/// iteration has converged: an eigenvalue lies within 10⁻⁶ of it, and the
+/// quotient's own error is of the order of the bound's square over the
+/// gap to the next mode (10⁻¹² for Design 3).
+const INVERSE_ITERATION_TOLERANCE: f64 = 1e-6;
+/// The share of a static total by which the certificate must clear its
+/// bound (the mode shape's error at convergence is of the order of the
+/// residual bound over the relative gap).
+const CERTIFICATE_SLACK: f64 = 1e-4;
+
+/// The flapping eigenvalue ω² (s⁻²) of
+/// [`flapping_frequency_hz_by_inverse_iteration`]; `None` where it is not
+/// shown.
+fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
+    let root = lin.wing_root_rows.first();
+    let (mut m, mut k, f, g) = if lin.rigid.ncols() > 0 {
+        let reflections = Reflections::new(&lin.mass * &lin.rigid);
+        (
+            reflections.congruence(&lin.mass),
+            reflections.congruence(&lin.stiffness),
+            reflections.complement_transpose_mul(&lin.actuator),
+            root.map(|row| reflections.complement_transpose_mul(row)),
+        )
+    } else {
+        (
+            lin.mass.clone(),
+            lin.stiffness.clone(),
+            lin.actuator.clone(),
+            root.cloned(),
+        )
+    };
+    let n = k.nrows();
+    if n == 0 {
+        return None;
+    }
+    for a in [&mut m, &mut k] {
+        symmetrise_lower(a);
+        a.fill_upper_triangle_with_lower_triangle();
+    }
+    let g = g.unwrap_or_else(|| DVector::zeros(n));
+    let factor = k.clone().cholesky()?;
+    let u = factor.solve(&f);
+    let w = factor.solve(&g);
+    let (stroke, rotation, turning) = (f.dot(&u), g.dot(&u), g.dot(&w));
+    if !(stroke.is_finite() && stroke > 0.0 && rotation.is_finite() && turning.is_finite()) {
+        return None;
+    }
+    // As `flapping_mode` decides whether the wing's rotation or the stroke
+    // tells the flapping mode; too close to call is left to it.
+    let (turn, threshold) = (rotation.abs() * lin.length_scale, 1e-3 * stroke);
+    if (turn - threshold).abs() <= CERTIFICATE_SLACK * (turn + threshold) {
+        return None;
+    }
+    let turns = turn > threshold;
+    let l = factor.l();
+    let mut x = u;
+    for _ in 0..MAX_INVERSE_ITERATIONS {
+        let mx = times(&m, &x);
+        let kx = times(&k, &x);
+        let (xmx, xkx) = (x.dot(&mx), x.dot(&kx));
+        if !(xmx > 0.0 && xkx > 0.0 && xmx.is_finite() && xkx.is_finite()) {
+            return None;
+        }
+        // The pencil (M, K): μ = xᵀMx / xᵀKx = 1/ω², its residual
+        // s = M x − μ K x in the K⁻¹ norm against x's K norm.
+        let mu = xmx / xkx;
+        let residual = l.solve_lower_triangular(&(&mx - &kx * mu))?;
+        if residual.norm() <= INVERSE_ITERATION_TOLERANCE * mu * xkx.sqrt() {
+            let phi = &x / xmx.sqrt();
+            let lambda = xkx / xmx;
+            let (drive, turned) = (phi.dot(&f), phi.dot(&g));
+            let own_stroke = drive * drive / lambda;
+            let others_stroke = stroke - own_stroke + CERTIFICATE_SLACK * stroke;
+            let wins = if turns {
+                let own = drive * turned / lambda;
+                let others_turning =
+                    turning - turned * turned / lambda + CERTIFICATE_SLACK * turning;
+                own * rotation > 0.0
+                    && own.abs() > (others_stroke.max(0.0) * others_turning.max(0.0)).sqrt()
+            } else {
+                own_stroke > others_stroke
+            };
+            return wins.then_some(lambda);
+        }
+        x = factor.solve(&mx);
+        let size = x.amax();
+        if !(size > 0.0 && size.is_finite()) {
+            return None;
+        }
+        x /= size;
+    }
+    None
+}
+
+/// A x for the square `a`, column by column over its contiguous entries
+/// (a quarter of the instructions of nalgebra's general product at 57 × 57).
+fn times(a: &DMatrix<f64>, x: &DVector<f64>) -> DVector<f64> {
+    let n = a.nrows();
+    let mut y = vec![0.0; n];
+    if n > 0 {
+        for (column, &xj) in a.as_slice().chunks_exact(n).zip(x.as_slice()) {
+            for (yi, &aij) in y.iter_mut().zip(column) {
+                *yi += aij * xj;
+            }
+        }
+    }
+    DVector::from_vec(y)
+}
+
 /// The static response to a unit actuator force from the elastic modes:
 /// x = Σ φ_i (φ_iᵀ f_r) / ω_i² (rigid modes carry no internal force).
 pub fn static_response(lin: &LinearModel, modal: &ModalAnalysis) -> DVector<f64> {
@@ -356,4 +505,48 @@ pub fn static_response(lin: &LinearModel, modal: &ModalAnalysis) -> DVector<f64>
         x += &m.reduced_shape * (m.reduced_shape.dot(&lin.actuator) / (omega * omega));
     }
     x
+}
+
+#[cfg(test)]
+#[allow(clippy::expect_used, clippy::panic)]
+mod tests {
+    use super::*;
+    use crate::design::{ARCHIVED_NAMES, PRESET_NAMES, preset};
+    use crate::mechanism::Mechanism;
+
+    /// Inverse iteration shows the flapping modes of Designs 2 and 3 (so
+    /// that their tolerance samples take the cheap path)
+    /// at the full eigensolver's frequency to 10⁻⁸ (measured 4.3·10⁻¹⁰ on
+    /// Design 2: the full eigensolver's round-off, whose matrix spans
+    /// eleven decades of ω²). Where modes lie below the flapping one,
+    /// inverse iteration from zero tends to them and the full eigensolver
+    /// decides: Design 1's flexible wings, and Design 4's two modes at
+    /// 9.4 and 9.7 Hz, which its actuator does not move but which grow
+    /// from round-off by 7.8 times an iteration; the first versions'
+    /// flapping modes carry too little of the stroke for the bound. The
+    /// bare ring's is shown by the stroke.
+    #[test]
+    fn inverse_iteration_shows_the_shipped_flapping_modes() {
+        for name in PRESET_NAMES.iter().chain(&ARCHIVED_NAMES) {
+            let design = preset(name).expect("a shipped design");
+            let mechanism = Mechanism::from_design(&design).expect("it builds");
+            let lin = LinearModel::new(&mechanism).expect("it linearises");
+            let full = flapping_frequency_hz(&lin)
+                .expect("it solves")
+                .expect("it has a flapping mode");
+            match certified_flapping_eigenvalue(&lin) {
+                Some(lambda) => {
+                    let fast = hertz(lambda);
+                    assert!(
+                        (fast - full).abs() <= 1e-8 * full,
+                        "{name}: {fast} against {full} Hz"
+                    );
+                }
+                None => assert!(
+                    !["ring", "design2", "design3"].contains(name),
+                    "{name}: inverse iteration did not show the flapping mode"
+                ),
+            }
+        }
+    }
 }
