@@ -19,6 +19,11 @@ use ringwing::analysis::{
 use ringwing::design::{Design, PRESET_NAMES, PrbModel, preset};
 use ringwing::fe::MeshDensity;
 
+/// The native binary's allocator (`src/main.rs`), so that the studies are
+/// measured as the command line and the app run them.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn resolve_analyses(c: &mut Criterion) {
     for name in PRESET_NAMES {
         let Ok(design) = preset(name) else { continue };

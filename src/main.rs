@@ -1,6 +1,11 @@
 //! The `ringwing` binary: the command line over the library (natively, with
 //! no subcommand, the design explorer); in the browser, the design explorer.
 
+/// mimalloc natively (Cargo.toml says why); the browser keeps Rust's own.
+#[cfg(not(target_arch = "wasm32"))]
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
     ringwing::cli::main()
