@@ -298,8 +298,11 @@ pub fn prb_flapping_within_allowed(design: &Design) -> Result<(f64, bool)> {
 /// [`prb_flapping_within_allowed`] with the flapping frequency from
 /// inverse iteration where it shows the flapping mode
 /// ([`flapping_frequency_hz_by_inverse_iteration`]: the modal analysis's
-/// to its round-off, 10⁻⁹, not to the bit): what a tolerance sample asks,
-/// where no other study's value has to match it to the bit.
+/// to 10⁻⁸ over the designs tested, not to the bit): what a tolerance
+/// sample asks, where no other study's value has to match it to the bit.
+/// The ring's spacing and the drive take that frequency, so a sample
+/// within 10⁻⁸ of a rebuild's threshold or of an allowed stress could come
+/// out the other way from the full analysis.
 pub fn prb_flapping_within_allowed_by_inverse_iteration(design: &Design) -> Result<(f64, bool)> {
     flapping_within_allowed(design, flapping_frequency_hz_by_inverse_iteration)
 }

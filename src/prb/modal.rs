@@ -357,27 +357,40 @@ pub fn flapping_frequency_hz(lin: &LinearModel) -> Result<Option<f64>> {
 /// their (φᵀf)/ω²: it converges to the lowest mode that the actuator
 /// moves, in a few steps of one Cholesky factor, unless modes below that
 /// one grow from round-off first (Design 1's flexible wings, Design 4's
-/// two modes at 9.4 and 9.7 Hz). It shows the flapping modes of Designs 2
-/// and 3, which carry over 90 % of the static stroke; the first versions'
-/// carry 30 % (their ring's ovalisation the rest), too little for the
-/// bound below, and go to the full eigensolver. It is accepted where it has converged, the residual
-/// of the pencil (M, K) putting an eigenvalue within 10⁻⁹ of its Rayleigh
-/// quotient (Parlett, *The Symmetric Eigenvalue Problem*, Thm. 4.5.1, in
-/// the K⁻¹ norm), and where its mode wins [`flapping_mode`]'s choice
-/// whatever the other modes are: the static totals S = fᵀK⁻¹f,
-/// R = gᵀK⁻¹f and T = gᵀK⁻¹g (g wing 0's root row) bound the others'
-/// shares, Σ_{i≠j} |(φᵢᵀf)(φᵢᵀg)|/ω_i² ≤ √((S − s_j)(T − t_j)) by Cauchy and
-/// Schwarz (s_j, t_j the mode's own (φᵀf)²/ω² and (φᵀg)²/ω²), so a mode
-/// whose own share of R exceeds that bound is the largest; where the
-/// actuator does not turn the wing, a mode with over half of the static
-/// stroke is. Where either test fails or is too close to call, the full
-/// eigensolver decides.
+/// two modes at 9.4 and 9.7 Hz), which it gives up on once its residual
+/// stops falling. It shows the flapping modes of Designs 2 and 3, which
+/// carry over 90 % of the static stroke; the first versions' carry 30 %
+/// (their ring's ovalisation the rest), too little for the bound below,
+/// and go to the full eigensolver.
 ///
-/// One difference from [`flapping_frequency_hz`]: a design with a degree
-/// of freedom whose stiffness is positive but below 10⁻¹⁴ of the stiffest
-/// (relative to its mass) is refused there and solved here; one with none
-/// at all fails the Cholesky factorisation here too and is refused by the
-/// full path.
+/// It is accepted where the residual of the pencil (M, K) in the K⁻¹
+/// norm puts an eigenvalue within 10⁻⁸ of the Rayleigh quotient (the
+/// residual bound of a symmetric matrix, ‖A y − μ y‖/‖y‖, for
+/// A = L⁻¹ M L⁻ᵀ, K = L Lᵀ, y = Lᵀ x), and where its mode wins
+/// [`flapping_mode`]'s choice whatever the other modes are: the static
+/// totals S = fᵀK⁻¹f, R = gᵀK⁻¹f and T = gᵀK⁻¹g (g wing 0's root row)
+/// bound the others' shares, Σ_{i≠j} |(φᵢᵀf)(φᵢᵀg)|/ω_i² ≤ √((S − s_j)(T − t_j))
+/// by Cauchy and Schwarz (s_j, t_j the mode's own (φᵀf)²/ω² and
+/// (φᵀg)²/ω²), so a mode whose own share of R exceeds that bound is the
+/// largest; where the actuator does not turn the wing, a mode with over
+/// half of the static stroke is. Where either test fails or is too close
+/// to call, the full eigensolver decides.
+///
+/// The bound holds for an exact mode shape. An accepted x may still mix
+/// in a mode whose eigenvalue lies within about 200 times the tolerance
+/// (2·10⁻⁶) of its own, and a pair whose combined share wins could then
+/// be taken for the one of the two that `flapping_mode` would not pick:
+/// the frequency returned is then off by at most that gap. Over the
+/// presets, the archived designs and 128 generated ones the two paths
+/// agree to 10⁻⁸ (measured 4.7·10⁻¹⁰ on Design 2, the full eigensolver's
+/// round-off: its matrix spans eleven decades of ω²).
+///
+/// Differences from [`flapping_frequency_hz`], none reachable by a design
+/// that validates today: a degree of freedom whose stiffness is positive
+/// but below 10⁻¹⁴ of the stiffest (relative to its mass), or a mass
+/// matrix that is only semidefinite, is refused there and solved here; a
+/// degree of freedom with no stiffness at all fails the Cholesky
+/// factorisation here too and is refused by the full path.
 pub fn flapping_frequency_hz_by_inverse_iteration(lin: &LinearModel) -> Result<Option<f64>> {
     match certified_flapping_eigenvalue(lin) {
         Some(lambda) => Ok(Some(hertz(lambda))),
@@ -388,13 +401,16 @@ pub fn flapping_frequency_hz_by_inverse_iteration(lin: &LinearModel) -> Result<O
 /// Inverse iterations at most before the full eigensolver takes over.
 const MAX_INVERSE_ITERATIONS: usize = 40;
 /// The residual bound, a share of the Rayleigh quotient, at which inverse
-/// iteration has converged: an eigenvalue lies within 10⁻⁶ of it, and the
-/// quotient's own error is of the order of the bound's square over the
-/// gap to the next mode (10⁻¹² for Design 3).
-const INVERSE_ITERATION_TOLERANCE: f64 = 1e-6;
+/// iteration has converged: an eigenvalue of the pencil lies within 10⁻⁸
+/// of it (the quotient's own error is of the order of the bound's square
+/// over the gap to the next mode). The residual's round-off floor lies at
+/// 1 to 2·10⁻⁹ for a tenth of Design 3's tolerance samples.
+const INVERSE_ITERATION_TOLERANCE: f64 = 1e-8;
+/// Inverse iteration gives up where its residual has not halved over this
+/// many iterations (Design 3's falls by 7 an iteration).
+const STALLED_AFTER: usize = 3;
 /// The share of a static total by which the certificate must clear its
-/// bound (the mode shape's error at convergence is of the order of the
-/// residual bound over the relative gap).
+/// bound.
 const CERTIFICATE_SLACK: f64 = 1e-4;
 
 /// The flapping eigenvalue ω² (s⁻²) of
@@ -442,7 +458,12 @@ fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
     }
     let turns = turn > threshold;
     let l = factor.l();
-    let mut x = u;
+    let size = u.amax();
+    if !(size > 0.0 && size.is_finite()) {
+        return None;
+    }
+    let mut x = u / size;
+    let mut residuals = Vec::with_capacity(MAX_INVERSE_ITERATIONS);
     for _ in 0..MAX_INVERSE_ITERATIONS {
         let mx = times(&m, &x);
         let kx = times(&k, &x);
@@ -453,8 +474,8 @@ fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
         // The pencil (M, K): μ = xᵀMx / xᵀKx = 1/ω², its residual
         // s = M x − μ K x in the K⁻¹ norm against x's K norm.
         let mu = xmx / xkx;
-        let residual = l.solve_lower_triangular(&(&mx - &kx * mu))?;
-        if residual.norm() <= INVERSE_ITERATION_TOLERANCE * mu * xkx.sqrt() {
+        let residual = l.solve_lower_triangular(&(&mx - &kx * mu))?.norm() / (mu * xkx.sqrt());
+        if residual <= INVERSE_ITERATION_TOLERANCE {
             let phi = &x / xmx.sqrt();
             let lambda = xkx / xmx;
             let (drive, turned) = (phi.dot(&f), phi.dot(&g));
@@ -471,6 +492,15 @@ fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
             };
             return wins.then_some(lambda);
         }
+        let stalled = residuals
+            .len()
+            .checked_sub(STALLED_AFTER)
+            .and_then(|i| residuals.get(i))
+            .is_some_and(|&earlier| residual > 0.5 * earlier);
+        if stalled || !residual.is_finite() {
+            return None;
+        }
+        residuals.push(residual);
         x = factor.solve(&mx);
         let size = x.amax();
         if !(size > 0.0 && size.is_finite()) {
@@ -516,7 +546,7 @@ mod tests {
 
     /// Inverse iteration shows the flapping modes of Designs 2 and 3 (so
     /// that their tolerance samples take the cheap path)
-    /// at the full eigensolver's frequency to 10⁻⁸ (measured 4.3·10⁻¹⁰ on
+    /// at the full eigensolver's frequency to 10⁻⁸ (measured 4.7·10⁻¹⁰ on
     /// Design 2: the full eigensolver's round-off, whose matrix spans
     /// eleven decades of ω²). Where modes lie below the flapping one,
     /// inverse iteration from zero tends to them and the full eigensolver
