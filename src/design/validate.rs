@@ -1,7 +1,32 @@
 //! The rules a design must satisfy before a mechanism is built from it.
 
+use std::fmt::{self, Display};
+
 use super::{Design, FlexureHinge, Material, Rod, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
+
+/// A parameter's key as the key of its part and its own name, joined by a
+/// dot only where a refusal names it: every drawn design of a tolerance
+/// study is validated, and writing out each rule's key had cost more than
+/// the rules.
+#[derive(Clone, Copy)]
+struct Dotted<'a>(&'a dyn Display, &'a str);
+
+impl Display for Dotted<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}.{}", self.0, self.1)
+    }
+}
+
+/// The key of item `index` of a list of parts (`wings.2`).
+#[derive(Clone, Copy)]
+struct Item(&'static str, usize);
+
+impl Display for Item {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}.{}", self.0, self.1)
+    }
+}
 
 /// Largest number of wings or struts a design may have.
 pub const MAX_PARTS: usize = 8;
@@ -21,51 +46,71 @@ const MAX_SUSPENSION_POINTS: usize = 8;
 /// The densest air a design may fly in, kg/m³ (eight atmospheres).
 const MAX_AIR_DENSITY: f64 = 10.0;
 
-fn positive(key: &str, value: f64) -> Result<()> {
+fn positive(key: impl Display, value: f64) -> Result<()> {
     if !value.is_finite() {
-        return Err(Error::invalid(key, value, "must be a finite number"));
+        return Err(Error::invalid(
+            key.to_string(),
+            value,
+            "must be a finite number",
+        ));
     }
     if value <= 0.0 {
-        return Err(Error::invalid(key, value, "must be positive"));
+        return Err(Error::invalid(key.to_string(), value, "must be positive"));
     }
     Ok(())
 }
 
-fn non_negative(key: &str, value: f64) -> Result<()> {
+fn non_negative(key: impl Display, value: f64) -> Result<()> {
     if !value.is_finite() {
-        return Err(Error::invalid(key, value, "must be a finite number"));
+        return Err(Error::invalid(
+            key.to_string(),
+            value,
+            "must be a finite number",
+        ));
     }
     if value < 0.0 {
-        return Err(Error::invalid(key, value, "must be zero or positive"));
+        return Err(Error::invalid(
+            key.to_string(),
+            value,
+            "must be zero or positive",
+        ));
     }
     Ok(())
 }
 
-fn finite(key: &str, value: f64) -> Result<()> {
+fn finite(key: impl Display, value: f64) -> Result<()> {
     if value.is_finite() {
         Ok(())
     } else {
-        Err(Error::invalid(key, value, "must be a finite number"))
+        Err(Error::invalid(
+            key.to_string(),
+            value,
+            "must be a finite number",
+        ))
     }
 }
 
-fn material(key: &str, m: &Material) -> Result<()> {
-    positive(&format!("{key}.youngs_modulus"), m.youngs_modulus)?;
-    positive(&format!("{key}.density"), m.density)?;
-    positive(&format!("{key}.yield_strength"), m.yield_strength)?;
+fn material(key: &dyn Display, m: &Material) -> Result<()> {
+    positive(Dotted(key, "youngs_modulus"), m.youngs_modulus)?;
+    positive(Dotted(key, "density"), m.density)?;
+    positive(Dotted(key, "yield_strength"), m.yield_strength)?;
     let nu = m.poissons_ratio;
-    let nu_key = format!("{key}.poissons_ratio");
-    finite(&nu_key, nu)?;
+    let nu_key = Dotted(key, "poissons_ratio");
+    finite(nu_key, nu)?;
     if !(0.0..0.5).contains(&nu) {
-        return Err(Error::invalid(nu_key, nu, "must be in [0, 0.5)"));
+        return Err(Error::invalid(
+            nu_key.to_string(),
+            nu,
+            "must be in [0, 0.5)",
+        ));
     }
     Ok(())
 }
 
-fn hinge(key: &str, h: &FlexureHinge) -> Result<()> {
-    positive(&format!("{key}.length"), h.length)?;
-    positive(&format!("{key}.thickness"), h.thickness)?;
-    positive(&format!("{key}.width"), h.width)?;
+fn hinge(key: &dyn Display, h: &FlexureHinge) -> Result<()> {
+    positive(Dotted(key, "length"), h.length)?;
+    positive(Dotted(key, "thickness"), h.thickness)?;
+    positive(Dotted(key, "width"), h.width)?;
     if h.thickness >= h.length {
         return Err(Error::invalid(
             format!("{key}.thickness"),
@@ -76,26 +121,26 @@ fn hinge(key: &str, h: &FlexureHinge) -> Result<()> {
             ),
         ));
     }
-    material(&format!("{key}.material"), &h.material)
+    material(&Dotted(key, "material"), &h.material)
 }
 
-fn rod(key: &str, r: &Rod) -> Result<()> {
-    positive(&format!("{key}.diameter"), r.diameter)?;
-    material(&format!("{key}.material"), &r.material)
+fn rod(key: &dyn Display, r: &Rod) -> Result<()> {
+    positive(Dotted(key, "diameter"), r.diameter)?;
+    material(&Dotted(key, "material"), &r.material)
 }
 
-fn ring_angle(key: &str, angle: f64) -> Result<()> {
+fn ring_angle(key: &dyn Display, angle: f64) -> Result<()> {
     finite(key, angle)?;
     if angle.abs() > 2.0 * std::f64::consts::PI {
         return Err(Error::invalid(
-            key,
+            key.to_string(),
             angle,
             "must be between -2π and 2π rad (one turn either way)",
         ));
     }
     if angle.sin().abs() < MIN_EQUATOR_ANGLE.sin() {
         return Err(Error::invalid(
-            key,
+            key.to_string(),
             angle,
             "must lie on the upper (R1) or lower (R2) half of the ring, at least 2° from the \
              horizontal diameter where the halves meet",
@@ -127,9 +172,9 @@ pub fn validate(design: &Design) -> Result<()> {
             ),
         ));
     }
-    material("ring.material", &ring.material)?;
-    hinge("wing_hinge", &design.wing_hinge)?;
-    hinge("strut_hinge", &design.strut_hinge)?;
+    material(&"ring.material", &ring.material)?;
+    hinge(&"wing_hinge", &design.wing_hinge)?;
+    hinge(&"strut_hinge", &design.strut_hinge)?;
 
     let wing = &design.wing;
     positive("wing.span", wing.span)?;
@@ -146,9 +191,9 @@ pub fn validate(design: &Design) -> Result<()> {
         ));
     }
     positive("wing.chord", wing.chord)?;
-    rod("wing.spar", &wing.spar)?;
+    rod(&"wing.spar", &wing.spar)?;
     non_negative("wing.membrane.thickness", wing.membrane.thickness)?;
-    material("wing.membrane.material", &wing.membrane.material)?;
+    material(&"wing.membrane.material", &wing.membrane.material)?;
     let cp = wing.centre_of_pressure_fraction;
     finite("wing.centre_of_pressure_fraction", cp)?;
     if cp <= 0.0 || cp > 1.0 {
@@ -165,7 +210,7 @@ pub fn validate(design: &Design) -> Result<()> {
             format!("must be between 1 and {MAX_SEGMENTS}"),
         ));
     }
-    rod("strut", &design.strut)?;
+    rod(&"strut", &design.strut)?;
 
     let act = &design.actuator;
     non_negative("actuator.mass", act.mass)?;
@@ -192,7 +237,7 @@ pub fn validate(design: &Design) -> Result<()> {
         ));
     }
     for (i, angle) in rig.points.iter().enumerate() {
-        ring_angle(&format!("suspension.points.{i}"), *angle)?;
+        ring_angle(&Item("suspension.points", i), *angle)?;
     }
     let aero = &design.aerodynamics;
     non_negative("aerodynamics.damping_coefficient", aero.damping_coefficient)?;
@@ -228,11 +273,11 @@ pub fn validate(design: &Design) -> Result<()> {
         ));
     }
     for (i, mount) in design.wings.iter().enumerate() {
-        let key = format!("wings.{i}.ring_angle");
+        let key = Dotted(&Item("wings", i), "ring_angle");
         ring_angle(&key, mount.ring_angle)?;
         if mount.side.sign() * mount.ring_angle.cos() < -1e-9 {
             return Err(Error::invalid(
-                key,
+                key.to_string(),
                 mount.ring_angle,
                 "must be on the wing's own side of the ring (a right wing on the right half), \
                  so that the wing points away from the ring",
@@ -247,7 +292,7 @@ pub fn validate(design: &Design) -> Result<()> {
                     < design.wing.spar.diameter
         }) {
             return Err(Error::invalid(
-                key,
+                key.to_string(),
                 mount.ring_angle,
                 format!(
                     "puts wing {i}'s root {:.2} mm from wing {j}'s (at {:.4} rad), less than the \
@@ -269,9 +314,10 @@ pub fn validate(design: &Design) -> Result<()> {
 fn validate_strut(design: &Design, i: usize, from: &StrutEnd, to: &StrutEnd) -> Result<()> {
     let mut wings_on = Vec::new();
     for (end_name, end) in [("from", from), ("to", to)] {
-        let key = format!("struts.{i}.{end_name}");
+        let item = Item("struts", i);
+        let key = Dotted(&item, end_name);
         match *end {
-            StrutEnd::Ring { angle } => ring_angle(&format!("{key}.angle"), angle)?,
+            StrutEnd::Ring { angle } => ring_angle(&Dotted(&key, "angle"), angle)?,
             StrutEnd::Wing {
                 wing,
                 position,
@@ -288,7 +334,7 @@ fn validate_strut(design: &Design, i: usize, from: &StrutEnd, to: &StrutEnd) -> 
                         ),
                     ));
                 };
-                positive(&format!("{key}.position"), position)?;
+                positive(Dotted(&key, "position"), position)?;
                 if position > design.wing.span {
                     return Err(Error::invalid(
                         format!("{key}.position"),
@@ -311,7 +357,7 @@ fn validate_strut(design: &Design, i: usize, from: &StrutEnd, to: &StrutEnd) -> 
                         ),
                     ));
                 }
-                finite(&format!("{key}.offset"), offset)?;
+                finite(Dotted(&key, "offset"), offset)?;
                 if offset.abs() > design.wing.span {
                     return Err(Error::invalid(
                         format!("{key}.offset"),
