@@ -153,6 +153,19 @@ impl Reflections {
         z
     }
 
+    /// Z y for one vector `y` with n − r rows ([`Reflections::complement_mul`]
+    /// of one column). Panics when `y` has not n − r rows.
+    pub fn complement_mul_vector(&self, y: &DVector<f64>) -> DVector<f64> {
+        let (n, r) = self.shape();
+        let mut z = DVector::zeros(n);
+        z.rows_mut(r, n - r).copy_from(y);
+        for (v, tau) in self.reflections.iter().rev() {
+            let d = v.dot(&z);
+            z.axpy(-tau * d, v, 1.0);
+        }
+        z
+    }
+
     /// Zᵀ v for Z of [`Reflections::complement_mul`] and `v` with n rows:
     /// the trailing n − r entries of Qᵀ v = H_r … H₁ v. Panics when `v`
     /// has not n rows.

@@ -418,29 +418,38 @@ const CERTIFICATE_SLACK: f64 = 1e-4;
 /// shown.
 fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
     let root = lin.wing_root_rows.first();
-    let (mut m, mut k, f, g) = if lin.rigid.ncols() > 0 {
-        let reflections = Reflections::new(&lin.mass * &lin.rigid);
-        (
-            reflections.congruence(&lin.mass),
-            reflections.congruence(&lin.stiffness),
-            reflections.complement_transpose_mul(&lin.actuator),
-            root.map(|row| reflections.complement_transpose_mul(row)),
-        )
-    } else {
-        (
-            lin.mass.clone(),
-            lin.stiffness.clone(),
+    let symmetric = |mut a: DMatrix<f64>| {
+        symmetrise_lower(&mut a);
+        a.fill_upper_triangle_with_lower_triangle();
+        a
+    };
+    let reflections = (lin.rigid.ncols() > 0).then(|| Reflections::new(&lin.mass * &lin.rigid));
+    let (k, f, g) = match &reflections {
+        Some(r) => (
+            r.congruence(&lin.stiffness),
+            r.complement_transpose_mul(&lin.actuator),
+            root.map(|row| r.complement_transpose_mul(row)),
+        ),
+        None => (
+            symmetric(lin.stiffness.clone()),
             lin.actuator.clone(),
             root.cloned(),
-        )
+        ),
+    };
+    // M's products: Zᵀ M Z x through the reflections where there are rigid
+    // motions (M's congruence would cost more than the products it
+    // serves), else M itself.
+    let grounded = match reflections {
+        Some(_) => DMatrix::zeros(0, 0),
+        None => symmetric(lin.mass.clone()),
+    };
+    let mass_times = |x: &DVector<f64>| match &reflections {
+        Some(r) => r.complement_transpose_mul(&times(&lin.mass, &r.complement_mul_vector(x))),
+        None => times(&grounded, x),
     };
     let n = k.nrows();
     if n == 0 {
         return None;
-    }
-    for a in [&mut m, &mut k] {
-        symmetrise_lower(a);
-        a.fill_upper_triangle_with_lower_triangle();
     }
     let g = g.unwrap_or_else(|| DVector::zeros(n));
     let factor = k.clone().cholesky()?;
@@ -465,7 +474,7 @@ fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
     let mut x = u / size;
     let mut residuals = Vec::with_capacity(MAX_INVERSE_ITERATIONS);
     for _ in 0..MAX_INVERSE_ITERATIONS {
-        let mx = times(&m, &x);
+        let mx = mass_times(&x);
         let kx = times(&k, &x);
         let (xmx, xkx) = (x.dot(&mx), x.dot(&kx));
         if !(xmx > 0.0 && xkx > 0.0 && xmx.is_finite() && xkx.is_finite()) {
