@@ -67,14 +67,70 @@ impl Banded {
         for i in 0..n {
             let row = &self.0[i];
             let mut s = row[0] * x[i];
-            for d in 1..BAND.min(i + 1) {
-                s += row[d] * x[i - d];
-            }
-            for d in 1..BAND.min(n - i) {
-                s += self.0[i + d][d] * x[i + d];
-            }
+            s = self.add_below(i, row, x, s, |s, a, x| s + a * x);
+            s = self.add_above(i, x, s, |s, a, x| s + a * x);
             out[i] = s;
         }
+    }
+
+    /// `s` combined by `step` with each A(i, i − d) x(i − d), d from 1 up
+    /// (`row` A's row i): over fixed-length arrays away from the first
+    /// rows, so that the loop unrolls without bounds checks (the same sums
+    /// in the same order as the general loop).
+    fn add_below(
+        &self,
+        i: usize,
+        row: &[f64; BAND],
+        x: &[f64],
+        mut s: f64,
+        step: impl Fn(f64, f64, f64) -> f64,
+    ) -> f64 {
+        let below: Option<&[f64; BAND - 1]> = i
+            .checked_sub(BAND - 1)
+            .and_then(|from| x.get(from..i))
+            .and_then(|b| b.try_into().ok());
+        match below {
+            Some(below) => {
+                for d in 1..BAND {
+                    s = step(s, row[d], below[BAND - 1 - d]);
+                }
+            }
+            None => {
+                for d in 1..BAND.min(i + 1) {
+                    s = step(s, row[d], x[i - d]);
+                }
+            }
+        }
+        s
+    }
+
+    /// `s` combined by `step` with each A(i + d, i) x(i + d), d from 1 up,
+    /// as [`Banded::add_below`] does below the diagonal.
+    fn add_above(
+        &self,
+        i: usize,
+        x: &[f64],
+        mut s: f64,
+        step: impl Fn(f64, f64, f64) -> f64,
+    ) -> f64 {
+        let n = self.len();
+        let rows: Option<&[[f64; BAND]; BAND - 1]> =
+            self.0.get(i + 1..i + BAND).and_then(|r| r.try_into().ok());
+        let above: Option<&[f64; BAND - 1]> =
+            x.get(i + 1..i + BAND).and_then(|a| a.try_into().ok());
+        match (rows, above) {
+            (Some(rows), Some(above)) => {
+                for d in 1..BAND {
+                    s = step(s, rows[d - 1][d], above[d - 1]);
+                }
+            }
+            _ => {
+                for d in 1..BAND.min(n - i) {
+                    s = step(s, self.0[i + d][d], x[i + d]);
+                }
+            }
+        }
+        s
     }
 
     /// Column `j` of A.
@@ -124,17 +180,11 @@ impl Banded {
     fn solve(&self, x: &mut [f64]) {
         let n = self.len();
         for i in 0..n {
-            let mut s = x[i];
-            for d in 1..BAND.min(i + 1) {
-                s -= self.0[i][d] * x[i - d];
-            }
+            let s = self.add_below(i, &self.0[i], x, x[i], |s, a, x| s - a * x);
             x[i] = s / self.0[i][0];
         }
         for i in (0..n).rev() {
-            let mut s = x[i];
-            for d in 1..BAND.min(n - i) {
-                s -= self.0[i + d][d] * x[i + d];
-            }
+            let s = self.add_above(i, x, x[i], |s, a, x| s - a * x);
             x[i] = s / self.0[i][0];
         }
     }
