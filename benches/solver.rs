@@ -20,7 +20,8 @@ use ringwing::design::{Design, PRESET_NAMES, PrbModel, preset};
 use ringwing::fe::MeshDensity;
 
 /// The native binary's allocator (`src/main.rs`), so that the studies are
-/// measured as the command line and the app run them.
+/// measured as the command line and the native app run them (the browser
+/// keeps Rust's own).
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 

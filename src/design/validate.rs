@@ -18,7 +18,8 @@ impl Display for Dotted<'_> {
     }
 }
 
-/// The key of item `index` of a list of parts (`wings.2`).
+/// The key of an item of a list of parts: the list's key, then the item's
+/// index (`wings.2`).
 #[derive(Clone, Copy)]
 struct Item(&'static str, usize);
 

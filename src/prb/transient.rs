@@ -384,14 +384,16 @@ impl Transient {
         // contiguous slices (nalgebra's element iterators cost several times
         // more on a 60 × 60 matrix assembled at every refresh).
         let damping = gamma_p / beta_p;
-        let stiffness = self.k_t.as_slice().chunks_exact(n);
-        let columns = s.as_mut_slice().chunks_exact_mut(n + m);
-        for ((out, k), c) in columns
-            .zip(stiffness)
-            .zip(self.c_t.as_slice().chunks_exact(n))
-        {
-            for ((o, &k), &c) in out[..n].iter_mut().zip(k).zip(c) {
-                *o = k / beta_p + c * damping;
+        if n > 0 {
+            let stiffness = self.k_t.as_slice().chunks_exact(n);
+            let columns = s.as_mut_slice().chunks_exact_mut(n + m);
+            for ((out, k), c) in columns
+                .zip(stiffness)
+                .zip(self.c_t.as_slice().chunks_exact(n))
+            {
+                for ((o, &k), &c) in out[..n].iter_mut().zip(k).zip(c) {
+                    *o = k / beta_p + c * damping;
+                }
             }
         }
         self.system.add_mass(s, 1.0);
