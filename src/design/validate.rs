@@ -5,25 +5,14 @@ use std::fmt::{self, Display};
 use super::{Design, FlexureHinge, Material, Rod, StrutEnd, WingRoot};
 use crate::error::{Error, Result};
 
-/// A parameter's key as the key of its part and its own name, joined by a
-/// dot only where a refusal names it: every drawn design of a tolerance
-/// study is validated, and writing out each rule's key had cost more than
-/// the rules.
+/// A parameter's key as the key of its part and its own name or index
+/// (`wing_hinge.material`, `wings.2`), joined by a dot only where a
+/// refusal names it: every drawn design of a tolerance study is validated,
+/// and writing out each rule's key had cost more than the rules.
 #[derive(Clone, Copy)]
-struct Dotted<'a>(&'a dyn Display, &'a str);
+struct Dotted<A, B>(A, B);
 
-impl Display for Dotted<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}.{}", self.0, self.1)
-    }
-}
-
-/// The key of an item of a list of parts: the list's key, then the item's
-/// index (`wings.2`).
-#[derive(Clone, Copy)]
-struct Item(&'static str, usize);
-
-impl Display for Item {
+impl<A: Display, B: Display> Display for Dotted<A, B> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}.{}", self.0, self.1)
     }
@@ -238,7 +227,7 @@ pub fn validate(design: &Design) -> Result<()> {
         ));
     }
     for (i, angle) in rig.points.iter().enumerate() {
-        ring_angle(&Item("suspension.points", i), *angle)?;
+        ring_angle(&Dotted("suspension.points", i), *angle)?;
     }
     let aero = &design.aerodynamics;
     non_negative("aerodynamics.damping_coefficient", aero.damping_coefficient)?;
@@ -274,7 +263,7 @@ pub fn validate(design: &Design) -> Result<()> {
         ));
     }
     for (i, mount) in design.wings.iter().enumerate() {
-        let key = Dotted(&Item("wings", i), "ring_angle");
+        let key = Dotted(Dotted("wings", i), "ring_angle");
         ring_angle(&key, mount.ring_angle)?;
         if mount.side.sign() * mount.ring_angle.cos() < -1e-9 {
             return Err(Error::invalid(
@@ -315,8 +304,7 @@ pub fn validate(design: &Design) -> Result<()> {
 fn validate_strut(design: &Design, i: usize, from: &StrutEnd, to: &StrutEnd) -> Result<()> {
     let mut wings_on = Vec::new();
     for (end_name, end) in [("from", from), ("to", to)] {
-        let item = Item("struts", i);
-        let key = Dotted(&item, end_name);
+        let key = Dotted(Dotted("struts", i), end_name);
         match *end {
             StrutEnd::Ring { angle } => ring_angle(&Dotted(&key, "angle"), angle)?,
             StrutEnd::Wing {

@@ -65,26 +65,25 @@ impl Banded {
     fn mul(&self, x: &[f64], out: &mut [f64]) {
         let n = self.len();
         for i in 0..n {
-            let row = &self.0[i];
-            let mut s = row[0] * x[i];
-            s = self.add_below(i, row, x, s, |s, a, x| s + a * x);
+            let mut s = self.0[i][0] * x[i];
+            s = self.add_below(i, x, s, |s, a, x| s + a * x);
             s = self.add_above(i, x, s, |s, a, x| s + a * x);
             out[i] = s;
         }
     }
 
-    /// `s` combined by `step` with each A(i, i − d) x(i − d), d from 1 up
-    /// (`row` A's row i): over fixed-length arrays away from the first
-    /// rows, so that the loop unrolls without bounds checks (the same sums
-    /// in the same order as the general loop).
+    /// `s` combined by `step` with each A(i, i − d) x(i − d), d from 1 up:
+    /// over fixed-length arrays away from the first rows, so that the loop
+    /// unrolls without bounds checks (the same sums in the same order as
+    /// the general loop).
     fn add_below(
         &self,
         i: usize,
-        row: &[f64; BAND],
         x: &[f64],
         mut s: f64,
         step: impl Fn(f64, f64, f64) -> f64,
     ) -> f64 {
+        let row = &self.0[i];
         let below: Option<&[f64; BAND - 1]> = i
             .checked_sub(BAND - 1)
             .and_then(|from| x.get(from..i))
@@ -180,7 +179,7 @@ impl Banded {
     fn solve(&self, x: &mut [f64]) {
         let n = self.len();
         for i in 0..n {
-            let s = self.add_below(i, &self.0[i], x, x[i], |s, a, x| s - a * x);
+            let s = self.add_below(i, x, x[i], |s, a, x| s - a * x);
             x[i] = s / self.0[i][0];
         }
         for i in (0..n).rev() {

@@ -521,7 +521,9 @@ fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
 }
 
 /// A x for the square `a`, column by column over its contiguous entries
-/// (a quarter of the instructions of nalgebra's general product at 57 × 57).
+/// (a quarter of the instructions of nalgebra's general product at 57 × 57;
+/// `linalg`'s `symmetric_mul_lower`, which reads half the entries, made a
+/// tolerance sample 2 % slower).
 fn times(a: &DMatrix<f64>, x: &DVector<f64>) -> DVector<f64> {
     let n = a.nrows();
     let mut y = vec![0.0; n];
