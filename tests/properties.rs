@@ -317,6 +317,35 @@ proptest! {
         }
     }
 
+    /// Numbers given to `with_numbers` come out as their texts do from
+    /// `with_overrides`: the same design, or the same refusal (an unknown
+    /// key, a key set twice, a flag or a name given a number, an index given
+    /// a fraction, a number the rules refuse, one not finite).
+    #[test]
+    fn numbers_are_set_as_their_texts_are(
+        pairs in prop::collection::vec(
+            (
+                prop::sample::select(vec![
+                    "ring.radius", "ring.thickness", "wing.segments", "wings.0.ring_angle",
+                    "wings.00.ring_angle", "struts.1.to.position", "struts.0.to.wing",
+                    "actuator.drive_frequency_hz", "options.plane_strain_hinges", "wings.0.side",
+                    "ring", "nope.x", "wings.9.ring_angle",
+                ]),
+                prop_oneof![any::<f64>(), (-3i32..40).prop_map(f64::from), 1e-4..0.1f64],
+            ),
+            1..4,
+        ),
+    ) {
+        let base = preset("design3").unwrap();
+        let texts: Vec<(&str, String)> = pairs.iter().map(|&(k, v)| (k, v.to_string())).collect();
+        let by_text: Vec<(&str, &str)> = texts.iter().map(|(k, t)| (*k, t.as_str())).collect();
+        match (base.with_overrides(&by_text), base.with_numbers(&pairs)) {
+            (Ok(a), Ok(b)) => prop_assert_eq!(a, b),
+            (Err(a), Err(b)) => prop_assert_eq!(a.to_string(), b.to_string()),
+            (a, b) => prop_assert!(false, "{:?} against {:?}", a.map(|_| ()), b.map(|_| ())),
+        }
+    }
+
     /// Arbitrary URL fragments never panic: a design or a clear error.
     #[test]
     fn arbitrary_fragments_are_accepted_or_refused(

@@ -290,7 +290,7 @@ pub fn tolerance_sample(
     index: usize,
 ) -> Sample {
     let mut rng = generator(seed, index);
-    let values: Vec<(String, String)> = tolerances
+    let values: Vec<(&str, f64)> = tolerances
         .iter()
         .map(|(key, nominal, t)| {
             let z: f64 = match t.distribution {
@@ -302,14 +302,10 @@ pub fn tolerance_sample(
             } else {
                 nominal + t.spread * z
             };
-            (key.clone(), value.to_string())
+            (key.as_str(), value)
         })
         .collect();
-    let pairs: Vec<(&str, &str)> = values
-        .iter()
-        .map(|(k, v)| (k.as_str(), v.as_str()))
-        .collect();
-    let Ok(drawn) = design.with_overrides(&pairs) else {
+    let Ok(drawn) = design.with_numbers(&values) else {
         return Sample::Refused;
     };
     match prb_flapping_within_allowed_by_inverse_iteration(&drawn) {

@@ -646,6 +646,14 @@ impl Design {
         overrides::apply_all(self, pairs)
     }
 
+    /// [`Design::with_overrides`] for numbers (SI), each set as its text
+    /// would be (`value.to_string()` reads back as the same number) and
+    /// refused as it would be, without writing the numbers out: what a
+    /// study that sets many numbers in many designs asks.
+    pub fn with_numbers(&self, values: &[(&str, f64)]) -> Result<Design> {
+        overrides::apply_numbers(self, values)
+    }
+
     /// The number at dotted `key` (as [`Design::with_override`] names it),
     /// SI; `None` for an optional number left unset. Fails naming the key
     /// when it is unknown or holds no number.

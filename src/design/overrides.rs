@@ -104,6 +104,71 @@ pub(super) fn apply_all(design: &Design, pairs: &[(&str, &str)]) -> Result<Desig
     Ok(updated)
 }
 
+/// `design` with every (dotted key, number) pair of `values` set, as
+/// [`apply_all`] sets each number's text (`value.to_string()`, which reads
+/// back as the same number), without [`apply_all`]'s bookkeeping for
+/// refusals: each value goes straight into its slot of the design's tree.
+/// Where a key is unknown, repeated or holds no number, or the tree does not
+/// read back as a design, [`apply_all`] with the texts decides, so the
+/// result and any refusal are [`apply_all`]'s.
+pub(super) fn apply_numbers(design: &Design, values: &[(&str, f64)]) -> Result<Design> {
+    let texts: Vec<(&str, String)> = values.iter().map(|&(k, v)| (k, v.to_string())).collect();
+    let by_text = || {
+        let pairs: Vec<(&str, &str)> = texts.iter().map(|(k, t)| (*k, t.as_str())).collect();
+        apply_all(design, &pairs)
+    };
+    let Ok(mut root) = serde_json::to_value(design) else {
+        return by_text();
+    };
+    let mut slots: Vec<String> = Vec::with_capacity(values.len());
+    for (key, text) in &texts {
+        let Ok(number @ Value::Number(_)) = serde_json::from_str::<Value>(text) else {
+            return by_text();
+        };
+        let Some((slot, path)) = slot_mut(&mut root, key) else {
+            return by_text();
+        };
+        if !matches!(slot, Value::Number(_) | Value::Null) || slots.contains(&path) {
+            return by_text();
+        }
+        *slot = number;
+        slots.push(path);
+    }
+    match Design::deserialize(&root) {
+        Ok(updated) => {
+            updated.validate()?;
+            Ok(updated)
+        }
+        Err(_) => by_text(),
+    }
+}
+
+/// The node at dotted `key` in `root` and its path with list indices as
+/// numbers (`wings.0.ring_angle` however the index is written); `None`
+/// where there is none.
+fn slot_mut<'a>(root: &'a mut Value, key: &str) -> Option<(&'a mut Value, String)> {
+    let mut node = root;
+    let mut path = String::with_capacity(key.len());
+    for part in key.split('.') {
+        if !path.is_empty() {
+            path.push('.');
+        }
+        node = match node {
+            Value::Object(map) => {
+                path.push_str(part);
+                map.get_mut(part)?
+            }
+            Value::Array(items) => {
+                let i = part.parse::<usize>().ok()?;
+                path.push_str(&i.to_string());
+                items.get_mut(i)?
+            }
+            _ => return None,
+        };
+    }
+    Some((node, path))
+}
+
 /// Whether any of the JSON `pointers` is another's, or lies within it.
 fn overlapping(pointers: &[String]) -> bool {
     let within = |inner: &str, outer: &str| {
