@@ -357,7 +357,7 @@ impl Extremes {
 /// linear response's amplitude grows without bound; only the round-off of
 /// the solve keeps it finite).
 fn drives_an_undamped_resonance(lin: &Linearised, drive_hz: f64) -> bool {
-    lin.linear.damping.amax() == 0.0
+    !lin.linear.is_damped()
         && lin.modal.elastic().any(|m| {
             (m.frequency_hz / drive_hz - 1.0).abs() < UNDAMPED_RESONANCE
                 && m.actuator_participation > 0.0

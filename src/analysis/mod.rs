@@ -314,7 +314,7 @@ fn flapping_within_allowed(
     flapping_hz: fn(&LinearModel) -> Result<Option<f64>>,
 ) -> Result<(f64, bool)> {
     let lin = match without_shapes(design, flapping_hz)? {
-        Some((mechanism, linear, hz)) if linear.damping.amax() > 0.0 => {
+        Some((mechanism, linear, hz)) if linear.is_damped() => {
             let drive = mechanism.drive_frequency_hz.unwrap_or(hz);
             let x = harmonic_solution(&linear, force_amplitude(&mechanism), drive)?;
             let cycle = checks::cycle_of(&mechanism, &linear, &x);

@@ -101,6 +101,16 @@ pub fn low_rank_factor(a: &DMatrix<f64>, rel_tol: f64) -> DMatrix<f64> {
     DMatrix::from_fn(n, columns.len(), |i, c| columns[c][i])
 }
 
+/// The largest magnitude among `values` (0 for none; a NaN counts only
+/// where nothing else does), as nalgebra's `amax` folds it, over a
+/// contiguous slice: a fifth of the instructions of `amax`'s general
+/// matrix iterator.
+pub fn largest_magnitude(values: &[f64]) -> f64 {
+    let mut all = values.iter().map(|v| v.abs());
+    let first = all.next().unwrap_or(0.0);
+    all.fold(first, f64::max)
+}
+
 /// The Householder reflections of a tall matrix's QR factorisation,
 /// Q = H₁ H₂ … H_r with Hⱼ = I − τⱼ vⱼ vⱼᵀ and Qᵀ a = [R; 0] for a's r
 /// columns: the orthonormal complement of a's range, and congruences onto
@@ -707,6 +717,25 @@ mod tests {
         let (values, y) = symmetric_eigen(tiny.clone(), DMatrix::zeros(0, 3), true).unwrap();
         assert!(values.iter().all(|v| v.is_finite()));
         assert!((y.tr_mul(&y) - DMatrix::identity(3, 3)).amax() < 1e-14 * 8.0);
+    }
+
+    #[test]
+    fn the_largest_magnitude_is_amax() {
+        let cases: [&[f64]; 5] = [
+            &[],
+            &[0.0, -0.0],
+            &[1.0, -3.5, 2.0, 3.5],
+            &[f64::NAN, 2.0, -7.0],
+            &[1.0, f64::NAN, -7.0, f64::INFINITY],
+        ];
+        for values in cases {
+            let expected = DVector::from_column_slice(values).amax();
+            let got = largest_magnitude(values);
+            assert!(
+                got == expected || got.is_nan() && expected.is_nan(),
+                "{values:?}"
+            );
+        }
     }
 
     #[test]

@@ -9,7 +9,7 @@
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-use super::linalg::null_space;
+use super::linalg::{largest_magnitude, null_space};
 use super::system::System;
 use crate::error::{Error, Result};
 use crate::mechanism::Mechanism;
@@ -83,7 +83,7 @@ impl LinearModel {
         system.tangent(&q0, &DVector::zeros(m), &mut k_full, &mut c_full);
         // Forces below round-off of the largest spring force (its largest
         // stiffness entry times its size) count as zero.
-        let force_scale = k_full.amax() * q0.amax().max(1e-3) * 1e-12;
+        let force_scale = largest_magnitude(k_full.as_slice()) * q0.amax().max(1e-3) * 1e-12;
         let lambda0 = if q_rest.amax() <= force_scale {
             None
         } else {
@@ -186,6 +186,11 @@ impl LinearModel {
         }
         self.damping = damping;
         Ok(())
+    }
+
+    /// Whether any damper acts: C_r has an entry that is not zero.
+    pub fn is_damped(&self) -> bool {
+        self.damping.as_slice().iter().any(|&c| c != 0.0)
     }
 
     /// A motion in body coordinates, N x, from one in independent
