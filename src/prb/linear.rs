@@ -239,7 +239,12 @@ fn rigid_motions(system: &System, basis: &DMatrix<f64>, free: &[usize]) -> Resul
         _ => 0.0,
     });
     let x = DMatrix::from_fn(free.len(), 3, |r, c| t[(free[r], c)]);
-    let residual = (basis * &x - &t).amax();
+    // Without joints the basis is the identity and N x is t itself.
+    let residual = if system.constraints() == 0 {
+        0.0
+    } else {
+        (basis * &x - &t).amax()
+    };
     if residual > 1e-6 * t.amax() {
         return Err(Error::Mechanism(
             "the joints do not allow the rigid motions of free flight".to_owned(),
@@ -272,6 +277,16 @@ fn unsprung(motions: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> DMatrix<f64> {
     }
 }
 
-fn symmetrise(a: DMatrix<f64>) -> DMatrix<f64> {
-    (&a + a.transpose()) * 0.5
+/// (A + Aᵀ) / 2, in place: each pair's mean, (a_ij + a_ji) · 0.5, the
+/// diagonal kept (as (a_ii + a_ii) · 0.5 is).
+fn symmetrise(mut a: DMatrix<f64>) -> DMatrix<f64> {
+    let n = a.nrows().min(a.ncols());
+    for j in 0..n {
+        for i in j + 1..n {
+            let mean = (a[(i, j)] + a[(j, i)]) * 0.5;
+            a[(i, j)] = mean;
+            a[(j, i)] = mean;
+        }
+    }
+    a
 }
