@@ -422,8 +422,10 @@ fn the_inspected_steady_cycle_is_the_checks_and_the_sweeps() {
 /// nonlinear functions at a motion ten times smaller than the probe's
 /// (10⁻⁷ of the largest coordinate), where the quadratic terms are ten
 /// times smaller too: every flexure's stress and the ring's within 10⁻⁵
-/// (the sampling misses a peak by up to 1 − cos(π/3600) ≈ 4·10⁻⁷), each
-/// strut flexure connector's largest compression within 10⁻³. In the
+/// (the sampling misses a peak by up to 1 − cos(π/3600) ≈ 4·10⁻⁷); each
+/// strut flexure connector's largest compression, from its axial force's
+/// odd part at 10⁻⁵, within 10⁻³ (measured 1.1·10⁻⁴, on Design 2's
+/// strut-to-wing flexures, whose axial amplitude is small). In the
 /// checks' model (the attached ring, beam flexures) on Designs 2 to 4, and
 /// in the paper's (two halves, pins; the ring's stress from its stroke) on
 /// Design 3.
@@ -443,23 +445,43 @@ fn the_steady_cycles_peaks_are_the_linear_models() {
         let mech = &lin.mechanism;
         let forced = lin.forced_response(drive).unwrap();
         let rest = rest_configuration(mech);
-        let scale = 1e-7 / forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        let count = cycle.flexure_stress.len();
-        let (mut stress, mut compression, mut ring) = (vec![0.0; count], vec![0.0; count], 0.0);
-        for k in 0..3600 {
+        let largest = forced.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        // The configuration at instant k of 3600 of the motion scaled to
+        // `size` of the largest coordinate, or of the opposite motion.
+        let instant = |size: f64, k: u32, sign: f64| {
             let (s, c) = (2.0 * std::f64::consts::PI * f64::from(k) / 3600.0).sin_cos();
-            let q = DVector::from_iterator(
+            let scale = sign * size / largest;
+            DVector::from_iterator(
                 rest.len(),
                 rest.iter()
                     .zip(forced.iter())
                     .map(|(r, z)| r + scale * (z.re * s + z.im * c)),
-            );
+            )
+        };
+        let count = cycle.flexure_stress.len();
+        let (mut stress, mut compression, mut ring) = (vec![0.0; count], vec![0.0; count], 0.0);
+        let scale = 1e-7 / largest;
+        for k in 0..3600 {
+            let q = instant(1e-7, k, 1.0);
             let p = pose(mech, &q);
             for (i, f) in p.flexures.iter().enumerate() {
                 stress[i] = f64::max(stress[i], f.stress / scale);
-                compression[i] = f64::max(compression[i], -f.axial_force / scale);
             }
             ring = f64::max(ring, ring_bending_stress(mech, &q, &p).unwrap() / scale);
+            // The axial force's odd part, (N(q₀ + s x) − N(q₀ − s x)) / 2,
+            // at 10⁻⁵: a strut flexure's axial amplitude is small beside its
+            // force's second order, which the odd part cancels. Sampled
+            // whole at 10⁻⁷, the second order moved Design 2's strut-to-wing
+            // peaks by 5·10⁻⁴ and the difference's round-off by up to 10⁻³.
+            let odd_scale = 1e-5 / largest;
+            let (plus, minus) = (
+                pose(mech, &instant(1e-5, k, 1.0)),
+                pose(mech, &instant(1e-5, k, -1.0)),
+            );
+            for (i, (f, g)) in plus.flexures.iter().zip(&minus.flexures).enumerate() {
+                let odd = 0.5 * (f.axial_force - g.axial_force);
+                compression[i] = f64::max(compression[i], -odd / odd_scale);
+            }
         }
         let at_rest = pose(mech, &rest);
         for (i, f) in at_rest.flexures.iter().enumerate() {

@@ -190,17 +190,21 @@ impl Banded {
 }
 
 /// An arc of a ring as a mesh of straight beams, banded: its stiffness
-/// (N/m, N/rad, N m/rad) and consistent mass (kg, kg m, kg m²) on (x, y, φ)
-/// of every mesh node, the arc's two end nodes first and last, and the
-/// interior's (the arc clamped at both ends). Its exact mass ρA R (b − a),
-/// which the straight beams' chords miss by at most 3.2·10⁻⁴ (θ²/24 for
-/// beams of θ = 5°), scales the condensed mass.
+/// (N/m, N/rad, N m/rad) and consistent mass (kg, kg m, kg m²) on every
+/// mesh node's displacement along and across its radius and its rotation,
+/// the arc's two end nodes first and last, and the interior's (the arc
+/// clamped at both ends). In those axes every beam of the evenly divided
+/// arc has the same matrices. Its exact mass ρA R (b − a), which the
+/// straight beams' chords miss by at most 3.2·10⁻⁴ (θ²/24 for beams of
+/// θ = 5°), scales the condensed mass.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArcMesh {
     stiffness: Banded,
     mass: Banded,
     /// The arc's mass over the beams', ρA R (b − a) / (ρA Σ chords).
     mass_scale: f64,
+    /// The end nodes' angles a and b, rad: their radial axes.
+    ends: [f64; 2],
 }
 
 impl ArcMesh {
@@ -217,21 +221,25 @@ impl ArcMesh {
             ));
         }
         let elements = mesh_elements(span);
-        let node = |k: usize| {
-            let psi = a + span * k as f64 / elements as f64;
-            [radius * psi.cos(), radius * psi.sin()]
-        };
+        let step = span / elements as f64;
+        let length = 2.0 * radius * (0.5 * step).sin();
+        // A beam along x, then turned into its nodes' radial axes: the chord
+        // from ψ to ψ + step runs at ψ + step/2 + π/2, so from the axes of
+        // its first node it is turned by π/2 + step/2 and from those of its
+        // second by π/2 − step/2, whichever beam it is.
+        let (_, chord_stiffness) = corotational(
+            section,
+            [[0.0, 0.0], [length, 0.0]],
+            &nalgebra::SVector::zeros(),
+        );
+        let chord_mass = consistent_mass(section, length, 0.0);
+        let turn = ends_rotation([0.5 * PI + 0.5 * step, 0.5 * PI - 0.5 * step]);
+        let ke = turn.transpose() * chord_stiffness * turn;
+        let me = turn.transpose() * chord_mass * turn;
         let n = 3 * (elements + 1);
         let mut stiffness = Banded::zeros(n);
         let mut mass = Banded::zeros(n);
-        let mut chords = 0.0;
         for e in 0..elements {
-            let x0 = [node(e), node(e + 1)];
-            let d = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
-            let length = d[0].hypot(d[1]);
-            chords += length;
-            let (_, ke) = corotational(section, x0, &nalgebra::SVector::zeros());
-            let me = consistent_mass(section, length, d[1].atan2(d[0]));
             for r in 0..6 {
                 for c in 0..=r {
                     let (i, j) = (3 * e + r, 3 * e + c);
@@ -243,7 +251,8 @@ impl ArcMesh {
         Ok(ArcMesh {
             stiffness,
             mass,
-            mass_scale: radius * span / chords,
+            mass_scale: radius * span / (elements as f64 * length),
+            ends: [a, b],
         })
     }
 
@@ -267,7 +276,8 @@ impl ArcMesh {
     }
 
     /// The arc's consistent mass on its two end nodes (x, y, φ of the node
-    /// at `a`, then of the node at `b`; kg, kg m, kg m²): the mesh's mass
+    /// at `a`, then of the node at `b`, in the world's axes; kg, kg m,
+    /// kg m²): the mesh's mass
     /// with the interior following the ends statically (Guyan,
     /// M_c = Tᵀ M T, T = [I; −K_ii⁻¹ K_ib]), scaled to the arc's exact mass.
     pub fn condensed_mass(&self) -> Result<[[f64; 6]; 6]> {
@@ -301,8 +311,11 @@ impl ArcMesh {
                     self.mass_scale * other.iter().zip(&m_shape).map(|(x, y)| x * y).sum::<f64>();
             }
         }
-        let out: [[f64; 6]; 6] =
-            std::array::from_fn(|r| std::array::from_fn(|c| 0.5 * (full[r][c] + full[c][r])));
+        let radial =
+            nalgebra::SMatrix::<f64, 6, 6>::from_fn(|r, c| 0.5 * (full[r][c] + full[c][r]));
+        let turn = ends_rotation(self.ends);
+        let world = turn.transpose() * radial * turn;
+        let out: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| world[(r, c)]));
         if !out.iter().flatten().all(|v| v.is_finite()) {
             return Err(Error::Solver(
                 "the ring arc's mass is not finite".to_owned(),
@@ -388,6 +401,22 @@ impl ArcMesh {
         }
         Ok(0.5 * (low + high) / (2.0 * PI))
     }
+}
+
+/// The rotation of a two-node part's displacements (u, v, θ at each end)
+/// from the world's axes into axes turned by `angles` (rad), one for each
+/// end: a part's matrix M in those axes is Tᵀ M T in the world's.
+fn ends_rotation(angles: [f64; 2]) -> nalgebra::SMatrix<f64, 6, 6> {
+    let mut t = nalgebra::SMatrix::<f64, 6, 6>::zeros();
+    for (k, angle) in [0, 3].into_iter().zip(angles) {
+        let (s, c) = angle.sin_cos();
+        t[(k, k)] = c;
+        t[(k, k + 1)] = s;
+        t[(k + 1, k)] = -s;
+        t[(k + 1, k + 1)] = c;
+        t[(k + 2, k + 2)] = 1.0;
+    }
+    t
 }
 
 /// The lowest clamped (fixed-interface) mode of the arc of `span` rad of a
