@@ -424,8 +424,9 @@ fn the_inspected_steady_cycle_is_the_checks_and_the_sweeps() {
 /// times smaller too: every flexure's stress and the ring's within 10⁻⁵
 /// (the sampling misses a peak by up to 1 − cos(π/3600) ≈ 4·10⁻⁷); each
 /// strut flexure connector's largest compression, from its axial force's
-/// odd part at 10⁻⁵, within 10⁻³ (measured 1.1·10⁻⁴, on Design 2's
-/// strut-to-wing flexures, whose axial amplitude is small). In the
+/// odd part at a motion of 10⁻⁵ of the largest coordinate (ten times the
+/// probe's), within 10⁻³ (measured 1.1·10⁻⁴, on Design 2's strut-to-wing
+/// flexures, whose axial amplitude is small). In the
 /// checks' model (the attached ring, beam flexures) on Designs 2 to 4, and
 /// in the paper's (two halves, pins; the ring's stress from its stroke) on
 /// Design 3.
@@ -469,10 +470,11 @@ fn the_steady_cycles_peaks_are_the_linear_models() {
             }
             ring = f64::max(ring, ring_bending_stress(mech, &q, &p).unwrap() / scale);
             // The axial force's odd part, (N(q₀ + s x) − N(q₀ − s x)) / 2,
-            // at 10⁻⁵: a strut flexure's axial amplitude is small beside its
-            // force's second order, which the odd part cancels. Sampled
-            // whole at 10⁻⁷, the second order moved Design 2's strut-to-wing
-            // peaks by 5·10⁻⁴ and the difference's round-off by up to 10⁻³.
+            // at 10⁻⁵: a strut flexure's axial amplitude is small enough that
+            // its force's second order, which the odd part cancels, shows.
+            // Sampled whole at 10⁻⁷, the second order moved Design 2's
+            // strut-to-wing peaks by 5·10⁻⁴ and the difference's round-off
+            // by up to 10⁻³.
             let odd_scale = 1e-5 / largest;
             let (plus, minus) = (
                 pose(mech, &instant(1e-5, k, 1.0)),

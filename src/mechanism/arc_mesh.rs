@@ -404,8 +404,9 @@ impl ArcMesh {
 }
 
 /// The rotation of a two-node part's displacements (u, v, θ at each end)
-/// from the world's axes into axes turned by `angles` (rad), one for each
-/// end: a part's matrix M in those axes is Tᵀ M T in the world's.
+/// from its reference axes (the world's, or its nodes') into axes turned
+/// from those by `angles` (rad), one for each end: a part's matrix M in the
+/// turned axes is Tᵀ M T in the reference ones.
 fn ends_rotation(angles: [f64; 2]) -> nalgebra::SMatrix<f64, 6, 6> {
     let mut t = nalgebra::SMatrix::<f64, 6, 6>::zeros();
     for (k, angle) in [0, 3].into_iter().zip(angles) {

@@ -101,14 +101,14 @@ pub fn low_rank_factor(a: &DMatrix<f64>, rel_tol: f64) -> DMatrix<f64> {
     DMatrix::from_fn(n, columns.len(), |i, c| columns[c][i])
 }
 
-/// The largest magnitude among `values` (0 for none; a NaN counts only
-/// where nothing else does), as nalgebra's `amax` folds it, over a
+/// The largest magnitude among `values` (0 for none), as nalgebra's `amax`
+/// folds it, NaNs included (simba's `simd_max`: a ≥ b ? a : b), over a
 /// contiguous slice: a fifth of the instructions of `amax`'s general
 /// matrix iterator.
 pub fn largest_magnitude(values: &[f64]) -> f64 {
     let mut all = values.iter().map(|v| v.abs());
     let first = all.next().unwrap_or(0.0);
-    all.fold(first, f64::max)
+    all.fold(first, |a, b| if a >= b { a } else { b })
 }
 
 /// The Householder reflections of a tall matrix's QR factorisation,
@@ -488,6 +488,87 @@ fn tridiagonal_qr(diag: &mut [f64], off: &mut [f64], tracked: &mut DMatrix<f64>)
     Some(())
 }
 
+/// Solves the complex symmetric system A x = b (A = Aᵀ, not Hermitian) in
+/// place by A = L D Lᵀ without pivoting, the parts apart as in
+/// [`solve_split_complex`]: `re` and `im` hold A by columns (n × n; the
+/// lower triangle is read and overwritten by L and D), `b_re` and `b_im`
+/// hold b and become x. Half the operations of the LU, as only the lower
+/// triangle is updated; without pivoting its accuracy is not assured, so
+/// its caller checks the residual. `false` where a pivot is zero or not
+/// finite, or the sizes do not agree.
+pub fn solve_symmetric_split_complex(
+    re: &mut [f64],
+    im: &mut [f64],
+    b_re: &mut [f64],
+    b_im: &mut [f64],
+) -> bool {
+    let n = b_re.len();
+    if re.len() != n * n || im.len() != n * n || b_im.len() != n {
+        return false;
+    }
+    let mut unscaled_re = vec![0.0; n];
+    let mut unscaled_im = vec![0.0; n];
+    for k in 0..n {
+        let (d_re, d_im) = (re[k * n + k], im[k * n + k]);
+        let size = d_re * d_re + d_im * d_im;
+        if size == 0.0 || !size.is_finite() {
+            return false;
+        }
+        let (inv_re, inv_im) = (d_re / size, -d_im / size);
+        // Column k below the diagonal, a_ik, kept; then l_ik = a_ik / d_k.
+        let below = k * n + k + 1..(k + 1) * n;
+        unscaled_re[k + 1..].copy_from_slice(&re[below.clone()]);
+        unscaled_im[k + 1..].copy_from_slice(&im[below.clone()]);
+        for (l_re, l_im) in re[below.clone()].iter_mut().zip(&mut im[below]) {
+            let (x, y) = (*l_re, *l_im);
+            *l_re = x * inv_re - y * inv_im;
+            *l_im = x * inv_im + y * inv_re;
+        }
+        let (bk_re, bk_im) = (b_re[k], b_im[k]);
+        for i in k + 1..n {
+            let (l_re, l_im) = (re[k * n + i], im[k * n + i]);
+            b_re[i] -= l_re * bk_re - l_im * bk_im;
+            b_im[i] -= l_re * bk_im + l_im * bk_re;
+        }
+        // a_ij −= l_ik a_jk for i ≥ j > k.
+        for j in k + 1..n {
+            let (c_re, c_im) = (unscaled_re[j], unscaled_im[j]);
+            if c_re == 0.0 && c_im == 0.0 {
+                continue;
+            }
+            let (left_re, right_re) = re.split_at_mut(j * n);
+            let (left_im, right_im) = im.split_at_mut(j * n);
+            let multipliers = left_re[k * n + j..(k + 1) * n]
+                .iter()
+                .zip(&left_im[k * n + j..(k + 1) * n]);
+            let column = right_re[j..n].iter_mut().zip(&mut right_im[j..n]);
+            for ((t_re, t_im), (l_re, l_im)) in column.zip(multipliers) {
+                *t_re -= l_re * c_re - l_im * c_im;
+                *t_im -= l_re * c_im + l_im * c_re;
+            }
+        }
+    }
+    // D⁻¹, then L⁻ᵀ.
+    for k in (0..n).rev() {
+        let (d_re, d_im) = (re[k * n + k], im[k * n + k]);
+        let size = d_re * d_re + d_im * d_im;
+        let (mut x_re, mut x_im) = (
+            (b_re[k] * d_re + b_im[k] * d_im) / size,
+            (b_im[k] * d_re - b_re[k] * d_im) / size,
+        );
+        let later = (re[k * n + k + 1..(k + 1) * n].iter())
+            .zip(&im[k * n + k + 1..(k + 1) * n])
+            .zip(b_re[k + 1..].iter().zip(&b_im[k + 1..]));
+        for ((l_re, l_im), (v_re, v_im)) in later {
+            x_re -= l_re * v_re - l_im * v_im;
+            x_im -= l_re * v_im + l_im * v_re;
+        }
+        b_re[k] = x_re;
+        b_im[k] = x_im;
+    }
+    true
+}
+
 /// Solves the complex system A x = b in place, each held as its real and
 /// imaginary parts: `re` and `im` hold A by columns (n × n, overwritten by
 /// its factors), `b_re` and `b_im` hold b and become x. Gaussian
@@ -721,12 +802,14 @@ mod tests {
 
     #[test]
     fn the_largest_magnitude_is_amax() {
-        let cases: [&[f64]; 5] = [
+        let cases: [&[f64]; 7] = [
             &[],
             &[0.0, -0.0],
             &[1.0, -3.5, 2.0, 3.5],
             &[f64::NAN, 2.0, -7.0],
             &[1.0, f64::NAN, -7.0, f64::INFINITY],
+            &[7.0, f64::NAN, 1.0],
+            &[1.0, f64::NAN],
         ];
         for values in cases {
             let expected = DVector::from_column_slice(values).amax();
@@ -736,6 +819,50 @@ mod tests {
                 "{values:?}"
             );
         }
+    }
+
+    #[test]
+    fn a_complex_symmetric_system_solved_by_its_ldlt_as_by_lu() {
+        for n in [1, 4, 19] {
+            let a = DMatrix::from_fn(n, n, |r, c| {
+                let (i, j) = (r.min(c), r.max(c));
+                match j - i {
+                    0 => Complex64::new(6.0 + i as f64 * 0.3, 0.4),
+                    1 => Complex64::new(-1.5, 0.1 * i as f64),
+                    _ if (i + j) % 4 == 0 => Complex64::new(0.25, -0.05),
+                    _ => Complex64::new(0.0, 0.0),
+                }
+            });
+            let b = DVector::from_fn(n, |r, _| Complex64::new(r as f64 - 2.0, 0.5));
+            let expected = a.clone().lu().solve(&b).unwrap();
+            let (mut re, mut im): (Vec<f64>, Vec<f64>) = a.iter().map(|z| (z.re, z.im)).unzip();
+            // The upper triangle is not read.
+            for c in 1..n {
+                re[c * n] = f64::NAN;
+            }
+            let (mut x_re, mut x_im): (Vec<f64>, Vec<f64>) = b.iter().map(|z| (z.re, z.im)).unzip();
+            assert!(solve_symmetric_split_complex(
+                &mut re, &mut im, &mut x_re, &mut x_im
+            ));
+            for ((r, i), want) in x_re.iter().zip(&x_im).zip(expected.iter()) {
+                let got = Complex64::new(*r, *i);
+                assert!((got - want).norm() < 1e-13 * want.norm().max(1.0), "{n}");
+            }
+        }
+        // A zero pivot, which pivoting would have avoided.
+        let (mut re, mut im) = (vec![0.0, 1.0, 1.0, 0.0], vec![0.0; 4]);
+        assert!(!solve_symmetric_split_complex(
+            &mut re,
+            &mut im,
+            &mut [1.0, 1.0],
+            &mut [0.0, 0.0]
+        ));
+        assert!(!solve_symmetric_split_complex(
+            &mut [1.0; 3],
+            &mut [0.0; 3],
+            &mut [1.0],
+            &mut [0.0]
+        ));
     }
 
     #[test]
