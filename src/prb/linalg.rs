@@ -488,6 +488,35 @@ fn tridiagonal_qr(diag: &mut [f64], off: &mut [f64], tracked: &mut DMatrix<f64>)
     Some(())
 }
 
+/// The order n of a complex system held apart as [`solve_split_complex`]
+/// takes it, `None` where the sizes do not agree.
+fn split_size(re: &[f64], im: &[f64], b_re: &[f64], b_im: &[f64]) -> Option<usize> {
+    let n = b_re.len();
+    (re.len() == n * n && im.len() == n * n && b_im.len() == n).then_some(n)
+}
+
+/// The forward substitution's step k: b_i −= l_ik b_k below the diagonal,
+/// the multipliers l_ik in column k of `re` and `im`.
+fn forward_step(re: &[f64], im: &[f64], b_re: &mut [f64], b_im: &mut [f64], k: usize) {
+    let n = b_re.len();
+    let (bk_re, bk_im) = (b_re[k], b_im[k]);
+    for i in k + 1..n {
+        let (l_re, l_im) = (re[k * n + i], im[k * n + i]);
+        b_re[i] -= l_re * bk_re - l_im * bk_im;
+        b_im[i] -= l_re * bk_im + l_im * bk_re;
+    }
+}
+
+/// (v_re + i v_im) / a_kk for the diagonal entry k of the n × n `re`, `im`.
+fn over_pivot(re: &[f64], im: &[f64], v_re: f64, v_im: f64, k: usize, n: usize) -> (f64, f64) {
+    let (d_re, d_im) = (re[k * n + k], im[k * n + k]);
+    let size = d_re * d_re + d_im * d_im;
+    (
+        (v_re * d_re + v_im * d_im) / size,
+        (v_im * d_re - v_re * d_im) / size,
+    )
+}
+
 /// Solves the complex symmetric system A x = b (A = Aᵀ, not Hermitian) in
 /// place by A = L D Lᵀ without pivoting, the parts apart as in
 /// [`solve_split_complex`]: `re` and `im` hold A by columns (n × n; the
@@ -502,10 +531,9 @@ pub fn solve_symmetric_split_complex(
     b_re: &mut [f64],
     b_im: &mut [f64],
 ) -> bool {
-    let n = b_re.len();
-    if re.len() != n * n || im.len() != n * n || b_im.len() != n {
+    let Some(n) = split_size(re, im, b_re, b_im) else {
         return false;
-    }
+    };
     let mut unscaled_re = vec![0.0; n];
     let mut unscaled_im = vec![0.0; n];
     for k in 0..n {
@@ -524,12 +552,7 @@ pub fn solve_symmetric_split_complex(
             *l_re = x * inv_re - y * inv_im;
             *l_im = x * inv_im + y * inv_re;
         }
-        let (bk_re, bk_im) = (b_re[k], b_im[k]);
-        for i in k + 1..n {
-            let (l_re, l_im) = (re[k * n + i], im[k * n + i]);
-            b_re[i] -= l_re * bk_re - l_im * bk_im;
-            b_im[i] -= l_re * bk_im + l_im * bk_re;
-        }
+        forward_step(re, im, b_re, b_im, k);
         // a_ij −= l_ik a_jk for i ≥ j > k.
         for j in k + 1..n {
             let (c_re, c_im) = (unscaled_re[j], unscaled_im[j]);
@@ -550,12 +573,7 @@ pub fn solve_symmetric_split_complex(
     }
     // D⁻¹, then L⁻ᵀ.
     for k in (0..n).rev() {
-        let (d_re, d_im) = (re[k * n + k], im[k * n + k]);
-        let size = d_re * d_re + d_im * d_im;
-        let (mut x_re, mut x_im) = (
-            (b_re[k] * d_re + b_im[k] * d_im) / size,
-            (b_im[k] * d_re - b_re[k] * d_im) / size,
-        );
+        let (mut x_re, mut x_im) = over_pivot(re, im, b_re[k], b_im[k], k, n);
         let later = (re[k * n + k + 1..(k + 1) * n].iter())
             .zip(&im[k * n + k + 1..(k + 1) * n])
             .zip(b_re[k + 1..].iter().zip(&b_im[k + 1..]));
@@ -584,10 +602,9 @@ pub fn solve_split_complex(
     b_re: &mut [f64],
     b_im: &mut [f64],
 ) -> bool {
-    let n = b_re.len();
-    if re.len() != n * n || im.len() != n * n || b_im.len() != n {
+    let Some(n) = split_size(re, im, b_re, b_im) else {
         return false;
-    }
+    };
     for k in 0..n {
         let magnitude = |i: usize| re[k * n + i].powi(2) + im[k * n + i].powi(2);
         let mut pivot = k;
@@ -615,12 +632,7 @@ pub fn solve_split_complex(
             re[k * n + i] = x * inv_re - y * inv_im;
             im[k * n + i] = x * inv_im + y * inv_re;
         }
-        let (bk_re, bk_im) = (b_re[k], b_im[k]);
-        for i in k + 1..n {
-            let (l_re, l_im) = (re[k * n + i], im[k * n + i]);
-            b_re[i] -= l_re * bk_re - l_im * bk_im;
-            b_im[i] -= l_re * bk_im + l_im * bk_re;
-        }
+        forward_step(re, im, b_re, b_im, k);
         for j in k + 1..n {
             let (u_re, u_im) = (re[j * n + k], im[j * n + k]);
             if u_re == 0.0 && u_im == 0.0 {
@@ -639,12 +651,7 @@ pub fn solve_split_complex(
         }
     }
     for k in (0..n).rev() {
-        let (d_re, d_im) = (re[k * n + k], im[k * n + k]);
-        let size = d_re * d_re + d_im * d_im;
-        let (x_re, x_im) = (
-            (b_re[k] * d_re + b_im[k] * d_im) / size,
-            (b_im[k] * d_re - b_re[k] * d_im) / size,
-        );
+        let (x_re, x_im) = over_pivot(re, im, b_re[k], b_im[k], k, n);
         b_re[k] = x_re;
         b_im[k] = x_im;
         let column = re[k * n..k * n + k].iter().zip(&im[k * n..k * n + k]);
