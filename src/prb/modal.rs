@@ -355,7 +355,10 @@ pub fn flapping_frequency_hz(lin: &LinearModel) -> Result<Option<f64>> {
 /// Inverse iteration x ← K⁻¹ M x on the elastic problem starts from the
 /// static response u = K⁻¹ f to the actuator, whose modes it weights by
 /// their (φᵀf)/ω²: it converges to the lowest mode that the actuator
-/// moves, in a few steps of one Cholesky factor, unless modes below that
+/// moves. Here the Ritz pair of the lowest ω² in the Krylov subspace of
+/// its iterates (Rayleigh–Ritz on Vᵀ K V, V kept M-orthonormal) reaches that
+/// limit in fewer steps of one Cholesky factor (about six on Design 3
+/// against eight), unless modes below that
 /// one grow from round-off first (Design 1's flexible wings, Design 4's
 /// two modes at 9.4 and 9.7 Hz), which it gives up on once its residual
 /// stops falling. It shows the flapping modes of Designs 2 and 3, which
@@ -407,7 +410,7 @@ const MAX_INVERSE_ITERATIONS: usize = 40;
 /// 1 to 2·10⁻⁹ for a tenth of Design 3's tolerance samples.
 const INVERSE_ITERATION_TOLERANCE: f64 = 1e-8;
 /// Inverse iteration gives up where its residual has not halved over this
-/// many iterations (Design 3's falls by 7 an iteration).
+/// many steps (Design 3's falls by 7 or more a step).
 const STALLED_AFTER: usize = 3;
 /// The share of a static total by which the certificate must clear its
 /// bound.
@@ -471,11 +474,48 @@ fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
     if !(size > 0.0 && size.is_finite()) {
         return None;
     }
-    let mut x = u / size;
+    // The Krylov subspace of K⁻¹M from u, M-orthonormal (each new vector
+    // orthogonalised twice against the others), with the products M v and
+    // K v of its vectors: its Ritz pair of the lowest ω² is inverse
+    // iteration's limit, reached in fewer steps.
+    let mut next = u / size;
+    let (mut basis, mut m_basis, mut k_basis): (Vec<DVector<f64>>, Vec<DVector<f64>>, Vec<_>) =
+        (Vec::new(), Vec::new(), Vec::new());
     let mut residuals = Vec::with_capacity(MAX_INVERSE_ITERATIONS);
     for _ in 0..MAX_INVERSE_ITERATIONS {
-        let mx = mass_times(&x);
-        let kx = times(&k, &x);
+        let mut v = next;
+        let mut mv = mass_times(&v);
+        for _ in 0..2 {
+            for (b, mb) in basis.iter().zip(&m_basis) {
+                let c = mb.dot(&v);
+                v.axpy(-c, b, 1.0);
+                mv.axpy(-c, mb, 1.0);
+            }
+        }
+        let norm = v.dot(&mv).sqrt();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return None;
+        }
+        v /= norm;
+        mv /= norm;
+        k_basis.push(times(&k, &v));
+        basis.push(v);
+        m_basis.push(mv);
+        let m = basis.len();
+        let projected = DMatrix::from_fn(m, m, |i, j| {
+            0.5 * (basis[i].dot(&k_basis[j]) + basis[j].dot(&k_basis[i]))
+        });
+        let ritz = projected.symmetric_eigen();
+        let lowest = ritz.eigenvalues.imin();
+        let y = ritz.eigenvectors.column(lowest);
+        let combine = |vectors: &[DVector<f64>]| -> DVector<f64> {
+            let mut out = DVector::zeros(n);
+            for (vector, &c) in vectors.iter().zip(y.iter()) {
+                out.axpy(c, vector, 1.0);
+            }
+            out
+        };
+        let (x, mx, kx) = (combine(&basis), combine(&m_basis), combine(&k_basis));
         let (xmx, xkx) = (x.dot(&mx), x.dot(&kx));
         if !(xmx > 0.0 && xkx > 0.0 && xmx.is_finite() && xkx.is_finite()) {
             return None;
@@ -510,12 +550,7 @@ fn certified_flapping_eigenvalue(lin: &LinearModel) -> Option<f64> {
             return None;
         }
         residuals.push(residual);
-        x = factor.solve(&mx);
-        let size = x.amax();
-        if !(size > 0.0 && size.is_finite()) {
-            return None;
-        }
-        x /= size;
+        next = factor.solve(&m_basis[m - 1]);
     }
     None
 }
