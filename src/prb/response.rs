@@ -45,8 +45,8 @@ const SERIES_TERMS: usize = 4;
 /// to the force pair F₀ sin(2π f t): (K_r − ω² M_r + iω C_r) X = f_r F₀.
 /// The matrix is complex symmetric: its L D Lᵀ factor without pivoting
 /// (`prb::linalg::solve_symmetric_split_complex`, half the LU's operations)
-/// solves it where the solution's backward error stays within
-/// [`BACKWARD_ERROR`]; elsewhere Gaussian elimination with partial
+/// solves it where the solution's componentwise backward error stays
+/// within 10⁻¹⁰; elsewhere Gaussian elimination with partial
 /// pivoting does (`prb::linalg::solve_split_complex`).
 pub fn harmonic_solution(
     lin: &LinearModel,
