@@ -507,6 +507,48 @@ fn forward_step(re: &[f64], im: &[f64], b_re: &mut [f64], b_im: &mut [f64], k: u
     }
 }
 
+/// Column k of the n × n `re`, `im` (by columns) below the diagonal divided by its
+/// diagonal entry a_kk, whose squared magnitude is `size`: the multipliers
+/// a_ik / a_kk.
+#[inline]
+fn divide_below_diagonal(re: &mut [f64], im: &mut [f64], n: usize, k: usize, size: f64) {
+    let (inv_re, inv_im) = (re[k * n + k] / size, -im[k * n + k] / size);
+    let below = k * n + k + 1..(k + 1) * n;
+    for (l_re, l_im) in re[below.clone()].iter_mut().zip(&mut im[below]) {
+        let (x, y) = (*l_re, *l_im);
+        *l_re = x * inv_re - y * inv_im;
+        *l_im = x * inv_im + y * inv_re;
+    }
+}
+
+/// Column j of the n × n `re`, `im` (j > k), from row `from` down, less
+/// column k's multipliers there times `u`: an elimination's update of one
+/// column. Nothing where u is zero.
+#[inline]
+fn subtract_multiples(
+    re: &mut [f64],
+    im: &mut [f64],
+    n: usize,
+    k: usize,
+    j: usize,
+    from: usize,
+    (u_re, u_im): (f64, f64),
+) {
+    if u_re == 0.0 && u_im == 0.0 {
+        return;
+    }
+    let (left_re, right_re) = re.split_at_mut(j * n);
+    let (left_im, right_im) = im.split_at_mut(j * n);
+    let multipliers = left_re[k * n + from..(k + 1) * n]
+        .iter()
+        .zip(&left_im[k * n + from..(k + 1) * n]);
+    let column = right_re[from..n].iter_mut().zip(&mut right_im[from..n]);
+    for ((c_re, c_im), (l_re, l_im)) in column.zip(multipliers) {
+        *c_re -= l_re * u_re - l_im * u_im;
+        *c_im -= l_re * u_im + l_im * u_re;
+    }
+}
+
 /// (v_re + i v_im) / a_kk for the diagonal entry k of the n × n `re`, `im`.
 fn over_pivot(re: &[f64], im: &[f64], v_re: f64, v_im: f64, k: usize, n: usize) -> (f64, f64) {
     let (d_re, d_im) = (re[k * n + k], im[k * n + k]);
@@ -542,33 +584,15 @@ pub fn solve_symmetric_split_complex(
         if size == 0.0 || !size.is_finite() {
             return false;
         }
-        let (inv_re, inv_im) = (d_re / size, -d_im / size);
         // Column k below the diagonal, a_ik, kept; then l_ik = a_ik / d_k.
         let below = k * n + k + 1..(k + 1) * n;
         unscaled_re[k + 1..].copy_from_slice(&re[below.clone()]);
-        unscaled_im[k + 1..].copy_from_slice(&im[below.clone()]);
-        for (l_re, l_im) in re[below.clone()].iter_mut().zip(&mut im[below]) {
-            let (x, y) = (*l_re, *l_im);
-            *l_re = x * inv_re - y * inv_im;
-            *l_im = x * inv_im + y * inv_re;
-        }
+        unscaled_im[k + 1..].copy_from_slice(&im[below]);
+        divide_below_diagonal(re, im, n, k, size);
         forward_step(re, im, b_re, b_im, k);
         // a_ij −= l_ik a_jk for i ≥ j > k.
         for j in k + 1..n {
-            let (c_re, c_im) = (unscaled_re[j], unscaled_im[j]);
-            if c_re == 0.0 && c_im == 0.0 {
-                continue;
-            }
-            let (left_re, right_re) = re.split_at_mut(j * n);
-            let (left_im, right_im) = im.split_at_mut(j * n);
-            let multipliers = left_re[k * n + j..(k + 1) * n]
-                .iter()
-                .zip(&left_im[k * n + j..(k + 1) * n]);
-            let column = right_re[j..n].iter_mut().zip(&mut right_im[j..n]);
-            for ((t_re, t_im), (l_re, l_im)) in column.zip(multipliers) {
-                *t_re -= l_re * c_re - l_im * c_im;
-                *t_im -= l_re * c_im + l_im * c_re;
-            }
+            subtract_multiples(re, im, n, k, j, j, (unscaled_re[j], unscaled_im[j]));
         }
     }
     // D⁻¹, then L⁻ᵀ.
@@ -626,28 +650,10 @@ pub fn solve_split_complex(
             b_im.swap(k, pivot);
         }
         // The multipliers a_ik / a_kk, in column k below the diagonal.
-        let (inv_re, inv_im) = (re[k * n + k] / size, -im[k * n + k] / size);
-        for i in k + 1..n {
-            let (x, y) = (re[k * n + i], im[k * n + i]);
-            re[k * n + i] = x * inv_re - y * inv_im;
-            im[k * n + i] = x * inv_im + y * inv_re;
-        }
+        divide_below_diagonal(re, im, n, k, size);
         forward_step(re, im, b_re, b_im, k);
         for j in k + 1..n {
-            let (u_re, u_im) = (re[j * n + k], im[j * n + k]);
-            if u_re == 0.0 && u_im == 0.0 {
-                continue;
-            }
-            let (left_re, right_re) = re.split_at_mut(j * n);
-            let (left_im, right_im) = im.split_at_mut(j * n);
-            let multipliers = left_re[k * n + k + 1..(k + 1) * n]
-                .iter()
-                .zip(&left_im[k * n + k + 1..(k + 1) * n]);
-            let column = right_re[k + 1..n].iter_mut().zip(&mut right_im[k + 1..n]);
-            for ((c_re, c_im), (l_re, l_im)) in column.zip(multipliers) {
-                *c_re -= l_re * u_re - l_im * u_im;
-                *c_im -= l_re * u_im + l_im * u_re;
-            }
+            subtract_multiples(re, im, n, k, j, k + 1, (re[j * n + k], im[j * n + k]));
         }
     }
     for k in (0..n).rev() {
