@@ -101,6 +101,10 @@ fn within_backward_error(
     x_im: &[f64],
 ) -> bool {
     let k = lin.dof();
+    if k == 0 {
+        // No coordinates: nothing to hold (and no columns to step over).
+        return true;
+    }
     let w2 = omega * omega;
     let mut r_re: Vec<f64> = lin.actuator.iter().map(|a| force * a).collect();
     let mut r_im = vec![0.0; k];
