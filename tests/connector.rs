@@ -10,7 +10,10 @@
 mod common;
 
 use nalgebra::{DVector, Matrix3, SVector, Vector3};
-use ringwing::fe::{LocalLaw, Section, corotational_with, straight};
+use ringwing::fe::{
+    LocalLaw, Section, corotational_at_axial, corotational_force_at_axial, corotational_with,
+    straight,
+};
 
 /// A wing flexure of the presets' kind: 3 mm × 5 mm × 25 µm spring steel.
 const LENGTH: f64 = 3e-3;
@@ -152,4 +155,50 @@ fn tangent_matches_finite_differences() {
     let x0 = [[0.01, 0.02], [0.013, 0.021]];
     let u = SVector::<f64, 6>::from([1e-5, -2e-5, 0.4, 3e-5, 4e-4, 0.9]);
     common::assert_tangent_matches_finite_differences(|u| corotational_with(&law(), x0, u), u);
+}
+
+/// The law with its axial force given (the transient's mixed Newton
+/// iteration): at N = (EA/L₀) e it is the law itself, force for force, and
+/// its tangent at N fixed plus (EA/L₀) g gᵀ is the law's tangent; at any N
+/// its tangent is the derivative of its force at that N, and g the
+/// derivative of the elongation, against central differences.
+#[test]
+fn the_law_with_its_axial_force_given_is_the_law() {
+    let x0 = [[0.01, 0.02], [0.013, 0.021]];
+    let u = SVector::<f64, 6>::from([1e-5, -2e-5, 0.4, 3e-5, 4e-4, 0.9]);
+    let (f, k) = corotational_with(&law(), x0, &u);
+    let (_, elongation, stiffness) = corotational_force_at_axial(&law(), x0, &u, 0.0).unwrap();
+    let n = stiffness * elongation;
+    let split = corotational_at_axial(&law(), x0, &u, n).unwrap();
+    assert!((split.force - f).amax() < 1e-12 * f.amax(), "force");
+    let g = split.gradient;
+    let k_split = split.tangent + g * g.transpose() * split.stiffness;
+    assert!((k_split - k).amax() < 1e-10 * k.amax(), "tangent");
+    let s = flexure();
+    assert!((stiffness - s.axial_stiffness / LENGTH).abs() < 1e-9 * stiffness);
+    // At an axial force far from the elongation's, the split's own
+    // derivatives.
+    let given = 0.3 * n + 0.05;
+    common::assert_tangent_matches_finite_differences(
+        |u| {
+            let split = corotational_at_axial(&law(), x0, u, given).unwrap();
+            (split.force, split.tangent)
+        },
+        u,
+    );
+    for j in 0..6 {
+        let h = if j % 3 == 2 { 1e-7 } else { 1e-10 };
+        let (mut up, mut um) = (u, u);
+        up[j] += h;
+        um[j] -= h;
+        let e = |u: &SVector<f64, 6>| corotational_force_at_axial(&law(), x0, u, given).unwrap().1;
+        let fd = (e(&up) - e(&um)) / (2.0 * h);
+        assert!(
+            (g[j] - fd).abs() < 1e-7 * g.amax(),
+            "g[{j}] {} vs {fd}",
+            g[j]
+        );
+    }
+    let linear = LocalLaw::Linear(Matrix3::identity());
+    assert!(corotational_at_axial(&linear, x0, &u, 1.0).is_none());
 }

@@ -6,7 +6,7 @@
 use nalgebra::{DMatrix, DVector};
 use ringwing::design::{FlexureModel, PrbModel, preset};
 use ringwing::mechanism::Mechanism;
-use ringwing::prb::System;
+use ringwing::prb::{AxialRow, GivenAxial, System};
 
 fn system(name: &str) -> System {
     System::new(&Mechanism::from_design(&preset(name).unwrap()).unwrap())
@@ -111,6 +111,77 @@ fn constraint_jacobian_matches_finite_differences() {
         let col = (pp - pm) / (2.0 * h);
         for i in 0..m {
             assert!((jac[(i, j)] - col[i]).abs() < 1e-8, "Φ_q[{i},{j}]");
+        }
+    }
+}
+
+/// The mixed evaluation of the transient's Newton iteration, with the beam
+/// connectors' axial forces given: at the forces of their elongations it is
+/// the displacement form's (forces, tangent; mismatch zero), a given force
+/// shows as its mismatch, and each elongation row is the derivative of the
+/// elongation (central differences).
+#[test]
+fn the_equations_with_given_axial_forces_are_the_equations() {
+    let sys = system("design3");
+    let (n, m, beams) = (sys.coordinates(), sys.constraints(), sys.beam_connectors());
+    assert!(beams > 0, "design3 has beam flexures");
+    let q = perturbed(&sys);
+    let v = DVector::zeros(n);
+    let lambda = DVector::from_fn(m, |i, _| 0.01 * ((i as f64) * 0.9).cos());
+    let mut axial = vec![0.0; beams];
+    sys.axial_forces(&q, &mut axial);
+    let (mut f, mut phi) = (DVector::zeros(n), DVector::zeros(m));
+    sys.residual_parts(&q, &v, &lambda, 0.01, 20.0, None, &mut f, &mut phi);
+    // Forces, Φ and mismatch with the axial forces `given`.
+    let mixed = |given: &[f64]| {
+        let (mut f, mut phi) = (DVector::zeros(n), DVector::zeros(m));
+        let mut mismatch = vec![1.0; beams];
+        let axial = GivenAxial {
+            forces: given,
+            mismatch: &mut mismatch,
+        };
+        sys.residual_parts(&q, &v, &lambda, 0.01, 20.0, Some(axial), &mut f, &mut phi);
+        (f, phi, mismatch)
+    };
+    let (f_mixed, phi_mixed, mismatch) = mixed(&axial);
+    assert!((&f - &f_mixed).amax() < 1e-12 * f.amax(), "forces");
+    assert_eq!(phi, phi_mixed);
+    let largest = axial.iter().fold(0.0_f64, |a, &b| a.max(b.abs()));
+    assert!(
+        mismatch.iter().all(|x| x.abs() < 1e-12 * largest),
+        "{mismatch:?}"
+    );
+    let shifted: Vec<f64> = axial.iter().map(|x| x + 0.25).collect();
+    let (_, _, mismatch) = mixed(&shifted);
+    assert!(
+        mismatch.iter().all(|x| (x + 0.25).abs() < 1e-9),
+        "{mismatch:?}"
+    );
+
+    let (mut k, mut c) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    let (mut k_mixed, mut c_mixed) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+    let mut rows = vec![AxialRow::default(); beams];
+    sys.tangent(&q, &lambda, &mut k, &mut c);
+    sys.tangent_at_axial(&q, &lambda, &axial, &mut rows, &mut k_mixed, &mut c_mixed);
+    assert!((&k - &k_mixed).amax() < 1e-10 * k.amax(), "tangent");
+    assert_eq!(c, c_mixed);
+    for j in 0..n {
+        let h = if j % 3 == 2 { 1e-7 } else { 1e-9 };
+        let (mut qp, mut qm) = (q.clone(), q.clone());
+        qp[j] += h;
+        qm[j] -= h;
+        let (mut np, mut nm) = (vec![0.0; beams], vec![0.0; beams]);
+        sys.axial_forces(&qp, &mut np);
+        sys.axial_forces(&qm, &mut nm);
+        let mut e_j = vec![0.0; n];
+        e_j[j] = 1.0;
+        for (b, row) in rows.iter().enumerate() {
+            let fd = (np[b] - nm[b]) / (2.0 * h) / row.stiffness();
+            let got = row.dot(&e_j);
+            assert!(
+                (got - fd).abs() < 1e-6 * (1.0 + fd.abs()),
+                "row {b}, coordinate {j}: {got} vs {fd}"
+            );
         }
     }
 }

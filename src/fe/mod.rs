@@ -155,6 +155,52 @@ impl LocalLaw {
         }
     }
 
+    /// For the shallow-arch law with its axial force N (N) given rather than
+    /// taken from ε: the forces [N, M̄₁, M̄₂], their derivatives by ε at that
+    /// N, the elongation's gradient a = ∂(L₀ ε)/∂ε = [1, L₀ g₁, L₀ g₂] (with
+    /// g₁ = (4θ̄₁ − θ̄₂)/30, g₂ = (4θ̄₂ − θ̄₁)/30), the elongation L₀ ε (m) and
+    /// EA/L₀ (N/m). The law's own tangent is the derivative at N fixed plus
+    /// (EA/L₀) a aᵀ. `None` for a linear law.
+    fn forces_at_axial(
+        &self,
+        e: &Vector3<f64>,
+        n: f64,
+    ) -> Option<AxialSplit<Vector3<f64>, Matrix3<f64>>> {
+        let LocalLaw::ShallowArch {
+            axial_stiffness: ea,
+            bending_stiffness: ei,
+            length: l0,
+        } = *self
+        else {
+            return None;
+        };
+        let (t1, t2) = (e[1], e[2]);
+        let (g1, g2) = ((4.0 * t1 - t2) / 30.0, (4.0 * t2 - t1) / 30.0);
+        let kb = 2.0 * ei / l0;
+        let nl = n * l0 / 30.0;
+        Some(AxialSplit {
+            force: Vector3::new(
+                n,
+                kb * (2.0 * t1 + t2) + n * l0 * g1,
+                kb * (t1 + 2.0 * t2) + n * l0 * g2,
+            ),
+            tangent: Matrix3::new(
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                2.0 * kb + 4.0 * nl,
+                kb - nl,
+                0.0,
+                kb - nl,
+                2.0 * kb + 4.0 * nl,
+            ),
+            gradient: Vector3::new(1.0, l0 * g1, l0 * g2),
+            elongation: l0 * arch_strain(e, l0),
+            stiffness: ea / l0,
+        })
+    }
+
     /// The strain energy at ε, J.
     fn energy(&self, e: &Vector3<f64>) -> f64 {
         match *self {
@@ -193,6 +239,71 @@ pub fn corotational_with(law: &LocalLaw, x0: [[f64; 2]; 2], u: &Vec6) -> (Vec6, 
         + z * z.transpose() * (n / l)
         + (r * z.transpose() + z * r.transpose()) * ((m1 + m2) / (l * l));
     (f, k)
+}
+
+/// A beam connector's forces with its axial force N given, for a mixed
+/// (two-field) Newton iteration that carries N as an unknown of its own
+/// (docs/model.md §5): the elongation e = L₀ ε and N = (EA/L₀) e are then
+/// met only at convergence. `V` is the force's and the gradient's vector,
+/// `M` the tangent's matrix.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxialSplit<V, M> {
+    /// The internal force with N given (N, N m).
+    pub force: V,
+    /// Its derivative by the displacements at N fixed (N/m, N/rad, N m/rad).
+    pub tangent: M,
+    /// The elongation's gradient ∂e/∂u (m/m, m/rad).
+    pub gradient: V,
+    /// The elongation e = L₀ ε, m.
+    pub elongation: f64,
+    /// EA/L₀, N/m: N = (EA/L₀) e for the law.
+    pub stiffness: f64,
+}
+
+/// [`corotational_with`] with the shallow-arch law's axial force `n` (N)
+/// given: f_int = Bᵀ [N, M̄₁(N), M̄₂(N)], its derivative at N fixed
+/// Bᵀ D_N B + z zᵀ N/l + (r zᵀ + z rᵀ)(M̄₁ + M̄₂)/l², the elongation's
+/// gradient Bᵀ a and the elongation. With n = (EA/L₀) e the force is
+/// [`corotational_with`]'s and its tangent is the derivative at N fixed plus
+/// (EA/L₀) (Bᵀ a)(Bᵀ a)ᵀ. `None` for a linear law.
+pub fn corotational_at_axial(
+    law: &LocalLaw,
+    x0: [[f64; 2]; 2],
+    u: &Vec6,
+    n: f64,
+) -> Option<AxialSplit<Vec6, Mat6>> {
+    let d = deformation(x0, u);
+    let local = law.forces_at_axial(&Vector3::new(d.ubar, d.t1, d.t2), n)?;
+    let (m1, m2) = (local.force[1], local.force[2]);
+    let (r, z, b) = strain_rows(&d);
+    let l = d.l;
+    Some(AxialSplit {
+        force: b.transpose() * local.force,
+        tangent: b.transpose() * local.tangent * b
+            + z * z.transpose() * (n / l)
+            + (r * z.transpose() + z * r.transpose()) * ((m1 + m2) / (l * l)),
+        gradient: b.transpose() * local.gradient,
+        elongation: local.elongation,
+        stiffness: local.stiffness,
+    })
+}
+
+/// [`corotational_at_axial`]'s internal force, elongation (m) and EA/L₀
+/// (N/m) alone, without the tangent: for residuals.
+pub fn corotational_force_at_axial(
+    law: &LocalLaw,
+    x0: [[f64; 2]; 2],
+    u: &Vec6,
+    n: f64,
+) -> Option<(Vec6, f64, f64)> {
+    let d = deformation(x0, u);
+    let local = law.forces_at_axial(&Vector3::new(d.ubar, d.t1, d.t2), n)?;
+    let (_, _, b) = strain_rows(&d);
+    Some((
+        b.transpose() * local.force,
+        local.elongation,
+        local.stiffness,
+    ))
 }
 
 /// [`corotational_with`]'s internal force alone, f_int = Bᵀ [N, M̄₁, M̄₂],

@@ -25,5 +25,5 @@ pub use modal::{
 pub use response::{
     Harmonic, ModalResponse, harmonic_outputs, harmonic_solution, modal_harmonic_solution, row_dot,
 };
-pub use system::System;
+pub use system::{AxialRow, GivenAxial, System};
 pub use transient::{Transient, TransientSample, TransientSettings};

@@ -10,7 +10,10 @@
 
 use nalgebra::{DMatrix, DVector, SVector};
 
-use crate::fe::{LocalLaw, corotational_energy, corotational_force, corotational_with};
+use crate::fe::{
+    LocalLaw, corotational_at_axial, corotational_energy, corotational_force,
+    corotational_force_at_axial, corotational_with,
+};
 use crate::mechanism::Mechanism;
 
 /// A body-fixed point: body index (or ground) and offset from the centre in
@@ -204,6 +207,55 @@ struct ActuatorEq {
     rest_length: f64,
 }
 
+/// A beam connector's elongation e (m) as a row over the coordinates of its
+/// two bodies, ∂e/∂q, with its EA/L₀: frozen with the iteration matrix of
+/// the transient's mixed Newton iteration, which carries each connector's
+/// axial force as an unknown of its own (docs/model.md §5).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AxialRow {
+    /// The coordinates the row spans (x, y, φ of each end's body; a grounded
+    /// end's entries are zero).
+    coords: [usize; 6],
+    /// ∂e/∂q at those coordinates, m/m and m/rad.
+    values: [f64; 6],
+    /// EA/L₀, N/m.
+    stiffness: f64,
+}
+
+impl AxialRow {
+    /// ∂e/∂q · `dq`, m.
+    pub fn dot(&self, dq: &[f64]) -> f64 {
+        self.coords
+            .iter()
+            .zip(&self.values)
+            .map(|(&c, &v)| v * dq[c])
+            .sum()
+    }
+
+    /// Adds `scale` (∂e/∂q)ᵀ to `out` (a force `scale`, N, along the
+    /// elongation).
+    pub fn add_to(&self, scale: f64, out: &mut [f64]) {
+        for (&c, &v) in self.coords.iter().zip(&self.values) {
+            out[c] += scale * v;
+        }
+    }
+
+    /// EA/L₀, N/m.
+    pub fn stiffness(&self) -> f64 {
+        self.stiffness
+    }
+}
+
+/// The beam connectors' axial forces given to an evaluation of the
+/// equations rather than taken from their elongations (the transient's mixed
+/// Newton iteration).
+pub struct GivenAxial<'a> {
+    /// Each beam connector's axial force N, N.
+    pub forces: &'a [f64],
+    /// Written: each one's (EA/L₀) e(q) − N, N.
+    pub mismatch: &'a mut [f64],
+}
+
 /// Assembled equations of one mechanism, evaluated at any state.
 pub struct System {
     mass: Vec<f64>,
@@ -212,6 +264,9 @@ pub struct System {
     joints: Vec<JointEq>,
     bushings: Vec<BushingEq>,
     connectors: Vec<ConnectorEq>,
+    /// The first `beam_connectors` of `connectors` are the flexures' beams
+    /// (shallow-arch law), the rest the ring's arcs.
+    beam_connectors: usize,
     dampers: Vec<DamperEq>,
     actuator: Option<ActuatorEq>,
     /// Per wing: its root body, the body it is mounted on, its tip.
@@ -264,6 +319,7 @@ impl System {
             }
         });
         let connectors = beams.chain(arcs).collect();
+        let beam_connectors = mech.connectors.len();
         let mass_blocks = ring_arcs()
             .map(|(a, b, arc)| MassBlock {
                 coords: [3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2],
@@ -308,6 +364,7 @@ impl System {
             joints,
             bushings,
             connectors,
+            beam_connectors,
             dampers,
             actuator,
             probes,
@@ -334,6 +391,22 @@ impl System {
             )
             .collect();
         super::sparse_lu::block_order(self.mass.len() / 3, &joints, &couplings)
+    }
+
+    /// Number of beam connectors (flexures), whose axial forces the
+    /// transient's mixed Newton iteration carries.
+    pub fn beam_connectors(&self) -> usize {
+        self.beam_connectors
+    }
+
+    /// Each beam connector's axial force (EA/L₀) e(q) at `q`, N, into `out`.
+    pub fn axial_forces(&self, q: &DVector<f64>, out: &mut [f64]) {
+        let pose = Pose::new(q);
+        for (c, n) in self.connectors.iter().zip(out.iter_mut()) {
+            let (_, u) = Self::connector_ends(c, &pose);
+            *n = corotational_force_at_axial(&c.law, c.x0, &u, 0.0)
+                .map_or(0.0, |(_, elongation, stiffness)| stiffness * elongation);
+        }
     }
 
     /// Number of coordinates n.
@@ -443,7 +516,8 @@ impl System {
 
     /// The Newton residual's parts at one configuration, with one evaluation
     /// of the bodies' rotations: `forces` = Q(q, q̇, t) − Φ_qᵀ λ (N, N m) and
-    /// `phi` = Φ(q) (m).
+    /// `phi` = Φ(q) (m). With `axial`, the beam connectors act with the
+    /// axial forces given there, and their mismatch is written there.
     #[allow(clippy::too_many_arguments)]
     pub fn residual_parts(
         &self,
@@ -452,11 +526,12 @@ impl System {
         lambda: &DVector<f64>,
         t: f64,
         drive_hz: f64,
+        axial: Option<GivenAxial>,
         forces: &mut DVector<f64>,
         phi: &mut DVector<f64>,
     ) {
         let pose = Pose::new(q);
-        self.forces_at(&pose, v, t, drive_hz, forces);
+        self.forces_at(&pose, v, t, drive_hz, axial, forces);
         // −Φ_qᵀ λ and Φ together, each joint's points placed once.
         for (i, j) in self.joints.iter().enumerate() {
             let f = [-lambda[2 * i], -lambda[2 * i + 1]];
@@ -796,6 +871,32 @@ impl System {
         ([a_s, b_s], u)
     }
 
+    /// A connector's elongation gradient `g` over its end displacements
+    /// (u, v, θ at each end) as a row over its bodies' coordinates: each
+    /// end's φ entry is g_θ − (As)_y g_u + (As)_x g_v.
+    fn axial_row(
+        c: &ConnectorEq,
+        offsets: [[f64; 2]; 2],
+        g: &SVector<f64, 6>,
+        stiffness: f64,
+    ) -> AxialRow {
+        let mut row = AxialRow {
+            stiffness,
+            ..AxialRow::default()
+        };
+        for (e, (att, s)) in [(&c.a, offsets[0]), (&c.b, offsets[1])]
+            .into_iter()
+            .enumerate()
+        {
+            if let Some(b) = att.body {
+                let (gu, gv, gt) = (g[3 * e], g[3 * e + 1], g[3 * e + 2]);
+                row.coords[3 * e..3 * e + 3].copy_from_slice(&[3 * b, 3 * b + 1, 3 * b + 2]);
+                row.values[3 * e..3 * e + 3].copy_from_slice(&[gu, gv, gt - s[1] * gu + s[0] * gv]);
+            }
+        }
+        row
+    }
+
     /// Kinetic energy ½ q̇ᵀ M q̇, J.
     pub fn kinetic_energy(&self, v: &DVector<f64>) -> f64 {
         let mut mv = DVector::zeros(v.len());
@@ -825,7 +926,7 @@ impl System {
         drive_hz: f64,
         out: &mut DVector<f64>,
     ) {
-        self.forces_at(&Pose::new(q), v, t, drive_hz, out);
+        self.forces_at(&Pose::new(q), v, t, drive_hz, None, out);
     }
 
     fn forces_at(
@@ -834,6 +935,7 @@ impl System {
         v: &DVector<f64>,
         t: f64,
         drive_hz: f64,
+        mut axial: Option<GivenAxial>,
         out: &mut DVector<f64>,
     ) {
         let q = pose.q;
@@ -856,9 +958,16 @@ impl System {
                 }
             }
         }
-        for c in &self.connectors {
+        for (i, c) in self.connectors.iter().enumerate() {
             let ([a_s, b_s], u) = Self::connector_ends(c, pose);
-            let f = corotational_force(&c.law, c.x0, &u);
+            let given = axial.as_mut().filter(|_| i < self.beam_connectors);
+            let split = given.and_then(|given| {
+                let (f, elongation, stiffness) =
+                    corotational_force_at_axial(&c.law, c.x0, &u, given.forces[i])?;
+                given.mismatch[i] = stiffness * elongation - given.forces[i];
+                Some(f)
+            });
+            let f = split.unwrap_or_else(|| corotational_force(&c.law, c.x0, &u));
             add_end_force(out, &c.a, a_s, [-f[0], -f[1], -f[2]]);
             add_end_force(out, &c.b, b_s, [-f[3], -f[4], -f[5]]);
         }
@@ -902,6 +1011,35 @@ impl System {
         stiffness: &mut DMatrix<f64>,
         damping: &mut DMatrix<f64>,
     ) {
+        self.tangent_at(q, lambda, None, stiffness, damping);
+    }
+
+    /// [`System::tangent`] for the transient's mixed Newton iteration: the
+    /// beam connectors' geometric stiffness from the axial forces `axial`
+    /// (N) rather than from their elongations, and each one's elongation row
+    /// written into `rows`. Their stiffness is (EA/L₀) (∂e/∂q)ᵀ ∂e/∂q plus
+    /// the derivative at N fixed; with `axial` the elongations' forces it is
+    /// [`System::tangent`].
+    pub fn tangent_at_axial(
+        &self,
+        q: &DVector<f64>,
+        lambda: &DVector<f64>,
+        axial: &[f64],
+        rows: &mut [AxialRow],
+        stiffness: &mut DMatrix<f64>,
+        damping: &mut DMatrix<f64>,
+    ) {
+        self.tangent_at(q, lambda, Some((axial, rows)), stiffness, damping);
+    }
+
+    fn tangent_at(
+        &self,
+        q: &DVector<f64>,
+        lambda: &DVector<f64>,
+        mut axial: Option<(&[f64], &mut [AxialRow])>,
+        stiffness: &mut DMatrix<f64>,
+        damping: &mut DMatrix<f64>,
+    ) {
         let pose = Pose::new(q);
         stiffness.as_mut_slice().fill(0.0);
         damping.as_mut_slice().fill(0.0);
@@ -941,9 +1079,19 @@ impl System {
                 }
             }
         }
-        for c in &self.connectors {
+        for (i, c) in self.connectors.iter().enumerate() {
             let ([a_s, b_s], u) = Self::connector_ends(c, &pose);
-            let (f, mut k) = corotational_with(&c.law, c.x0, &u);
+            let given = axial.as_mut().filter(|_| i < self.beam_connectors);
+            let split = given.and_then(|(forces, rows)| {
+                let split = corotational_at_axial(&c.law, c.x0, &u, forces[i])?;
+                rows[i] = Self::axial_row(c, [a_s, b_s], &split.gradient, split.stiffness);
+                let g = split.gradient;
+                Some((
+                    split.force,
+                    split.tangent + g * g.transpose() * split.stiffness,
+                ))
+            });
+            let (f, mut k) = split.unwrap_or_else(|| corotational_with(&c.law, c.x0, &u));
             // From the element's end coordinates (u, v, θ) to its bodies'
             // (x, y, φ): K ← Jᵀ K J with each end's J = [[1, 0, −(As)_y],
             // [0, 1, (As)_x], [0, 0, 1]], which only mixes into the φ

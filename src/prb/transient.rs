@@ -21,7 +21,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use super::sparse_lu::{SparseLu, Symbolic};
-use super::system::System;
+use super::system::{AxialRow, GivenAxial, System};
 use crate::error::{Error, Result};
 use crate::mechanism::Mechanism;
 
@@ -76,18 +76,21 @@ struct NextState {
     v: DVector<f64>,
     acc: DVector<f64>,
     lambda: DVector<f64>,
+    /// The beam connectors' axial forces, N.
+    axial: Vec<f64>,
     /// The part of the generalised-α acceleration a_{n+1} known before the
     /// step: (α_f q̈_n − α_m a_n) / (1 − α_m).
     a_known: DVector<f64>,
 }
 
 impl NextState {
-    fn zeros(n: usize, m: usize) -> NextState {
+    fn zeros(n: usize, m: usize, beams: usize) -> NextState {
         NextState {
             q: DVector::zeros(n),
             v: DVector::zeros(n),
             acc: DVector::zeros(n),
             lambda: DVector::zeros(m),
+            axial: vec![0.0; beams],
             a_known: DVector::zeros(n),
         }
     }
@@ -108,7 +111,15 @@ pub struct Transient {
     previous_acc: DVector<f64>,
     a: DVector<f64>,
     lambda: DVector<f64>,
+    /// The beam connectors' axial forces N, N: unknowns of the Newton
+    /// iteration beside q and λ (a mixed, two-field form), equal to their
+    /// elongations' (EA/L₀) e(q) at convergence.
+    axial: Vec<f64>,
     lu: Option<Factors>,
+    /// The beam connectors' elongation rows at the factored matrix's state.
+    axial_rows: Vec<AxialRow>,
+    /// Work space: each beam connector's (EA/L₀) e(q) − N, N.
+    mismatch: Vec<f64>,
     symbolic: Symbolic,
     last_iterations: usize,
     // Work space.
@@ -236,6 +247,9 @@ impl Transient {
         let n = system.coordinates();
         let m = system.constraints();
         let symbolic = newton_pattern(&system)?;
+        let beams = system.beam_connectors();
+        let mut axial = vec![0.0; beams];
+        system.axial_forces(&q, &mut axial);
         let mut t = Transient {
             settings,
             alpha_m,
@@ -247,7 +261,10 @@ impl Transient {
             previous_acc: DVector::zeros(n),
             a: DVector::zeros(n),
             lambda: DVector::zeros(m),
+            axial,
             lu: None,
+            axial_rows: vec![AxialRow::default(); beams],
+            mismatch: vec![0.0; beams],
             symbolic,
             last_iterations: 0,
             phi: DVector::zeros(m),
@@ -259,7 +276,7 @@ impl Transient {
             c_t: DMatrix::zeros(n, n),
             rhs: DVector::zeros(n + m),
             delta: DVector::zeros(n + m),
-            next: NextState::zeros(n, m),
+            next: NextState::zeros(n, m, beams),
             actuator_work: 0.0,
             dissipated: 0.0,
             last_actuator_power: 0.0,
@@ -342,15 +359,17 @@ impl Transient {
     }
 
     /// Factors the scaled iteration matrix
-    /// [M + (γ'/β') C + K_t/β', Φ_qᵀ; Φ_q, 0] at (q, λ).
+    /// [M + (γ'/β') C + K_t/β', Φ_qᵀ; Φ_q, 0] at (q, λ) and the beam
+    /// connectors' axial forces `axial` (N).
     fn factor(
         &mut self,
         q: &DVector<f64>,
         lambda: &DVector<f64>,
+        axial: &[f64],
         beta_p: f64,
         gamma_p: f64,
     ) -> Result<()> {
-        self.assemble_newton(q, lambda, beta_p, gamma_p);
+        self.assemble_newton(q, lambda, axial, beta_p, gamma_p);
         let sparse = match self.lu.take() {
             Some(Factors::Sparse(lu)) => lu,
             _ => SparseLu::default(),
@@ -367,18 +386,28 @@ impl Transient {
     }
 
     /// The scaled iteration matrix [M + (γ'/β') C + K_t/β', Φ_qᵀ; Φ_q, 0],
-    /// assembled into `self.newton`.
+    /// assembled into `self.newton`, with the beam connectors' axial forces
+    /// condensed out (K_t from [`System::tangent_at_axial`]) and their
+    /// elongation rows kept in `self.axial_rows`.
     fn assemble_newton(
         &mut self,
         q: &DVector<f64>,
         lambda: &DVector<f64>,
+        axial: &[f64],
         beta_p: f64,
         gamma_p: f64,
     ) {
         let n = self.system.coordinates();
         let m = self.system.constraints();
         self.system.constraint_jacobian(q, &mut self.jac);
-        self.system.tangent(q, lambda, &mut self.k_t, &mut self.c_t);
+        self.system.tangent_at_axial(
+            q,
+            lambda,
+            axial,
+            &mut self.axial_rows,
+            &mut self.k_t,
+            &mut self.c_t,
+        );
         let s = &mut self.newton;
         // K_t/β' + (γ'/β') C into the top left block, column by column over
         // contiguous slices (nalgebra's element iterators cost several times
@@ -413,7 +442,7 @@ impl Transient {
     /// and failing that as two half steps, down to [`MAX_HALVINGS`] times.
     fn advance(&mut self, h: f64, halvings: u32) -> Result<()> {
         let n = self.system.coordinates();
-        let mut next = std::mem::replace(&mut self.next, NextState::zeros(0, 0));
+        let mut next = std::mem::replace(&mut self.next, NextState::zeros(0, 0, 0));
         let solved = match self.solve_step(&mut next, h, false) {
             Ok(()) => Ok(()),
             Err(_) => self.solve_step(&mut next, h, true),
@@ -423,6 +452,7 @@ impl Transient {
             std::mem::swap(&mut self.q, &mut next.q);
             std::mem::swap(&mut self.v, &mut next.v);
             std::mem::swap(&mut self.lambda, &mut next.lambda);
+            std::mem::swap(&mut self.axial, &mut next.axial);
             std::mem::swap(&mut self.previous_acc, &mut self.acc);
             std::mem::swap(&mut self.acc, &mut next.acc);
             let c = (1.0 - self.alpha_f) / (1.0 - self.alpha_m);
@@ -466,26 +496,45 @@ impl Transient {
             next.v[i] = self.v[i] + h * ((1.0 - g) * self.a[i] + g * a_pred);
         }
         next.lambda.copy_from(&self.lambda);
-        let (q, v, acc, lambda) = (&mut next.q, &mut next.v, &mut next.acc, &mut next.lambda);
+        next.axial.copy_from_slice(&self.axial);
+        let (q, v, acc, lambda, axial) = (
+            &mut next.q,
+            &mut next.v,
+            &mut next.acc,
+            &mut next.lambda,
+            &mut next.axial,
+        );
         let beta_p = (1.0 - am) / (h * h * b * (1.0 - af));
         let gamma_p = g / (h * b);
         let t_next = self.time + h;
         if full || self.lu.is_none() || self.last_iterations > REFACTOR_AFTER {
-            self.factor(q, lambda, beta_p, gamma_p)?;
+            self.factor(q, lambda, axial, beta_p, gamma_p)?;
         }
         let mut previous_size = f64::INFINITY;
         for iterations in 1..=MAX_ITERATIONS {
-            // r = M q̈ + Φ_qᵀ λ − Q, scaled by 1/β'.
+            // r = M q̈ + Φ_qᵀ λ − Q with the beam connectors' axial forces N
+            // as they stand, and their equations (EA/L₀) e(q) − N = 0
+            // condensed in along the factored matrix's elongation rows g:
+            // r + gᵀ((EA/L₀) e − N), scaled by 1/β'. With the rows at q this
+            // is the displacement form's residual; the iteration differs
+            // from it only in taking the geometric stiffness from N.
             self.system.residual_parts(
                 q,
                 v,
                 lambda,
                 t_next,
                 self.settings.drive_hz,
+                Some(GivenAxial {
+                    forces: axial,
+                    mismatch: &mut self.mismatch,
+                }),
                 &mut self.forces,
                 &mut self.phi,
             );
             self.system.mass_times(acc, &mut self.mass_acc);
+            for (row, &mismatch) in self.axial_rows.iter().zip(&self.mismatch) {
+                row.add_to(-mismatch, self.forces.as_mut_slice());
+            }
             for i in 0..n {
                 let r: f64 = self.mass_acc[i] - self.forces[i];
                 self.rhs[i] = -r / beta_p;
@@ -507,12 +556,24 @@ impl Transient {
                 )));
             }
             let dq = delta.rows(0, n);
+            // ΔN = (EA/L₀)(g Δq) + (EA/L₀) e − N; the elongations' mismatch
+            // (m) is held to the increments' tolerance.
+            let mut stretch = 0.0_f64;
+            for ((n_k, row), &mismatch) in
+                axial.iter_mut().zip(&self.axial_rows).zip(&self.mismatch)
+            {
+                *n_k += mismatch + row.stiffness() * row.dot(dq.as_slice());
+                stretch = stretch.max((mismatch / row.stiffness()).abs());
+            }
             *q += &dq;
             v.axpy(gamma_p, &dq, 1.0);
             acc.axpy(beta_p, &dq, 1.0);
             lambda.axpy(beta_p, &delta.rows(n, m), 1.0);
             let size = dq.amax();
-            if size < INCREMENT_TOLERANCE && self.phi.amax() < CONSTRAINT_TOLERANCE {
+            if size < INCREMENT_TOLERANCE
+                && stretch < INCREMENT_TOLERANCE
+                && self.phi.amax() < CONSTRAINT_TOLERANCE
+            {
                 self.last_iterations = iterations;
                 return Ok(());
             }
@@ -523,7 +584,7 @@ impl Transient {
             }
             if full || size > SLOW_CONTRACTION * previous_size {
                 // Slow convergence with an old matrix: refresh it.
-                self.factor(q, lambda, beta_p, gamma_p)?;
+                self.factor(q, lambda, axial, beta_p, gamma_p)?;
             }
             previous_size = size;
         }
