@@ -53,6 +53,9 @@ pub struct Beam {
 
 /// Wraps an angle to (−π, π].
 fn wrap(a: f64) -> f64 {
+    if a > -std::f64::consts::PI && a <= std::f64::consts::PI {
+        return a;
+    }
     let w =
         (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
     if w <= -std::f64::consts::PI {
@@ -353,9 +356,12 @@ struct Deformation {
 
 fn deformation(x0: [[f64; 2]; 2], u: &Vec6) -> Deformation {
     let d0 = [x0[1][0] - x0[0][0], x0[1][1] - x0[0][1]];
-    let l0 = d0[0].hypot(d0[1]);
+    // √(x² + y²) rather than `hypot`: lengths of millimetres come nowhere
+    // near over- or underflow, and `hypot` costs several times as much in
+    // the transients' residuals.
+    let l0 = (d0[0] * d0[0] + d0[1] * d0[1]).sqrt();
     let d = [d0[0] + u[3] - u[0], d0[1] + u[4] - u[1]];
-    let l = d[0].hypot(d[1]);
+    let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
     // The chord's turn β − β₀ from rest, in [−π, π]: the angle from d₀ to
     // d, one arctangent of their cross and dot products.
     let rigid = (d0[0] * d[1] - d0[1] * d[0]).atan2(d0[0] * d[0] + d0[1] * d[1]);

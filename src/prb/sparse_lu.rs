@@ -109,15 +109,16 @@ pub fn block_order(
 pub struct Symbolic {
     n: usize,
     order: Vec<usize>,
-    /// Rows i > k with L[i, k] in the pattern.
-    below: Vec<Vec<usize>>,
-    /// Columns j < i with L[i, j] in the pattern, by row.
-    lower_rows: Vec<Vec<usize>>,
-    /// Columns j > i with U[i, j] in the pattern, by row.
-    upper_rows: Vec<Vec<usize>>,
-    /// Every filled position: (index into the row-major factor buffer,
-    /// index into the column-major input matrix).
-    entries: Vec<(usize, usize)>,
+    /// L's columns j < i, row by row, ascending (`lower_start[i]..lower_start[i + 1]`).
+    lower_cols: Vec<usize>,
+    lower_start: Vec<usize>,
+    /// U's columns j > i, row by row, ascending (`upper_start[i]..upper_start[i + 1]`).
+    upper_cols: Vec<usize>,
+    upper_start: Vec<usize>,
+    /// The input's entries of each permuted row, (column, index into the
+    /// column-major input matrix), row by row (`input_start`).
+    input: Vec<(usize, usize)>,
+    input_start: Vec<usize>,
 }
 
 impl Symbolic {
@@ -142,50 +143,73 @@ impl Symbolic {
                 filled[i * n + j] = i == j || pattern[(order[i], order[j])] != 0.0;
             }
         }
-        let mut below = vec![Vec::new(); n];
-        let mut upper_rows = vec![Vec::new(); n];
-        let mut lower_rows = vec![Vec::new(); n];
+        let (mut input, mut input_start) = (Vec::new(), vec![0]);
+        for i in 0..n {
+            input.extend(
+                (0..n)
+                    .filter(|&j| filled[i * n + j])
+                    .map(|j| (j, order[j] * n + order[i])),
+            );
+            input_start.push(input.len());
+        }
         for k in 0..n {
-            below[k] = (k + 1..n).filter(|&i| filled[i * n + k]).collect();
-            upper_rows[k] = (k + 1..n).filter(|&j| filled[k * n + j]).collect();
-            for &i in &below[k] {
-                lower_rows[i].push(k);
-                for &j in &upper_rows[k] {
+            let below: Vec<usize> = (k + 1..n).filter(|&i| filled[i * n + k]).collect();
+            let right: Vec<usize> = (k + 1..n).filter(|&j| filled[k * n + j]).collect();
+            for &i in &below {
+                for &j in &right {
                     filled[i * n + j] = true;
                 }
             }
         }
-        let entries = (0..n)
-            .flat_map(|i| (0..n).map(move |j| (i, j)))
-            .filter(|&(i, j)| filled[i * n + j])
-            .map(|(i, j)| (i * n + j, order[j] * n + order[i]))
-            .collect();
+        let (mut lower_cols, mut lower_start) = (Vec::new(), vec![0]);
+        let (mut upper_cols, mut upper_start) = (Vec::new(), vec![0]);
+        for i in 0..n {
+            lower_cols.extend((0..i).filter(|&j| filled[i * n + j]));
+            lower_start.push(lower_cols.len());
+            upper_cols.extend((i + 1..n).filter(|&j| filled[i * n + j]));
+            upper_start.push(upper_cols.len());
+        }
         Some(Symbolic {
             n,
             order: order.to_vec(),
-            below,
-            lower_rows,
-            upper_rows,
-            entries,
+            lower_cols,
+            lower_start,
+            upper_cols,
+            upper_start,
+            input,
+            input_start,
         })
+    }
+
+    /// L's columns in row `i` and the range of their values.
+    fn lower(&self, i: usize) -> (&[usize], std::ops::Range<usize>) {
+        let range = self.lower_start[i]..self.lower_start[i + 1];
+        (&self.lower_cols[range.clone()], range)
+    }
+
+    /// U's columns in row `i` and the range of their values.
+    fn upper(&self, i: usize) -> (&[usize], std::ops::Range<usize>) {
+        let range = self.upper_start[i]..self.upper_start[i + 1];
+        (&self.upper_cols[range.clone()], range)
     }
 }
 
-/// Numeric factors P A Pᵀ = L U on a [`Symbolic`] pattern, in a dense
-/// row-major buffer: only the rows the pattern says are nonzero below each
-/// pivot are updated, each as one contiguous (vectorisable) row operation.
-/// Entries outside the filled pattern are zero and stay zero, since the
-/// pattern is closed under elimination.
+/// Numeric factors P A Pᵀ = L U on a [`Symbolic`] pattern, row by row
+/// (up-looking): each row of A is scattered into a dense work row, the rows
+/// of U above it are subtracted in ascending order (only their pattern),
+/// and the row is gathered into L's and U's packed rows. Every entry sees
+/// the same subtractions in the same order as in Gaussian elimination.
 #[derive(Debug, Clone, Default)]
 pub struct SparseLu {
-    w: Vec<f64>,
-    /// L below the diagonal, row by row in `Symbolic::lower_rows` order.
+    /// L below the diagonal, row by row in the pattern's order.
     lower: Vec<f64>,
-    /// U above the diagonal, row by row in `Symbolic::upper_rows` order.
+    /// U above the diagonal, row by row in the pattern's order.
     upper: Vec<f64>,
+    /// U's diagonal.
+    diagonal: Vec<f64>,
     /// 1 / U's diagonal.
     inverse_diagonal: Vec<f64>,
-    /// Work space of a solve.
+    /// Work space: a dense row of the factorisation, or of a solve.
     x: Vec<f64>,
 }
 
@@ -198,40 +222,45 @@ impl SparseLu {
         if a.nrows() != n || a.ncols() != n {
             return false;
         }
-        self.w.resize(n * n, 0.0);
-        let w = &mut self.w;
         let src = a.as_slice();
-        for &(to, from) in &sym.entries {
-            w[to] = src[from];
-        }
-        for k in 0..n {
-            let (head, tail) = w.split_at_mut((k + 1) * n);
-            let pivot_row = &head[k * n + k + 1..(k + 1) * n];
-            let pivot = head[k * n + k];
-            let largest = sym.below[k]
-                .iter()
-                .map(|&i| tail[(i - k - 1) * n + k].abs())
-                .fold(0.0, f64::max);
-            if pivot == 0.0 || !pivot.is_finite() || pivot.abs() < PIVOT_THRESHOLD * largest {
-                return false;
+        self.lower.resize(sym.lower_cols.len(), 0.0);
+        self.upper.resize(sym.upper_cols.len(), 0.0);
+        self.diagonal.resize(n, 0.0);
+        self.inverse_diagonal.resize(n, 0.0);
+        self.x.clear();
+        self.x.resize(n, 0.0);
+        let x = &mut self.x;
+        for i in 0..n {
+            for &(j, from) in &sym.input[sym.input_start[i]..sym.input_start[i + 1]] {
+                x[j] = src[from];
             }
-            for &i in &sym.below[k] {
-                let row = &mut tail[(i - k - 1) * n..(i - k) * n];
-                let l = row[k] / pivot;
-                row[k] = l;
-                for (a, &b) in row[k + 1..].iter_mut().zip(pivot_row) {
-                    *a -= l * b;
+            let (lower_cols, lower_range) = sym.lower(i);
+            for (&k, at) in lower_cols.iter().zip(lower_range) {
+                // The pivot against this entry of its column, as
+                // elimination would see it.
+                if self.diagonal[k].abs() < PIVOT_THRESHOLD * x[k].abs() {
+                    return false;
+                }
+                let l = x[k] * self.inverse_diagonal[k];
+                self.lower[at] = l;
+                x[k] = 0.0;
+                let (upper_cols, upper_range) = sym.upper(k);
+                for (&j, &u) in upper_cols.iter().zip(&self.upper[upper_range]) {
+                    x[j] -= l * u;
                 }
             }
-        }
-        self.lower.clear();
-        self.upper.clear();
-        self.inverse_diagonal.clear();
-        for i in 0..n {
-            let row = &w[i * n..(i + 1) * n];
-            self.lower.extend(sym.lower_rows[i].iter().map(|&j| row[j]));
-            self.upper.extend(sym.upper_rows[i].iter().map(|&j| row[j]));
-            self.inverse_diagonal.push(1.0 / row[i]);
+            let pivot = x[i];
+            if pivot == 0.0 || !pivot.is_finite() {
+                return false;
+            }
+            self.diagonal[i] = pivot;
+            self.inverse_diagonal[i] = 1.0 / pivot;
+            x[i] = 0.0;
+            let (upper_cols, upper_range) = sym.upper(i);
+            for (&j, at) in upper_cols.iter().zip(upper_range) {
+                self.upper[at] = x[j];
+                x[j] = 0.0;
+            }
         }
         true
     }
@@ -242,26 +271,37 @@ impl SparseLu {
         let x = &mut self.x;
         x.clear();
         x.extend(sym.order.iter().map(|&i| b[i]));
-        let mut at = 0;
         for i in 0..n {
-            let cols = &sym.lower_rows[i];
-            let vals = &self.lower[at..at + cols.len()];
-            at += cols.len();
-            let s: f64 = cols.iter().zip(vals).map(|(&j, &l)| l * x[j]).sum();
-            x[i] -= s;
+            let (cols, range) = sym.lower(i);
+            x[i] -= gathered_dot(cols, &self.lower[range], x);
         }
-        let mut end = self.upper.len();
         for i in (0..n).rev() {
-            let cols = &sym.upper_rows[i];
-            let vals = &self.upper[end - cols.len()..end];
-            end -= cols.len();
-            let s: f64 = cols.iter().zip(vals).map(|(&j, &u)| u * x[j]).sum();
-            x[i] = (x[i] - s) * self.inverse_diagonal[i];
+            let (cols, range) = sym.upper(i);
+            x[i] = (x[i] - gathered_dot(cols, &self.upper[range], x)) * self.inverse_diagonal[i];
         }
         for (i, &c) in sym.order.iter().enumerate() {
             out[c] = x[i];
         }
     }
+}
+
+/// Σ values[k] x[cols[k]], in four running sums so that the additions do
+/// not wait on each other.
+fn gathered_dot(cols: &[usize], values: &[f64], x: &[f64]) -> f64 {
+    let mut sums = [0.0; 4];
+    let (cols_4, cols_rest) = cols.split_at(cols.len() - cols.len() % 4);
+    let (values_4, values_rest) = values.split_at(cols_4.len().min(values.len()));
+    for (c, v) in cols_4.chunks_exact(4).zip(values_4.chunks_exact(4)) {
+        for k in 0..4 {
+            sums[k] += v[k] * x[c[k]];
+        }
+    }
+    let rest: f64 = cols_rest
+        .iter()
+        .zip(values_rest)
+        .map(|(&j, &v)| v * x[j])
+        .sum();
+    (sums[0] + sums[1]) + (sums[2] + sums[3]) + rest
 }
 
 #[cfg(test)]
@@ -285,6 +325,34 @@ mod tests {
         let sym = Symbolic::new(&a, &[2, 0, 1]).unwrap();
         assert!(!SparseLu::default().factor(&sym, &a));
         assert!(Symbolic::new(&a, &[0, 0, 1]).is_none());
+    }
+
+    /// A 12 × 12 unsymmetric matrix with rows of up to eleven entries (so
+    /// that the solve's dot products run in their four sums and their
+    /// remainder), factored in a shuffled order: the solve against the
+    /// dense LU's.
+    #[test]
+    fn factors_and_solves_a_fuller_matrix() {
+        let n = 12;
+        let a = DMatrix::from_fn(n, n, |i, j| {
+            if i == j {
+                20.0 + i as f64
+            } else if (i * 7 + j * 3) % 5 < 3 {
+                ((i * n + j) as f64 * 0.37).sin()
+            } else {
+                0.0
+            }
+        });
+        let b = DVector::from_fn(n, |i, _| (i as f64 * 1.3).cos());
+        let order = [3, 0, 7, 11, 1, 5, 9, 2, 10, 4, 8, 6];
+        let sym = Symbolic::new(&a, &order).unwrap();
+        let mut lu = SparseLu::default();
+        assert!(lu.factor(&sym, &a));
+        let mut x = DVector::zeros(n);
+        lu.solve(&sym, &b, &mut x);
+        let expected = a.clone().lu().solve(&b).unwrap();
+        assert!((&x - &expected).amax() < 1e-13, "{x} vs {expected}");
+        assert!(sym.lower_cols.len() > 20, "rows long enough to test");
     }
 
     #[test]

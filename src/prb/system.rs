@@ -430,10 +430,9 @@ impl System {
             *o = m * v[i];
         }
         for block in &self.mass_blocks {
-            for (r, &cr) in block.coords.iter().enumerate() {
-                out[cr] += (0..6)
-                    .map(|c| block.m[r][c] * v[block.coords[c]])
-                    .sum::<f64>();
+            let vb = block.coords.map(|c| v[c]);
+            for (&cr, m) in block.coords.iter().zip(&block.m) {
+                out[cr] += m.iter().zip(&vb).map(|(m, v)| m * v).sum::<f64>();
             }
         }
     }

@@ -570,7 +570,16 @@ impl Transient {
             acc.axpy(beta_p, &dq, 1.0);
             lambda.axpy(beta_p, &delta.rows(n, m), 1.0);
             let size = dq.amax();
-            if size < INCREMENT_TOLERANCE
+            // The error left after this increment, from the contraction
+            // rate θ of the last two: θ/(1 − θ) |Δq| (Hairer & Wanner,
+            // Solving ODEs II, §IV.8); the increment itself at the first.
+            let rate = size / previous_size;
+            let remaining = if iterations > 1 && rate < 1.0 {
+                size * rate / (1.0 - rate)
+            } else {
+                size
+            };
+            if remaining < INCREMENT_TOLERANCE
                 && stretch < INCREMENT_TOLERANCE
                 && self.phi.amax() < CONSTRAINT_TOLERANCE
             {
