@@ -411,8 +411,11 @@ impl Transient {
         let s = &mut self.newton;
         // K_t/β' + (γ'/β') C into the top left block, column by column over
         // contiguous slices (nalgebra's element iterators cost several times
-        // more on a 60 × 60 matrix assembled at every refresh).
+        // more on a 60 × 60 matrix assembled at every refresh), with 1/β'
+        // multiplied rather than divided (a division per entry cost more
+        // than the rest of the assembly).
         let damping = gamma_p / beta_p;
+        let compliance = 1.0 / beta_p;
         if n > 0 {
             let stiffness = self.k_t.as_slice().chunks_exact(n);
             let columns = s.as_mut_slice().chunks_exact_mut(n + m);
@@ -421,7 +424,7 @@ impl Transient {
                 .zip(self.c_t.as_slice().chunks_exact(n))
             {
                 for ((o, &k), &c) in out[..n].iter_mut().zip(k).zip(c) {
-                    *o = k / beta_p + c * damping;
+                    *o = k * compliance + c * damping;
                 }
             }
         }
@@ -535,9 +538,9 @@ impl Transient {
             for (row, &mismatch) in self.axial_rows.iter().zip(&self.mismatch) {
                 row.add_to(-mismatch, self.forces.as_mut_slice());
             }
+            let scale = -1.0 / beta_p;
             for i in 0..n {
-                let r: f64 = self.mass_acc[i] - self.forces[i];
-                self.rhs[i] = -r / beta_p;
+                self.rhs[i] = (self.mass_acc[i] - self.forces[i]) * scale;
             }
             for i in 0..m {
                 self.rhs[n + i] = -self.phi[i];
