@@ -565,8 +565,10 @@ impl Transient {
             for ((n_k, row), &mismatch) in
                 axial.iter_mut().zip(&self.axial_rows).zip(&self.mismatch)
             {
-                *n_k += mismatch + row.stiffness() * row.dot(dq.as_slice());
-                stretch = stretch.max((mismatch / row.stiffness()).abs());
+                if row.stiffness() > 0.0 {
+                    *n_k += mismatch + row.stiffness() * row.dot(dq.as_slice());
+                    stretch = stretch.max((mismatch / row.stiffness()).abs());
+                }
             }
             *q += &dq;
             v.axpy(gamma_p, &dq, 1.0);
