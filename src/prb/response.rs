@@ -56,21 +56,24 @@ pub fn harmonic_solution(
     let omega = 2.0 * PI * frequency_hz;
     let k = lin.dof();
     let w2 = omega * omega;
-    let (stiffness, mass) = (lin.stiffness.as_slice(), lin.mass.as_slice());
-    let dynamic: Vec<f64> = (stiffness.iter().zip(mass))
-        .map(|(k, m)| k - w2 * m)
-        .collect();
-    let damping: Vec<f64> = lin.damping.as_slice().iter().map(|c| omega * c).collect();
-    let force_vector: Vec<f64> = lin.actuator.iter().map(|a| a * force).collect();
-    let (mut re, mut im) = (dynamic.clone(), damping.clone());
-    let (mut x_re, mut x_im) = (force_vector.clone(), vec![0.0; k]);
+    // The system's real and imaginary parts and right side, built afresh
+    // for each solver (cheaper than a copy kept for the fallback).
+    let system = || {
+        let (stiffness, mass) = (lin.stiffness.as_slice(), lin.mass.as_slice());
+        let dynamic: Vec<f64> = (stiffness.iter().zip(mass))
+            .map(|(k, m)| k - w2 * m)
+            .collect();
+        let damping: Vec<f64> = lin.damping.as_slice().iter().map(|c| omega * c).collect();
+        let force_vector: Vec<f64> = lin.actuator.iter().map(|a| a * force).collect();
+        (dynamic, damping, force_vector, vec![0.0; k])
+    };
+    let (mut re, mut im, mut x_re, mut x_im) = system();
     if solve_symmetric_split_complex(&mut re, &mut im, &mut x_re, &mut x_im)
         && within_backward_error(lin, force, omega, &x_re, &x_im)
     {
         return Ok(DVector::from_fn(k, |r, _| Complex64::new(x_re[r], x_im[r])));
     }
-    let (mut re, mut im) = (dynamic, damping);
-    let (mut x_re, mut x_im) = (force_vector, vec![0.0; k]);
+    let (mut re, mut im, mut x_re, mut x_im) = system();
     if !solve_split_complex(&mut re, &mut im, &mut x_re, &mut x_im) {
         return Err(Error::Solver(format!(
             "the dynamic stiffness is singular at {frequency_hz} Hz (an undamped resonance)"
