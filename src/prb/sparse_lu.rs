@@ -198,7 +198,8 @@ impl Symbolic {
 /// (up-looking): each row of A is scattered into a dense work row, the rows
 /// of U above it are subtracted in ascending order (only their pattern),
 /// and the row is gathered into L's and U's packed rows. Every entry sees
-/// the same subtractions in the same order as in Gaussian elimination.
+/// the same subtractions in the same order as in Gaussian elimination, with
+/// the multipliers taken by the pivot's reciprocal.
 #[derive(Debug, Clone, Default)]
 pub struct SparseLu {
     /// L below the diagonal, row by row in the pattern's order.

@@ -248,7 +248,8 @@ impl AxialRow {
 
 /// The beam connectors' axial forces given to an evaluation of the
 /// equations rather than taken from their elongations (the transient's mixed
-/// Newton iteration).
+/// Newton iteration). Both slices hold one entry per beam connector
+/// ([`System::beam_connectors`]).
 pub struct GivenAxial<'a> {
     /// Each beam connector's axial force N, N.
     pub forces: &'a [f64],
@@ -937,6 +938,9 @@ impl System {
         mut axial: Option<GivenAxial>,
         out: &mut DVector<f64>,
     ) {
+        debug_assert!(axial.as_ref().is_none_or(|a| {
+            a.forces.len() >= self.beam_connectors && a.mismatch.len() >= self.beam_connectors
+        }));
         let q = pose.q;
         out.as_mut_slice().fill(0.0);
         for j in &self.joints {
@@ -1018,7 +1022,8 @@ impl System {
     /// (N) rather than from their elongations, and each one's elongation row
     /// written into `rows`. Their stiffness is (EA/L₀) (∂e/∂q)ᵀ ∂e/∂q plus
     /// the derivative at N fixed; with `axial` the elongations' forces it is
-    /// [`System::tangent`].
+    /// [`System::tangent`]. `axial` and `rows` hold one entry per beam
+    /// connector.
     pub fn tangent_at_axial(
         &self,
         q: &DVector<f64>,
@@ -1039,6 +1044,9 @@ impl System {
         stiffness: &mut DMatrix<f64>,
         damping: &mut DMatrix<f64>,
     ) {
+        debug_assert!(axial.as_ref().is_none_or(|(forces, rows)| {
+            forces.len() >= self.beam_connectors && rows.len() >= self.beam_connectors
+        }));
         let pose = Pose::new(q);
         stiffness.as_mut_slice().fill(0.0);
         damping.as_mut_slice().fill(0.0);

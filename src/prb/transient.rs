@@ -144,7 +144,9 @@ pub struct Transient {
 
 /// How many times a step that Newton cannot converge is halved.
 const MAX_HALVINGS: u32 = 4;
-/// Newton tolerance on position increments (m, rad). Far below the motion:
+/// Newton tolerance (m, rad) on the error an accepted iterate keeps (the
+/// increments' estimate, below) and on the flexures' elongation mismatch
+/// (m). Far below the motion:
 /// the error each accepted step keeps adds up over the steps, and at 10⁻⁷
 /// it made the energy of an undamped Design 3 grow by 4.4·10⁻³ over 100
 /// periods (tests/energy.rs holds 10⁻⁴).
@@ -514,13 +516,17 @@ impl Transient {
             self.factor(q, lambda, axial, beta_p, gamma_p)?;
         }
         let mut previous_size = f64::INFINITY;
+        // Whether the last increment was solved with the present factors.
+        let mut same_matrix = false;
         for iterations in 1..=MAX_ITERATIONS {
             // r = M q̈ + Φ_qᵀ λ − Q with the beam connectors' axial forces N
             // as they stand, and their equations (EA/L₀) e(q) − N = 0
             // condensed in along the factored matrix's elongation rows g:
             // r + gᵀ((EA/L₀) e − N), scaled by 1/β'. With the rows at q this
-            // is the displacement form's residual; the iteration differs
-            // from it only in taking the geometric stiffness from N.
+            // is the displacement form's residual (N enters r linearly);
+            // with the rows frozen the iteration still ends on the
+            // displacement form's solution, since the mismatch vanishes
+            // there. It differs in taking the geometric stiffness from N.
             self.system.residual_parts(
                 q,
                 v,
@@ -565,10 +571,8 @@ impl Transient {
             for ((n_k, row), &mismatch) in
                 axial.iter_mut().zip(&self.axial_rows).zip(&self.mismatch)
             {
-                if row.stiffness() > 0.0 {
-                    *n_k += mismatch + row.stiffness() * row.dot(dq.as_slice());
-                    stretch = stretch.max((mismatch / row.stiffness()).abs());
-                }
+                *n_k += mismatch + row.stiffness() * row.dot(dq.as_slice());
+                stretch = stretch.max((mismatch / row.stiffness()).abs());
             }
             *q += &dq;
             v.axpy(gamma_p, &dq, 1.0);
@@ -576,10 +580,11 @@ impl Transient {
             lambda.axpy(beta_p, &delta.rows(n, m), 1.0);
             let size = dq.amax();
             // The error left after this increment, from the contraction
-            // rate θ of the last two: θ/(1 − θ) |Δq| (Hairer & Wanner,
-            // Solving ODEs II, §IV.8); the increment itself at the first.
+            // rate θ of the last two under the same matrix: θ/(1 − θ) |Δq|
+            // (Hairer & Wanner, Solving ODEs II, §IV.8); the increment
+            // itself at the first and after a refresh.
             let rate = size / previous_size;
-            let remaining = if iterations > 1 && rate < 1.0 {
+            let remaining = if same_matrix && rate < 1.0 {
                 size * rate / (1.0 - rate)
             } else {
                 size
@@ -596,7 +601,8 @@ impl Transient {
                 // the predictor with full Newton rather than follow it.
                 return Err(Error::Solver("modified Newton diverged".to_owned()));
             }
-            if full || size > SLOW_CONTRACTION * previous_size {
+            same_matrix = !(full || size > SLOW_CONTRACTION * previous_size);
+            if !same_matrix {
                 // Slow convergence with an old matrix: refresh it.
                 self.factor(q, lambda, axial, beta_p, gamma_p)?;
             }
