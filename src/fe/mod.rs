@@ -404,17 +404,18 @@ pub fn consistent_mass(section: &Section, l0: f64, beta0: f64) -> Mat6 {
             local[(i, j)] = m / 420.0 * bend[a][b];
         }
     }
-    let t = end_pair_rotation(beta0);
+    let t = end_pair_rotation([beta0; 2]);
     t.transpose() * local * t
 }
 
 /// The rotation of a two-node part's displacements (u, v, θ at each end)
-/// from the world's axes into axes turned by `angle` (rad): a part's
-/// matrix M in those axes is Tᵀ M T in the world's.
-pub fn end_pair_rotation(angle: f64) -> SMatrix<f64, 6, 6> {
-    let (s, c) = angle.sin_cos();
+/// from its reference axes (the world's, or its nodes') into axes turned
+/// from those by `angles` (rad), one for each end: a part's matrix M in the
+/// turned axes is Tᵀ M T in the reference ones.
+pub fn end_pair_rotation(angles: [f64; 2]) -> SMatrix<f64, 6, 6> {
     let mut t = Mat6::zeros();
-    for k in [0, 3] {
+    for (k, angle) in [0, 3].into_iter().zip(angles) {
+        let (s, c) = angle.sin_cos();
         t[(k, k)] = c;
         t[(k, k + 1)] = s;
         t[(k + 1, k)] = -s;

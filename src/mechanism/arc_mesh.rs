@@ -17,7 +17,7 @@
 use std::f64::consts::PI;
 
 use crate::error::{Error, Result};
-use crate::fe::{Section, consistent_mass, corotational};
+use crate::fe::{Section, consistent_mass, corotational, end_pair_rotation};
 
 /// The straight beams of [`ArcMesh`]'s mesh along an arc of `span` rad.
 pub(super) fn mesh_elements(span: f64) -> usize {
@@ -233,7 +233,7 @@ impl ArcMesh {
             &nalgebra::SVector::zeros(),
         );
         let chord_mass = consistent_mass(section, length, 0.0);
-        let turn = ends_rotation([0.5 * PI + 0.5 * step, 0.5 * PI - 0.5 * step]);
+        let turn = end_pair_rotation([0.5 * PI + 0.5 * step, 0.5 * PI - 0.5 * step]);
         let ke = turn.transpose() * chord_stiffness * turn;
         let me = turn.transpose() * chord_mass * turn;
         let n = 3 * (elements + 1);
@@ -313,7 +313,7 @@ impl ArcMesh {
         }
         let radial =
             nalgebra::SMatrix::<f64, 6, 6>::from_fn(|r, c| 0.5 * (full[r][c] + full[c][r]));
-        let turn = ends_rotation(self.ends);
+        let turn = end_pair_rotation(self.ends);
         let world = turn.transpose() * radial * turn;
         let out: [[f64; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|c| world[(r, c)]));
         if !out.iter().flatten().all(|v| v.is_finite()) {
@@ -401,23 +401,6 @@ impl ArcMesh {
         }
         Ok(0.5 * (low + high) / (2.0 * PI))
     }
-}
-
-/// The rotation of a two-node part's displacements (u, v, θ at each end)
-/// from its reference axes (the world's, or its nodes') into axes turned
-/// from those by `angles` (rad), one for each end: a part's matrix M in the
-/// turned axes is Tᵀ M T in the reference ones.
-fn ends_rotation(angles: [f64; 2]) -> nalgebra::SMatrix<f64, 6, 6> {
-    let mut t = nalgebra::SMatrix::<f64, 6, 6>::zeros();
-    for (k, angle) in [0, 3].into_iter().zip(angles) {
-        let (s, c) = angle.sin_cos();
-        t[(k, k)] = c;
-        t[(k, k + 1)] = s;
-        t[(k + 1, k)] = -s;
-        t[(k + 1, k + 1)] = c;
-        t[(k + 2, k + 2)] = 1.0;
-    }
-    t
 }
 
 /// The lowest clamped (fixed-interface) mode of the arc of `span` rad of a

@@ -186,7 +186,7 @@ const SAME_SPAN: f64 = 1e-12;
 /// [`arc_mass`] of each arc from `a` to `b` in `arcs`, each span's mass
 /// found once (for spans meshed with the same number of beams): the arc
 /// from `a` is the arc from 0 of the same span turned by `a` about the
-/// ring's centre, M = Tᵀ M₀ T with T = [`end_pair_rotation`]`(a)`. A ring
+/// ring's centre, M = Tᵀ M₀ T with T = [`end_pair_rotation`]`([a; 2])`. A ring
 /// whose nodes repeat by symmetry has a few spans among its arcs. With
 /// them, the mesh of the longest span (from 0), whose clamped modes are the
 /// lowest of the arcs' (a shorter clamped arc lies within it). Refuses no
@@ -211,7 +211,7 @@ pub fn arc_masses(
                 m
             }
         };
-        let t = end_pair_rotation(a);
+        let t = end_pair_rotation([a; 2]);
         let m = t.transpose() * SMatrix::<f64, 6, 6>::from_fn(|r, c| from_zero[r][c]) * t;
         out.push(std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])));
     }
