@@ -290,16 +290,14 @@ impl SparseLu {
 /// not wait on each other.
 fn gathered_dot(cols: &[usize], values: &[f64], x: &[f64]) -> f64 {
     let mut sums = [0.0; 4];
-    let (cols_4, cols_rest) = cols.split_at(cols.len() - cols.len() % 4);
-    let (values_4, values_rest) = values.split_at(cols_4.len().min(values.len()));
-    for (c, v) in cols_4.chunks_exact(4).zip(values_4.chunks_exact(4)) {
+    let (mut cols_4, mut values_4) = (cols.chunks_exact(4), values.chunks_exact(4));
+    for (c, v) in (&mut cols_4).zip(&mut values_4) {
         for k in 0..4 {
             sums[k] += v[k] * x[c[k]];
         }
     }
-    let rest: f64 = cols_rest
-        .iter()
-        .zip(values_rest)
+    let rest: f64 = (cols_4.remainder().iter())
+        .zip(values_4.remainder())
         .map(|(&j, &v)| v * x[j])
         .sum();
     (sums[0] + sums[1]) + (sums[2] + sums[3]) + rest
