@@ -108,6 +108,7 @@ fn single_degree_of_freedom_cycle_work_matches_closed_form() {
         drive_hz: f,
         time_step: 1.0 / (f * f64::from(steps)),
         rho_infinity: 1.0,
+        mirror_symmetry: true,
     };
     let mut run = Transient::from_rest(&mech, settings).unwrap();
     // τ = 2m/c = 0.01 s; 40 periods at 100 Hz is 40 τ.

@@ -38,6 +38,7 @@ fn cartesian_pendulum_released_from_ninety_degrees() {
         drive_hz: 0.0,
         time_step: 1e-3,
         rho_infinity: 1.0,
+        mirror_symmetry: true,
     };
     let mut run = Transient::from_rest(&mech, settings).unwrap();
     // Downward crossings of x = 0 (bob at the bottom) at T/4 and 3T/4.

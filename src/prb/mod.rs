@@ -6,6 +6,7 @@
 mod geometry;
 mod linalg;
 mod linear;
+mod mirror;
 mod modal;
 mod response;
 mod sparse_lu;

@@ -8,6 +8,8 @@
 //! Φ the revolute joints' position constraints r_a + A(φ_a) s_a − r_b − A(φ_b) s_b
 //! (m), and Q the forces of springs, bushings, dampers, actuator and gravity.
 
+use std::cell::Cell;
+
 use nalgebra::{DMatrix, DVector, SVector};
 
 use crate::fe::{
@@ -84,35 +86,48 @@ impl Attach {
 /// (long PRB wing chains) use the heap.
 const INLINE_BODIES: usize = 24;
 
-/// A configuration with each body's (sin φ, cos φ) evaluated once. It is
-/// built several times per time step, so small mechanisms do not allocate.
+/// A configuration with each body's (sin φ, cos φ) evaluated once, when
+/// first asked for: an evaluation that acts on a few bodies (the dampers'
+/// power, a mirror-reduced system's representatives) turns only those. It
+/// is built several times per time step, so small mechanisms do not
+/// allocate.
 struct Pose<'a> {
     q: &'a DVector<f64>,
-    inline: [(f64, f64); INLINE_BODIES],
-    heap: Vec<(f64, f64)>,
+    /// (sin φ, cos φ) per body, NaN until evaluated.
+    inline: [Cell<(f64, f64)>; INLINE_BODIES],
+    heap: Vec<Cell<(f64, f64)>>,
 }
 
 impl<'a> Pose<'a> {
     fn new(q: &'a DVector<f64>) -> Pose<'a> {
         let bodies = q.len() / 3;
-        let mut inline = [(0.0, 1.0); INLINE_BODIES];
-        let mut heap = Vec::new();
-        if bodies <= INLINE_BODIES {
-            for (b, r) in inline.iter_mut().enumerate().take(bodies) {
-                *r = q[3 * b + 2].sin_cos();
-            }
+        let unknown = || Cell::new((f64::NAN, f64::NAN));
+        let heap = if bodies <= INLINE_BODIES {
+            Vec::new()
         } else {
-            heap = (0..bodies).map(|b| q[3 * b + 2].sin_cos()).collect();
+            (0..bodies).map(|_| unknown()).collect()
+        };
+        Pose {
+            q,
+            inline: std::array::from_fn(|_| unknown()),
+            heap,
         }
-        Pose { q, inline, heap }
     }
 
     /// (sin φ, cos φ) of body `b`.
     fn rotation(&self, b: usize) -> (f64, f64) {
-        if self.heap.is_empty() {
-            self.inline[b]
+        let cell = if self.heap.is_empty() {
+            &self.inline[b]
         } else {
-            self.heap[b]
+            &self.heap[b]
+        };
+        let known = cell.get();
+        if known.0.is_nan() {
+            let turned = self.q[3 * b + 2].sin_cos();
+            cell.set(turned);
+            turned
+        } else {
+            known
         }
     }
 }
@@ -158,10 +173,14 @@ struct JointEq {
     stiffness: f64,
 }
 
+#[derive(Clone)]
 struct BushingEq {
     a: Attach,
     b: Attach,
     k: [[f64; 3]; 3],
+    /// How many mirror images it stands for (1 but in a mirror-reduced
+    /// system's representatives, [`System::representatives`]).
+    weight: f64,
     /// Deformation at rest, zero but for the round-off of the body offsets;
     /// subtracted so that the rest configuration is exactly unloaded.
     rest: [f64; 3],
@@ -169,9 +188,12 @@ struct BushingEq {
 
 /// A co-rotational element between two body points: a beam connector (a
 /// flexure) or a ring arc.
+#[derive(Clone)]
 struct ConnectorEq {
     a: Attach,
     b: Attach,
+    /// How many mirror images it stands for.
+    weight: f64,
     /// The element's ends at rest, m.
     x0: [[f64; 2]; 2],
     /// Its forces on (ū, θ̄_a, θ̄_b) in its chord's frame.
@@ -180,13 +202,17 @@ struct ConnectorEq {
 
 /// A constant block of the mass matrix over six coordinates (a ring arc's
 /// consistent mass on its two nodes).
+#[derive(Clone)]
 struct MassBlock {
     coords: [usize; 6],
     m: [[f64; 6]; 6],
 }
 
+#[derive(Clone)]
 struct DamperEq {
     at: Attach,
+    /// How many mirror images it stands for.
+    weight: f64,
     c: f64,
     /// Quadratic drag κ, N s²/m².
     kappa: f64,
@@ -199,9 +225,12 @@ impl DamperEq {
     }
 }
 
+#[derive(Clone)]
 struct ActuatorEq {
     a: Attach,
     b: Attach,
+    /// How many mirror images it stands for.
+    weight: f64,
     amplitude: f64,
     signal: crate::mechanism::DriveSignal,
     rest_length: f64,
@@ -220,6 +249,9 @@ pub struct AxialRow {
     values: [f64; 6],
     /// EA/L₀, N/m.
     stiffness: f64,
+    /// How many mirror images of the connector it stands for (1 but in a
+    /// mirror-reduced system's representatives).
+    weight: f64,
 }
 
 impl AxialRow {
@@ -244,6 +276,13 @@ impl AxialRow {
     pub fn stiffness(&self) -> f64 {
         self.stiffness
     }
+
+    /// How many mirror images of its connector the row stands for: the
+    /// weight of its condensed equation in the residual (1 but in a
+    /// mirror-reduced system).
+    pub fn weight(&self) -> f64 {
+        self.weight
+    }
 }
 
 /// The beam connectors' axial forces given to an evaluation of the
@@ -255,6 +294,51 @@ pub struct GivenAxial<'a> {
     pub forces: &'a [f64],
     /// Written: each one's (EA/L₀) e(q) − N, N.
     pub mismatch: &'a mut [f64],
+}
+
+/// One of a system's force elements, for finding its mirror images
+/// ([`super::mirror`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Element {
+    Bushing(usize),
+    /// A beam connector or a ring arc, by its index among both.
+    Connector(usize),
+    Damper(usize),
+    Actuator,
+}
+
+/// An element that can stand for several mirror images of itself.
+trait Weighted: Clone {
+    fn weight_mut(&mut self) -> &mut f64;
+}
+
+macro_rules! weighted {
+    ($($element:ty),*) => {
+        $(impl Weighted for $element {
+            fn weight_mut(&mut self) -> &mut f64 {
+                &mut self.weight
+            }
+        })*
+    };
+}
+
+weighted!(BushingEq, ConnectorEq, DamperEq, ActuatorEq);
+
+/// Copies of the `items` that `index` picks out of `elements`, each with
+/// its weight.
+fn weighted_copies<T: Weighted>(
+    items: &[T],
+    elements: &[(Element, f64)],
+    index: impl Fn(Element) -> Option<usize>,
+) -> Vec<T> {
+    elements
+        .iter()
+        .filter_map(|&(e, weight)| {
+            let mut item = items.get(index(e)?)?.clone();
+            *item.weight_mut() = weight;
+            Some(item)
+        })
+        .collect()
 }
 
 /// Assembled equations of one mechanism, evaluated at any state.
@@ -299,6 +383,7 @@ impl System {
             .map(|bu| BushingEq {
                 a: Attach::new(mech, Some(bu.body_a), bu.point),
                 b: Attach::new(mech, bu.body_b, bu.point),
+                weight: 1.0,
                 k: bu.stiffness,
                 rest: [0.0; 3],
             })
@@ -306,6 +391,7 @@ impl System {
         let beams = mech.connectors.iter().map(|c| ConnectorEq {
             a: Attach::new(mech, Some(c.body_a), c.point_a),
             b: Attach::new(mech, c.body_b, c.point_b),
+            weight: 1.0,
             x0: [c.point_a, c.point_b],
             law: c.law(),
         });
@@ -315,6 +401,7 @@ impl System {
             ConnectorEq {
                 a: Attach::new(mech, Some(a), pa),
                 b: Attach::new(mech, Some(b), pb),
+                weight: 1.0,
                 x0: [pa, pb],
                 law: arc.law(),
             }
@@ -332,6 +419,7 @@ impl System {
             .iter()
             .map(|d| DamperEq {
                 at: Attach::new(mech, Some(d.body), d.point),
+                weight: 1.0,
                 c: d.coefficient,
                 kappa: d.quadratic,
             })
@@ -339,6 +427,7 @@ impl System {
         let actuator = mech.actuator.as_ref().map(|a| ActuatorEq {
             a: Attach::new(mech, Some(a.body_a), a.point_a),
             b: Attach::new(mech, a.body_b, a.point_b),
+            weight: 1.0,
             amplitude: a.force_amplitude,
             signal: a.signal,
             rest_length: (a.point_a[0] - a.point_b[0]).hypot(a.point_a[1] - a.point_b[1]),
@@ -392,6 +481,107 @@ impl System {
             )
             .collect();
         super::sparse_lu::block_order(self.mass.len() / 3, &joints, &couplings)
+    }
+
+    /// The force elements: bushings, connectors, dampers and the actuator
+    /// (not the joints, nor gravity, which acts on every body).
+    pub(crate) fn elements(&self) -> Vec<Element> {
+        let bushings = (0..self.bushings.len()).map(Element::Bushing);
+        let connectors = (0..self.connectors.len()).map(Element::Connector);
+        let dampers = (0..self.dampers.len()).map(Element::Damper);
+        let actuator = self.actuator.iter().map(|_| Element::Actuator);
+        bushings
+            .chain(connectors)
+            .chain(dampers)
+            .chain(actuator)
+            .collect()
+    }
+
+    /// The bodies an element acts on (`None` for the ground).
+    pub(crate) fn element_bodies(&self, element: Element) -> [Option<usize>; 2] {
+        match element {
+            Element::Bushing(i) => [self.bushings[i].a.body, self.bushings[i].b.body],
+            Element::Connector(i) => [self.connectors[i].a.body, self.connectors[i].b.body],
+            Element::Damper(i) => [self.dampers[i].at.body, None],
+            Element::Actuator => self
+                .actuator
+                .as_ref()
+                .map_or([None, None], |a| [a.a.body, a.b.body]),
+        }
+    }
+
+    /// One element's generalised forces at (q, q̇, t) (N, N m), into `out`.
+    pub(crate) fn element_forces(
+        &self,
+        element: Element,
+        q: &DVector<f64>,
+        v: &DVector<f64>,
+        (t, drive_hz): (f64, f64),
+        out: &mut DVector<f64>,
+    ) {
+        let pose = Pose::new(q);
+        out.fill(0.0);
+        match element {
+            Element::Bushing(i) => Self::add_bushing_forces(&self.bushings[i], &pose, out),
+            Element::Connector(i) => {
+                Self::add_connector_forces(&self.connectors[i], &pose, None, out);
+            }
+            Element::Damper(i) => Self::add_damper_forces(&self.dampers[i], &pose, v, out),
+            Element::Actuator => {
+                if let Some(act) = &self.actuator {
+                    self.add_actuator_forces(act, &pose, t, drive_hz, out);
+                }
+            }
+        }
+    }
+
+    /// The system of the bodies of this one, their masses, gravity and
+    /// the given elements only, each standing for `weight` mirror images of
+    /// itself (the representatives of a mirror-symmetric system; joints are
+    /// not carried over). Its forces and tangent are the weighted sums over
+    /// those elements.
+    pub(crate) fn representatives(&self, elements: &[(Element, f64)]) -> System {
+        let beams = self.beam_connectors;
+        let connectors: Vec<ConnectorEq> = [true, false]
+            .iter()
+            .flat_map(|&beam| {
+                // Beam connectors first, then the ring's arcs.
+                weighted_copies(&self.connectors, elements, |e| match e {
+                    Element::Connector(i) if (i < beams) == beam => Some(i),
+                    _ => None,
+                })
+            })
+            .collect();
+        let beam_connectors = elements
+            .iter()
+            .filter(|(e, _)| matches!(*e, Element::Connector(i) if i < beams))
+            .count();
+        let bushings = weighted_copies(&self.bushings, elements, |e| match e {
+            Element::Bushing(i) => Some(i),
+            _ => None,
+        });
+        let dampers = weighted_copies(&self.dampers, elements, |e| match e {
+            Element::Damper(i) => Some(i),
+            _ => None,
+        });
+        let actuator = self.actuator.as_slice();
+        let actuator = weighted_copies(actuator, elements, |e| {
+            (e == Element::Actuator).then_some(0)
+        })
+        .pop();
+        System {
+            mass: self.mass.clone(),
+            mass_blocks: self.mass_blocks.clone(),
+            gravity: self.gravity,
+            joints: Vec::new(),
+            bushings,
+            connectors,
+            beam_connectors,
+            dampers,
+            actuator,
+            probes: self.probes.clone(),
+            rest: self.rest.clone(),
+        }
     }
 
     /// Number of beam connectors (flexures), whose axial forces the
@@ -646,7 +836,8 @@ impl System {
         d: [f64; 3],
         stiffness: &mut DMatrix<f64>,
     ) {
-        let g: [f64; 2] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
+        let g: [f64; 2] =
+            std::array::from_fn(|r| bu.weight * (0..3).map(|c| bu.k[r][c] * d[c]).sum::<f64>());
         let Some(b) = bu.b.body else {
             // Body b is the ground: A_b = I and only φ_a φ_a remains.
             if let Some(a) = bu.a.body {
@@ -814,7 +1005,8 @@ impl System {
         rows
     }
 
-    /// Potential energy V(q) of springs, bushings and gravity, J.
+    /// Potential energy V(q) of springs, bushings and gravity, J (each
+    /// element's times its weight).
     pub fn potential_energy(&self, q: &DVector<f64>) -> f64 {
         let pose = Pose::new(q);
         let mut e = 0.0;
@@ -826,13 +1018,13 @@ impl System {
             let (d, _) = Self::bushing_deformation(bu, &pose);
             for r in 0..3 {
                 for c in 0..3 {
-                    e += 0.5 * d[r] * bu.k[r][c] * d[c];
+                    e += bu.weight * (0.5 * d[r] * bu.k[r][c] * d[c]);
                 }
             }
         }
         for c in &self.connectors {
             let (_, u) = Self::connector_ends(c, &pose);
-            e += corotational_energy(&c.law, c.x0, &u);
+            e += c.weight * corotational_energy(&c.law, c.x0, &u);
         }
         let g = self.gravity_forces();
         e - g.dot(&(q - &self.rest))
@@ -882,6 +1074,7 @@ impl System {
     ) -> AxialRow {
         let mut row = AxialRow {
             stiffness,
+            weight: c.weight,
             ..AxialRow::default()
         };
         for (e, (att, s)) in [(&c.a, offsets[0]), (&c.b, offsets[1])]
@@ -953,49 +1146,87 @@ impl System {
             }
         }
         for bu in &self.bushings {
-            let (d, jac) = Self::bushing_deformation(bu, pose);
-            let kd: [f64; 3] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
-            for (k, col) in Self::bushing_columns(bu).iter().enumerate() {
-                if let Some(col) = col {
-                    out[*col] -= (0..3).map(|r| jac[r][k] * kd[r]).sum::<f64>();
-                }
-            }
+            Self::add_bushing_forces(bu, pose, out);
         }
         for (i, c) in self.connectors.iter().enumerate() {
-            let ([a_s, b_s], u) = Self::connector_ends(c, pose);
-            let given = axial.as_mut().filter(|_| i < self.beam_connectors);
-            let split = given.and_then(|given| {
-                let (f, elongation, stiffness) =
-                    corotational_force_at_axial(&c.law, c.x0, &u, given.forces[i])?;
-                given.mismatch[i] = stiffness * elongation - given.forces[i];
-                Some(f)
-            });
-            let f = split.unwrap_or_else(|| corotational_force(&c.law, c.x0, &u));
-            add_end_force(out, &c.a, a_s, [-f[0], -f[1], -f[2]]);
-            add_end_force(out, &c.b, b_s, [-f[3], -f[4], -f[5]]);
+            let given = axial
+                .as_mut()
+                .filter(|_| i < self.beam_connectors)
+                .map(|given| (given.forces[i], &mut given.mismatch[i]));
+            Self::add_connector_forces(c, pose, given, out);
         }
         for d in &self.dampers {
-            let vp = d.at.velocity(pose, v);
-            let (_, a_s) = d.at.place(pose);
-            let c = d.coefficient_at(vp);
-            add_point_force(out, &d.at, a_s, [-c * vp[0], -c * vp[1]]);
+            Self::add_damper_forces(d, pose, v, out);
         }
         if let Some(act) = &self.actuator {
-            let f = self.actuator_force(t, drive_hz);
-            if f != 0.0 {
-                let (pa, a_s_a) = act.a.place(pose);
-                let (pb, a_s_b) = act.b.place(pose);
-                let (dx, dy) = (pa[0] - pb[0], pa[1] - pb[1]);
-                let len = dx.hypot(dy);
-                if len > 0.0 {
-                    let u = [f * dx / len, f * dy / len];
-                    add_point_force(out, &act.a, a_s_a, u);
-                    add_point_force(out, &act.b, a_s_b, [-u[0], -u[1]]);
-                }
-            }
+            self.add_actuator_forces(act, pose, t, drive_hz, out);
         }
         if self.gravity != [0.0, 0.0] {
             *out += self.gravity_forces();
+        }
+    }
+
+    /// Adds a bushing's generalised forces (times its weight) to `out`.
+    fn add_bushing_forces(bu: &BushingEq, pose: &Pose, out: &mut DVector<f64>) {
+        let (d, jac) = Self::bushing_deformation(bu, pose);
+        let kd: [f64; 3] = std::array::from_fn(|r| (0..3).map(|c| bu.k[r][c] * d[c]).sum());
+        for (k, col) in Self::bushing_columns(bu).iter().enumerate() {
+            if let Some(col) = col {
+                out[*col] -= bu.weight * (0..3).map(|r| jac[r][k] * kd[r]).sum::<f64>();
+            }
+        }
+    }
+
+    /// Adds a connector's generalised forces (times its weight) to `out`;
+    /// with `given` = (N, mismatch), it acts with the axial force N (N) and
+    /// its (EA/L₀) e − N is written into the mismatch.
+    fn add_connector_forces(
+        c: &ConnectorEq,
+        pose: &Pose,
+        given: Option<(f64, &mut f64)>,
+        out: &mut DVector<f64>,
+    ) {
+        let ([a_s, b_s], u) = Self::connector_ends(c, pose);
+        let split = given.and_then(|(axial, mismatch)| {
+            let (f, elongation, stiffness) = corotational_force_at_axial(&c.law, c.x0, &u, axial)?;
+            *mismatch = stiffness * elongation - axial;
+            Some(f)
+        });
+        let f = split.unwrap_or_else(|| corotational_force(&c.law, c.x0, &u));
+        let w = -c.weight;
+        add_end_force(out, &c.a, a_s, [w * f[0], w * f[1], w * f[2]]);
+        add_end_force(out, &c.b, b_s, [w * f[3], w * f[4], w * f[5]]);
+    }
+
+    /// Adds a damper's generalised forces (times its weight) to `out`.
+    fn add_damper_forces(d: &DamperEq, pose: &Pose, v: &DVector<f64>, out: &mut DVector<f64>) {
+        let vp = d.at.velocity(pose, v);
+        let (_, a_s) = d.at.place(pose);
+        let c = d.weight * d.coefficient_at(vp);
+        add_point_force(out, &d.at, a_s, [-c * vp[0], -c * vp[1]]);
+    }
+
+    /// Adds the actuator's generalised forces at `t` (s; times its weight)
+    /// to `out`.
+    fn add_actuator_forces(
+        &self,
+        act: &ActuatorEq,
+        pose: &Pose,
+        t: f64,
+        drive_hz: f64,
+        out: &mut DVector<f64>,
+    ) {
+        let f = act.weight * self.actuator_force(t, drive_hz);
+        if f != 0.0 {
+            let (pa, a_s_a) = act.a.place(pose);
+            let (pb, a_s_b) = act.b.place(pose);
+            let (dx, dy) = (pa[0] - pb[0], pa[1] - pb[1]);
+            let len = dx.hypot(dy);
+            if len > 0.0 {
+                let u = [f * dx / len, f * dy / len];
+                add_point_force(out, &act.a, a_s_a, u);
+                add_point_force(out, &act.b, a_s_b, [-u[0], -u[1]]);
+            }
         }
     }
 
@@ -1082,7 +1313,7 @@ impl System {
                             s += jac[r][a] * bu.k[r][c] * jac[c][b];
                         }
                     }
-                    stiffness[(*ca, *cb)] += s;
+                    stiffness[(*ca, *cb)] += bu.weight * s;
                 }
             }
         }
@@ -1098,7 +1329,8 @@ impl System {
                     split.tangent + g * g.transpose() * split.stiffness,
                 ))
             });
-            let (f, mut k) = split.unwrap_or_else(|| corotational_with(&c.law, c.x0, &u));
+            let (f, k) = split.unwrap_or_else(|| corotational_with(&c.law, c.x0, &u));
+            let (f, mut k) = (f * c.weight, k * c.weight);
             // From the element's end coordinates (u, v, θ) to its bodies'
             // (x, y, φ): K ← Jᵀ K J with each end's J = [[1, 0, −(As)_y],
             // [0, 1, (As)_x], [0, 0, 1]], which only mixes into the φ
@@ -1130,7 +1362,7 @@ impl System {
         }
         for d in &self.dampers {
             let (_, a_s) = d.at.place(&pose);
-            add_point_damping(damping, &d.at, a_s, d.c);
+            add_point_damping(damping, &d.at, a_s, d.weight * d.c);
         }
     }
 }

@@ -20,6 +20,7 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
+use super::mirror::Mirror;
 use super::sparse_lu::{SparseLu, Symbolic};
 use super::system::{AxialRow, GivenAxial, System};
 use crate::error::{Error, Result};
@@ -34,6 +35,11 @@ pub struct TransientSettings {
     pub time_step: f64,
     /// Spectral radius at infinite frequency ρ∞ ∈ [0, 1].
     pub rho_infinity: f64,
+    /// Whether a run from rest of a mechanism that is its own mirror image
+    /// integrates one body of each set of mirror images (the same equations
+    /// on the symmetric motion, a quarter of the work on a four-wing
+    /// design; docs/model.md §5) rather than every body.
+    pub mirror_symmetry: bool,
 }
 
 impl TransientSettings {
@@ -48,6 +54,7 @@ impl TransientSettings {
             drive_hz,
             time_step: 1.0 / (drive_hz * f64::from(steps_per_period.max(1))),
             rho_infinity: 0.95,
+            mirror_symmetry: true,
         }
     }
 }
@@ -99,6 +106,10 @@ impl NextState {
 /// The state of a running transient.
 pub struct Transient {
     system: System,
+    /// The mechanism's mirror symmetry where the run uses it: Newton's
+    /// unknowns are then the reduced coordinates, and the equations those
+    /// of the representatives (q, q̇, q̈ stay whole and symmetric).
+    mirror: Option<Mirror>,
     settings: TransientSettings,
     alpha_m: f64,
     alpha_f: f64,
@@ -133,6 +144,11 @@ pub struct Transient {
     c_t: DMatrix<f64>,
     rhs: DVector<f64>,
     delta: DVector<f64>,
+    /// Work space: Newton's increment of q (m, rad).
+    delta_q: DVector<f64>,
+    /// Work space: the reduced accelerations and their T ᵀ M T product.
+    reduced_acc: DVector<f64>,
+    reduced_mass_acc: DVector<f64>,
     next: NextState,
     // Energy accounting, J.
     actuator_work: f64,
@@ -182,11 +198,18 @@ fn check_size(system: &System, x: &DVector<f64>, what: &str) -> Result<()> {
 
 impl Transient {
     /// Starts from rest in the rest configuration.
+    /// A mechanism that is its own mirror image integrates one of each set
+    /// of mirror images ([`TransientSettings::mirror_symmetry`]).
     pub fn from_rest(mech: &Mechanism, settings: TransientSettings) -> Result<Transient> {
         let system = System::new(mech);
         let q = system.rest().clone();
         let v = DVector::zeros(system.coordinates());
-        Transient::from_state(system, settings, q, v)
+        let mirror = if settings.mirror_symmetry {
+            Mirror::find(&system)
+        } else {
+            None
+        };
+        Transient::from_state(system, mirror, settings, q, v)
     }
 
     /// Starts from the configuration `q` (projected onto the constraints) at
@@ -200,7 +223,7 @@ impl Transient {
         check_size(&system, &q, "initial configuration")?;
         let q = project(&system, q)?;
         let v = DVector::zeros(system.coordinates());
-        Transient::from_state(system, settings, q, v)
+        Transient::from_state(system, None, settings, q, v)
     }
 
     /// Starts from the rest configuration with the velocity `v` (m/s, rad/s
@@ -215,11 +238,12 @@ impl Transient {
         let system = System::new(mech);
         check_size(&system, &v, "initial velocity")?;
         let q = system.rest().clone();
-        Transient::from_state(system, settings, q, v)
+        Transient::from_state(system, None, settings, q, v)
     }
 
     fn from_state(
         system: System,
+        mirror: Option<Mirror>,
         settings: TransientSettings,
         q: DVector<f64>,
         v: DVector<f64>,
@@ -248,10 +272,13 @@ impl Transient {
         let beta = 0.25 * (gamma + 0.5).powi(2);
         let n = system.coordinates();
         let m = system.constraints();
-        let symbolic = newton_pattern(&system)?;
-        let beams = system.beam_connectors();
+        let symbolic = newton_pattern(&system, mirror.as_ref())?;
+        let equations = mirror.as_ref().map_or(&system, |mirror| &mirror.system);
+        let beams = equations.beam_connectors();
         let mut axial = vec![0.0; beams];
-        system.axial_forces(&q, &mut axial);
+        equations.axial_forces(&q, &mut axial);
+        let unknowns = mirror.as_ref().map_or(n + m, Mirror::size);
+        let reduced = mirror.as_ref().map_or(0, Mirror::size);
         let mut t = Transient {
             settings,
             alpha_m,
@@ -274,10 +301,13 @@ impl Transient {
             forces: DVector::zeros(n),
             mass_acc: DVector::zeros(n),
             k_t: DMatrix::zeros(n, n),
-            newton: DMatrix::zeros(n + m, n + m),
+            newton: DMatrix::zeros(unknowns, unknowns),
             c_t: DMatrix::zeros(n, n),
-            rhs: DVector::zeros(n + m),
-            delta: DVector::zeros(n + m),
+            rhs: DVector::zeros(unknowns),
+            delta: DVector::zeros(unknowns),
+            delta_q: DVector::zeros(n),
+            reduced_acc: DVector::zeros(reduced),
+            reduced_mass_acc: DVector::zeros(reduced),
             next: NextState::zeros(n, m, beams),
             actuator_work: 0.0,
             dissipated: 0.0,
@@ -287,6 +317,7 @@ impl Transient {
             q,
             v,
             system,
+            mirror,
         };
         t.initial_acceleration()?;
         t.record_powers();
@@ -315,6 +346,21 @@ impl Transient {
             self.a.fill(0.0);
             return Ok(());
         }
+        let singular =
+            || Error::Mechanism("singular constraint Jacobian at the initial state".to_owned());
+        if let Some(mirror) = &self.mirror {
+            // Tᵀ M T z̈ = Tᵀ Q (no joints in a reduced system).
+            let mut b = DVector::zeros(mirror.size());
+            mirror.reduce(self.forces.as_slice(), b.as_mut_slice());
+            let x = mirror.mass.clone().lu().solve(&b).ok_or_else(|| {
+                Error::Mechanism("singular mass matrix at the initial state".to_owned())
+            })?;
+            mirror.expand(x.as_slice(), self.acc.as_mut_slice());
+            self.lambda.fill(0.0);
+            self.a.copy_from(&self.acc);
+            self.previous_acc.copy_from(&self.acc);
+            return Ok(());
+        }
         self.system.constraint_jacobian(&self.q, &mut self.jac);
         let mut a = DMatrix::zeros(n + m, n + m);
         self.system.add_mass(&mut a, 1.0);
@@ -325,8 +371,6 @@ impl Transient {
         b.rows_mut(n, m).copy_from(&g);
         // The iteration matrix's sparse pattern holds the mass's and the
         // Jacobian's: factor there first, densely only where a pivot fails.
-        let singular =
-            || Error::Mechanism("singular constraint Jacobian at the initial state".to_owned());
         let mut x = DVector::zeros(n + m);
         let mut factors =
             Factors::new(&self.symbolic, &a, SparseLu::default()).ok_or_else(singular)?;
@@ -402,7 +446,7 @@ impl Transient {
         let n = self.system.coordinates();
         let m = self.system.constraints();
         self.system.constraint_jacobian(q, &mut self.jac);
-        self.system.tangent_at_axial(
+        equations(&self.system, &self.mirror).tangent_at_axial(
             q,
             lambda,
             axial,
@@ -410,14 +454,22 @@ impl Transient {
             &mut self.k_t,
             &mut self.c_t,
         );
+        let damping = gamma_p / beta_p;
+        let compliance = 1.0 / beta_p;
+        if let Some(mirror) = &self.mirror {
+            // Tᵀ (M + (γ'/β') C + K_t/β') T, the representatives' K_t and C
+            // weighted by their orbits.
+            self.newton.copy_from(&mirror.mass);
+            mirror.add_reduced(&self.k_t, compliance, &mut self.newton);
+            mirror.add_reduced(&self.c_t, damping, &mut self.newton);
+            return;
+        }
         let s = &mut self.newton;
         // K_t/β' + (γ'/β') C into the top left block, column by column over
         // contiguous slices (nalgebra's element iterators cost several times
         // more on a 60 × 60 matrix assembled at every refresh), with 1/β'
         // multiplied rather than divided (a division per entry cost more
         // than the rest of the assembly).
-        let damping = gamma_p / beta_p;
-        let compliance = 1.0 / beta_p;
         if n > 0 {
             let stiffness = self.k_t.as_slice().chunks_exact(n);
             let columns = s.as_mut_slice().chunks_exact_mut(n + m);
@@ -527,7 +579,7 @@ impl Transient {
             // with the rows frozen the iteration still ends on the
             // displacement form's solution, since the mismatch vanishes
             // there. It differs in taking the geometric stiffness from N.
-            self.system.residual_parts(
+            equations(&self.system, &self.mirror).residual_parts(
                 q,
                 v,
                 lambda,
@@ -540,16 +592,29 @@ impl Transient {
                 &mut self.forces,
                 &mut self.phi,
             );
-            self.system.mass_times(acc, &mut self.mass_acc);
             for (row, &mismatch) in self.axial_rows.iter().zip(&self.mismatch) {
-                row.add_to(-mismatch, self.forces.as_mut_slice());
+                row.add_to(-mismatch * row.weight(), self.forces.as_mut_slice());
             }
             let scale = -1.0 / beta_p;
-            for i in 0..n {
-                self.rhs[i] = (self.mass_acc[i] - self.forces[i]) * scale;
-            }
-            for i in 0..m {
-                self.rhs[n + i] = -self.phi[i];
+            if let Some(mirror) = &self.mirror {
+                // Tᵀ (M q̈ − Q) with q̈ = T z̈.
+                for (z, &c) in self.reduced_acc.iter_mut().zip(&mirror.representatives) {
+                    *z = acc[c];
+                }
+                self.reduced_mass_acc
+                    .gemv(1.0, &mirror.mass, &self.reduced_acc, 0.0);
+                mirror.reduce(self.forces.as_slice(), self.rhs.as_mut_slice());
+                for (r, &ma) in self.rhs.iter_mut().zip(&self.reduced_mass_acc) {
+                    *r = (ma - *r) * scale;
+                }
+            } else {
+                self.system.mass_times(acc, &mut self.mass_acc);
+                for i in 0..n {
+                    self.rhs[i] = (self.mass_acc[i] - self.forces[i]) * scale;
+                }
+                for i in 0..m {
+                    self.rhs[n + i] = -self.phi[i];
+                }
             }
             let solved = match &mut self.lu {
                 Some(factors) => factors.solve(&self.symbolic, &self.rhs, &mut self.delta),
@@ -558,13 +623,16 @@ impl Transient {
             if !solved {
                 return Err(Error::Solver("Newton step failed".to_owned()));
             }
-            let delta = &self.delta;
-            if !delta.iter().all(|d| d.is_finite()) {
+            if !self.delta.iter().all(|d| d.is_finite()) {
                 return Err(Error::Solver(format!(
                     "non-finite Newton step at t = {t_next:.6} s"
                 )));
             }
-            let dq = delta.rows(0, n);
+            match &self.mirror {
+                Some(mirror) => mirror.expand(self.delta.as_slice(), self.delta_q.as_mut_slice()),
+                None => self.delta_q.copy_from(&self.delta.rows(0, n)),
+            }
+            let dq = &self.delta_q;
             // ΔN = (EA/L₀)(g Δq) + (EA/L₀) e − N; the elongations' mismatch
             // (m) is held to the increments' tolerance.
             let mut stretch = 0.0_f64;
@@ -574,10 +642,12 @@ impl Transient {
                 *n_k += mismatch + row.stiffness() * row.dot(dq.as_slice());
                 stretch = stretch.max((mismatch / row.stiffness()).abs());
             }
-            *q += &dq;
-            v.axpy(gamma_p, &dq, 1.0);
-            acc.axpy(beta_p, &dq, 1.0);
-            lambda.axpy(beta_p, &delta.rows(n, m), 1.0);
+            *q += dq;
+            v.axpy(gamma_p, dq, 1.0);
+            acc.axpy(beta_p, dq, 1.0);
+            if m > 0 {
+                lambda.axpy(beta_p, &self.delta.rows(n, m), 1.0);
+            }
             let size = dq.amax();
             // The error left after this increment, from the contraction
             // rate θ of the last two under the same matrix: θ/(1 − θ) |Δq|
@@ -663,6 +733,14 @@ impl Transient {
         &self.q
     }
 
+    /// How many coordinates Newton's iteration solves for where the run
+    /// uses the mechanism's mirror symmetry (one body of each set of mirror
+    /// images, less those the symmetry holds at rest); `None` where it
+    /// integrates every body.
+    pub fn mirror_coordinates(&self) -> Option<usize> {
+        self.mirror.as_ref().map(Mirror::size)
+    }
+
     /// The assembled equations.
     pub fn system(&self) -> &System {
         &self.system
@@ -670,7 +748,10 @@ impl Transient {
 
     /// Kinetic plus potential energy, J.
     pub fn energy(&self) -> f64 {
-        self.system.kinetic_energy(&self.v) + self.system.potential_energy(&self.q)
+        // The representatives' elastic energy, weighted by their orbits, is
+        // the whole system's on a symmetric motion.
+        let elastic = equations(&self.system, &self.mirror).potential_energy(&self.q);
+        self.system.kinetic_energy(&self.v) + elastic
     }
 
     /// Work done by the actuator since the start, J (trapezoidal rule on
@@ -730,7 +811,7 @@ impl Factors {
 /// from the matrix at a generic configuration (every body turned a little,
 /// every multiplier nonzero) so that no structural nonzero is zero by
 /// accident.
-fn newton_pattern(system: &System) -> Result<Symbolic> {
+fn newton_pattern(system: &System, mirror: Option<&Mirror>) -> Result<Symbolic> {
     let n = system.coordinates();
     let m = system.constraints();
     let mut q = system.rest().clone();
@@ -755,8 +836,31 @@ fn newton_pattern(system: &System) -> Result<Symbolic> {
     }
     s.view_mut((0, n), (n, m)).copy_from(&jac.transpose());
     s.view_mut((n, 0), (m, n)).copy_from(&jac);
-    Symbolic::new(&s, &system.newton_order())
-        .ok_or_else(|| Error::Solver("bad elimination order".to_owned()))
+    let bad = || Error::Solver("bad elimination order".to_owned());
+    match mirror {
+        // The reduced matrix's pattern: Tᵀ |S| |T|, so that nothing
+        // cancels, in the order of the representatives' bodies.
+        Some(mirror) => {
+            let r = mirror.size();
+            let mut reduced = DMatrix::zeros(r, r);
+            for (a, ca) in mirror.coordinates.iter().enumerate() {
+                for (b, cb) in mirror.coordinates.iter().enumerate() {
+                    if let (Some((i, _)), Some((j, _))) = (ca, cb) {
+                        reduced[(*i, *j)] += s[(a, b)].abs();
+                    }
+                }
+            }
+            let order: Vec<usize> = (0..r).collect();
+            Symbolic::new(&reduced, &order).ok_or_else(bad)
+        }
+        None => Symbolic::new(&s, &system.newton_order()).ok_or_else(bad),
+    }
+}
+
+/// The equations Newton's iteration evaluates: the representatives' where
+/// the run uses the mechanism's mirror symmetry.
+fn equations<'a>(system: &'a System, mirror: &'a Option<Mirror>) -> &'a System {
+    mirror.as_ref().map_or(system, |mirror| &mirror.system)
 }
 
 /// Gauss–Newton projection of q onto Φ(q) = 0 along Φ_qᵀ.

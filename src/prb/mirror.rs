@@ -1,0 +1,350 @@
+//! Mirror symmetry of a mechanism, for integrating a symmetric motion on
+//! one of each set of mirror images (docs/model.md §5).
+//!
+//! A mechanism that is its own image in the ring's vertical axis (x ↦ −x),
+//! its horizontal axis (y ↦ −y) or both, driven by the actuator across its
+//! vertical diameter, keeps that symmetry in a start-up from rest: every
+//! body moves as the mirror image of its partner, and a body on an axis
+//! moves along it without turning. The motion is then that of one
+//! representative of each set of mirror images (its orbit), and its
+//! equations are those of the whole mechanism projected onto the symmetric
+//! displacements q = q₀ + T z: Tᵀ M T z̈ = Tᵀ Q(q₀ + T z). Since a mirror
+//! image's forces are the mirror image of its partner's, Tᵀ Q sums only one
+//! element of each orbit, weighted by the orbit's size
+//! ([`System::representatives`]).
+//!
+//! Symmetry is established, never assumed: bodies are paired by their
+//! centres and masses, elements by the bodies they join, and every pairing
+//! is then checked on the equations themselves, at a displacement and a
+//! velocity of no symmetry: each element's forces at the mirrored state
+//! must be the mirror image of its partner's, and so must the mass matrix's
+//! product and the whole system's forces.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::system::{Element, System};
+
+/// The sign each of a body's displacements (x, y, φ) takes in a mirror
+/// image: in the vertical axis (x ↦ −x, a turn reversed), in the horizontal
+/// axis (y ↦ −y, a turn reversed).
+const MIRROR_SIGNS: [[f64; 3]; 2] = [[-1.0, 1.0, -1.0], [1.0, -1.0, -1.0]];
+
+/// Relative tolerance of the pairings: positions as a share of the
+/// mechanism's size, masses, and forces as a share of the largest.
+const TOLERANCE: f64 = 1e-9;
+
+/// A mirror image of a system's coordinates: the body each body maps to,
+/// and the signs of its (x, y, φ).
+#[derive(Debug, Clone)]
+struct Image {
+    bodies: Vec<usize>,
+    signs: [f64; 3],
+}
+
+impl Image {
+    fn identity(bodies: usize) -> Image {
+        Image {
+            bodies: (0..bodies).collect(),
+            signs: [1.0; 3],
+        }
+    }
+
+    /// This image after `other`.
+    fn after(&self, other: &Image) -> Image {
+        Image {
+            bodies: other.bodies.iter().map(|&b| self.bodies[b]).collect(),
+            signs: std::array::from_fn(|c| self.signs[c] * other.signs[c]),
+        }
+    }
+
+    /// The image P u of a displacement (or velocity, or force) `u`.
+    fn apply(&self, u: &DVector<f64>) -> DVector<f64> {
+        let mut out = DVector::zeros(u.len());
+        for (b, &image) in self.bodies.iter().enumerate() {
+            for c in 0..3 {
+                out[3 * image + c] = self.signs[c] * u[3 * b + c];
+            }
+        }
+        out
+    }
+
+    fn body(&self, body: Option<usize>) -> Option<usize> {
+        body.map(|b| self.bodies[b])
+    }
+}
+
+/// A mirror-symmetric system reduced to one representative of each orbit.
+pub(crate) struct Mirror {
+    /// The representatives of the element orbits, each weighted by its
+    /// orbit's size.
+    pub system: System,
+    /// Per coordinate of the whole system: the reduced coordinate it
+    /// follows and its sign, or `None` where the symmetry holds it at rest
+    /// (a body on an axis moving across it or turning).
+    pub coordinates: Vec<Option<(usize, f64)>>,
+    /// Per reduced coordinate: the coordinate of the whole system it is.
+    pub representatives: Vec<usize>,
+    /// The coordinates the representatives' forces act on that follow a
+    /// reduced coordinate: (coordinate, reduced coordinate, sign). Their
+    /// tangent is zero elsewhere.
+    touched: Vec<(usize, usize, f64)>,
+    /// Tᵀ M T (kg, kg m, kg m²).
+    pub mass: DMatrix<f64>,
+}
+
+impl Mirror {
+    /// The reduction of `system` by the mirror images it is its own image
+    /// in, or `None` where it has none (or joints, whose constraints are not
+    /// reduced).
+    pub(crate) fn find(system: &System) -> Option<Mirror> {
+        if system.constraints() > 0 {
+            return None;
+        }
+        let n = system.coordinates();
+        let bodies = n / 3;
+        let elements = system.elements();
+        // Each mirror the system is its own image in, with each element's
+        // partner there.
+        let (images, partners): (Vec<Image>, Vec<Vec<usize>>) = MIRROR_SIGNS
+            .iter()
+            .filter_map(|&signs| {
+                let image = mirror_image(system, signs)?;
+                let partners = element_partners(system, &elements, &image)?;
+                Some((image, partners))
+            })
+            .unzip();
+        let mut group = vec![Image::identity(bodies)];
+        for image in &images {
+            let composed: Vec<Image> = group.iter().map(|g| image.after(g)).collect();
+            group.extend(composed);
+        }
+        if group.len() == 1 {
+            return None;
+        }
+        // Body orbits: each body's representative is the lowest index among
+        // its images, and the representative's displacements are free where
+        // every image that leaves it in place keeps their sign.
+        let mut coordinates = vec![None; n];
+        let mut representatives = Vec::new();
+        for b in 0..bodies {
+            let rep = group.iter().map(|g| g.bodies[b]).min().unwrap_or(b);
+            if rep != b {
+                continue;
+            }
+            for c in 0..3 {
+                let free = group
+                    .iter()
+                    .filter(|g| g.bodies[b] == b)
+                    .all(|g| g.signs[c] > 0.0);
+                if free {
+                    coordinates[3 * b + c] = Some((representatives.len(), 1.0));
+                    representatives.push(3 * b + c);
+                }
+            }
+        }
+        for b in 0..bodies {
+            // The image g that carries b's representative to b.
+            let (g, rep) = group.iter().find_map(|g| {
+                let rep = g.bodies.iter().position(|&image| image == b)?;
+                (group.iter().map(|h| h.bodies[rep]).min() == Some(rep)).then_some((g, rep))
+            })?;
+            if rep == b {
+                continue;
+            }
+            for c in 0..3 {
+                coordinates[3 * b + c] =
+                    coordinates[3 * rep + c].map(|(j, _): (usize, f64)| (j, g.signs[c]));
+            }
+        }
+        // Element orbits, each represented by its lowest index.
+        let mut weighted = Vec::new();
+        for (i, &element) in elements.iter().enumerate() {
+            let mut orbit = vec![i];
+            let mut k = 0;
+            while k < orbit.len() {
+                for partner in &partners {
+                    let image = partner[orbit[k]];
+                    if !orbit.contains(&image) {
+                        orbit.push(image);
+                    }
+                }
+                k += 1;
+            }
+            if orbit.iter().min() == Some(&i) {
+                weighted.push((element, orbit.len() as f64));
+            }
+        }
+        let full_mass = system.mass_matrix();
+        let r = representatives.len();
+        let mut mass = DMatrix::zeros(r, r);
+        for (a, &ca) in coordinates.iter().enumerate() {
+            let Some((i, si)) = ca else { continue };
+            for (b, &cb) in coordinates.iter().enumerate() {
+                let Some((j, sj)) = cb else { continue };
+                mass[(i, j)] += si * sj * full_mass[(a, b)];
+            }
+        }
+        let mut acted_on = vec![false; bodies];
+        for (element, _) in &weighted {
+            for body in system.element_bodies(*element).into_iter().flatten() {
+                acted_on[body] = true;
+            }
+        }
+        let touched = coordinates
+            .iter()
+            .enumerate()
+            .filter(|(a, _)| acted_on[a / 3])
+            .filter_map(|(a, c)| c.map(|(j, sign)| (a, j, sign)))
+            .collect();
+        Some(Mirror {
+            system: system.representatives(&weighted),
+            coordinates,
+            representatives,
+            touched,
+            mass,
+        })
+    }
+
+    /// Number of reduced coordinates.
+    pub(crate) fn size(&self) -> usize {
+        self.representatives.len()
+    }
+
+    /// Tᵀ `full`: a force on the whole system's coordinates as one on the
+    /// reduced, into `out`.
+    pub(crate) fn reduce(&self, full: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
+        for (f, c) in full.iter().zip(&self.coordinates) {
+            if let Some((j, sign)) = c {
+                out[*j] += sign * f;
+            }
+        }
+    }
+
+    /// T `reduced`: a reduced displacement as the whole system's, into `out`.
+    pub(crate) fn expand(&self, reduced: &[f64], out: &mut [f64]) {
+        for (o, c) in out.iter_mut().zip(&self.coordinates) {
+            *o = c.map_or(0.0, |(j, sign)| sign * reduced[j]);
+        }
+    }
+
+    /// Tᵀ `full` T of a square matrix on the whole system's coordinates
+    /// that is zero but on the coordinates the representatives act on (their
+    /// tangent stiffness or damping), added into `out` times `scale`.
+    pub(crate) fn add_reduced(&self, full: &DMatrix<f64>, scale: f64, out: &mut DMatrix<f64>) {
+        for &(b, j, sj) in &self.touched {
+            let column = full.column(b);
+            for &(a, i, si) in &self.touched {
+                out[(i, j)] += scale * si * sj * column[a];
+            }
+        }
+    }
+}
+
+/// The mirror image with `signs` of `system`'s bodies, where the system is
+/// its own image there: each body paired with the one at its mirrored
+/// centre with its masses, the mirrored rest configuration the rest
+/// configuration, and the mass matrix and the whole system's forces
+/// mirrored (checked at a state of no symmetry).
+fn mirror_image(system: &System, signs: [f64; 3]) -> Option<Image> {
+    let n = system.coordinates();
+    let bodies = n / 3;
+    let rest = system.rest();
+    let mass = system.mass_matrix();
+    let size = rest.amax().max(f64::MIN_POSITIVE);
+    let same = |a: f64, b: f64, scale: f64| (a - b).abs() <= TOLERANCE * scale;
+    let mut images = Vec::with_capacity(bodies);
+    for b in 0..bodies {
+        let centre = [signs[0] * rest[3 * b], signs[1] * rest[3 * b + 1]];
+        let matches: Vec<usize> = (0..bodies)
+            .filter(|&p| {
+                same(rest[3 * p], centre[0], size)
+                    && same(rest[3 * p + 1], centre[1], size)
+                    && (0..3).all(|c| {
+                        let (m, mp) = (mass[(3 * b + c, 3 * b + c)], mass[(3 * p + c, 3 * p + c)]);
+                        same(m, mp, m.abs().max(mp.abs()))
+                    })
+            })
+            .collect();
+        match matches.as_slice() {
+            [p] => images.push(*p),
+            _ => return None,
+        }
+    }
+    if (0..bodies).any(|b| images[images[b]] != b) {
+        return None;
+    }
+    let image = Image {
+        bodies: images,
+        signs,
+    };
+    let (u, v) = probe_state(n);
+    let close = |a: &DVector<f64>, b: &DVector<f64>| {
+        let scale = a.amax().max(b.amax());
+        (a - b).amax() <= TOLERANCE * scale
+    };
+    if !close(&(&mass * image.apply(&u)), &image.apply(&(&mass * &u))) {
+        return None;
+    }
+    let (q, q_image) = (rest + &u, rest + image.apply(&u));
+    let v_image = image.apply(&v);
+    let mut f = DVector::zeros(n);
+    let mut f_image = DVector::zeros(n);
+    system.forces(&q, &v, PROBE_TIME, PROBE_HZ, &mut f);
+    system.forces(&q_image, &v_image, PROBE_TIME, PROBE_HZ, &mut f_image);
+    close(&f_image, &image.apply(&f)).then_some(image)
+}
+
+/// The instant and drive frequency of the checks' states: a drive force
+/// neither zero nor at its peak.
+const PROBE_TIME: f64 = 0.2;
+const PROBE_HZ: f64 = 1.0;
+
+/// A displacement and a velocity with no symmetry, of the size of a start-up's
+/// motion (m, rad; m/s, rad/s).
+fn probe_state(n: usize) -> (DVector<f64>, DVector<f64>) {
+    let wave = |i: usize, k: f64| (k * (i as f64 + 1.0)).sin();
+    let size = |i: usize, turn: f64, shift: f64| if i % 3 == 2 { turn } else { shift };
+    let u = DVector::from_fn(n, |i, _| size(i, 0.05, 1e-4) * wave(i, 0.77));
+    let v = DVector::from_fn(n, |i, _| size(i, 5.0, 0.01) * wave(i, 1.31));
+    (u, v)
+}
+
+/// Each element's partner in `image`: the element of its kind on the
+/// mirrored bodies whose forces at the mirrored state are the mirror image
+/// of its own. `None` where one has no partner or two share one.
+fn element_partners(system: &System, elements: &[Element], image: &Image) -> Option<Vec<usize>> {
+    let n = system.coordinates();
+    let (u, v) = probe_state(n);
+    let rest = system.rest();
+    let (q, q_image) = (rest + &u, rest + image.apply(&u));
+    let v_image = image.apply(&v);
+    let at = (PROBE_TIME, PROBE_HZ);
+    let forces = |element: Element, q: &DVector<f64>, v: &DVector<f64>| {
+        let mut f = DVector::zeros(n);
+        system.element_forces(element, q, v, at, &mut f);
+        f
+    };
+    let kind = |e: &Element| std::mem::discriminant(e);
+    let mut partners = Vec::with_capacity(elements.len());
+    for element in elements {
+        let [a, b] = system.element_bodies(*element);
+        let mirrored = [image.body(a), image.body(b)];
+        let own = image.apply(&forces(*element, &q, &v));
+        let scale = own.amax();
+        let partner = elements.iter().position(|candidate| {
+            let bodies = system.element_bodies(*candidate);
+            kind(candidate) == kind(element)
+                && (bodies == mirrored || bodies == [mirrored[1], mirrored[0]])
+                && (forces(*candidate, &q_image, &v_image) - &own).amax() <= TOLERANCE * scale
+        })?;
+        partners.push(partner);
+    }
+    let mut seen = vec![false; elements.len()];
+    for &p in &partners {
+        if std::mem::replace(&mut seen[p], true) {
+            return None;
+        }
+    }
+    Some(partners)
+}
