@@ -19,7 +19,7 @@ fn start_up(design: &Design, duration: f64, mirror: bool) -> (Vec<TransientSampl
         ..TransientSettings::new(lin.drive_hz().unwrap(), 48)
     };
     let mut run = Transient::from_rest(&lin.mechanism, settings).unwrap();
-    let coordinates = run.mirror_coordinates();
+    let coordinates = run.mirror_coordinates().unwrap();
     (run.run(duration).unwrap(), coordinates)
 }
 
@@ -66,9 +66,9 @@ fn the_presets_symmetry_leaves_the_coordinates_counted_by_hand() {
         let d = preset(name).unwrap();
         let lin = Linearised::new(&d).unwrap();
         let settings = TransientSettings::new(lin.drive_hz().unwrap(), 48);
-        let run = Transient::from_rest(&lin.mechanism, settings).unwrap();
+        let mut run = Transient::from_rest(&lin.mechanism, settings).unwrap();
         assert_eq!(run.configuration().len(), whole, "{name}");
-        assert_eq!(run.mirror_coordinates(), Some(reduced), "{name}");
+        assert_eq!(run.mirror_coordinates().unwrap(), Some(reduced), "{name}");
     }
 }
 

@@ -105,13 +105,10 @@ impl Mirror {
         let elements = system.elements();
         // Each mirror the system is its own image in, with each element's
         // partner there.
+        let probe = Probe::new(system, &elements);
         let (images, partners): (Vec<Image>, Vec<Vec<usize>>) = MIRROR_SIGNS
             .iter()
-            .filter_map(|&signs| {
-                let image = mirror_image(system, signs)?;
-                let partners = element_partners(system, &elements, &image)?;
-                Some((image, partners))
-            })
+            .filter_map(|&signs| mirror_image(system, &elements, &probe, signs))
             .unzip();
         let mut group = vec![Image::identity(bodies)];
         for image in &images {
@@ -174,7 +171,7 @@ impl Mirror {
                 weighted.push((element, orbit.len() as f64));
             }
         }
-        let full_mass = system.mass_matrix();
+        let full_mass = &probe.mass;
         let r = representatives.len();
         let mut mass = DMatrix::zeros(r, r);
         for (a, &ca) in coordinates.iter().enumerate() {
@@ -241,33 +238,106 @@ impl Mirror {
     }
 }
 
-/// The mirror image with `signs` of `system`'s bodies, where the system is
-/// its own image there: each body paired with the one at its mirrored
-/// centre with its masses, the mirrored rest configuration the rest
-/// configuration, and the mass matrix and the whole system's forces
-/// mirrored (checked at a state of no symmetry).
-fn mirror_image(system: &System, signs: [f64; 3]) -> Option<Image> {
+/// The state the pairings are checked at, with what the system does there.
+struct Probe {
+    mass: DMatrix<f64>,
+    /// A displacement and a velocity of no symmetry (m, rad; m/s, rad/s).
+    u: DVector<f64>,
+    v: DVector<f64>,
+    /// The whole system's forces at q₀ + u, v, and each element's.
+    forces: DVector<f64>,
+    element_forces: Vec<DVector<f64>>,
+}
+
+/// The instant and drive frequency of the checks' states: a drive force
+/// neither zero nor at its peak.
+const PROBE_AT: (f64, f64) = (0.2, 1.0);
+
+impl Probe {
+    fn new(system: &System, elements: &[Element]) -> Probe {
+        let n = system.coordinates();
+        // Of the size of a start-up's motion.
+        let wave = |i: usize, k: f64| (k * (i as f64 + 1.0)).sin();
+        let size = |i: usize, turn: f64, shift: f64| if i % 3 == 2 { turn } else { shift };
+        let u = DVector::from_fn(n, |i, _| size(i, 0.05, 1e-4) * wave(i, 0.77));
+        let v = DVector::from_fn(n, |i, _| size(i, 5.0, 0.01) * wave(i, 1.31));
+        let q = system.rest() + &u;
+        let (forces, element_forces) = evaluate(system, elements, &q, &v);
+        Probe {
+            mass: system.mass_matrix(),
+            u,
+            v,
+            forces,
+            element_forces,
+        }
+    }
+}
+
+/// The whole system's forces at (q, q̇) and each element's (N, N m).
+fn evaluate(
+    system: &System,
+    elements: &[Element],
+    q: &DVector<f64>,
+    v: &DVector<f64>,
+) -> (DVector<f64>, Vec<DVector<f64>>) {
+    let n = system.coordinates();
+    let (t, drive_hz) = PROBE_AT;
+    let mut forces = DVector::zeros(n);
+    system.forces(q, v, t, drive_hz, &mut forces);
+    let each = elements
+        .iter()
+        .map(|&element| {
+            let mut f = DVector::zeros(n);
+            system.element_forces(element, q, v, PROBE_AT, &mut f);
+            f
+        })
+        .collect();
+    (forces, each)
+}
+
+/// Whether `a` and `b` agree to [`TOLERANCE`] of the larger.
+fn close(a: &DVector<f64>, b: &DVector<f64>) -> bool {
+    let scale = a.amax().max(b.amax());
+    (a - b).amax() <= TOLERANCE * scale
+}
+
+/// The mirror image with `signs` of `system`, where the system is its own
+/// image there, with each element's partner in it: each body paired with
+/// the one at its mirrored centre with its masses, each element with the
+/// one of its kind on the mirrored bodies that acts with the mirror image
+/// of its forces, and the mass matrix and the whole system's forces
+/// mirrored, all at the `probe`'s state of no symmetry.
+fn mirror_image(
+    system: &System,
+    elements: &[Element],
+    probe: &Probe,
+    signs: [f64; 3],
+) -> Option<(Image, Vec<usize>)> {
     let n = system.coordinates();
     let bodies = n / 3;
-    let rest = system.rest();
-    let mass = system.mass_matrix();
-    let size = rest.amax().max(f64::MIN_POSITIVE);
+    let rest = system.rest().as_slice();
+    let mass = &probe.mass;
+    let diagonal = mass.diagonal();
+    let size = system.rest().amax().max(f64::MIN_POSITIVE);
     let same = |a: f64, b: f64, scale: f64| (a - b).abs() <= TOLERANCE * scale;
+    let centres: Vec<&[f64]> = rest.chunks_exact(3).collect();
+    let masses: Vec<&[f64]> = diagonal.as_slice().chunks_exact(3).collect();
     let mut images = Vec::with_capacity(bodies);
-    for b in 0..bodies {
-        let centre = [signs[0] * rest[3 * b], signs[1] * rest[3 * b + 1]];
-        let matches: Vec<usize> = (0..bodies)
-            .filter(|&p| {
-                same(rest[3 * p], centre[0], size)
-                    && same(rest[3 * p + 1], centre[1], size)
-                    && (0..3).all(|c| {
-                        let (m, mp) = (mass[(3 * b + c, 3 * b + c)], mass[(3 * p + c, 3 * p + c)]);
-                        same(m, mp, m.abs().max(mp.abs()))
-                    })
-            })
-            .collect();
-        match matches.as_slice() {
-            [p] => images.push(*p),
+    for (centre, masses_b) in centres.iter().zip(&masses) {
+        let image = [signs[0] * centre[0], signs[1] * centre[1]];
+        let mut matches = centres
+            .iter()
+            .zip(&masses)
+            .enumerate()
+            .filter(|(_, (c, m))| {
+                same(c[0], image[0], size)
+                    && same(c[1], image[1], size)
+                    && m.iter()
+                        .zip(masses_b.iter())
+                        .all(|(&m, &mb)| same(m, mb, m.abs().max(mb.abs())))
+            });
+        match (matches.next(), matches.next()) {
+            (Some((p, _)), None) => images.push(p),
             _ => return None,
         }
     }
@@ -278,73 +348,38 @@ fn mirror_image(system: &System, signs: [f64; 3]) -> Option<Image> {
         bodies: images,
         signs,
     };
-    let (u, v) = probe_state(n);
-    let close = |a: &DVector<f64>, b: &DVector<f64>| {
-        let scale = a.amax().max(b.amax());
-        (a - b).amax() <= TOLERANCE * scale
-    };
-    if !close(&(&mass * image.apply(&u)), &image.apply(&(&mass * &u))) {
+    if !close(
+        &(mass * image.apply(&probe.u)),
+        &image.apply(&(mass * &probe.u)),
+    ) {
         return None;
     }
-    let (q, q_image) = (rest + &u, rest + image.apply(&u));
-    let v_image = image.apply(&v);
-    let mut f = DVector::zeros(n);
-    let mut f_image = DVector::zeros(n);
-    system.forces(&q, &v, PROBE_TIME, PROBE_HZ, &mut f);
-    system.forces(&q_image, &v_image, PROBE_TIME, PROBE_HZ, &mut f_image);
-    close(&f_image, &image.apply(&f)).then_some(image)
-}
-
-/// The instant and drive frequency of the checks' states: a drive force
-/// neither zero nor at its peak.
-const PROBE_TIME: f64 = 0.2;
-const PROBE_HZ: f64 = 1.0;
-
-/// A displacement and a velocity with no symmetry, of the size of a start-up's
-/// motion (m, rad; m/s, rad/s).
-fn probe_state(n: usize) -> (DVector<f64>, DVector<f64>) {
-    let wave = |i: usize, k: f64| (k * (i as f64 + 1.0)).sin();
-    let size = |i: usize, turn: f64, shift: f64| if i % 3 == 2 { turn } else { shift };
-    let u = DVector::from_fn(n, |i, _| size(i, 0.05, 1e-4) * wave(i, 0.77));
-    let v = DVector::from_fn(n, |i, _| size(i, 5.0, 0.01) * wave(i, 1.31));
-    (u, v)
-}
-
-/// Each element's partner in `image`: the element of its kind on the
-/// mirrored bodies whose forces at the mirrored state are the mirror image
-/// of its own. `None` where one has no partner or two share one.
-fn element_partners(system: &System, elements: &[Element], image: &Image) -> Option<Vec<usize>> {
-    let n = system.coordinates();
-    let (u, v) = probe_state(n);
-    let rest = system.rest();
-    let (q, q_image) = (rest + &u, rest + image.apply(&u));
-    let v_image = image.apply(&v);
-    let at = (PROBE_TIME, PROBE_HZ);
-    let forces = |element: Element, q: &DVector<f64>, v: &DVector<f64>| {
-        let mut f = DVector::zeros(n);
-        system.element_forces(element, q, v, at, &mut f);
-        f
-    };
+    let q_image = system.rest() + image.apply(&probe.u);
+    let (forces, element_forces) = evaluate(system, elements, &q_image, &image.apply(&probe.v));
+    if !close(&forces, &image.apply(&probe.forces)) {
+        return None;
+    }
+    // Each element's partner, the only one it may have.
     let kind = |e: &Element| std::mem::discriminant(e);
     let mut partners = Vec::with_capacity(elements.len());
-    for element in elements {
+    let mut taken = vec![false; elements.len()];
+    for (element, own) in elements.iter().zip(&probe.element_forces) {
         let [a, b] = system.element_bodies(*element);
         let mirrored = [image.body(a), image.body(b)];
-        let own = image.apply(&forces(*element, &q, &v));
-        let scale = own.amax();
-        let partner = elements.iter().position(|candidate| {
-            let bodies = system.element_bodies(*candidate);
-            kind(candidate) == kind(element)
-                && (bodies == mirrored || bodies == [mirrored[1], mirrored[0]])
-                && (forces(*candidate, &q_image, &v_image) - &own).amax() <= TOLERANCE * scale
-        })?;
-        partners.push(partner);
-    }
-    let mut seen = vec![false; elements.len()];
-    for &p in &partners {
-        if std::mem::replace(&mut seen[p], true) {
+        let own = image.apply(own);
+        let partner = elements
+            .iter()
+            .zip(&element_forces)
+            .position(|(candidate, f)| {
+                let bodies = system.element_bodies(*candidate);
+                kind(candidate) == kind(element)
+                    && (bodies == mirrored || bodies == [mirrored[1], mirrored[0]])
+                    && (f - &own).amax() <= TOLERANCE * own.amax()
+            })?;
+        if std::mem::replace(&mut taken[partner], true) {
             return None;
         }
+        partners.push(partner);
     }
-    Some(partners)
+    Some((image, partners))
 }

@@ -110,6 +110,8 @@ pub struct Transient {
     /// unknowns are then the reduced coordinates, and the equations those
     /// of the representatives (q, q̇, q̈ stay whole and symmetric).
     mirror: Option<Mirror>,
+    /// Whether to look for the mirror symmetry (a run from rest).
+    seek_mirror: bool,
     settings: TransientSettings,
     alpha_m: f64,
     alpha_f: f64,
@@ -131,7 +133,9 @@ pub struct Transient {
     axial_rows: Vec<AxialRow>,
     /// Work space: each beam connector's (EA/L₀) e(q) − N, N.
     mismatch: Vec<f64>,
-    symbolic: Symbolic,
+    /// The Newton matrix's pattern; with the mirror symmetry and the work
+    /// space, prepared on the first step ([`Transient::prepare`]).
+    symbolic: Option<Symbolic>,
     last_iterations: usize,
     // Work space.
     phi: DVector<f64>,
@@ -204,12 +208,7 @@ impl Transient {
         let system = System::new(mech);
         let q = system.rest().clone();
         let v = DVector::zeros(system.coordinates());
-        let mirror = if settings.mirror_symmetry {
-            Mirror::find(&system)
-        } else {
-            None
-        };
-        Transient::from_state(system, mirror, settings, q, v)
+        Transient::from_state(system, settings.mirror_symmetry, settings, q, v)
     }
 
     /// Starts from the configuration `q` (projected onto the constraints) at
@@ -223,7 +222,7 @@ impl Transient {
         check_size(&system, &q, "initial configuration")?;
         let q = project(&system, q)?;
         let v = DVector::zeros(system.coordinates());
-        Transient::from_state(system, None, settings, q, v)
+        Transient::from_state(system, false, settings, q, v)
     }
 
     /// Starts from the rest configuration with the velocity `v` (m/s, rad/s
@@ -238,12 +237,12 @@ impl Transient {
         let system = System::new(mech);
         check_size(&system, &v, "initial velocity")?;
         let q = system.rest().clone();
-        Transient::from_state(system, None, settings, q, v)
+        Transient::from_state(system, false, settings, q, v)
     }
 
     fn from_state(
         system: System,
-        mirror: Option<Mirror>,
+        seek_mirror: bool,
         settings: TransientSettings,
         q: DVector<f64>,
         v: DVector<f64>,
@@ -272,13 +271,6 @@ impl Transient {
         let beta = 0.25 * (gamma + 0.5).powi(2);
         let n = system.coordinates();
         let m = system.constraints();
-        let symbolic = newton_pattern(&system, mirror.as_ref())?;
-        let equations = mirror.as_ref().map_or(&system, |mirror| &mirror.system);
-        let beams = equations.beam_connectors();
-        let mut axial = vec![0.0; beams];
-        equations.axial_forces(&q, &mut axial);
-        let unknowns = mirror.as_ref().map_or(n + m, Mirror::size);
-        let reduced = mirror.as_ref().map_or(0, Mirror::size);
         let mut t = Transient {
             settings,
             alpha_m,
@@ -290,25 +282,25 @@ impl Transient {
             previous_acc: DVector::zeros(n),
             a: DVector::zeros(n),
             lambda: DVector::zeros(m),
-            axial,
+            axial: Vec::new(),
             lu: None,
-            axial_rows: vec![AxialRow::default(); beams],
-            mismatch: vec![0.0; beams],
-            symbolic,
+            axial_rows: Vec::new(),
+            mismatch: Vec::new(),
+            symbolic: None,
             last_iterations: 0,
             phi: DVector::zeros(m),
             jac: DMatrix::zeros(m, n),
             forces: DVector::zeros(n),
             mass_acc: DVector::zeros(n),
             k_t: DMatrix::zeros(n, n),
-            newton: DMatrix::zeros(unknowns, unknowns),
+            newton: DMatrix::zeros(0, 0),
             c_t: DMatrix::zeros(n, n),
-            rhs: DVector::zeros(unknowns),
-            delta: DVector::zeros(unknowns),
+            rhs: DVector::zeros(0),
+            delta: DVector::zeros(0),
             delta_q: DVector::zeros(n),
-            reduced_acc: DVector::zeros(reduced),
-            reduced_mass_acc: DVector::zeros(reduced),
-            next: NextState::zeros(n, m, beams),
+            reduced_acc: DVector::zeros(0),
+            reduced_mass_acc: DVector::zeros(0),
+            next: NextState::zeros(n, m, 0),
             actuator_work: 0.0,
             dissipated: 0.0,
             last_actuator_power: 0.0,
@@ -317,11 +309,50 @@ impl Transient {
             q,
             v,
             system,
-            mirror,
+            mirror: None,
+            seek_mirror,
         };
-        t.initial_acceleration()?;
         t.record_powers();
         Ok(t)
+    }
+
+    /// Finds the mirror symmetry (for a run from rest that may use it) and
+    /// the Newton matrix's pattern, sizes the work space, and takes the beam
+    /// connectors' axial forces and the consistent acceleration at the
+    /// initial state: on the first step, so that a run built and not yet
+    /// stepped costs little (the app's re-solve builds one at every drag).
+    /// An initial state that cannot start is refused there.
+    fn prepare(&mut self) -> Result<()> {
+        if self.symbolic.is_some() {
+            return Ok(());
+        }
+        let mirror = if self.seek_mirror {
+            Mirror::find(&self.system)
+        } else {
+            None
+        };
+        let symbolic = newton_pattern(&self.system, mirror.as_ref())?;
+        let n = self.system.coordinates();
+        let m = self.system.constraints();
+        let equations = mirror
+            .as_ref()
+            .map_or(&self.system, |mirror| &mirror.system);
+        let beams = equations.beam_connectors();
+        self.axial = vec![0.0; beams];
+        equations.axial_forces(&self.q, &mut self.axial);
+        self.axial_rows = vec![AxialRow::default(); beams];
+        self.mismatch = vec![0.0; beams];
+        self.next = NextState::zeros(n, m, beams);
+        let unknowns = mirror.as_ref().map_or(n + m, Mirror::size);
+        let reduced = mirror.as_ref().map_or(0, Mirror::size);
+        self.newton = DMatrix::zeros(unknowns, unknowns);
+        self.rhs = DVector::zeros(unknowns);
+        self.delta = DVector::zeros(unknowns);
+        self.reduced_acc = DVector::zeros(reduced);
+        self.reduced_mass_acc = DVector::zeros(reduced);
+        self.mirror = mirror;
+        self.symbolic = Some(symbolic);
+        self.initial_acceleration()
     }
 
     /// Consistent initial acceleration and multipliers:
@@ -372,9 +403,9 @@ impl Transient {
         // The iteration matrix's sparse pattern holds the mass's and the
         // Jacobian's: factor there first, densely only where a pivot fails.
         let mut x = DVector::zeros(n + m);
-        let mut factors =
-            Factors::new(&self.symbolic, &a, SparseLu::default()).ok_or_else(singular)?;
-        let mut solved = factors.solve(&self.symbolic, &b, &mut x);
+        let symbolic = self.symbolic.as_ref().ok_or_else(unprepared)?;
+        let mut factors = Factors::new(symbolic, &a, SparseLu::default()).ok_or_else(singular)?;
+        let mut solved = factors.solve(symbolic, &b, &mut x);
         // The sparse factors do not pivot: keep their answer only where it
         // solves the system to round-off (dense factors already pivoted).
         if let Factors::Sparse(_) = factors {
@@ -382,7 +413,7 @@ impl Transient {
             let scale = a.amax() * x.amax() + b.amax();
             if !(solved && residual.is_finite() && residual <= INITIAL_RESIDUAL * scale) {
                 factors = Factors::dense(&a).ok_or_else(singular)?;
-                solved = factors.solve(&self.symbolic, &b, &mut x);
+                solved = factors.solve(symbolic, &b, &mut x);
             }
         }
         if !solved {
@@ -420,7 +451,8 @@ impl Transient {
             Some(Factors::Sparse(lu)) => lu,
             _ => SparseLu::default(),
         };
-        let factors = Factors::new(&self.symbolic, &self.newton, sparse).ok_or_else(|| {
+        let symbolic = self.symbolic.as_ref().ok_or_else(unprepared)?;
+        let factors = Factors::new(symbolic, &self.newton, sparse).ok_or_else(|| {
             Error::Mechanism(
                 "the iteration matrix is singular: the mechanism has reached a locked \
                  configuration"
@@ -498,6 +530,7 @@ impl Transient {
     /// iteration (the stiff connectors' geometric stiffness changes fast),
     /// and failing that as two half steps, down to [`MAX_HALVINGS`] times.
     fn advance(&mut self, h: f64, halvings: u32) -> Result<()> {
+        self.prepare()?;
         let n = self.system.coordinates();
         let mut next = std::mem::replace(&mut self.next, NextState::zeros(0, 0, 0));
         let solved = match self.solve_step(&mut next, h, false) {
@@ -616,9 +649,11 @@ impl Transient {
                     self.rhs[n + i] = -self.phi[i];
                 }
             }
-            let solved = match &mut self.lu {
-                Some(factors) => factors.solve(&self.symbolic, &self.rhs, &mut self.delta),
-                None => false,
+            let solved = match (&mut self.lu, &self.symbolic) {
+                (Some(factors), Some(symbolic)) => {
+                    factors.solve(symbolic, &self.rhs, &mut self.delta)
+                }
+                _ => false,
             };
             if !solved {
                 return Err(Error::Solver("Newton step failed".to_owned()));
@@ -736,9 +771,10 @@ impl Transient {
     /// How many coordinates Newton's iteration solves for where the run
     /// uses the mechanism's mirror symmetry (one body of each set of mirror
     /// images, less those the symmetry holds at rest); `None` where it
-    /// integrates every body.
-    pub fn mirror_coordinates(&self) -> Option<usize> {
-        self.mirror.as_ref().map(Mirror::size)
+    /// integrates every body. Prepares a run not yet stepped.
+    pub fn mirror_coordinates(&mut self) -> Result<Option<usize>> {
+        self.prepare()?;
+        Ok(self.mirror.as_ref().map(Mirror::size))
     }
 
     /// The assembled equations.
@@ -855,6 +891,12 @@ fn newton_pattern(system: &System, mirror: Option<&Mirror>) -> Result<Symbolic> 
         }
         None => Symbolic::new(&s, &system.newton_order()).ok_or_else(bad),
     }
+}
+
+/// The error of a solve asked for before [`Transient::prepare`] (which every
+/// caller runs first).
+fn unprepared() -> Error {
+    Error::Solver("the transient was not prepared".to_owned())
 }
 
 /// The equations Newton's iteration evaluates: the representatives' where
