@@ -296,3 +296,30 @@ fn design3_wing_damper_reduces_to_c_r_cp_squared_at_the_hinge() {
         );
     }
 }
+
+/// A start that cannot begin is refused on the first step, and on every
+/// step after: a massless body pulled by a biased solenoid at t = 0 has no
+/// consistent initial acceleration, whether the run uses the mechanism's
+/// mirror symmetry (it is its own image in the vertical axis) or not.
+#[test]
+fn a_start_without_a_consistent_acceleration_is_refused_at_every_step() {
+    let mut mech = common::mass_spring_damper(0.0, 800.0, 0.4, 0.1);
+    if let Some(actuator) = &mut mech.actuator {
+        actuator.signal = ringwing::design::DriveSignal {
+            waveform: ringwing::design::Waveform::Pulling,
+            bias: 0.5,
+        };
+    }
+    for mirror_symmetry in [true, false] {
+        let settings = TransientSettings {
+            mirror_symmetry,
+            ..TransientSettings::new(100.0, 48)
+        };
+        let mut run = Transient::from_rest(&mech, settings).unwrap();
+        for _ in 0..2 {
+            let refused = run.step().unwrap_err().to_string();
+            assert!(refused.contains("initial acceleration"), "{refused}");
+            assert_eq!(run.time(), 0.0);
+        }
+    }
+}

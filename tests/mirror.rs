@@ -5,14 +5,19 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+use nalgebra::DVector;
 use ringwing::analysis::Linearised;
 use ringwing::design::{Design, DragModel, Waveform, preset};
-use ringwing::prb::{Transient, TransientSample, TransientSettings};
+use ringwing::prb::{Transient, TransientSample, TransientSettings, rest_configuration};
 
 /// The start-up of `design` over `duration` s at 48 steps per period, with
-/// or without its mirror symmetry, and how many coordinates its Newton
-/// iteration solved for.
-fn start_up(design: &Design, duration: f64, mirror: bool) -> (Vec<TransientSample>, Option<usize>) {
+/// or without its mirror symmetry: its samples, how many coordinates its
+/// Newton iteration solved for, and its last configuration (m, rad).
+fn start_up(
+    design: &Design,
+    duration: f64,
+    mirror: bool,
+) -> (Vec<TransientSample>, Option<usize>, DVector<f64>) {
     let lin = Linearised::new(design).unwrap();
     let settings = TransientSettings {
         mirror_symmetry: mirror,
@@ -20,7 +25,25 @@ fn start_up(design: &Design, duration: f64, mirror: bool) -> (Vec<TransientSampl
     };
     let mut run = Transient::from_rest(&lin.mechanism, settings).unwrap();
     let coordinates = run.mirror_coordinates().unwrap();
-    (run.run(duration).unwrap(), coordinates)
+    let samples = run.run(duration).unwrap();
+    (samples, coordinates, run.configuration().clone())
+}
+
+/// The whole mechanism's configuration `reduced` ends in (every body, the
+/// mirror images included) equals `whole`'s to 10⁻⁹ of the largest
+/// displacement from `rest`.
+fn assert_same_configuration(
+    name: &str,
+    rest: &DVector<f64>,
+    whole: &DVector<f64>,
+    reduced: &DVector<f64>,
+) {
+    let largest = (whole - rest).amax();
+    assert!(
+        (whole - reduced).amax() <= 1e-9 * largest,
+        "{name}: configurations {:e} apart of {largest:e}",
+        (whole - reduced).amax()
+    );
 }
 
 /// One quantity of a sample.
@@ -80,11 +103,13 @@ fn the_presets_symmetry_leaves_the_coordinates_counted_by_hand() {
 fn the_reduced_start_up_is_the_whole_mechanisms() {
     for name in ["design2", "design3", "design4"] {
         let d = preset(name).unwrap();
-        let (whole, none) = start_up(&d, 0.3, false);
-        let (reduced, some) = start_up(&d, 0.3, true);
+        let (whole, none, q_whole) = start_up(&d, 0.3, false);
+        let (reduced, some, q_reduced) = start_up(&d, 0.3, true);
         assert_eq!(none, None);
         assert!(some.is_some(), "{name}");
         assert_same_motion(name, &whole, &reduced);
+        let rest = rest_configuration(&Linearised::new(&d).unwrap().mechanism);
+        assert_same_configuration(name, &rest, &q_whole, &q_reduced);
     }
 }
 
@@ -100,8 +125,8 @@ fn the_rig_the_quasi_steady_drag_and_a_biased_solenoid_reduce_alike() {
     d.aerodynamics.model = DragModel::QuasiSteady;
     d.actuator.waveform = Waveform::Pulling;
     d.actuator.current_bias = 0.5;
-    let (whole, _) = start_up(&d, 0.2, false);
-    let (reduced, coordinates) = start_up(&d, 0.2, true);
+    let (whole, _, _) = start_up(&d, 0.2, false);
+    let (reduced, coordinates, _) = start_up(&d, 0.2, true);
     assert!(coordinates.is_some());
     assert!(whole[0].force < 0.0, "the solenoid pulls (F < 0) at t = 0");
     assert_same_motion("design3 on the rig", &whole, &reduced);
@@ -115,13 +140,13 @@ fn a_design_off_its_symmetry_keeps_only_the_mirrors_it_has() {
     let d = preset("design3").unwrap();
     let mut one = d.clone();
     one.wings[0].ring_angle += 0.05;
-    let (_, coordinates) = start_up(&one, 0.01, true);
+    let (_, coordinates, _) = start_up(&one, 0.01, true);
     assert_eq!(coordinates, None);
     let mut upper = d.clone();
     upper.wings[0].ring_angle += 0.05;
     upper.wings[1].ring_angle -= 0.05;
-    let (whole, _) = start_up(&upper, 0.2, false);
-    let (reduced, coordinates) = start_up(&upper, 0.2, true);
+    let (whole, _, _) = start_up(&upper, 0.2, false);
+    let (reduced, coordinates, _) = start_up(&upper, 0.2, true);
     // The vertical axis alone: the actuator's two ring nodes on it 1 each;
     // the five pairs of ring nodes (the upper hinges, the lower, both
     // pairs of strut ends, the nodes at 0° and 180°), the two wing pairs
@@ -133,55 +158,63 @@ fn a_design_off_its_symmetry_keeps_only_the_mirrors_it_has() {
 /// What the reduction rests on: the whole mechanism's start-up from rest
 /// keeps its symmetry by itself. Bodies paired here by their rest centres
 /// alone (mirrored within 10⁻¹² m, equal masses); over Design 3's 0.5 s
-/// start-up, every pair's displacements stay mirror images to 10⁻¹⁰ of
-/// the largest displacement of their kind (a motion breaking the symmetry
-/// would start from round-off and grow).
+/// start-up, and over 1 s driven by an unbiased solenoid at half its
+/// frequency (whose pull's second harmonic drives the flapping), every
+/// pair's displacements stay mirror images to 10⁻¹⁰ of the largest
+/// displacement of their kind (a motion breaking the symmetry would start
+/// from round-off and grow).
 #[test]
 fn the_whole_mechanisms_start_up_keeps_its_symmetry() {
-    let d = preset("design3").unwrap();
-    let lin = Linearised::new(&d).unwrap();
-    let bodies = &lin.mechanism.bodies;
-    let mirrors = [[-1.0, 1.0, -1.0], [1.0, -1.0, -1.0]];
-    let pairs: Vec<(usize, usize, [f64; 3])> = mirrors
-        .iter()
-        .flat_map(|signs| {
-            bodies.iter().enumerate().map(move |(b, body)| {
-                let image = bodies
-                    .iter()
-                    .position(|other| {
-                        (other.centre[0] - signs[0] * body.centre[0]).abs() < 1e-12
-                            && (other.centre[1] - signs[1] * body.centre[1]).abs() < 1e-12
-                            && other.mass == body.mass
-                    })
-                    .expect("every body has a mirror image");
-                (b, image, *signs)
+    let sine = preset("design3").unwrap();
+    let mut pulling = sine.clone();
+    pulling.actuator.waveform = Waveform::Pulling;
+    pulling.actuator.current_bias = 0.0;
+    for (d, drive_share, duration) in [(sine, 1.0, 0.5), (pulling, 0.5, 1.0)] {
+        let lin = Linearised::new(&d).unwrap();
+        let bodies = &lin.mechanism.bodies;
+        let mirrors = [[-1.0, 1.0, -1.0], [1.0, -1.0, -1.0]];
+        let pairs: Vec<(usize, usize, [f64; 3])> = mirrors
+            .iter()
+            .flat_map(|signs| {
+                bodies.iter().enumerate().map(move |(b, body)| {
+                    let image = bodies
+                        .iter()
+                        .position(|other| {
+                            (other.centre[0] - signs[0] * body.centre[0]).abs() < 1e-12
+                                && (other.centre[1] - signs[1] * body.centre[1]).abs() < 1e-12
+                                && other.mass == body.mass
+                        })
+                        .expect("every body has a mirror image");
+                    (b, image, *signs)
+                })
             })
-        })
-        .collect();
-    let settings = TransientSettings {
-        mirror_symmetry: false,
-        ..TransientSettings::new(lin.drive_hz().unwrap(), 48)
-    };
-    let mut run = Transient::from_rest(&lin.mechanism, settings).unwrap();
-    let rest = run.configuration().clone();
-    let (mut largest, mut defect) = ([0.0_f64; 3], [0.0_f64; 3]);
-    while run.time() < 0.5 {
-        run.step().unwrap();
-        let u = run.configuration() - &rest;
-        for &(b, image, signs) in &pairs {
-            for c in 0..3 {
-                largest[c] = largest[c].max(u[3 * b + c].abs());
-                defect[c] = defect[c].max((u[3 * image + c] - signs[c] * u[3 * b + c]).abs());
+            .collect();
+        let settings = TransientSettings {
+            mirror_symmetry: false,
+            ..TransientSettings::new(drive_share * lin.flapping_hz().unwrap(), 48)
+        };
+        let mut run = Transient::from_rest(&lin.mechanism, settings).unwrap();
+        let rest = run.configuration().clone();
+        let (mut largest, mut defect) = ([0.0_f64; 3], [0.0_f64; 3]);
+        while run.time() < duration {
+            run.step().unwrap();
+            let u = run.configuration() - &rest;
+            for &(b, image, signs) in &pairs {
+                for c in 0..3 {
+                    largest[c] = largest[c].max(u[3 * b + c].abs());
+                    defect[c] = defect[c].max((u[3 * image + c] - signs[c] * u[3 * b + c]).abs());
+                }
             }
         }
-    }
-    for c in 0..3 {
-        assert!(largest[c] > 0.0);
-        assert!(
-            defect[c] < 1e-10 * largest[c],
-            "coordinate {c}: {:e} of {:e}",
-            defect[c],
-            largest[c]
-        );
+        for c in 0..3 {
+            assert!(largest[c] > 0.0);
+            assert!(
+                defect[c] < 1e-10 * largest[c],
+                "{:?}, coordinate {c}: {:e} of {:e}",
+                d.actuator.waveform,
+                defect[c],
+                largest[c]
+            );
+        }
     }
 }

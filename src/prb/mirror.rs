@@ -2,8 +2,9 @@
 //! one of each set of mirror images (docs/model.md §5).
 //!
 //! A mechanism that is its own image in the ring's vertical axis (x ↦ −x),
-//! its horizontal axis (y ↦ −y) or both, driven by the actuator across its
-//! vertical diameter, keeps that symmetry in a start-up from rest: every
+//! its horizontal axis (y ↦ −y) or both, its actuator included (the paper's
+//! drive across the vertical diameter), keeps that symmetry in a start-up
+//! from rest: every
 //! body moves as the mirror image of its partner, and a body on an axis
 //! moves along it without turning. The motion is then that of one
 //! representative of each set of mirror images (its orbit), and its
@@ -83,7 +84,7 @@ pub(crate) struct Mirror {
     /// (a body on an axis moving across it or turning).
     pub coordinates: Vec<Option<(usize, f64)>>,
     /// Per reduced coordinate: the coordinate of the whole system it is.
-    pub representatives: Vec<usize>,
+    pub sources: Vec<usize>,
     /// The coordinates the representatives' forces act on that follow a
     /// reduced coordinate: (coordinate, reduced coordinate, sign). Their
     /// tangent is zero elsewhere.
@@ -110,6 +111,13 @@ impl Mirror {
             .iter()
             .filter_map(|&signs| mirror_image(system, &elements, &probe, signs))
             .unzip();
+        if let [a, b] = images.as_slice() {
+            // Two mirrors that pair bodies each their own way do not make
+            // one symmetry.
+            if a.after(b).bodies != b.after(a).bodies {
+                return None;
+            }
+        }
         let mut group = vec![Image::identity(bodies)];
         for image in &images {
             let composed: Vec<Image> = group.iter().map(|g| image.after(g)).collect();
@@ -122,7 +130,7 @@ impl Mirror {
         // its images, and the representative's displacements are free where
         // every image that leaves it in place keeps their sign.
         let mut coordinates = vec![None; n];
-        let mut representatives = Vec::new();
+        let mut sources = Vec::new();
         for b in 0..bodies {
             let rep = group.iter().map(|g| g.bodies[b]).min().unwrap_or(b);
             if rep != b {
@@ -134,8 +142,8 @@ impl Mirror {
                     .filter(|g| g.bodies[b] == b)
                     .all(|g| g.signs[c] > 0.0);
                 if free {
-                    coordinates[3 * b + c] = Some((representatives.len(), 1.0));
-                    representatives.push(3 * b + c);
+                    coordinates[3 * b + c] = Some((sources.len(), 1.0));
+                    sources.push(3 * b + c);
                 }
             }
         }
@@ -172,7 +180,7 @@ impl Mirror {
             }
         }
         let full_mass = &probe.mass;
-        let r = representatives.len();
+        let r = sources.len();
         let mut mass = DMatrix::zeros(r, r);
         for (a, &ca) in coordinates.iter().enumerate() {
             let Some((i, si)) = ca else { continue };
@@ -196,7 +204,7 @@ impl Mirror {
         Some(Mirror {
             system: system.representatives(&weighted),
             coordinates,
-            representatives,
+            sources,
             touched,
             mass,
         })
@@ -204,7 +212,7 @@ impl Mirror {
 
     /// Number of reduced coordinates.
     pub(crate) fn size(&self) -> usize {
-        self.representatives.len()
+        self.sources.len()
     }
 
     /// Tᵀ `full`: a force on the whole system's coordinates as one on the
@@ -295,10 +303,23 @@ fn evaluate(
     (forces, each)
 }
 
-/// Whether `a` and `b` agree to [`TOLERANCE`] of the larger.
-fn close(a: &DVector<f64>, b: &DVector<f64>) -> bool {
-    let scale = a.amax().max(b.amax());
-    (a - b).amax() <= TOLERANCE * scale
+/// Whether `a` and `b` (per body: two forces and a moment, or two
+/// translations' and a turn's worth) agree to [`TOLERANCE`] of the larger
+/// entry of each kind: forces of the largest force, moments of the largest
+/// moment or the largest force on the mechanism's `size` (m), whichever is
+/// larger (a moment that cancels to nearly nothing keeps the round-off of
+/// its terms); not where an entry is not a number.
+fn close(a: &DVector<f64>, b: &DVector<f64>, size: f64) -> bool {
+    let kind = |i: usize| usize::from(i % 3 == 2);
+    let mut scale = [0.0_f64; 2];
+    for (i, (x, y)) in a.iter().zip(b.iter()).enumerate() {
+        scale[kind(i)] = scale[kind(i)].max(x.abs()).max(y.abs());
+    }
+    scale[1] = scale[1].max(scale[0] * size);
+    a.iter()
+        .zip(b.iter())
+        .enumerate()
+        .all(|(i, (x, y))| (x - y).abs() <= TOLERANCE * scale[kind(i)])
 }
 
 /// The mirror image with `signs` of `system`, where the system is its own
@@ -351,12 +372,13 @@ fn mirror_image(
     if !close(
         &(mass * image.apply(&probe.u)),
         &image.apply(&(mass * &probe.u)),
+        size,
     ) {
         return None;
     }
     let q_image = system.rest() + image.apply(&probe.u);
     let (forces, element_forces) = evaluate(system, elements, &q_image, &image.apply(&probe.v));
-    if !close(&forces, &image.apply(&probe.forces)) {
+    if !close(&forces, &image.apply(&probe.forces), size) {
         return None;
     }
     // Each element's partner, the only one it may have.
@@ -374,7 +396,7 @@ fn mirror_image(
                 let bodies = system.element_bodies(*candidate);
                 kind(candidate) == kind(element)
                     && (bodies == mirrored || bodies == [mirrored[1], mirrored[0]])
-                    && (f - &own).amax() <= TOLERANCE * own.amax()
+                    && close(f, &own, size)
             })?;
         if std::mem::replace(&mut taken[partner], true) {
             return None;

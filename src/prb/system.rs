@@ -250,7 +250,8 @@ pub struct AxialRow {
     /// EA/L₀, N/m.
     stiffness: f64,
     /// How many mirror images of the connector it stands for (1 but in a
-    /// mirror-reduced system's representatives).
+    /// mirror-reduced system's representatives; 0 in the default row, which
+    /// stands for none).
     weight: f64,
 }
 
@@ -538,8 +539,10 @@ impl System {
     /// The system of the bodies of this one, their masses, gravity and
     /// the given elements only, each standing for `weight` mirror images of
     /// itself (the representatives of a mirror-symmetric system; joints are
-    /// not carried over). Its forces and tangent are the weighted sums over
-    /// those elements.
+    /// not carried over). Its forces, tangent, damping and potential energy
+    /// are the weighted sums over those elements; what it reports of single
+    /// elements (the dampers' power, the actuator's stroke) is not
+    /// weighted.
     pub(crate) fn representatives(&self, elements: &[(Element, f64)]) -> System {
         let beams = self.beam_connectors;
         let connectors: Vec<ConnectorEq> = [true, false]

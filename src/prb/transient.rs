@@ -201,7 +201,9 @@ fn check_size(system: &System, x: &DVector<f64>, what: &str) -> Result<()> {
 }
 
 impl Transient {
-    /// Starts from rest in the rest configuration.
+    /// Starts from rest in the rest configuration. Like the other starts, it
+    /// is prepared on the first step, which refuses a state that cannot
+    /// start (no consistent initial acceleration).
     /// A mechanism that is its own mirror image integrates one of each set
     /// of mirror images ([`TransientSettings::mirror_symmetry`]).
     pub fn from_rest(mech: &Mechanism, settings: TransientSettings) -> Result<Transient> {
@@ -352,7 +354,13 @@ impl Transient {
         self.reduced_mass_acc = DVector::zeros(reduced);
         self.mirror = mirror;
         self.symbolic = Some(symbolic);
-        self.initial_acceleration()
+        let started = self.initial_acceleration();
+        if started.is_err() {
+            // Not prepared: the next step tries again and is refused again.
+            self.symbolic = None;
+            self.mirror = None;
+        }
+        started
     }
 
     /// Consistent initial acceleration and multipliers:
@@ -377,15 +385,18 @@ impl Transient {
             self.a.fill(0.0);
             return Ok(());
         }
-        let singular =
-            || Error::Mechanism("singular constraint Jacobian at the initial state".to_owned());
+        let singular = || {
+            Error::Mechanism(
+                "no consistent initial acceleration: the mass matrix (with the joints' \
+                 constraints) is singular at the initial state"
+                    .to_owned(),
+            )
+        };
         if let Some(mirror) = &self.mirror {
             // Tᵀ M T z̈ = Tᵀ Q (no joints in a reduced system).
             let mut b = DVector::zeros(mirror.size());
             mirror.reduce(self.forces.as_slice(), b.as_mut_slice());
-            let x = mirror.mass.clone().lu().solve(&b).ok_or_else(|| {
-                Error::Mechanism("singular mass matrix at the initial state".to_owned())
-            })?;
+            let x = mirror.mass.clone().lu().solve(&b).ok_or_else(singular)?;
             mirror.expand(x.as_slice(), self.acc.as_mut_slice());
             self.lambda.fill(0.0);
             self.a.copy_from(&self.acc);
@@ -631,7 +642,7 @@ impl Transient {
             let scale = -1.0 / beta_p;
             if let Some(mirror) = &self.mirror {
                 // Tᵀ (M q̈ − Q) with q̈ = T z̈.
-                for (z, &c) in self.reduced_acc.iter_mut().zip(&mirror.representatives) {
+                for (z, &c) in self.reduced_acc.iter_mut().zip(&mirror.sources) {
                     *z = acc[c];
                 }
                 self.reduced_mass_acc
@@ -784,8 +795,9 @@ impl Transient {
 
     /// Kinetic plus potential energy, J.
     pub fn energy(&self) -> f64 {
-        // The representatives' elastic energy, weighted by their orbits, is
-        // the whole system's on a symmetric motion.
+        // The representatives' potential energy, weighted by their orbits
+        // (gravity's on every body), is the whole system's on a symmetric
+        // motion.
         let elastic = equations(&self.system, &self.mirror).potential_energy(&self.q);
         self.system.kinetic_energy(&self.v) + elastic
     }
