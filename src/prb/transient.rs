@@ -15,7 +15,9 @@
 //! multipliers of index-3 constraints grow.
 //!
 //! The integrator is stepped ([`Transient::step`]) so that a caller can spread
-//! a long run over frames; [`Transient::run`] steps to an end time.
+//! a long run over frames; [`Transient::run`] steps to an end time. A run
+//! from rest of a mechanism that is its own mirror image solves for one body
+//! of each set of mirror images (`super::mirror`).
 
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
