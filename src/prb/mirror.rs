@@ -201,13 +201,37 @@ impl Mirror {
             .filter(|(a, _)| acted_on[a / 3])
             .filter_map(|(a, c)| c.map(|(j, sign)| (a, j, sign)))
             .collect();
-        Some(Mirror {
+        let mirror = Mirror {
             system: system.representatives(&weighted),
             coordinates,
             sources,
             touched,
             mass,
-        })
+        };
+        mirror.acts_as(system, &probe).then_some(mirror)
+    }
+
+    /// Whether the weighted representatives act on a symmetric state as
+    /// the whole system does (Tᵀ Q alike): every kind of element carried
+    /// over, every weight right.
+    fn acts_as(&self, whole: &System, probe: &Probe) -> bool {
+        let n = whole.coordinates();
+        let project = |f: &DVector<f64>| {
+            let mut reduced = vec![0.0; self.size()];
+            self.reduce(f.as_slice(), &mut reduced);
+            let mut out = DVector::zeros(n);
+            self.expand(&reduced, out.as_mut_slice());
+            out
+        };
+        let (u, v) = (project(&probe.u), project(&probe.v));
+        let q = whole.rest() + &u;
+        let (t, drive_hz) = PROBE_AT;
+        let mut forces = DVector::zeros(n);
+        let mut represented = DVector::zeros(n);
+        whole.forces(&q, &v, t, drive_hz, &mut forces);
+        self.system.forces(&q, &v, t, drive_hz, &mut represented);
+        let size = whole.rest().amax().max(f64::MIN_POSITIVE);
+        close(&project(&forces), &project(&represented), size)
     }
 
     /// Number of reduced coordinates.
@@ -404,4 +428,52 @@ fn mirror_image(
         partners.push(partner);
     }
     Some((image, partners))
+}
+
+#[cfg(test)]
+#[allow(clippy::expect_used, clippy::panic)]
+mod tests {
+    use super::*;
+    use crate::analysis::prb_mechanism;
+    use crate::design::preset;
+
+    /// The last check of [`Mirror::find`] catches representatives that do
+    /// not stand for the whole system: Design 3's found reduction acts as
+    /// the whole system, and so does every element of it at weight 1 (the
+    /// whole system itself); the same coordinates with no elements, or with
+    /// every element counted twice, do not.
+    #[test]
+    fn representatives_that_do_not_stand_for_the_whole_system_are_refused() {
+        let mech = prb_mechanism(&preset("design3").expect("a preset")).expect("a mechanism");
+        let system = System::new(&mech);
+        let elements = system.elements();
+        let probe = Probe::new(&system, &elements);
+        let found = Mirror::find(&system).expect("Design 3 is symmetric");
+        assert!(found.acts_as(&system, &probe));
+        let each = |weight: f64| -> Vec<(Element, f64)> {
+            elements.iter().map(|&e| (e, weight)).collect()
+        };
+        let whole = Mirror {
+            system: system.representatives(&each(1.0)),
+            coordinates: found.coordinates.clone(),
+            sources: found.sources.clone(),
+            touched: found.touched.clone(),
+            mass: found.mass.clone(),
+        };
+        assert!(whole.acts_as(&system, &probe));
+        for weighted in [Vec::new(), each(2.0)] {
+            let wrong = Mirror {
+                system: system.representatives(&weighted),
+                coordinates: found.coordinates.clone(),
+                sources: found.sources.clone(),
+                touched: found.touched.clone(),
+                mass: found.mass.clone(),
+            };
+            assert!(
+                !wrong.acts_as(&system, &probe),
+                "{} elements",
+                weighted.len()
+            );
+        }
+    }
 }
