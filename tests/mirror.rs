@@ -5,6 +5,8 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use nalgebra::DVector;
 use ringwing::analysis::Linearised;
 use ringwing::design::{Design, DragModel, Waveform, preset};
@@ -226,37 +228,11 @@ fn the_whole_mechanisms_start_up_keeps_its_symmetry() {
 /// reduced start-up is the whole one's.
 #[test]
 fn symmetric_designs_across_the_design_space_reduce_exactly() {
-    use ringwing::design::StrutEnd;
-    let mut seed: u64 = 0x4d49_5252;
-    // A 64-bit linear congruential generator (Knuth's MMIX constants).
-    let mut uniform = |lo: f64, hi: f64| {
-        seed = seed
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
-    };
     let mut checked = 0;
-    for i in 0..12 {
-        let name = ["design2", "design3", "design4"][i % 3];
-        let mut d = preset(name).unwrap();
-        let elevation = uniform(45.0, 85.0).to_radians();
-        for mount in &mut d.wings {
-            let (s, c) = mount.ring_angle.sin_cos();
-            mount.ring_angle = (s.signum() * elevation.sin()).atan2(c.signum() * elevation.cos());
-        }
-        let lever = uniform(1e-3, 10e-3);
-        for strut in &mut d.struts {
-            for end in [&mut strut.from, &mut strut.to] {
-                if let StrutEnd::Wing { position, .. } = end {
-                    *position = lever;
-                }
-            }
-        }
-        d.ring.thickness *= uniform(0.6, 1.4);
-        d.ring.radius *= uniform(0.6, 1.4);
-        let flexure = uniform(0.5, 1.5);
-        d.wing_hinge.thickness *= flexure;
-        d.strut_hinge.thickness *= flexure;
+    for (i, (name, d)) in common::design_space_draws(0x4d49_5252, 12)
+        .into_iter()
+        .enumerate()
+    {
         if d.validate().is_err() {
             continue;
         }

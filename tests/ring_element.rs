@@ -495,17 +495,6 @@ fn the_attached_start_up_solves_off_resonance() {
     }
 }
 
-/// `design` with every wing's ring point at `elevation` (rad) above or
-/// below the horizontal, each in its own quadrant.
-fn with_hinge_elevation(design: &Design, elevation: f64) -> Design {
-    let mut d = design.clone();
-    for mount in &mut d.wings {
-        let (s, c) = mount.ring_angle.sin_cos();
-        mount.ring_angle = (s.signum() * elevation.sin()).atan2(c.signum() * elevation.cos());
-    }
-    d
-}
-
 /// The attached model's and the beam model's flapping frequencies (Hz).
 fn attached_and_fe(design: &Design) -> (f64, f64) {
     use ringwing::analysis::{Linearised, fe_modal_analysis};
@@ -528,34 +517,9 @@ fn attached_and_fe(design: &Design) -> (f64, f64) {
 /// (measured: at most +0.57 %).
 #[test]
 fn the_attached_model_follows_the_beam_model_across_the_design_space() {
-    use ringwing::design::StrutEnd;
-    let mut seed: u64 = 0x5249_4e47;
-    // A 64-bit linear congruential generator (Knuth's MMIX constants).
-    let mut uniform = |lo: f64, hi: f64| {
-        seed = seed
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
-    };
     let mut checked = 0;
     let mut worst: (f64, String) = (0.0, String::new());
-    for i in 0..24 {
-        let name = ["design2", "design3", "design4"][i % 3];
-        let base = preset(name).unwrap();
-        let mut d = with_hinge_elevation(&base, uniform(45.0, 85.0).to_radians());
-        let lever = uniform(1e-3, 10e-3);
-        for strut in &mut d.struts {
-            for end in [&mut strut.from, &mut strut.to] {
-                if let StrutEnd::Wing { position, .. } = end {
-                    *position = lever;
-                }
-            }
-        }
-        d.ring.thickness *= uniform(0.6, 1.4);
-        d.ring.radius *= uniform(0.6, 1.4);
-        let flexure = uniform(0.5, 1.5);
-        d.wing_hinge.thickness *= flexure;
-        d.strut_hinge.thickness *= flexure;
+    for (_, d) in common::design_space_draws(0x5249_4e47, 24) {
         if d.validate().is_err() {
             continue;
         }
@@ -589,7 +553,7 @@ fn the_hinge_angle_derivative_follows_the_beam_model() {
     for name in ["design2", "design3", "design4"] {
         let base = preset(name).unwrap();
         let h = 2f64.to_radians();
-        let at = |a: f64| attached_and_fe(&with_hinge_elevation(&base, a));
+        let at = |a: f64| attached_and_fe(&common::with_hinge_elevation(&base, a));
         let ((p1, f1), (p2, f2)) = (at(60f64.to_radians() - h), at(60f64.to_radians() + h));
         let (dp, df) = ((p2 - p1) / (2.0 * h), (f2 - f1) / (2.0 * h));
         assert!(

@@ -129,13 +129,12 @@ impl Mirror {
         // Body orbits: each body's representative is the lowest index among
         // its images, and the representative's displacements are free where
         // every image that leaves it in place keeps their sign.
+        let representative: Vec<usize> = (0..bodies)
+            .map(|b| group.iter().map(|g| g.bodies[b]).min().unwrap_or(b))
+            .collect();
         let mut coordinates = vec![None; n];
         let mut sources = Vec::new();
-        for b in 0..bodies {
-            let rep = group.iter().map(|g| g.bodies[b]).min().unwrap_or(b);
-            if rep != b {
-                continue;
-            }
+        for b in (0..bodies).filter(|&b| representative[b] == b) {
             for c in 0..3 {
                 let free = group
                     .iter()
@@ -147,15 +146,13 @@ impl Mirror {
                 }
             }
         }
-        for b in 0..bodies {
+        for (b, &rep) in representative
+            .iter()
+            .enumerate()
+            .filter(|(b, rep)| b != *rep)
+        {
             // The image g that carries b's representative to b.
-            let (g, rep) = group.iter().find_map(|g| {
-                let rep = g.bodies.iter().position(|&image| image == b)?;
-                (group.iter().map(|h| h.bodies[rep]).min() == Some(rep)).then_some((g, rep))
-            })?;
-            if rep == b {
-                continue;
-            }
+            let g = group.iter().find(|g| g.bodies[rep] == b)?;
             for c in 0..3 {
                 coordinates[3 * b + c] =
                     coordinates[3 * rep + c].map(|(j, _): (usize, f64)| (j, g.signs[c]));
@@ -179,27 +176,22 @@ impl Mirror {
                 weighted.push((element, orbit.len() as f64));
             }
         }
-        let full_mass = &probe.mass;
-        let r = sources.len();
-        let mut mass = DMatrix::zeros(r, r);
-        for (a, &ca) in coordinates.iter().enumerate() {
-            let Some((i, si)) = ca else { continue };
-            for (b, &cb) in coordinates.iter().enumerate() {
-                let Some((j, sj)) = cb else { continue };
-                mass[(i, j)] += si * sj * full_mass[(a, b)];
-            }
-        }
+        let every: Vec<(usize, usize, f64)> = coordinates
+            .iter()
+            .enumerate()
+            .filter_map(|(a, c)| c.map(|(j, sign)| (a, j, sign)))
+            .collect();
+        let mut mass = DMatrix::zeros(sources.len(), sources.len());
+        add_congruence(&every, &probe.mass, 1.0, &mut mass);
         let mut acted_on = vec![false; bodies];
         for (element, _) in &weighted {
             for body in system.element_bodies(*element).into_iter().flatten() {
                 acted_on[body] = true;
             }
         }
-        let touched = coordinates
-            .iter()
-            .enumerate()
-            .filter(|(a, _)| acted_on[a / 3])
-            .filter_map(|(a, c)| c.map(|(j, sign)| (a, j, sign)))
+        let touched = every
+            .into_iter()
+            .filter(|&(a, _, _)| acted_on[a / 3])
             .collect();
         let mirror = Mirror {
             system: system.representatives(&weighted),
@@ -230,8 +222,7 @@ impl Mirror {
         let mut represented = DVector::zeros(n);
         whole.forces(&q, &v, t, drive_hz, &mut forces);
         self.system.forces(&q, &v, t, drive_hz, &mut represented);
-        let size = whole.rest().amax().max(f64::MIN_POSITIVE);
-        close(&project(&forces), &project(&represented), size)
+        close(&project(&forces), &project(&represented), probe.size)
     }
 
     /// Number of reduced coordinates.
@@ -261,11 +252,23 @@ impl Mirror {
     /// that is zero but on the coordinates the representatives act on (their
     /// tangent stiffness or damping), added into `out` times `scale`.
     pub(crate) fn add_reduced(&self, full: &DMatrix<f64>, scale: f64, out: &mut DMatrix<f64>) {
-        for &(b, j, sj) in &self.touched {
-            let column = full.column(b);
-            for &(a, i, si) in &self.touched {
-                out[(i, j)] += scale * si * sj * column[a];
-            }
+        add_congruence(&self.touched, full, scale, out);
+    }
+}
+
+/// Adds `scale` Tᵀ `full` T into `out`, T given by its entries (whole
+/// coordinate, reduced coordinate, sign), where `full` is zero outside
+/// their whole coordinates.
+fn add_congruence(
+    entries: &[(usize, usize, f64)],
+    full: &DMatrix<f64>,
+    scale: f64,
+    out: &mut DMatrix<f64>,
+) {
+    for &(b, j, sj) in entries {
+        let column = full.column(b);
+        for &(a, i, si) in entries {
+            out[(i, j)] += scale * si * sj * column[a];
         }
     }
 }
@@ -279,6 +282,9 @@ struct Probe {
     /// The whole system's forces at q₀ + u, v, and each element's.
     forces: DVector<f64>,
     element_forces: Vec<DVector<f64>>,
+    /// The mechanism's size, m: its farthest rest centre from the origin
+    /// on either axis.
+    size: f64,
 }
 
 /// The instant and drive frequency of the checks' states: a drive force
@@ -297,6 +303,7 @@ impl Probe {
         let (forces, element_forces) = evaluate(system, elements, &q, &v);
         Probe {
             mass: system.mass_matrix(),
+            size: system.rest().amax().max(f64::MIN_POSITIVE),
             u,
             v,
             forces,
@@ -363,7 +370,7 @@ fn mirror_image(
     let rest = system.rest().as_slice();
     let mass = &probe.mass;
     let diagonal = mass.diagonal();
-    let size = system.rest().amax().max(f64::MIN_POSITIVE);
+    let size = probe.size;
     let same = |a: f64, b: f64, scale: f64| (a - b).abs() <= TOLERANCE * scale;
     let centres: Vec<&[f64]> = rest.chunks_exact(3).collect();
     let masses: Vec<&[f64]> = diagonal.as_slice().chunks_exact(3).collect();

@@ -152,7 +152,7 @@ pub struct Transient {
     delta: DVector<f64>,
     /// Work space: Newton's increment of q (m, rad).
     delta_q: DVector<f64>,
-    /// Work space: the reduced accelerations and their T ᵀ M T product.
+    /// Work space: the reduced accelerations and their Tᵀ M T product.
     reduced_acc: DVector<f64>,
     reduced_mass_acc: DVector<f64>,
     next: NextState,
@@ -203,11 +203,11 @@ fn check_size(system: &System, x: &DVector<f64>, what: &str) -> Result<()> {
 }
 
 impl Transient {
-    /// Starts from rest in the rest configuration. Like the other starts, it
+    /// Starts from rest in the rest configuration; a mechanism that is its
+    /// own mirror image integrates one of each set of mirror images
+    /// ([`TransientSettings::mirror_symmetry`]). Like the other starts, it
     /// is prepared on the first step, which refuses a state that cannot
     /// start (no consistent initial acceleration).
-    /// A mechanism that is its own mirror image integrates one of each set
-    /// of mirror images ([`TransientSettings::mirror_symmetry`]).
     pub fn from_rest(mech: &Mechanism, settings: TransientSettings) -> Result<Transient> {
         let system = System::new(mech);
         let q = system.rest().clone();

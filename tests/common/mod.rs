@@ -162,3 +162,58 @@ pub fn dense_frequencies(model: &ringwing::fe::FeModel) -> Vec<f64> {
     dense.sort_by(f64::total_cmp);
     dense
 }
+
+/// `design` with every wing's ring point at `elevation` (rad) above or
+/// below the horizontal, each in its own quadrant.
+pub fn with_hinge_elevation(
+    design: &ringwing::design::Design,
+    elevation: f64,
+) -> ringwing::design::Design {
+    let mut d = design.clone();
+    for mount in &mut d.wings {
+        let (s, c) = mount.ring_angle.sin_cos();
+        mount.ring_angle = (s.signum() * elevation.sin()).atan2(c.signum() * elevation.cos());
+    }
+    d
+}
+
+/// `count` designs across the design space the presets span, drawn from
+/// `seed`, in turn about Designs 2, 3 and 4 (the preset's name beside each):
+/// every hinge at one elevation from 45° to 85°, every strut lever 1 to
+/// 10 mm, ring thickness and radius ±40 % and both flexures' thickness
+/// ±50 %, the same change on every wing and strut (so that each draw keeps
+/// its preset's mirror symmetry). Not every draw need be a valid design.
+pub fn design_space_draws(
+    mut seed: u64,
+    count: usize,
+) -> Vec<(&'static str, ringwing::design::Design)> {
+    use ringwing::design::StrutEnd;
+    // A 64-bit linear congruential generator (Knuth's MMIX constants).
+    let mut uniform = |lo: f64, hi: f64| {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+    };
+    (0..count)
+        .map(|i| {
+            let name = ["design2", "design3", "design4"][i % 3];
+            let base = ringwing::design::preset(name).expect("a shipped design");
+            let mut d = with_hinge_elevation(&base, uniform(45.0, 85.0).to_radians());
+            let lever = uniform(1e-3, 10e-3);
+            for strut in &mut d.struts {
+                for end in [&mut strut.from, &mut strut.to] {
+                    if let StrutEnd::Wing { position, .. } = end {
+                        *position = lever;
+                    }
+                }
+            }
+            d.ring.thickness *= uniform(0.6, 1.4);
+            d.ring.radius *= uniform(0.6, 1.4);
+            let flexure = uniform(0.5, 1.5);
+            d.wing_hinge.thickness *= flexure;
+            d.strut_hinge.thickness *= flexure;
+            (name, d)
+        })
+        .collect()
+}
